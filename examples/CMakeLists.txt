@@ -1,0 +1,2 @@
+add_executable(hanging_cloth_example hanging_cloth.cpp)
+target_link_libraries(hanging_cloth_example PRIVATE drape drape_warnings)

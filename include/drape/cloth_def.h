@@ -1,0 +1,79 @@
+#pragma once
+/// \file cloth_def.h
+/// Definition of a rectangular cloth: a grid of particles linked by distance constraints
+/// (Jakobsen, "Advanced Character Physics", GDC 2001). A definition is plain data; World::addCloth
+/// builds the topology (constraints, triangles) and the particle state from it.
+
+#include <cstdint>
+#include <vector>
+
+#include "drape/math.h"
+
+namespace drape {
+
+/// Largest number of particles one cloth may have (4,194,304 = 2048 x 2048). Scene files are checked
+/// against it; the library asserts it.
+inline constexpr std::int64_t kMaxClothParticles = std::int64_t{1} << 22;
+
+/// The three families of distance constraints of a grid cloth.
+enum class ConstraintKind : std::uint8_t {
+  Structural = 0,  ///< (i,j)-(i+1,j) and (i,j)-(i,j+1): resists stretching
+  Shear = 1,       ///< both diagonals of every cell: resists shearing
+  Bend = 2,        ///< (i,j)-(i+2,j) and (i,j)-(i,j+2): resists folding
+};
+
+/// Number of ConstraintKind values.
+inline constexpr int kConstraintKindCount = 3;
+
+/// How one family of constraints behaves.
+struct ConstraintParams {
+  bool enabled = true;     ///< false: the family is not built at all
+  float stiffness = 1.0f;  ///< fraction of the violation removed per projection, in (0, 1]
+  /// XPBD compliance (inverse stiffness) in metres per newton. 0 gives Jakobsen's rigid stick; a
+  /// positive value makes the stiffness independent of the iteration count and the time step
+  /// (Macklin, Mueller, Chentanez, "XPBD", 2016).
+  float compliance = 0.0f;
+};
+
+/// A particle of the grid: i runs along axis_u (0 .. resolutionU-1), j along axis_v.
+struct GridIndex {
+  int i = 0;  ///< index along axis_u
+  int j = 0;  ///< index along axis_v
+  friend constexpr bool operator==(GridIndex, GridIndex) = default;
+};
+
+/// Named pinning patterns, as in scene files.
+enum class PinPattern : std::uint8_t {
+  None,          ///< nothing pinned
+  Corners,       ///< the four corners
+  FirstRow,      ///< every particle with j = 0
+  FirstRowEnds,  ///< (0,0) and (resolutionU-1, 0)
+};
+
+/// Definition of a rectangular cloth.
+/// Particle (i,j) starts at origin + axisU*sizeU*i/(resolutionU-1) + axisV*sizeV*j/(resolutionV-1),
+/// and is stored at index j*resolutionU + i.
+struct ClothDef {
+  Vec3 origin;                   ///< position of particle (0,0), metres
+  Vec3 axisU{1.0f, 0.0f, 0.0f};  ///< direction of increasing i; normalised on use
+  Vec3 axisV{0.0f, -1.0f, 0.0f}; ///< direction of increasing j; normalised on use
+  float sizeU = 1.0f;            ///< extent along axisU, metres (> 0)
+  float sizeV = 1.0f;            ///< extent along axisV, metres (> 0)
+  int resolutionU = 30;          ///< particles along axisU (>= 2)
+  int resolutionV = 30;          ///< particles along axisV (>= 2)
+  float mass = 1.0f;             ///< total mass, kilograms (> 0), shared equally by the particles
+  float thickness = 0.01f;       ///< collision thickness against spheres and the ground, metres (>= 0)
+  std::vector<GridIndex> pinned; ///< particles with infinite mass (they never move)
+  ConstraintParams structural;   ///< stretch constraints
+  ConstraintParams shear;        ///< diagonal constraints
+  ConstraintParams bend{true, 1.0f, 0.0f};  ///< skip-one constraints
+};
+
+/// The particles a pattern pins on a resolutionU x resolutionV grid.
+std::vector<GridIndex> pinnedParticles(PinPattern pattern, int resolutionU, int resolutionV);
+
+/// Empty string when def can be built, otherwise what is wrong with it (in words, naming the field).
+/// World::addCloth asserts this.
+const char* checkClothDef(const ClothDef& def);
+
+}  // namespace drape

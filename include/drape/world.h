@@ -1,0 +1,179 @@
+#pragma once
+/// \file world.h
+/// The World: the scene manager that owns cloths, spheres, cannons and the ground, and advances them
+/// with one fixed time step at a time.
+///
+/// One step, split into SolverSettings::substeps substeps, runs these stages in this order:
+///  1. fire the cannons whose scripted time has come;
+///  2. per substep: integrate (Verlet, gravity, wind, damping), gather contacts (sphere-sphere and
+///     sphere-cloth candidates from a uniform grid), relax (distance constraints, then ground,
+///     sphere-sphere and sphere-cloth contacts, repeated to the tolerance or the iteration cap);
+///  3. finish: check for non-finite state, cull resting or escaped spheres, count.
+/// The order of work is fixed, so the same world stepped the same way gives identical bytes.
+/// step() allocates nothing: every buffer is sized when objects are added.
+
+#include <cstdint>
+#include <memory>
+#include <span>
+
+#include "drape/cloth_def.h"
+#include "drape/ids.h"
+#include "drape/math.h"
+#include "drape/projectile.h"
+#include "drape/world_def.h"
+
+namespace drape {
+
+/// Bits of StepResult::flags.
+enum StepFlags : std::uint32_t {
+  kStepNonFinite = 1u << 0,         ///< a position became NaN or infinite; the state is unusable
+  kStepSphereCapacity = 1u << 1,    ///< a scripted shot was refused: maxSpheres live already
+  kStepContactCapacity = 1u << 2,   ///< more contacts than maxContacts; the extra ones were dropped
+};
+
+/// What one step did.
+struct StepResult {
+  int iterations = 0;          ///< relaxation sweeps used, the most over this step's substeps
+  float maxViolation = 0.0f;   ///< largest relative stretch |l - r| / l met in the last sweep
+  int contacts = 0;            ///< sphere-sphere plus sphere-cloth candidate contacts, last substep
+  int liveSpheres = 0;         ///< active spheres after the step
+  std::uint32_t flags = 0;     ///< StepFlags
+};
+
+/// Why a sphere left the simulation.
+enum class CullReason : std::uint8_t {
+  Resting,      ///< lay on the ground, slower than restSpeed, for cullRestSeconds
+  OutOfBounds,  ///< its centre left WorldDef::bounds
+  Removed,      ///< World::removeSphere
+};
+
+/// A sphere appeared or left during the last step (or by a call since).
+struct SphereEvent {
+  enum class Kind : std::uint8_t { Spawned, Culled };
+  Kind kind = Kind::Spawned;   ///< what happened
+  SphereId sphere;             ///< which sphere (stale after a Culled event)
+  CannonId cannon;             ///< the cannon that fired it, if any
+  int shot = -1;               ///< shot number of that cannon, from 0; -1 for placed spheres
+  CullReason reason = CullReason::Resting;  ///< for Culled events
+  Vec3 position;               ///< position at the moment of the event
+  Vec3 velocity;               ///< velocity at the moment of the event
+};
+
+/// State of one sphere.
+struct SphereState {
+  Vec3 position;        ///< centre, metres
+  Vec3 velocity;        ///< (x - x_prev) / dt over the last substep, m/s
+  float radius = 0.0f;  ///< metres
+  float mass = 0.0f;    ///< kilograms
+  bool active = false;  ///< false once culled
+  CannonId cannon;      ///< the cannon that fired it, if any
+  int shot = -1;        ///< shot number of that cannon; -1 for placed spheres
+};
+
+/// Read-only view of a cloth's particles, valid until the world changes shape (an object is added).
+struct ClothView {
+  int resolutionU = 0;                  ///< particles along axis_u
+  int resolutionV = 0;                  ///< particles along axis_v
+  std::span<const float> x, y, z;       ///< positions, index j*resolutionU + i
+  /// Positions one substep ago: velocity = (x - previousX) / World::substepSeconds().
+  std::span<const float> previousX, previousY, previousZ;
+  std::span<const float> inverseMass;   ///< 0 for pinned particles
+  std::span<const std::uint32_t> triangles;  ///< three particle indices per triangle
+};
+
+/// Per-cloth constraint counts.
+struct ClothCounts {
+  int particles = 0;                           ///< number of particles
+  int constraints[kConstraintKindCount] = {};  ///< distance constraints per ConstraintKind
+};
+
+/// The scene manager: owns all objects and steps them.
+class World {
+ public:
+  /// Makes an empty world; def must pass checkWorldDef.
+  explicit World(const WorldDef& def);
+  ~World();
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// Builds a cloth (particles, constraints, triangles); def must pass checkClothDef.
+  ClothId addCloth(const ClothDef& def);
+  /// Places a sphere; def must pass checkSphereDef. Returns an invalid id when maxSpheres are live.
+  SphereId addSphere(const SphereDef& def);
+  /// Adds a cannon; def must pass checkCannonDef.
+  CannonId addCannon(const CannonDef& def);
+
+  /// Fires a cannon now: a projectile at its muzzle with its launch parameters. Returns an invalid id
+  /// when maxSpheres are live.
+  SphereId fire(CannonId cannon);
+  /// Points a cannon (normalised; must be non-zero).
+  void aimCannon(CannonId cannon, Vec3 direction);
+  /// Changes what a cannon fires.
+  void setLaunchParams(CannonId cannon, const LaunchParams& launch);
+  /// Removes a sphere now (it is reported as a Culled event with reason Removed).
+  void removeSphere(SphereId sphere);
+
+  /// Advances the world by one time step. Forgets the previous step's events first (but not those of
+  /// calls made since it).
+  StepResult step();
+
+  /// Changes the solver settings between steps (iterations, substeps, tolerance).
+  void setSolverSettings(const SolverSettings& settings);
+  /// Changes one constraint family's stiffness and compliance (its enabled flag is ignored: a family
+  /// that was not built cannot be switched on).
+  void setConstraintParams(ClothId cloth, ConstraintKind kind, const ConstraintParams& params);
+  /// Changes gravity, m/s^2.
+  void setGravity(Vec3 gravity);
+  /// Changes the wind pressure, N/m^2.
+  void setWind(Vec3 wind);
+  /// Changes the damping rate, 1/s.
+  void setDamping(float damping);
+
+  /// Moves one cloth particle to a position and holds it there for the next step if pinned is true
+  /// (for dragging with the mouse); its velocity is set to zero. Passing pinned = false releases it
+  /// to its original mass.
+  void setParticle(ClothId cloth, int index, Vec3 position, bool pinned);
+
+  /// The settings the world was made with, as changed by the setters.
+  const WorldDef& def() const;
+  /// Seconds simulated so far (steps * timestep).
+  double time() const;
+  /// Length of one substep, seconds (timestep / substeps).
+  float substepSeconds() const;
+  /// Steps taken so far.
+  std::int64_t stepCount() const;
+
+  /// Number of cloth slots; cloth i has the id returned by clothId(i).
+  int clothCount() const;
+  /// Handle of the i-th cloth in the order they were added.
+  ClothId clothId(int i) const;
+  /// Read-only view of a cloth's particles.
+  ClothView cloth(ClothId cloth) const;
+  /// Particle and constraint counts of a cloth.
+  ClothCounts clothCounts(ClothId cloth) const;
+
+  /// True while a sphere handle names a live sphere.
+  bool isActive(SphereId sphere) const;
+  /// State of a live sphere (asserts that it is live).
+  SphereState sphere(SphereId sphere) const;
+  /// Number of live spheres.
+  int liveSphereCount() const;
+  /// Handles of the live spheres, in slot order, written to out; returns how many were written.
+  int liveSpheres(std::span<SphereId> out) const;
+  /// Number of cannons; cannon i has id CannonId{i}.
+  int cannonCount() const;
+  /// A cannon's current definition (aim and launch parameters as changed since).
+  const CannonDef& cannon(CannonId cannon) const;
+
+  /// Spawns and culls of the last step, and of calls (addSphere, fire, removeSphere) made before it
+  /// and since the step before it, in the order they happened.
+  std::span<const SphereEvent> events() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace drape

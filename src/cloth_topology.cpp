@@ -1,0 +1,114 @@
+#include "cloth_topology.h"
+
+#include <algorithm>
+
+namespace drape {
+namespace {
+
+struct ConstraintList {
+  std::vector<std::uint32_t> first, second;
+  std::vector<float> rest;
+};
+
+void addConstraint(ConstraintList& list, const ClothDef& def, int i0, int j0, int i1, int j1) {
+  list.first.push_back(static_cast<std::uint32_t>(j0 * def.resolutionU + i0));
+  list.second.push_back(static_cast<std::uint32_t>(j1 * def.resolutionU + i1));
+  list.rest.push_back(length(gridPosition(def, i1, j1) - gridPosition(def, i0, j0)));
+}
+
+void addStructural(ConstraintList& list, const ClothDef& def) {
+  for (int j = 0; j < def.resolutionV; ++j) {
+    for (int i = 0; i < def.resolutionU; ++i) {
+      if (i + 1 < def.resolutionU) addConstraint(list, def, i, j, i + 1, j);
+      if (j + 1 < def.resolutionV) addConstraint(list, def, i, j, i, j + 1);
+    }
+  }
+}
+
+void addShear(ConstraintList& list, const ClothDef& def) {
+  for (int j = 0; j + 1 < def.resolutionV; ++j) {
+    for (int i = 0; i + 1 < def.resolutionU; ++i) {
+      addConstraint(list, def, i, j, i + 1, j + 1);
+      addConstraint(list, def, i + 1, j, i, j + 1);
+    }
+  }
+}
+
+void addBend(ConstraintList& list, const ClothDef& def) {
+  for (int j = 0; j < def.resolutionV; ++j) {
+    for (int i = 0; i < def.resolutionU; ++i) {
+      if (i + 2 < def.resolutionU) addConstraint(list, def, i, j, i + 2, j);
+      if (j + 2 < def.resolutionV) addConstraint(list, def, i, j, i, j + 2);
+    }
+  }
+}
+
+// Two triangles per cell; the diagonal alternates like a checkerboard so the cloth has no preferred
+// folding direction. Every triangle winds counter-clockwise in (u, v).
+AlignedArray<std::uint32_t> buildTriangles(const ClothDef& def) {
+  const int cellsU = def.resolutionU - 1;
+  const int cellsV = def.resolutionV - 1;
+  AlignedArray<std::uint32_t> triangles(static_cast<std::size_t>(cellsU) * cellsV * 6);
+  std::size_t t = 0;
+  for (int j = 0; j < cellsV; ++j) {
+    for (int i = 0; i < cellsU; ++i) {
+      const auto p00 = static_cast<std::uint32_t>(j * def.resolutionU + i);
+      const std::uint32_t p10 = p00 + 1;
+      const std::uint32_t p01 = p00 + static_cast<std::uint32_t>(def.resolutionU);
+      const std::uint32_t p11 = p01 + 1;
+      const std::uint32_t corners[2][6] = {{p00, p10, p11, p00, p11, p01}, {p00, p10, p01, p10, p11, p01}};
+      for (std::uint32_t corner : corners[(i + j) % 2]) triangles[t++] = corner;
+    }
+  }
+  return triangles;
+}
+
+std::vector<ClothPatch> buildPatches(const ClothDef& def) {
+  std::vector<ClothPatch> patches;
+  const int cellsU = def.resolutionU - 1;
+  const int cellsV = def.resolutionV - 1;
+  for (int v = 0; v < cellsV; v += kPatchCells) {
+    for (int u = 0; u < cellsU; u += kPatchCells) {
+      patches.push_back({u, v, std::min(u + kPatchCells, cellsU), std::min(v + kPatchCells, cellsV)});
+    }
+  }
+  return patches;
+}
+
+}  // namespace
+
+Vec3 gridPosition(const ClothDef& def, int i, int j) {
+  // In double, so that rest lengths of large cloths are not rounded differently along the grid.
+  const double u = def.sizeU * static_cast<double>(i) / (def.resolutionU - 1);
+  const double v = def.sizeV * static_cast<double>(j) / (def.resolutionV - 1);
+  const Vec3 au = normalize(def.axisU);
+  const Vec3 av = normalize(def.axisV);
+  return {static_cast<float>(def.origin.x + au.x * u + av.x * v),
+          static_cast<float>(def.origin.y + au.y * u + av.y * v),
+          static_cast<float>(def.origin.z + au.z * u + av.z * v)};
+}
+
+ClothTopology buildGridTopology(const ClothDef& def) {
+  ConstraintList list;
+  ClothTopology topology;
+  topology.resolutionU = def.resolutionU;
+  topology.resolutionV = def.resolutionV;
+  const ConstraintParams* params[kConstraintKindCount] = {&def.structural, &def.shear, &def.bend};
+  void (*builders[kConstraintKindCount])(ConstraintList&, const ClothDef&) = {addStructural, addShear, addBend};
+  for (int kind = 0; kind < kConstraintKindCount; ++kind) {
+    topology.ranges[kind].begin = static_cast<std::uint32_t>(list.rest.size());
+    if (params[kind]->enabled) builders[kind](list, def);
+    topology.ranges[kind].end = static_cast<std::uint32_t>(list.rest.size());
+  }
+  topology.first = AlignedArray<std::uint32_t>(list.first.size());
+  topology.second = AlignedArray<std::uint32_t>(list.second.size());
+  topology.rest = AlignedArray<float>(list.rest.size());
+  std::copy(list.first.begin(), list.first.end(), topology.first.data());
+  std::copy(list.second.begin(), list.second.end(), topology.second.data());
+  std::copy(list.rest.begin(), list.rest.end(), topology.rest.data());
+  topology.triangles = buildTriangles(def);
+  topology.patches = buildPatches(def);
+  return topology;
+}
+
+}  // namespace drape

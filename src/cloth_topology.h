@@ -1,0 +1,53 @@
+#pragma once
+// What a grid cloth's shape is, built once from its definition and never changed by the step: the
+// distance constraints (index pairs and rest lengths, grouped by kind), the triangles used for
+// sphere collisions, and the patches that the broad phase bounds. Shared (const) between instances,
+// the way Jolt separates soft-body shared settings from per-instance motion state.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "aligned_array.h"
+#include "drape/cloth_def.h"
+
+namespace drape {
+
+// Half-open range [begin, end) of constraint indices.
+struct ConstraintRange {
+  std::uint32_t begin = 0;
+  std::uint32_t end = 0;
+  std::uint32_t size() const { return end - begin; }
+};
+
+// A rectangle of grid cells [cellU0, cellU1) x [cellV0, cellV1): the unit of the broad phase.
+struct ClothPatch {
+  int cellU0 = 0, cellV0 = 0, cellU1 = 0, cellV1 = 0;
+};
+
+// Cells per patch side. 8 x 8 cells = 128 triangles: large enough that bounding patches costs little
+// next to the constraints, small enough that a sphere tests few triangles it cannot touch.
+inline constexpr int kPatchCells = 8;
+
+struct ClothTopology {
+  int resolutionU = 0;
+  int resolutionV = 0;
+  AlignedArray<std::uint32_t> first;   // particle index of each constraint's first end
+  AlignedArray<std::uint32_t> second;  // particle index of each constraint's second end
+  AlignedArray<float> rest;            // rest length, metres
+  std::array<ConstraintRange, kConstraintKindCount> ranges;  // indexed by ConstraintKind
+  AlignedArray<std::uint32_t> triangles;  // three particle indices per triangle, two per cell
+  std::vector<ClothPatch> patches;
+
+  std::uint32_t constraintCount() const { return static_cast<std::uint32_t>(rest.size()); }
+  std::uint32_t triangleCount() const { return static_cast<std::uint32_t>(triangles.size() / 3); }
+  std::uint32_t particleIndex(int i, int j) const { return static_cast<std::uint32_t>(j * resolutionU + i); }
+};
+
+// Where particle (i, j) of def starts.
+Vec3 gridPosition(const ClothDef& def, int i, int j);
+
+// Builds constraints (in grid order, which is cache friendly and fixed), triangles and patches.
+ClothTopology buildGridTopology(const ClothDef& def);
+
+}  // namespace drape

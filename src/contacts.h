@@ -1,0 +1,79 @@
+#pragma once
+// Collisions, as constraints projected inside the relaxation (as in the seed): ground, sphere-sphere
+// and sphere-cloth. Candidates are gathered once per substep from the swept boxes of the spheres
+// (so a fast sphere finds what lies along its path) and then projected every iteration.
+//
+// Sphere-cloth contacts are against the cloth's triangles, two-way: the correction is shared by the
+// sphere and the triangle's three particles in proportion to inverse mass and barycentric weight,
+// so momentum is conserved and the cloth slows the sphere. Each contact remembers on which side of
+// the triangle the sphere was at the start of the substep and pushes it back to that side: a sphere
+// that moved through the cloth within one substep is caught (continuous collision without substeps).
+
+#include <cstdint>
+#include <span>
+
+#include "aligned_array.h"
+#include "cloth.h"
+#include "drape/world_def.h"
+#include "sphere_grid.h"
+#include "sphere_pool.h"
+
+namespace drape {
+
+struct SpherePairContact {
+  std::uint32_t a = 0, b = 0;  // sphere slots
+};
+
+struct SphereClothContact {
+  std::uint32_t sphere = 0;
+  std::uint32_t cloth = 0;
+  std::uint32_t triangle = 0;
+  float side = 1.0f;  // +1 or -1: the side of the triangle's plane the sphere must stay on
+};
+
+// Contacts of one substep, in fixed-capacity arrays.
+struct ContactSet {
+  ContactSet() = default;
+  explicit ContactSet(int capacity) : pairs(capacity), clothContacts(capacity) {}
+
+  AlignedArray<SpherePairContact> pairs;
+  AlignedArray<SphereClothContact> clothContacts;
+  std::uint32_t pairCount = 0;
+  std::uint32_t clothContactCount = 0;
+  bool overflowed = false;  // some candidates did not fit and were dropped
+};
+
+// Scratch of the broad phase, sized for the sphere capacity.
+struct BroadPhase {
+  BroadPhase() = default;
+  explicit BroadPhase(int sphereCapacity)
+      : grid(sphereCapacity), sphereBoxes(sphereCapacity), liveSpheres(sphereCapacity) {}
+
+  SphereGrid grid;
+  AlignedArray<Aabb> sphereBoxes;          // swept box of each live slot, with contact margin
+  AlignedArray<std::uint32_t> liveSpheres; // live slots in slot order
+  std::uint32_t liveCount = 0;
+  float maxSphereTravel = 0.0f;            // largest distance a sphere moved in this substep
+  std::span<const std::uint32_t> live() const { return {liveSpheres.data(), liveCount}; }
+};
+
+// Lists the live spheres and gathers sphere-sphere and sphere-cloth candidates for this substep.
+// Expects cloth bounds to be fresh (updateClothBounds after integration).
+void gatherContacts(std::span<Cloth> cloths, const SpherePool& spheres, BroadPhase& broadPhase,
+                    ContactSet& contacts);
+
+// True when the ground may touch this cloth during this substep.
+bool isNearGround(const Cloth& cloth, const GroundDef& ground, float maxSphereTravel);
+
+// Pushes cloth particles above the ground (plus thickness), with Coulomb friction.
+void solveGroundForCloth(Cloth& cloth, const GroundDef& ground);
+// Pushes spheres above the ground, with Coulomb friction.
+void solveGroundForSpheres(SpherePool& spheres, std::span<const std::uint32_t> live, const GroundDef& ground);
+// Separates overlapping spheres, sharing the correction by inverse mass. Returns the deepest overlap
+// met, relative to the sum of radii.
+float solveSpherePairs(SpherePool& spheres, const ContactSet& contacts);
+// Keeps spheres out of cloth triangles, on the side they came from. Returns the deepest penetration
+// met, relative to radius plus thickness.
+float solveSphereCloth(std::span<Cloth> cloths, SpherePool& spheres, const ContactSet& contacts);
+
+}  // namespace drape

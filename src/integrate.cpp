@@ -1,0 +1,44 @@
+#include "integrate.h"
+
+namespace drape {
+namespace {
+
+// One component of every particle; written as a plain loop over packed arrays so that it vectorises.
+void integrateComponent(float* __restrict x, float* __restrict previous, const float* __restrict inverseMass,
+                        std::size_t count, float step, float keep) {
+  for (std::size_t k = 0; k < count; ++k) {
+    const float current = x[k];
+    const float moved = current + (current - previous[k]) * keep + step;
+    x[k] = inverseMass[k] > 0.0f ? moved : current;
+    previous[k] = current;
+  }
+}
+
+}  // namespace
+
+void integrateCloth(Cloth& cloth, Vec3 acceleration, float dt, float keep) {
+  ParticleArrays& p = cloth.particles;
+  const float dt2 = dt * dt;
+  integrateComponent(p.x.data(), p.previousX.data(), p.inverseMass.data(), p.size(), acceleration.x * dt2, keep);
+  integrateComponent(p.y.data(), p.previousY.data(), p.inverseMass.data(), p.size(), acceleration.y * dt2, keep);
+  integrateComponent(p.z.data(), p.previousZ.data(), p.inverseMass.data(), p.size(), acceleration.z * dt2, keep);
+}
+
+void integrateSpheres(SpherePool& spheres, Vec3 acceleration, float dt, float keep) {
+  // Free slots are swept too: a branch-free loop over slotsInUse is cheaper than skipping them, and a
+  // free slot has inverse mass 0, so it stays where it is.
+  const float dt2 = dt * dt;
+  const std::size_t count = spheres.slotsInUse;
+  integrateComponent(spheres.x.data(), spheres.previousX.data(), spheres.inverseMass.data(), count,
+                     acceleration.x * dt2, keep);
+  integrateComponent(spheres.y.data(), spheres.previousY.data(), spheres.inverseMass.data(), count,
+                     acceleration.y * dt2, keep);
+  integrateComponent(spheres.z.data(), spheres.previousZ.data(), spheres.inverseMass.data(), count,
+                     acceleration.z * dt2, keep);
+}
+
+Vec3 previousPositionFor(Vec3 position, Vec3 velocity, Vec3 acceleration, float dt) {
+  return position - velocity * dt + acceleration * (0.5f * dt * dt);
+}
+
+}  // namespace drape

@@ -1,0 +1,26 @@
+#pragma once
+// Packed particle state: one array per component (struct of arrays), 64-byte aligned, so that a
+// sweep reads whole cache lines and a batch can be loaded into SIMD registers. Verlet keeps no
+// velocity: it is (x - previous) / dt.
+
+#include <cstddef>
+
+#include "aligned_array.h"
+
+namespace drape {
+
+struct ParticleArrays {
+  ParticleArrays() = default;
+  explicit ParticleArrays(std::size_t count)
+      : x(count), y(count), z(count), previousX(count), previousY(count), previousZ(count),
+        inverseMass(count), baseInverseMass(count) {}
+
+  std::size_t size() const { return x.size(); }
+
+  AlignedArray<float> x, y, z;                          // positions, metres
+  AlignedArray<float> previousX, previousY, previousZ;  // positions one substep ago
+  AlignedArray<float> inverseMass;                      // 1/kg; 0 = pinned (never moves)
+  AlignedArray<float> baseInverseMass;                  // inverse mass before any drag-pinning
+};
+
+}  // namespace drape

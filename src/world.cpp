@@ -1,0 +1,365 @@
+#include "drape/world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "cloth.h"
+#include "contacts.h"
+#include "distance_solver.h"
+#include "drape/assert.h"
+#include "integrate.h"
+#include "sphere_pool.h"
+
+namespace drape {
+
+struct CannonState {
+  CannonDef def;
+  std::size_t nextScripted = 0;  // index into def.fireTimes of the next scripted shot
+  int shotsFired = 0;
+};
+
+struct World::State {
+  WorldDef def;
+  std::vector<Cloth> cloths;
+  SpherePool spheres;
+  std::vector<CannonState> cannons;
+  BroadPhase broadPhase;
+  ContactSet contacts;
+  std::vector<SphereEvent> events;  // reserved: a step never grows it past 2 x maxSpheres
+  std::size_t eventsBeforeLastStepEnd = 0;  // events already reported by the previous step
+  std::int64_t steps = 0;
+
+  float substepSeconds() const { return def.timestep / static_cast<float>(def.solver.substeps); }
+  Vec3 velocityOf(std::uint32_t k) const {
+    return (spheres.position(k) - spheres.previousPosition(k)) / substepSeconds();
+  }
+  SphereId spawnSphere(Vec3 position, Vec3 velocity, float radius, float mass, CannonId cannon, int shot);
+  SphereId fireCannon(CannonId id);
+  void cull(std::uint32_t k, CullReason reason);
+
+  // The stages of one step, in order.
+  std::uint32_t fireScheduledCannons();
+  void integrate(float dt);
+  void relax(float dt, StepResult& result);
+  float relaxationSweep(float dt, float& maxViolation);
+  bool isStateFinite() const;
+  void cullSpheres();
+};
+
+SphereId World::State::spawnSphere(Vec3 position, Vec3 velocity, float radius, float mass, CannonId cannon,
+                                   int shot) {
+  const Vec3 previous = previousPositionFor(position, velocity, def.gravity, substepSeconds());
+  const SphereId id = spheres.spawn(position, previous, radius, mass, cannon, shot);
+  if (id.isValid()) {
+    events.push_back({SphereEvent::Kind::Spawned, id, cannon, shot, CullReason::Resting, position, velocity});
+  }
+  return id;
+}
+
+SphereId World::State::fireCannon(CannonId id) {
+  CannonState& cannon = cannons[id.index];
+  const LaunchParams& launch = cannon.def.launch;
+  const Vec3 velocity = normalize(cannon.def.direction) * launch.speed;
+  const SphereId sphere = spawnSphere(cannon.def.position, velocity, launch.radius, launch.mass, id,
+                                      cannon.shotsFired);
+  if (sphere.isValid()) ++cannon.shotsFired;
+  return sphere;
+}
+
+void World::State::cull(std::uint32_t k, CullReason reason) {
+  const SphereId id{k, spheres.generation[k]};
+  events.push_back({SphereEvent::Kind::Culled, id, CannonId{spheres.cannon[k]}, spheres.shot[k], reason,
+                    spheres.position(k), velocityOf(k)});
+  spheres.release(k);
+}
+
+std::uint32_t World::State::fireScheduledCannons() {
+  // A shot scripted for time t leaves at the start of the first step that begins at or after t
+  // (with a little slack for times written as multiples of the step).
+  const double now = static_cast<double>(steps) * def.timestep;
+  const double slack = 1e-4 * def.timestep;
+  std::uint32_t flags = 0;
+  for (std::uint32_t c = 0; c < cannons.size(); ++c) {
+    CannonState& cannon = cannons[c];
+    while (cannon.nextScripted < cannon.def.fireTimes.size() &&
+           cannon.def.fireTimes[cannon.nextScripted] <= now + slack) {
+      ++cannon.nextScripted;
+      if (!fireCannon(CannonId{c}).isValid()) flags |= kStepSphereCapacity;
+    }
+  }
+  return flags;
+}
+
+void World::State::integrate(float dt) {
+  const float keep = std::max(0.0f, 1.0f - def.damping * dt);
+  for (Cloth& cloth : cloths) {
+    integrateCloth(cloth, def.gravity + def.wind * cloth.windPerPressure, dt, keep);
+    updateClothBounds(cloth);
+    if (cloth.isCompliant()) resetMultipliers(cloth);
+  }
+  integrateSpheres(spheres, def.gravity, dt, keep);
+}
+
+// One Gauss-Seidel sweep over every constraint. Returns the deepest relative contact penetration;
+// maxViolation receives the largest relative stretch of a distance constraint.
+float World::State::relaxationSweep(float dt, float& maxViolation) {
+  maxViolation = 0.0f;
+  for (Cloth& cloth : cloths) {
+    maxViolation = std::max(maxViolation, solveDistanceConstraints(cloth, dt, def.solver.sqrtApproximation));
+  }
+  if (def.ground) {
+    for (Cloth& cloth : cloths) {
+      if (isNearGround(cloth, *def.ground, broadPhase.maxSphereTravel)) solveGroundForCloth(cloth, *def.ground);
+    }
+    solveGroundForSpheres(spheres, broadPhase.live(), *def.ground);
+  }
+  const float pairDepth = solveSpherePairs(spheres, contacts);
+  return std::max(pairDepth, solveSphereCloth(cloths, spheres, contacts));
+}
+
+void World::State::relax(float dt, StepResult& result) {
+  int iteration = 0;
+  float maxViolation = 0.0f;
+  while (iteration < def.solver.iterations) {
+    const float contactDepth = relaxationSweep(dt, maxViolation);
+    ++iteration;
+    // Converged when links and contacts are both within the tolerance.
+    if (maxViolation <= def.solver.tolerance && contactDepth <= def.solver.tolerance) break;
+  }
+  result.iterations = std::max(result.iterations, iteration);
+  result.maxViolation = maxViolation;
+}
+
+bool World::State::isStateFinite() const {
+  // A sum is NaN or infinite exactly when some term is (or it overflows, which is just as bad).
+  float sum = 0.0f;
+  for (const Cloth& cloth : cloths) {
+    const ParticleArrays& p = cloth.particles;
+    for (std::size_t k = 0; k < p.size(); ++k) sum += p.x[k] + p.y[k] + p.z[k];
+  }
+  for (std::uint32_t k : broadPhase.live()) sum += spheres.x[k] + spheres.y[k] + spheres.z[k];
+  return std::isfinite(sum);
+}
+
+void World::State::cullSpheres() {
+  const float touchSlack = 1e-3f;
+  for (std::uint32_t k = 0; k < spheres.slotsInUse; ++k) {
+    if (spheres.live[k] == 0) continue;
+    const Vec3 position = spheres.position(k);
+    if (!def.bounds.contains(position)) {
+      cull(k, CullReason::OutOfBounds);
+      continue;
+    }
+    const bool onGround = def.ground && position.y - spheres.radius[k] <= def.ground->height + touchSlack;
+    const bool slow = length(velocityOf(k)) < def.restSpeed;
+    spheres.restSeconds[k] = onGround && slow ? spheres.restSeconds[k] + def.timestep : 0.0f;
+    if (onGround && slow && spheres.restSeconds[k] >= def.cullRestSeconds) cull(k, CullReason::Resting);
+  }
+}
+
+World::World(const WorldDef& def) : state_(std::make_unique<State>()) {
+  const char* error = checkWorldDef(def);
+  DRAPE_ASSERT(*error == '\0', error);
+  state_->def = def;
+  state_->spheres = SpherePool(def.maxSpheres);
+  state_->broadPhase = BroadPhase(def.maxSpheres);
+  state_->contacts = ContactSet(def.maxContacts);
+  state_->events.reserve(2 * static_cast<std::size_t>(def.maxSpheres) + 16);
+}
+
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+ClothId World::addCloth(const ClothDef& def) {
+  const char* error = checkClothDef(def);
+  DRAPE_ASSERT(*error == '\0', error);
+  state_->cloths.push_back(makeCloth(def));
+  return {static_cast<std::uint32_t>(state_->cloths.size() - 1), 0};
+}
+
+SphereId World::addSphere(const SphereDef& def) {
+  const char* error = checkSphereDef(def);
+  DRAPE_ASSERT(*error == '\0', error);
+  return state_->spawnSphere(def.position, def.velocity, def.radius, def.mass, CannonId{}, -1);
+}
+
+CannonId World::addCannon(const CannonDef& def) {
+  const char* error = checkCannonDef(def);
+  DRAPE_ASSERT(*error == '\0', error);
+  state_->cannons.push_back({def, 0, 0});
+  return {static_cast<std::uint32_t>(state_->cannons.size() - 1)};
+}
+
+SphereId World::fire(CannonId cannon) {
+  DRAPE_ASSERT(cannon.index < state_->cannons.size(), "no such cannon");
+  return state_->fireCannon(cannon);
+}
+
+void World::aimCannon(CannonId cannon, Vec3 direction) {
+  DRAPE_ASSERT(cannon.index < state_->cannons.size(), "no such cannon");
+  DRAPE_ASSERT(isFinite(direction) && lengthSquared(direction) > 0.0f, "aim must be a non-zero vector");
+  state_->cannons[cannon.index].def.direction = normalize(direction);
+}
+
+void World::setLaunchParams(CannonId cannon, const LaunchParams& launch) {
+  DRAPE_ASSERT(cannon.index < state_->cannons.size(), "no such cannon");
+  CannonDef changed = state_->cannons[cannon.index].def;
+  changed.launch = launch;
+  const char* error = checkCannonDef(changed);
+  DRAPE_ASSERT(*error == '\0', error);
+  state_->cannons[cannon.index].def.launch = launch;
+}
+
+void World::removeSphere(SphereId sphere) {
+  DRAPE_ASSERT(state_->spheres.isLive(sphere), "removeSphere needs a live sphere");
+  state_->cull(sphere.index, CullReason::Removed);
+}
+
+StepResult World::step() {
+  State& s = *state_;
+  // Drop what the previous step reported; keep what calls since then (fire, removeSphere) reported.
+  s.events.erase(s.events.begin(), s.events.begin() + static_cast<std::ptrdiff_t>(s.eventsBeforeLastStepEnd));
+  StepResult result;
+  result.flags |= s.fireScheduledCannons();
+  const float dt = s.substepSeconds();
+  for (int substep = 0; substep < s.def.solver.substeps; ++substep) {
+    s.integrate(dt);
+    gatherContacts(s.cloths, s.spheres, s.broadPhase, s.contacts);
+    s.relax(dt, result);
+    if (s.contacts.overflowed) result.flags |= kStepContactCapacity;
+  }
+  result.contacts = static_cast<int>(s.contacts.pairCount + s.contacts.clothContactCount);
+  if (!s.isStateFinite()) result.flags |= kStepNonFinite;
+  s.cullSpheres();
+  ++s.steps;
+  s.eventsBeforeLastStepEnd = s.events.size();
+  result.liveSpheres = s.spheres.liveCount;
+  return result;
+}
+
+void World::setSolverSettings(const SolverSettings& settings) {
+  State& s = *state_;
+  WorldDef changed = s.def;
+  changed.solver = settings;
+  const char* error = checkWorldDef(changed);
+  DRAPE_ASSERT(*error == '\0', error);
+  // Velocities are (x - x_prev) / dt: a new substep length must rescale x - x_prev to keep them.
+  const float ratio = static_cast<float>(s.def.solver.substeps) / static_cast<float>(settings.substeps);
+  if (ratio != 1.0f) {
+    auto rescale = [ratio](float* x, float* previous, std::size_t count) {
+      for (std::size_t k = 0; k < count; ++k) previous[k] = x[k] - (x[k] - previous[k]) * ratio;
+    };
+    for (Cloth& cloth : s.cloths) {
+      ParticleArrays& p = cloth.particles;
+      rescale(p.x.data(), p.previousX.data(), p.size());
+      rescale(p.y.data(), p.previousY.data(), p.size());
+      rescale(p.z.data(), p.previousZ.data(), p.size());
+    }
+    rescale(s.spheres.x.data(), s.spheres.previousX.data(), s.spheres.slotsInUse);
+    rescale(s.spheres.y.data(), s.spheres.previousY.data(), s.spheres.slotsInUse);
+    rescale(s.spheres.z.data(), s.spheres.previousZ.data(), s.spheres.slotsInUse);
+  }
+  s.def.solver = settings;
+}
+
+void World::setConstraintParams(ClothId cloth, ConstraintKind kind, const ConstraintParams& params) {
+  DRAPE_ASSERT(cloth.index < state_->cloths.size(), "no such cloth");
+  DRAPE_ASSERT(params.stiffness > 0.0f && params.stiffness <= 1.0f, "stiffness must be in (0, 1]");
+  DRAPE_ASSERT(std::isfinite(params.compliance) && params.compliance >= 0.0f, "compliance must be >= 0");
+  ConstraintParams& target = state_->cloths[cloth.index].params[static_cast<int>(kind)];
+  const bool enabled = target.enabled;
+  target = params;
+  target.enabled = enabled;
+}
+
+void World::setGravity(Vec3 gravity) {
+  DRAPE_ASSERT(isFinite(gravity), "gravity must be finite");
+  state_->def.gravity = gravity;
+}
+
+void World::setWind(Vec3 wind) {
+  DRAPE_ASSERT(isFinite(wind), "wind must be finite");
+  state_->def.wind = wind;
+}
+
+void World::setDamping(float damping) {
+  DRAPE_ASSERT(std::isfinite(damping) && damping >= 0.0f, "damping must be >= 0");
+  state_->def.damping = damping;
+}
+
+void World::setParticle(ClothId cloth, int index, Vec3 position, bool pinned) {
+  DRAPE_ASSERT(cloth.index < state_->cloths.size(), "no such cloth");
+  ParticleArrays& p = state_->cloths[cloth.index].particles;
+  DRAPE_ASSERT(index >= 0 && static_cast<std::size_t>(index) < p.size(), "particle index out of range");
+  DRAPE_ASSERT(isFinite(position), "position must be finite");
+  const auto k = static_cast<std::size_t>(index);
+  p.x[k] = p.previousX[k] = position.x;
+  p.y[k] = p.previousY[k] = position.y;
+  p.z[k] = p.previousZ[k] = position.z;
+  p.inverseMass[k] = pinned ? 0.0f : p.baseInverseMass[k];
+}
+
+const WorldDef& World::def() const { return state_->def; }
+double World::time() const { return static_cast<double>(state_->steps) * state_->def.timestep; }
+float World::substepSeconds() const { return state_->substepSeconds(); }
+std::int64_t World::stepCount() const { return state_->steps; }
+int World::clothCount() const { return static_cast<int>(state_->cloths.size()); }
+
+ClothId World::clothId(int i) const {
+  DRAPE_ASSERT(i >= 0 && i < clothCount(), "cloth index out of range");
+  return {static_cast<std::uint32_t>(i), 0};
+}
+
+ClothView World::cloth(ClothId cloth) const {
+  DRAPE_ASSERT(cloth.index < state_->cloths.size(), "no such cloth");
+  const Cloth& c = state_->cloths[cloth.index];
+  const ParticleArrays& p = c.particles;
+  return {c.topology->resolutionU, c.topology->resolutionV, p.x.span(), p.y.span(), p.z.span(),
+          p.previousX.span(), p.previousY.span(), p.previousZ.span(), p.inverseMass.span(),
+          c.topology->triangles.span()};
+}
+
+ClothCounts World::clothCounts(ClothId cloth) const {
+  DRAPE_ASSERT(cloth.index < state_->cloths.size(), "no such cloth");
+  const Cloth& c = state_->cloths[cloth.index];
+  ClothCounts counts;
+  counts.particles = static_cast<int>(c.particles.size());
+  for (int kind = 0; kind < kConstraintKindCount; ++kind) {
+    counts.constraints[kind] = static_cast<int>(c.topology->ranges[kind].size());
+  }
+  return counts;
+}
+
+bool World::isActive(SphereId sphere) const { return state_->spheres.isLive(sphere); }
+
+SphereState World::sphere(SphereId sphere) const {
+  DRAPE_ASSERT(state_->spheres.isLive(sphere), "sphere() needs a live sphere");
+  const SpherePool& pool = state_->spheres;
+  const std::uint32_t k = sphere.index;
+  return {pool.position(k), state_->velocityOf(k), pool.radius[k], 1.0f / pool.inverseMass[k], true,
+          CannonId{pool.cannon[k]}, pool.shot[k]};
+}
+
+int World::liveSphereCount() const { return state_->spheres.liveCount; }
+
+int World::liveSpheres(std::span<SphereId> out) const {
+  const SpherePool& pool = state_->spheres;
+  std::size_t written = 0;
+  for (std::uint32_t k = 0; k < pool.slotsInUse && written < out.size(); ++k) {
+    if (pool.live[k] != 0) out[written++] = {k, pool.generation[k]};
+  }
+  return static_cast<int>(written);
+}
+
+int World::cannonCount() const { return static_cast<int>(state_->cannons.size()); }
+
+const CannonDef& World::cannon(CannonId cannon) const {
+  DRAPE_ASSERT(cannon.index < state_->cannons.size(), "no such cannon");
+  return state_->cannons[cannon.index].def;
+}
+
+std::span<const SphereEvent> World::events() const { return state_->events; }
+
+}  // namespace drape

@@ -1,0 +1,42 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# drape_add_test(NAME SOURCES... [LIBS libs...]): one GoogleTest program, registered with ctest.
+function(drape_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE drape ${ARG_LIBS} GTest::gtest_main drape_warnings)
+  target_compile_definitions(${name} PRIVATE DRAPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+# Library tests (one file per module).
+drape_add_test(drape_library_tests SOURCES
+  integration_test.cpp
+  relaxation_test.cpp
+  ground_test.cpp
+  sphere_collision_test.cpp
+  sphere_cloth_test.cpp
+  world_test.cpp
+  allocation_test.cpp
+)
+
+# --- scene loader and CLI tests (scene/, apps/) ---
+if(DRAPE_BUILD_APPS)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/apps_tests.cmake)
+endif()
+# --- end scene loader and CLI tests ---
+
+# The example program runs and prints positions.
+if(DRAPE_BUILD_EXAMPLES)
+  add_test(NAME example_hanging_cloth COMMAND hanging_cloth_example)
+  set_tests_properties(example_hanging_cloth PROPERTIES PASS_REGULAR_EXPRESSION "sphere")
+endif()
+
+# cmake --install, then build a tiny consumer project with find_package(drape).
+add_test(NAME install_and_consume
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer -DGENERATOR=${CMAKE_GENERATOR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+set_tests_properties(install_and_consume PROPERTIES TIMEOUT 300)

@@ -1,0 +1,247 @@
+// The drape program, run as a user runs it: exit statuses, messages, statistics lines and dumps.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string kSceneDirectory = std::string(DRAPE_SOURCE_DIR) + "/scenes";
+const std::string kHanging = kSceneDirectory + "/hanging.json";
+
+/// What one run of the program did.
+struct ProgramRun {
+  int status = -1;     ///< exit status
+  std::string out;     ///< standard output
+  std::string error;   ///< standard error
+};
+
+std::string readFile(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void writeFile(const fs::path& file, const std::string& text) { std::ofstream(file, std::ios::binary) << text; }
+
+std::string quoted(const std::string& text) { return "'" + text + "'"; }
+
+/// A fresh empty directory per test for scenes and dumps, removed afterwards.
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+    directory_ = fs::temp_directory_path() / ("drape_cli_test_" + std::to_string(::getpid()) + "_" + test->name());
+    fs::remove_all(directory_);
+    fs::create_directories(directory_);
+  }
+  void TearDown() override { fs::remove_all(directory_); }
+
+  std::string path(const std::string& name) const { return (directory_ / name).string(); }
+
+  std::vector<std::string> filesInDirectory() const {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(directory_)) names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+  /// Runs `drape <arguments>` (a shell word list), capturing both streams.
+  ProgramRun drape(const std::string& arguments) const {
+    const std::string errorFile = path("stderr.txt");
+    const std::string command = quoted(DRAPE_CLI_PATH) + " " + arguments + " 2>" + quoted(errorFile);
+    ProgramRun run;
+    FILE* pipe = ::popen(command.c_str(), "r");
+    if (pipe == nullptr) return run;
+    char buffer[4096];
+    std::size_t count = 0;
+    while ((count = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, count);
+    const int status = ::pclose(pipe);
+    run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    run.error = readFile(errorFile);
+    fs::remove(errorFile);
+    return run;
+  }
+
+  /// A scene file in the test directory whose cloth resolution is invalid.
+  std::string writeInvalidScene() const {
+    const std::string scene = path("invalid.json");
+    writeFile(scene, R"({"cloths": [{"name": "c", "origin": [0, 0, 0], "resolution": [1, 30]}]})");
+    return scene;
+  }
+
+  fs::path directory_;
+};
+
+int countLinesStartingWith(const std::string& text, const std::string& prefix) {
+  std::istringstream lines(text);
+  int count = 0;
+  for (std::string line; std::getline(lines, line);) count += line.rfind(prefix, 0) == 0 ? 1 : 0;
+  return count;
+}
+
+// ----- command line -----
+
+TEST_F(Cli, HelpExitsWithZero) {
+  const ProgramRun help = drape("--help");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_NE(help.out.find("run"), std::string::npos);
+  EXPECT_NE(help.out.find("validate"), std::string::npos);
+  const ProgramRun runHelp = drape("run --help");
+  EXPECT_EQ(runHelp.status, 0);
+  EXPECT_NE(runHelp.out.find("--dump"), std::string::npos);
+}
+
+TEST_F(Cli, MissingOrUnknownCommandExitsWithTwo) {
+  const ProgramRun none = drape("");
+  EXPECT_EQ(none.status, 2);
+  EXPECT_EQ(none.error.rfind("drape: ", 0), 0u) << none.error;
+  const ProgramRun unknown = drape("frobnicate x");
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_NE(unknown.error.find("unknown command 'frobnicate'"), std::string::npos) << unknown.error;
+}
+
+TEST_F(Cli, BadFlagsExitWithTwoAndAMessage) {
+  const std::string scene = quoted(kHanging);
+  for (const std::string& arguments :
+       {"run " + scene + " --bogus", "run " + scene + " --steps", "run " + scene + " --steps 0",
+        "run " + scene + " --steps -5", "run " + scene + " --steps abc", "run " + scene + " --steps 1.5",
+        "run " + scene + " --seconds 0", "run " + scene + " --seconds x", "run " + scene + " --stats-every 0",
+        "run " + scene + " --steps 10 --seconds 1", std::string("run"), std::string("validate")}) {
+    const ProgramRun run = drape(arguments);
+    EXPECT_EQ(run.status, 2) << arguments;
+    EXPECT_EQ(run.error.rfind("drape: ", 0), 0u) << arguments << ": " << run.error;
+    EXPECT_EQ(countLinesStartingWith(run.out, "summary:"), 0) << arguments;
+  }
+}
+
+// ----- validate -----
+
+TEST_F(Cli, ValidateAcceptsEverySceneInTheRepository) {
+  int scenes = 0;
+  for (const auto& entry : fs::directory_iterator(kSceneDirectory)) {
+    if (entry.path().extension() != ".json") continue;
+    ++scenes;
+    const ProgramRun run = drape("validate " + quoted(entry.path().string()));
+    EXPECT_EQ(run.status, 0) << entry.path() << ": " << run.error;
+    EXPECT_NE(run.out.find("valid"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("particles"), std::string::npos) << run.out;
+  }
+  EXPECT_GE(scenes, 2);
+}
+
+TEST_F(Cli, BadSceneFileExitsWithTwoAndNamesTheField) {
+  const std::string scene = writeInvalidScene();
+  for (const char* command : {"validate ", "run "}) {
+    const ProgramRun run = drape(command + quoted(scene));
+    EXPECT_EQ(run.status, 2) << command;
+    EXPECT_EQ(run.error.rfind("drape: " + scene + ": cloths[0].resolution: expected two integers >= 2", 0), 0u)
+        << run.error;
+  }
+  const ProgramRun missing = drape("validate " + quoted(path("missing.json")));
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.error.find("cannot read the file"), std::string::npos) << missing.error;
+}
+
+// ----- run -----
+
+TEST_F(Cli, RunPrintsStatisticsEveryKStepsAndASummary) {
+  const ProgramRun run = drape("run " + quoted(kHanging) + " --steps 120 --stats-every 40");
+  ASSERT_EQ(run.status, 0) << run.error;
+  EXPECT_EQ(countLinesStartingWith(run.out, "step="), 3) << run.out;
+  EXPECT_EQ(countLinesStartingWith(run.out, "summary: steps=120 "), 1) << run.out;
+  for (const char* field : {" time=", " spheres=", " objects=", " iterations=", " max_violation=", " step_ms="})
+    EXPECT_NE(run.out.find(field), std::string::npos) << field;
+}
+
+TEST_F(Cli, SecondsAreRoundedToWholeSteps) {
+  const ProgramRun run = drape("run " + quoted(kHanging) + " --seconds 0.5");  // timestep 1/60
+  ASSERT_EQ(run.status, 0) << run.error;
+  EXPECT_EQ(countLinesStartingWith(run.out, "summary: steps=30 "), 1) << run.out;
+}
+
+TEST_F(Cli, DumpIsByteIdenticalAcrossRunsAndHasTheDocumentedStructure) {
+  const std::string first = path("first.json");
+  const std::string second = path("second.json");
+  ASSERT_EQ(drape("run " + quoted(kHanging) + " --steps 120 --dump " + quoted(first)).status, 0);
+  ASSERT_EQ(drape("run " + quoted(kHanging) + " --steps 120 --dump " + quoted(second)).status, 0);
+  const std::string text = readFile(first);
+  EXPECT_EQ(text, readFile(second));
+  EXPECT_EQ(filesInDirectory(), (std::vector<std::string>{"first.json", "second.json"}));  // no temporary files
+
+  const json dump = json::parse(text);
+  std::vector<std::string> keys;
+  for (const auto& item : dump.items()) keys.push_back(item.key());
+  EXPECT_EQ(keys, (std::vector<std::string>{"cloths", "spheres", "steps", "time"}));  // json sorts keys
+  EXPECT_EQ(text.rfind("{\"time\":", 0), 0u);  // the file keeps the documented order
+  EXPECT_EQ(dump["steps"], 120);
+  EXPECT_NEAR(dump["time"].get<double>(), 2.0, 1e-4);
+  ASSERT_EQ(dump["cloths"].size(), 2u);
+  EXPECT_EQ(dump["cloths"][0]["name"], "left");
+  EXPECT_EQ(dump["cloths"][1]["name"], "right");
+  for (const json& cloth : dump["cloths"]) {
+    ASSERT_EQ(cloth["positions"].size(), 900u);
+    EXPECT_EQ(cloth["positions"][0].size(), 3u);
+  }
+  // Top row pinned: particle (i, 0) of "left" stays at origin + i * 2 m / 29 along x.
+  EXPECT_NEAR(dump["cloths"][0]["positions"][29][0].get<double>(), -0.25, 1e-5);
+  EXPECT_NEAR(dump["cloths"][0]["positions"][29][1].get<double>(), 3.0, 1e-5);
+  // Shots at 0.5, 1.0, 1.5 (and perhaps 2.0) s, named in firing order.
+  ASSERT_GE(dump["spheres"].size(), 3u);
+  for (std::size_t k = 0; k < dump["spheres"].size(); ++k) {
+    const json& sphere = dump["spheres"][k];
+    EXPECT_EQ(sphere["name"], "cannon#" + std::to_string(k));
+    EXPECT_EQ(sphere.size(), 6u);
+    EXPECT_TRUE(sphere["active"].is_boolean());
+    EXPECT_EQ(sphere["position"].size(), 3u);
+    EXPECT_EQ(sphere["velocity"].size(), 3u);
+    EXPECT_FLOAT_EQ(sphere["radius"].get<float>(), 0.15f);
+    EXPECT_FLOAT_EQ(sphere["mass"].get<float>(), 0.75f);
+  }
+}
+
+TEST_F(Cli, NoDumpIsWrittenForAnInvalidScene) {
+  const std::string scene = writeInvalidScene();
+  const ProgramRun run = drape("run " + quoted(scene) + " --dump " + quoted(path("out.json")));
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(filesInDirectory(), (std::vector<std::string>{"invalid.json"}));
+}
+
+TEST_F(Cli, UnusableDumpPathFailsBeforeSimulating) {
+  for (const std::string& target : {path("missing/out.json"), directory_.string()}) {
+    const ProgramRun run = drape("run " + quoted(kHanging) + " --steps 5 --dump " + quoted(target));
+    EXPECT_EQ(run.status, 2) << target;
+    EXPECT_NE(run.error.find("drape: --dump: "), std::string::npos) << run.error;
+    EXPECT_EQ(countLinesStartingWith(run.out, "summary:"), 0) << run.out;
+    EXPECT_TRUE(filesInDirectory().empty());
+  }
+}
+
+TEST_F(Cli, NonFiniteStateExitsWithOneAndWritesNoDump) {
+  // Gravity near the float limit overflows the positions within about a hundred steps.
+  const std::string scene = path("explode.json");
+  writeFile(scene, R"({"gravity": [0, -3e38, 0],
+                      "cloths": [{"name": "c", "origin": [0, 0, 0], "resolution": [4, 4]}]})");
+  const std::string dump = path("out.json");
+  const ProgramRun run = drape("run " + quoted(scene) + " --steps 1000 --dump " + quoted(dump));
+  EXPECT_EQ(run.status, 1) << run.out << run.error;
+  EXPECT_NE(run.error.find("non-finite"), std::string::npos) << run.error;
+  EXPECT_NE(run.error.find("step "), std::string::npos) << run.error;
+  EXPECT_FALSE(fs::exists(dump));
+  EXPECT_EQ(filesInDirectory(), (std::vector<std::string>{"explode.json"}));
+}
+
+}  // namespace

@@ -1,0 +1,619 @@
+// Scene files: every kind of bad input gives one message naming the file and the field path; good
+// files map onto the library's definitions, with the library's defaults for absent fields.
+
+#include "drape_scene/scene_file.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "drape/world.h"
+#include "drape_scene/dump.h"
+#include "drape_scene/scene_world.h"
+
+namespace {
+
+using nlohmann::json;
+using drape_scene::parseScene;
+using drape_scene::SceneResult;
+
+constexpr const char* kFile = "test.json";
+
+/// A small scene that passes validation; each test breaks one field of it.
+json validScene() {
+  return json::parse(R"({
+    "description": "test scene",
+    "timestep": 0.01,
+    "substeps": 2,
+    "iterations": 8,
+    "tolerance": 0.0005,
+    "gravity": [0, -9.81, 0],
+    "damping": 0.1,
+    "ground": {"height": -0.5, "friction": 0.4},
+    "camera": {"position": [0, 2, 6], "target": [0, 1, 0], "fov": 50},
+    "cloths": [{"name": "sheet", "origin": [-1, 2, 0], "axis_u": [1, 0, 0], "axis_v": [0, 0, 1],
+                "size": [2, 1], "resolution": [10, 5], "mass": 2, "pinned": "corners"}],
+    "spheres": [{"name": "ball", "position": [0, 3, 0], "velocity": [1, 0, 0], "radius": 0.2, "mass": 0.5}],
+    "cannons": [{"name": "cannon", "position": [0, 1, 5], "direction": [0, 0, -1], "speed": 10,
+                 "radius": 0.1, "mass": 1, "fire_at": [0.5, 1.0]}]
+  })");
+}
+
+SceneResult parse(const json& scene) { return parseScene(scene.dump(), kFile); }
+
+/// Passes when parsing fails with a message that starts "test.json: <fieldPath>: " and contains
+/// the given words.
+::testing::AssertionResult failsAt(const json& scene, const std::string& fieldPath, const std::string& words = "") {
+  const SceneResult result = parse(scene);
+  if (result.ok()) return ::testing::AssertionFailure() << "the scene was accepted";
+  const std::string prefix = std::string(kFile) + ": " + fieldPath + ": ";
+  if (result.error.rfind(prefix, 0) != 0)
+    return ::testing::AssertionFailure() << "message \"" << result.error << "\" does not start with \"" << prefix << "\"";
+  if (result.error.find(words) == std::string::npos)
+    return ::testing::AssertionFailure() << "message \"" << result.error << "\" does not contain \"" << words << "\"";
+  return ::testing::AssertionSuccess();
+}
+
+/// Passes when text fails to parse with a message that contains the words.
+::testing::AssertionResult textFailsWith(const std::string& text, const std::string& words) {
+  const SceneResult result = parseScene(text, kFile);
+  if (result.ok()) return ::testing::AssertionFailure() << "the text was accepted";
+  if (result.error.rfind(std::string(kFile) + ": ", 0) != 0 || result.error.find(words) == std::string::npos)
+    return ::testing::AssertionFailure() << "message \"" << result.error << "\" lacks \"" << words << "\"";
+  return ::testing::AssertionSuccess();
+}
+
+// ----- good scenes -----
+
+TEST(SceneFile, ValidSceneMapsEveryFieldOntoTheDefinitions) {
+  const SceneResult result = parse(validScene());
+  ASSERT_TRUE(result.ok()) << result.error;
+  const drape_scene::Scene& scene = *result.scene;
+  EXPECT_EQ(scene.path, kFile);
+  EXPECT_EQ(scene.description, "test scene");
+  EXPECT_FLOAT_EQ(scene.world.timestep, 0.01f);
+  EXPECT_EQ(scene.world.solver.substeps, 2);
+  EXPECT_EQ(scene.world.solver.iterations, 8);
+  EXPECT_FLOAT_EQ(scene.world.solver.tolerance, 0.0005f);
+  EXPECT_EQ(scene.world.gravity, (drape::Vec3{0.0f, -9.81f, 0.0f}));
+  EXPECT_FLOAT_EQ(scene.world.damping, 0.1f);
+  ASSERT_TRUE(scene.world.ground.has_value());
+  EXPECT_FLOAT_EQ(scene.world.ground->height, -0.5f);
+  EXPECT_FLOAT_EQ(scene.world.ground->friction, 0.4f);
+  ASSERT_TRUE(scene.camera.has_value());
+  EXPECT_EQ(scene.camera->position, (drape::Vec3{0.0f, 2.0f, 6.0f}));
+  EXPECT_EQ(scene.camera->target, (drape::Vec3{0.0f, 1.0f, 0.0f}));
+  EXPECT_FLOAT_EQ(scene.camera->fov, 50.0f);
+
+  ASSERT_EQ(scene.cloths.size(), 1u);
+  const drape::ClothDef& cloth = scene.cloths[0].cloth;
+  EXPECT_EQ(scene.cloths[0].name, "sheet");
+  EXPECT_EQ(cloth.origin, (drape::Vec3{-1.0f, 2.0f, 0.0f}));
+  EXPECT_EQ(cloth.axisV, (drape::Vec3{0.0f, 0.0f, 1.0f}));
+  EXPECT_FLOAT_EQ(cloth.sizeU, 2.0f);
+  EXPECT_FLOAT_EQ(cloth.sizeV, 1.0f);
+  EXPECT_EQ(cloth.resolutionU, 10);
+  EXPECT_EQ(cloth.resolutionV, 5);
+  EXPECT_FLOAT_EQ(cloth.mass, 2.0f);
+  EXPECT_EQ(cloth.pinned, drape::pinnedParticles(drape::PinPattern::Corners, 10, 5));
+
+  ASSERT_EQ(scene.spheres.size(), 1u);
+  EXPECT_EQ(scene.spheres[0].name, "ball");
+  EXPECT_EQ(scene.spheres[0].sphere.velocity, (drape::Vec3{1.0f, 0.0f, 0.0f}));
+  EXPECT_FLOAT_EQ(scene.spheres[0].sphere.radius, 0.2f);
+
+  ASSERT_EQ(scene.cannons.size(), 1u);
+  const drape::CannonDef& cannon = scene.cannons[0].cannon;
+  EXPECT_EQ(scene.cannons[0].name, "cannon");
+  EXPECT_FLOAT_EQ(cannon.launch.speed, 10.0f);
+  EXPECT_FLOAT_EQ(cannon.launch.radius, 0.1f);
+  EXPECT_EQ(cannon.fireTimes, (std::vector<float>{0.5f, 1.0f}));
+}
+
+TEST(SceneFile, AbsentFieldsTakeTheLibraryDefaults) {
+  const SceneResult result = parseScene(R"({"cloths": [{"name": "c", "origin": [0, 1, 0]}],
+                                            "spheres": [{"name": "s", "position": [0, 2, 0]}],
+                                            "cannons": [{"name": "k", "position": [0, 0, 3]}]})",
+                                        kFile);
+  ASSERT_TRUE(result.ok()) << result.error;
+  const drape_scene::Scene& scene = *result.scene;
+  const drape::WorldDef world;
+  EXPECT_EQ(scene.world.timestep, world.timestep);
+  EXPECT_EQ(scene.world.solver.substeps, world.solver.substeps);
+  EXPECT_EQ(scene.world.solver.iterations, world.solver.iterations);
+  EXPECT_EQ(scene.world.solver.tolerance, world.solver.tolerance);
+  EXPECT_EQ(scene.world.solver.sqrtApproximation, world.solver.sqrtApproximation);
+  EXPECT_EQ(scene.world.gravity, world.gravity);
+  EXPECT_EQ(scene.world.wind, world.wind);
+  EXPECT_EQ(scene.world.damping, world.damping);
+  EXPECT_FALSE(scene.world.ground.has_value());
+  EXPECT_EQ(scene.world.bounds.min, world.bounds.min);
+  EXPECT_EQ(scene.world.bounds.max, world.bounds.max);
+  EXPECT_EQ(scene.world.maxSpheres, world.maxSpheres);
+  EXPECT_EQ(scene.world.maxContacts, world.maxContacts);
+  EXPECT_EQ(scene.world.restSpeed, world.restSpeed);
+  EXPECT_EQ(scene.world.cullRestSeconds, world.cullRestSeconds);
+  EXPECT_FALSE(scene.camera.has_value());
+  EXPECT_TRUE(scene.description.empty());
+
+  const drape::ClothDef cloth;
+  const drape::ClothDef& parsed = scene.cloths[0].cloth;
+  EXPECT_EQ(parsed.axisU, cloth.axisU);
+  EXPECT_EQ(parsed.axisV, cloth.axisV);
+  EXPECT_EQ(parsed.sizeU, cloth.sizeU);
+  EXPECT_EQ(parsed.resolutionU, cloth.resolutionU);
+  EXPECT_EQ(parsed.resolutionV, cloth.resolutionV);
+  EXPECT_EQ(parsed.mass, cloth.mass);
+  EXPECT_EQ(parsed.thickness, cloth.thickness);
+  EXPECT_TRUE(parsed.pinned.empty());
+  EXPECT_EQ(parsed.bend.enabled, cloth.bend.enabled);
+  EXPECT_EQ(parsed.shear.stiffness, cloth.shear.stiffness);
+
+  const drape::SphereDef sphere;
+  EXPECT_EQ(scene.spheres[0].sphere.radius, sphere.radius);
+  EXPECT_EQ(scene.spheres[0].sphere.mass, sphere.mass);
+  const drape::CannonDef cannon;
+  EXPECT_EQ(scene.cannons[0].cannon.direction, cannon.direction);
+  EXPECT_EQ(scene.cannons[0].cannon.launch.speed, cannon.launch.speed);
+  EXPECT_TRUE(scene.cannons[0].cannon.fireTimes.empty());
+}
+
+TEST(SceneFile, OptionalWorldAndClothFieldsAreRead) {
+  json scene = validScene();
+  scene["wind"] = {1, 0, 0.5};
+  scene["sqrt_approximation"] = true;
+  scene["bounds"] = {{"min", {-5, -1, -5}}, {"max", {5, 10, 5}}};
+  scene["max_spheres"] = 7;
+  scene["max_contacts"] = 100;
+  scene["rest_speed"] = 0.1;
+  scene["cull_rest_seconds"] = 3;
+  scene["cloths"][0]["thickness"] = 0.02;
+  scene["cloths"][0]["structural"] = {{"stiffness", 0.9}};
+  scene["cloths"][0]["shear"] = {{"enabled", false}};
+  scene["cloths"][0]["bend"] = {{"compliance", 0.001}, {"stiffness", 0.5}};
+  const SceneResult result = parse(scene);
+  ASSERT_TRUE(result.ok()) << result.error;
+  const drape::WorldDef& world = result.scene->world;
+  EXPECT_EQ(world.wind, (drape::Vec3{1.0f, 0.0f, 0.5f}));
+  EXPECT_TRUE(world.solver.sqrtApproximation);
+  EXPECT_EQ(world.bounds.min, (drape::Vec3{-5.0f, -1.0f, -5.0f}));
+  EXPECT_EQ(world.bounds.max, (drape::Vec3{5.0f, 10.0f, 5.0f}));
+  EXPECT_EQ(world.maxSpheres, 7);
+  EXPECT_EQ(world.maxContacts, 100);
+  EXPECT_FLOAT_EQ(world.restSpeed, 0.1f);
+  EXPECT_FLOAT_EQ(world.cullRestSeconds, 3.0f);
+  const drape::ClothDef& cloth = result.scene->cloths[0].cloth;
+  EXPECT_FLOAT_EQ(cloth.thickness, 0.02f);
+  EXPECT_FLOAT_EQ(cloth.structural.stiffness, 0.9f);
+  EXPECT_TRUE(cloth.structural.enabled);
+  EXPECT_FALSE(cloth.shear.enabled);
+  EXPECT_FLOAT_EQ(cloth.bend.compliance, 0.001f);
+  EXPECT_FLOAT_EQ(cloth.bend.stiffness, 0.5f);
+}
+
+TEST(SceneFile, PinnedPatternsAndListsPickTheDocumentedParticles) {
+  json scene = validScene();
+  const auto pinnedFor = [&](const json& pinned) {
+    scene["cloths"][0]["pinned"] = pinned;
+    const SceneResult result = parse(scene);
+    EXPECT_TRUE(result.ok()) << result.error;
+    return result.ok() ? result.scene->cloths[0].cloth.pinned : std::vector<drape::GridIndex>{};
+  };
+  EXPECT_TRUE(pinnedFor("none").empty());
+  EXPECT_EQ(pinnedFor("corners").size(), 4u);
+  EXPECT_EQ(pinnedFor("first-row").size(), 10u);  // resolution [10, 5]: every i with j = 0
+  EXPECT_EQ(pinnedFor("first-row-ends"), (std::vector<drape::GridIndex>{{0, 0}, {9, 0}}));
+  EXPECT_EQ(pinnedFor(json::parse("[[0, 0], [9, 4], [3, 2]]")),
+            (std::vector<drape::GridIndex>{{0, 0}, {9, 4}, {3, 2}}));
+}
+
+TEST(SceneFile, IntegersAreAcceptedWhereNumbersAreExpected) {
+  json scene = validScene();
+  scene["timestep"] = 1;
+  scene["cloths"][0]["mass"] = 3;
+  const SceneResult result = parse(scene);
+  ASSERT_TRUE(result.ok()) << result.error;
+  EXPECT_EQ(result.scene->world.timestep, 1.0f);
+  EXPECT_EQ(result.scene->cloths[0].cloth.mass, 3.0f);
+}
+
+TEST(SceneFile, ErrorMessageHasTheDocumentedForm) {
+  json scene = validScene();
+  scene["cloths"][0]["resolution"] = {1, 30};
+  const SceneResult result = parseScene(scene.dump(), "scenes/x.json");
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.error.rfind("scenes/x.json: cloths[0].resolution: expected two integers >= 2", 0), 0u)
+      << result.error;
+  EXPECT_FALSE(result.scene.has_value());
+}
+
+TEST(SceneFile, RepositoryScenesLoad) {
+  for (const char* name : {"hanging.json", "net.json"}) {
+    const SceneResult result = drape_scene::loadSceneFile(std::string(DRAPE_SOURCE_DIR) + "/scenes/" + name);
+    EXPECT_TRUE(result.ok()) << result.error;
+    EXPECT_TRUE(result.ok() && result.scene->camera.has_value()) << name;
+  }
+}
+
+// ----- the file and its syntax -----
+
+TEST(SceneFileErrors, UnreadableFileIsNamed) {
+  const std::string missing = "/nonexistent-drape-directory/scene.json";
+  const SceneResult result = drape_scene::loadSceneFile(missing);
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.error.rfind(missing + ": cannot read the file", 0), 0u) << result.error;
+}
+
+TEST(SceneFileErrors, DirectoryIsNotReadableAsAScene) {
+  const std::string directory = std::filesystem::temp_directory_path().string();
+  const SceneResult result = drape_scene::loadSceneFile(directory);
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.error.rfind(directory + ": cannot read the file", 0), 0u) << result.error;
+}
+
+TEST(SceneFileErrors, BadJsonReportsLineAndColumn) {
+  EXPECT_TRUE(textFailsWith("{\n  \"timestep\": 0.01,\n  \"substeps\": ,\n}", "line 3, column"));
+  EXPECT_TRUE(textFailsWith("", "invalid JSON"));
+}
+
+TEST(SceneFileErrors, NaNAndInfinityLiteralsAreNotJson) {
+  EXPECT_TRUE(textFailsWith(R"({"timestep": NaN})", "invalid JSON"));
+  EXPECT_TRUE(textFailsWith(R"({"timestep": Infinity})", "invalid JSON"));
+}
+
+TEST(SceneFileErrors, NumberBeyondDoubleRangeIsRejected) {
+  EXPECT_TRUE(textFailsWith(R"({"timestep": 1e400})", "number overflow"));
+}
+
+TEST(SceneFileErrors, TopLevelMustBeAnObject) {
+  EXPECT_TRUE(textFailsWith("[1, 2]", "expected a JSON object at the top level"));
+}
+
+TEST(SceneFileErrors, FieldGivenTwiceIsRejected) {
+  EXPECT_TRUE(textFailsWith(R"({"timestep": 0.01, "timestep": 0.02})", "test.json: timestep: field given twice"));
+  EXPECT_TRUE(textFailsWith(R"({"cloths": [{"name": "a", "origin": [0, 0, 0]},
+                                            {"name": "b", "origin": [0, 0, 0], "mass": 1, "mass": 2}]})",
+                            "test.json: cloths[1].mass: field given twice"));
+}
+
+TEST(SceneFileErrors, UnknownFieldsAreRejected) {
+  json scene = validScene();
+  scene["timstep"] = 0.01;
+  EXPECT_TRUE(failsAt(scene, "timstep", "unknown field"));
+  scene = validScene();
+  scene["cloths"][0]["colour"] = "red";
+  EXPECT_TRUE(failsAt(scene, "cloths[0].colour", "unknown field"));
+  scene = validScene();
+  scene["ground"]["frcition"] = 0.5;
+  EXPECT_TRUE(failsAt(scene, "ground.frcition", "friction"));
+  scene = validScene();
+  scene["cannons"][0]["fire"] = {1};
+  EXPECT_TRUE(failsAt(scene, "cannons[0].fire", "unknown field"));
+}
+
+// ----- missing fields and wrong types -----
+
+TEST(SceneFileErrors, MissingRequiredFieldsAreNamed) {
+  json scene = validScene();
+  scene["cloths"][0].erase("name");
+  EXPECT_TRUE(failsAt(scene, "cloths[0].name", "missing required field"));
+  scene = validScene();
+  scene["cloths"][0].erase("origin");
+  EXPECT_TRUE(failsAt(scene, "cloths[0].origin", "missing required field"));
+  scene = validScene();
+  scene["spheres"][0].erase("position");
+  EXPECT_TRUE(failsAt(scene, "spheres[0].position", "missing required field"));
+  scene = validScene();
+  scene["cannons"][0].erase("name");
+  EXPECT_TRUE(failsAt(scene, "cannons[0].name", "missing required field"));
+  scene = validScene();
+  scene["camera"].erase("target");
+  EXPECT_TRUE(failsAt(scene, "camera.target", "missing required field"));
+}
+
+TEST(SceneFileErrors, WrongTypesAreNamed) {
+  json scene = validScene();
+  scene["timestep"] = "fast";
+  EXPECT_TRUE(failsAt(scene, "timestep", "expected a number > 0, got \"fast\""));
+  scene = validScene();
+  scene["substeps"] = 2.5;
+  EXPECT_TRUE(failsAt(scene, "substeps", "expected an integer"));
+  scene = validScene();
+  scene["gravity"] = {0, -9.81};
+  EXPECT_TRUE(failsAt(scene, "gravity", "expected three finite numbers"));
+  scene = validScene();
+  scene["sqrt_approximation"] = "yes";
+  EXPECT_TRUE(failsAt(scene, "sqrt_approximation", "expected true or false"));
+  scene = validScene();
+  scene["description"] = 5;
+  EXPECT_TRUE(failsAt(scene, "description", "expected a string"));
+  scene = validScene();
+  scene["ground"] = 0;
+  EXPECT_TRUE(failsAt(scene, "ground", "expected an object"));
+  scene = validScene();
+  scene["cloths"] = {{"name", "x"}};
+  EXPECT_TRUE(failsAt(scene, "cloths", "expected an array"));
+  scene = validScene();
+  scene["spheres"][0] = 3;
+  EXPECT_TRUE(failsAt(scene, "spheres[0]", "expected an object"));
+  scene = validScene();
+  scene["cloths"][0]["shear"]["enabled"] = "no";
+  EXPECT_TRUE(failsAt(scene, "cloths[0].shear.enabled", "expected true or false"));
+  scene = validScene();
+  scene["cannons"][0]["fire_at"] = 1.0;
+  EXPECT_TRUE(failsAt(scene, "cannons[0].fire_at", "expected an array"));
+}
+
+// ----- numbers -----
+
+TEST(SceneFileErrors, NumbersBeyondFloatRangeAreRejected) {
+  json scene = validScene();
+  scene["cloths"][0]["mass"] = 1e39;
+  EXPECT_TRUE(failsAt(scene, "cloths[0].mass", "does not fit in a float"));
+  scene = validScene();
+  scene["gravity"] = {0, -1e39, 0};
+  EXPECT_TRUE(failsAt(scene, "gravity", "does not fit in a float"));
+  scene = validScene();
+  scene["spheres"][0]["velocity"] = {-3.5e38, 0, 0};
+  EXPECT_TRUE(failsAt(scene, "spheres[0].velocity", "does not fit in a float"));
+}
+
+TEST(SceneFileErrors, MassAndRadiusMustBePositive) {
+  for (const double bad : {0.0, -1.0}) {
+    json scene = validScene();
+    scene["cloths"][0]["mass"] = bad;
+    EXPECT_TRUE(failsAt(scene, "cloths[0].mass", "expected a number > 0"));
+    scene = validScene();
+    scene["spheres"][0]["mass"] = bad;
+    EXPECT_TRUE(failsAt(scene, "spheres[0].mass", "expected a number > 0"));
+    scene = validScene();
+    scene["spheres"][0]["radius"] = bad;
+    EXPECT_TRUE(failsAt(scene, "spheres[0].radius", "expected a number > 0"));
+    scene = validScene();
+    scene["cannons"][0]["radius"] = bad;
+    EXPECT_TRUE(failsAt(scene, "cannons[0].radius", "expected a number > 0"));
+    scene = validScene();
+    scene["cannons"][0]["mass"] = bad;
+    EXPECT_TRUE(failsAt(scene, "cannons[0].mass", "expected a number > 0"));
+  }
+}
+
+TEST(SceneFileErrors, MassTooSmallForAFloatIsRejected) {
+  json scene = validScene();
+  scene["cloths"][0]["mass"] = 1e-50;  // rounds to 0 as a float
+  EXPECT_TRUE(failsAt(scene, "cloths[0].mass", "expected a number > 0"));
+}
+
+TEST(SceneFileErrors, TimestepMustBePositive) {
+  for (const double bad : {0.0, -0.01}) {
+    json scene = validScene();
+    scene["timestep"] = bad;
+    EXPECT_TRUE(failsAt(scene, "timestep", "expected a number > 0"));
+  }
+}
+
+TEST(SceneFileErrors, SubstepsAndIterationsMustBeFromOneToTheCap) {
+  for (const char* field : {"substeps", "iterations"}) {
+    for (const int bad : {0, -1, drape_scene::kMaxSolverCount + 1}) {
+      json scene = validScene();
+      scene[field] = bad;
+      EXPECT_TRUE(failsAt(scene, field, "expected an integer from 1 to 1000")) << field << " = " << bad;
+    }
+  }
+}
+
+TEST(SceneFileErrors, ToleranceDampingAndFrictionMustNotBeNegative) {
+  json scene = validScene();
+  scene["tolerance"] = -1e-3;
+  EXPECT_TRUE(failsAt(scene, "tolerance", "expected a number >= 0"));
+  scene = validScene();
+  scene["damping"] = -0.1;
+  EXPECT_TRUE(failsAt(scene, "damping", "expected a number >= 0"));
+  scene = validScene();
+  scene["ground"]["friction"] = -0.5;
+  EXPECT_TRUE(failsAt(scene, "ground.friction", "expected a number >= 0"));
+}
+
+TEST(SceneFileErrors, OtherWorldSettingsAreChecked) {
+  json scene = validScene();
+  scene["bounds"] = {{"min", {0, 0, 0}}, {"max", {1, -1, 1}}};
+  EXPECT_TRUE(failsAt(scene, "bounds.max", "bounds.min"));
+  scene = validScene();
+  scene["bounds"] = {{"min", {0, 0, 0}}};
+  EXPECT_TRUE(failsAt(scene, "bounds.max", "missing required field"));
+  scene = validScene();
+  scene["max_spheres"] = -1;
+  EXPECT_TRUE(failsAt(scene, "max_spheres", "expected an integer"));
+  scene = validScene();
+  scene["rest_speed"] = -1;
+  EXPECT_TRUE(failsAt(scene, "rest_speed", "expected a number >= 0"));
+  scene = validScene();
+  scene["cull_rest_seconds"] = -1;
+  EXPECT_TRUE(failsAt(scene, "cull_rest_seconds", "expected a number >= 0"));
+  scene = validScene();
+  scene["wind"] = {0, "x", 0};
+  EXPECT_TRUE(failsAt(scene, "wind", "expected three finite numbers"));
+}
+
+TEST(SceneFileErrors, CameraIsChecked) {
+  for (const double bad : {0.0, 180.0, -10.0}) {
+    json scene = validScene();
+    scene["camera"]["fov"] = bad;
+    EXPECT_TRUE(failsAt(scene, "camera.fov", "expected an angle in degrees in (0, 180)"));
+  }
+  json scene = validScene();
+  scene["camera"]["target"] = scene["camera"]["position"];
+  EXPECT_TRUE(failsAt(scene, "camera.target", "different from camera.position"));
+  scene = validScene();
+  scene["camera"]["position"] = {0, 1e39, 0};
+  EXPECT_TRUE(failsAt(scene, "camera.position", "does not fit in a float"));
+}
+
+// ----- cloths -----
+
+TEST(SceneFileErrors, ResolutionMustBeTwoIntegersOfAtLeastTwo) {
+  for (const char* bad : {"[1, 30]", "[30, 0]", "[30]", "[2.5, 3]", "\"30x30\"", "[30, 30, 30]"}) {
+    json scene = validScene();
+    scene["cloths"][0]["resolution"] = json::parse(bad);
+    EXPECT_TRUE(failsAt(scene, "cloths[0].resolution", "expected two integers >= 2")) << bad;
+  }
+}
+
+TEST(SceneFileErrors, TooManyParticlesAreRejected) {
+  json scene = validScene();
+  scene["cloths"][0]["resolution"] = {2049, 2048};
+  scene["cloths"][0]["pinned"] = "none";
+  EXPECT_TRUE(failsAt(scene, "cloths[0].resolution", "expected at most 4194304 particles"));
+  scene["cloths"][0]["resolution"] = {2, 5000000000LL};
+  EXPECT_TRUE(failsAt(scene, "cloths[0].resolution", "expected two integers >= 2"));
+}
+
+TEST(SceneFileErrors, AxesMustBeNonZeroAndNotParallel) {
+  json scene = validScene();
+  scene["cloths"][0]["axis_u"] = {0, 0, 0};
+  EXPECT_TRUE(failsAt(scene, "cloths[0].axis_u", "expected a non-zero vector"));
+  scene = validScene();
+  scene["cloths"][0]["axis_v"] = {0, 0, 0};
+  EXPECT_TRUE(failsAt(scene, "cloths[0].axis_v", "expected a non-zero vector"));
+  scene = validScene();
+  scene["cloths"][0]["axis_v"] = {-2, 0, 0};
+  EXPECT_TRUE(failsAt(scene, "cloths[0].axis_v", "not parallel to axis_u"));
+  scene = validScene();
+  scene["cloths"][0].erase("axis_v");
+  scene["cloths"][0]["axis_u"] = {0, 1, 0};  // parallel to the default axis_v [0, -1, 0]
+  EXPECT_TRUE(failsAt(scene, "cloths[0].axis_v", "not parallel to axis_u"));
+}
+
+TEST(SceneFileErrors, SizeMustBePositive) {
+  for (const char* bad : {"[0, 1]", "[1, -2]", "[1]", "[1, \"a\"]"}) {
+    json scene = validScene();
+    scene["cloths"][0]["size"] = json::parse(bad);
+    EXPECT_TRUE(failsAt(scene, "cloths[0].size", "expected two numbers > 0")) << bad;
+  }
+}
+
+TEST(SceneFileErrors, ThicknessAndConstraintParametersAreChecked) {
+  json scene = validScene();
+  scene["cloths"][0]["thickness"] = -0.01;
+  EXPECT_TRUE(failsAt(scene, "cloths[0].thickness", "expected a number >= 0"));
+  for (const double bad : {0.0, 1.5}) {
+    scene = validScene();
+    scene["cloths"][0]["shear"] = {{"stiffness", bad}};
+    EXPECT_TRUE(failsAt(scene, "cloths[0].shear.stiffness", "expected a number in (0, 1]"));
+  }
+  scene = validScene();
+  scene["cloths"][0]["bend"] = {{"compliance", -1}};
+  EXPECT_TRUE(failsAt(scene, "cloths[0].bend.compliance", "expected a number >= 0"));
+  scene = validScene();
+  scene["cloths"][0]["structural"] = {{"stifness", 1}};
+  EXPECT_TRUE(failsAt(scene, "cloths[0].structural.stifness", "unknown field"));
+}
+
+TEST(SceneFileErrors, PinnedParticlesMustBeInsideTheGrid) {
+  json scene = validScene();  // resolution [10, 5]
+  scene["cloths"][0]["pinned"] = json::parse("[[0, 0], [10, 0]]");
+  EXPECT_TRUE(failsAt(scene, "cloths[0].pinned[1]", "expected [i, j] with 0 <= i < 10 and 0 <= j < 5"));
+  scene["cloths"][0]["pinned"] = json::parse("[[0, 5]]");
+  EXPECT_TRUE(failsAt(scene, "cloths[0].pinned[0]", "0 <= j < 5"));
+  scene["cloths"][0]["pinned"] = json::parse("[[-1, 0]]");
+  EXPECT_TRUE(failsAt(scene, "cloths[0].pinned[0]", "0 <= i < 10"));
+  scene["cloths"][0]["pinned"] = json::parse("[[1, 2], [3]]");
+  EXPECT_TRUE(failsAt(scene, "cloths[0].pinned[1]", "expected [i, j]"));
+  scene["cloths"][0]["pinned"] = "top";
+  EXPECT_TRUE(failsAt(scene, "cloths[0].pinned", "\"first-row\""));
+}
+
+// ----- spheres and cannons -----
+
+TEST(SceneFileErrors, FireTimesMustBeNonNegativeAndAscending) {
+  json scene = validScene();
+  scene["cannons"][0]["fire_at"] = {-1.0};
+  EXPECT_TRUE(failsAt(scene, "cannons[0].fire_at[0]", "expected a time >= 0"));
+  scene["cannons"][0]["fire_at"] = {0.5, 1.0, 0.75};
+  EXPECT_TRUE(failsAt(scene, "cannons[0].fire_at[2]", "expected times in ascending order"));
+}
+
+TEST(SceneFileErrors, CannonDirectionMustBeNonZeroAndSpeedNotNegative) {
+  json scene = validScene();
+  scene["cannons"][0]["direction"] = {0, 0, 0};
+  EXPECT_TRUE(failsAt(scene, "cannons[0].direction", "expected a non-zero vector"));
+  scene = validScene();
+  scene["cannons"][0]["speed"] = -1;
+  EXPECT_TRUE(failsAt(scene, "cannons[0].speed", "expected a number >= 0"));
+}
+
+TEST(SceneFileErrors, MoreSpheresThanMaxSpheresAreRejected) {
+  json scene = validScene();
+  scene["max_spheres"] = 1;
+  scene["spheres"].push_back({{"name", "second"}, {"position", {1, 3, 0}}});
+  EXPECT_TRUE(failsAt(scene, "spheres", "expected at most max_spheres = 1 spheres, got 2"));
+}
+
+// ----- names -----
+
+TEST(SceneFileErrors, NamesMustBeNonEmptyWithoutHash) {
+  for (const json& bad : {json(""), json("cannon#1"), json(7)}) {
+    json scene = validScene();
+    scene["cannons"][0]["name"] = bad;
+    EXPECT_TRUE(failsAt(scene, "cannons[0].name", "expected a non-empty string without '#'"));
+  }
+}
+
+TEST(SceneFileErrors, NamesMustBeUniqueAcrossTheScene) {
+  json scene = validScene();
+  scene["spheres"][0]["name"] = "sheet";
+  EXPECT_TRUE(failsAt(scene, "spheres[0].name", "\"sheet\" is also cloths[0].name"));
+  scene = validScene();
+  scene["cannons"].push_back(scene["cannons"][0]);
+  EXPECT_TRUE(failsAt(scene, "cannons[1].name", "\"cannon\" is also cannons[0].name"));
+}
+
+// ----- building a world and dumping it -----
+
+TEST(SceneWorld, BuildsEveryObjectInFileOrder) {
+  const SceneResult result = parse(validScene());
+  ASSERT_TRUE(result.ok()) << result.error;
+  const drape_scene::SceneWorld built = drape_scene::buildWorld(*result.scene);
+  ASSERT_EQ(built.cloths.size(), 1u);
+  ASSERT_EQ(built.spheres.size(), 1u);
+  ASSERT_EQ(built.cannons.size(), 1u);
+  EXPECT_EQ(built.world.clothCount(), 1);
+  EXPECT_EQ(built.world.clothCounts(built.cloths[0]).particles, 50);
+  EXPECT_TRUE(built.world.isActive(built.spheres[0]));
+  EXPECT_EQ(built.world.cannonCount(), 1);
+}
+
+TEST(SceneDump, NamesPlacedSpheresAndShotsAndKeepsCulledState) {
+  // The shot leaves the small bounds within a few steps; the placed ball stays.
+  const SceneResult result = parseScene(R"({
+      "timestep": 0.01, "bounds": {"min": [-2, -2, -2], "max": [2, 2, 2]},
+      "cloths": [{"name": "sheet", "origin": [-0.5, 1.5, -0.5], "axis_v": [0, 0, 1], "resolution": [4, 3]}],
+      "spheres": [{"name": "ball", "position": [0, -1, 0], "radius": 0.1}],
+      "cannons": [{"name": "gun", "position": [0, 0, 0], "direction": [1, 0, 0], "speed": 100, "fire_at": [0]}]
+    })",
+                                        kFile);
+  ASSERT_TRUE(result.ok()) << result.error;
+  drape_scene::SceneWorld built = drape_scene::buildWorld(*result.scene);
+  drape_scene::SphereHistory history(*result.scene, built);
+  for (int step = 0; step < 10; ++step) {
+    built.world.step();
+    history.recordEvents(built.world);
+  }
+  const json dump = json::parse(drape_scene::dumpText(*result.scene, built, history));
+  EXPECT_EQ(dump["steps"], 10);
+  EXPECT_NEAR(dump["time"].get<double>(), 0.1, 1e-6);
+  ASSERT_EQ(dump["cloths"].size(), 1u);
+  EXPECT_EQ(dump["cloths"][0]["name"], "sheet");
+  EXPECT_EQ(dump["cloths"][0]["positions"].size(), 12u);
+  ASSERT_EQ(dump["spheres"].size(), 2u);
+  EXPECT_EQ(dump["spheres"][0]["name"], "ball");
+  EXPECT_EQ(dump["spheres"][0]["active"], true);
+  EXPECT_EQ(dump["spheres"][1]["name"], "gun#0");
+  EXPECT_EQ(dump["spheres"][1]["active"], false);
+  EXPECT_GT(dump["spheres"][1]["position"][0].get<double>(), 1.9);  // culled where it crossed the bounds
+  EXPECT_FLOAT_EQ(dump["spheres"][1]["radius"].get<float>(), 0.1f);
+}
+
+}  // namespace

@@ -1,0 +1,187 @@
+// The scene manager: culling, handles, capacity, scripted cannons, events, determinism, errors.
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "test_support.h"
+
+namespace drape {
+namespace {
+
+TEST(World, SphereLeavingTheBoundsIsCulledAndItsHandleGoesStale) {
+  WorldDef def = test::makeWorldDef();
+  def.gravity = {};
+  def.bounds = {{-1, -1, -1}, {1, 1, 1}};
+  World world(def);
+  const SphereId sphere = world.addSphere({{0, 0, 0}, {30, 0, 0}, 0.1f, 1.0f});
+  bool culled = false;
+  for (int step = 0; step < 10 && !culled; ++step) {
+    world.step();
+    for (const SphereEvent& event : world.events()) {
+      if (event.kind == SphereEvent::Kind::Culled && event.sphere == sphere) {
+        culled = true;
+        EXPECT_EQ(event.reason, CullReason::OutOfBounds);
+        EXPECT_GT(event.position.x, 1.0f);
+      }
+    }
+  }
+  ASSERT_TRUE(culled);
+  EXPECT_FALSE(world.isActive(sphere));
+  EXPECT_EQ(world.liveSphereCount(), 0);
+  // The slot is reused with a new generation: the old handle does not name the new sphere.
+  const SphereId next = world.addSphere({{0, 0, 0}, {}, 0.1f, 1.0f});
+  EXPECT_EQ(next.index, sphere.index);
+  EXPECT_NE(next.generation, sphere.generation);
+  EXPECT_FALSE(world.isActive(sphere));
+  EXPECT_TRUE(world.isActive(next));
+}
+
+TEST(World, SphereRestingOnTheGroundIsCulledAfterTheRestTimeAndStopsBeingSimulated) {
+  WorldDef def = test::makeWorldDef();
+  def.ground = GroundDef{0.0f, 0.8f};
+  def.cullRestSeconds = 1.0f;
+  World world(def);
+  const SphereId sphere = world.addSphere({{0, 0.1f, 0}, {}, 0.1f, 1.0f});
+  const SphereId other = world.addSphere({{0.3f, 0.1f, 0}, {}, 0.1f, 1.0f});
+  int culledAtStep = -1;
+  for (int step = 0; step < 120 && culledAtStep < 0; ++step) {
+    world.step();
+    if (!world.isActive(sphere)) culledAtStep = step;
+  }
+  // 1 s of rest at 60 Hz: culled on step 60 (index 59), give or take the step it takes to settle.
+  EXPECT_NEAR(culledAtStep, 59, 1);
+  EXPECT_FALSE(world.isActive(other));  // it rested as long
+  const StepResult result = world.step();
+  EXPECT_EQ(result.liveSpheres, 0);
+  EXPECT_EQ(result.contacts, 0);
+}
+
+TEST(World, SphereInTheAirIsNotCulledForBeingSlow) {
+  WorldDef def = test::makeWorldDef();
+  def.gravity = {};
+  def.ground = GroundDef{0.0f, 0.5f};
+  def.cullRestSeconds = 0.5f;
+  World world(def);
+  const SphereId sphere = world.addSphere({{0, 1, 0}, {}, 0.1f, 1.0f});
+  for (int step = 0; step < 120; ++step) world.step();
+  EXPECT_TRUE(world.isActive(sphere));
+}
+
+TEST(World, ShotsBeyondTheCapacityAreRefused) {
+  WorldDef def = test::makeWorldDef();
+  def.maxSpheres = 2;
+  World world(def);
+  CannonDef cannonDef;
+  cannonDef.fireTimes = {0.0f};
+  const CannonId cannon = world.addCannon(cannonDef);
+  EXPECT_TRUE(world.fire(cannon).isValid());
+  EXPECT_TRUE(world.fire(cannon).isValid());
+  EXPECT_FALSE(world.fire(cannon).isValid());
+  EXPECT_NE(world.step().flags & kStepSphereCapacity, 0u);  // the scripted shot found no slot
+}
+
+TEST(World, ScriptedCannonFiresAtItsTimesWithShotNumbers) {
+  World world(test::makeWorldDef());
+  CannonDef cannonDef;
+  cannonDef.position = {0, 10, 0};
+  cannonDef.fireTimes = {0.5f, 1.0f, 1.0f};
+  world.addCannon(cannonDef);
+  std::vector<std::pair<std::int64_t, int>> spawns;  // (step, shot)
+  for (int step = 0; step < 90; ++step) {
+    world.step();
+    for (const SphereEvent& event : world.events()) {
+      if (event.kind == SphereEvent::Kind::Spawned) spawns.push_back({step, event.shot});
+    }
+  }
+  const std::vector<std::pair<std::int64_t, int>> expected = {{30, 0}, {60, 1}, {60, 2}};
+  EXPECT_EQ(spawns, expected);
+}
+
+TEST(World, EventsOfCallsBetweenStepsAreReportedWithTheNextStep) {
+  World world(test::makeWorldDef());
+  const CannonId cannon = world.addCannon(CannonDef{});
+  world.step();
+  const SphereId shot = world.fire(cannon);
+  world.step();
+  ASSERT_EQ(world.events().size(), 1u);
+  EXPECT_EQ(world.events()[0].sphere, shot);
+  world.step();
+  EXPECT_TRUE(world.events().empty());
+}
+
+// Builds and steps a busy scene: two cloths, a ground, a cannon, spheres colliding.
+std::vector<float> simulateBusyScene() {
+  WorldDef def = test::makeWorldDef(10, 2, 1e-3f);
+  def.ground = GroundDef{0.0f, 0.5f};
+  World world(def);
+  const ClothId left = world.addCloth(test::makeCurtain(30, 2.0f, 3.0f, PinPattern::FirstRow));
+  ClothDef rightDef = test::makeCurtain(30, 2.0f, 3.0f, PinPattern::FirstRowEnds, -0.5f);
+  rightDef.origin.x += 1.0f;
+  const ClothId right = world.addCloth(rightDef);
+  CannonDef cannonDef;
+  cannonDef.position = {0, 1.5f, 5};
+  cannonDef.direction = {0.05f, 0.1f, -1};
+  cannonDef.launch = {12.0f, 0.15f, 0.5f};
+  cannonDef.fireTimes = {0.1f, 0.3f, 0.5f, 0.7f, 0.9f};
+  world.addCannon(cannonDef);
+  for (int step = 0; step < 180; ++step) world.step();
+  std::vector<float> state;
+  for (ClothId cloth : {left, right}) {
+    const ClothView view = world.cloth(cloth);
+    state.insert(state.end(), view.x.begin(), view.x.end());
+    state.insert(state.end(), view.y.begin(), view.y.end());
+    state.insert(state.end(), view.z.begin(), view.z.end());
+  }
+  std::vector<SphereId> live(64);
+  live.resize(static_cast<std::size_t>(world.liveSpheres(live)));
+  for (SphereId sphere : live) {
+    const Vec3 p = world.sphere(sphere).position;
+    state.insert(state.end(), {p.x, p.y, p.z});
+  }
+  return state;
+}
+
+TEST(World, SameSceneSteppedTheSameWayGivesIdenticalBytes) {
+  const std::vector<float> first = simulateBusyScene();
+  const std::vector<float> second = simulateBusyScene();
+  ASSERT_EQ(first.size(), second.size());
+  EXPECT_EQ(std::memcmp(first.data(), second.data(), first.size() * sizeof(float)), 0);
+}
+
+TEST(World, NonFiniteStateIsReportedNotHidden) {
+  World world(test::makeWorldDef());
+  world.addCloth(test::makeCurtain(5, 1.0f, 1.0f, PinPattern::None));
+  world.setGravity({0, -3e38f, 0});  // overflows float within a few dozen steps
+  bool reported = false;
+  for (int step = 0; step < 200 && !reported; ++step) reported = (world.step().flags & kStepNonFinite) != 0;
+  EXPECT_TRUE(reported);
+}
+
+TEST(World, DraggedParticleIsHeldAndReleased) {
+  World world(test::makeWorldDef());
+  const ClothId cloth = world.addCloth(test::makeCurtain(10, 1.0f, 2.0f, PinPattern::FirstRow));
+  const int index = 9 * 10 + 5;  // bottom row, middle
+  world.setParticle(cloth, index, {0.0f, 1.5f, 0.5f}, true);
+  for (int step = 0; step < 30; ++step) world.step();
+  EXPECT_EQ(test::particle(world.cloth(cloth), index), (Vec3{0.0f, 1.5f, 0.5f}));
+  world.setParticle(cloth, index, {0.0f, 1.5f, 0.5f}, false);
+  world.step();
+  EXPECT_LT(world.cloth(cloth).y[index], 1.5f);  // falls again once released
+}
+
+TEST(World, AssertHandlerCatchesProgrammerErrors) {
+  static bool called = false;
+  const AssertHandler previous = setAssertHandler([](const char*, const char*, const char*, int) {
+    called = true;
+    throw std::runtime_error("assert");
+  });
+  World world(test::makeWorldDef());
+  ClothDef bad = test::makeCurtain(1, 1.0f, 1.0f, PinPattern::None);  // resolution 1 is invalid
+  EXPECT_THROW(world.addCloth(bad), std::runtime_error);
+  EXPECT_TRUE(called);
+  setAssertHandler(previous);
+}
+
+}  // namespace
+}  // namespace drape
