@@ -17,4 +17,6 @@ target_include_directories(drape PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(drape PUBLIC cxx_std_20)
 target_link_libraries(drape PRIVATE $<BUILD_INTERFACE:drape_warnings>)
+# The solver never reads errno, so sqrt may compile to one instruction with no error branch.
+target_compile_options(drape PRIVATE -fno-math-errno)
 set_target_properties(drape PROPERTIES POSITION_INDEPENDENT_CODE ON)

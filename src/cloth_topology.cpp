@@ -16,31 +16,75 @@ void addConstraint(ConstraintList& list, const ClothDef& def, int i0, int j0, in
   list.rest.push_back(length(gridPosition(def, i1, j1) - gridPosition(def, i0, j0)));
 }
 
-void addStructural(ConstraintList& list, const ClothDef& def) {
-  for (int j = 0; j < def.resolutionV; ++j) {
-    for (int i = 0; i < def.resolutionU; ++i) {
-      if (i + 1 < def.resolutionU) addConstraint(list, def, i, j, i + 1, j);
-      if (j + 1 < def.resolutionV) addConstraint(list, def, i, j, i, j + 1);
+// Each family is emitted as batches of constraints that share no particle (a colouring of the
+// grid): horizontal links of even columns, then of odd columns, and so on. Within a batch no
+// projection waits for the one before it, so the processor overlaps them (and SIMD or threads
+// can take a batch at once later); across batches the sweep is still Gauss-Seidel. Rows run in order
+// within a batch, so memory is read front to back.
+using Batches = std::vector<ConstraintRange>;
+
+template <typename Emit>
+void addBatch(ConstraintList& list, Batches& batches, Emit&& emit) {
+  const auto begin = static_cast<std::uint32_t>(list.rest.size());
+  emit();
+  const auto end = static_cast<std::uint32_t>(list.rest.size());
+  if (end > begin) batches.push_back({begin, end});
+}
+
+// Links (i, j)-(i + step, j) whose column i has colour(i) == colour, row by row; and the same
+// along v.
+void addAlongU(ConstraintList& list, Batches& batches, const ClothDef& def, int step, int colour,
+               int (*colourOf)(int)) {
+  addBatch(list, batches, [&] {
+    for (int j = 0; j < def.resolutionV; ++j) {
+      for (int i = 0; i + step < def.resolutionU; ++i) {
+        if (colourOf(i) == colour) addConstraint(list, def, i, j, i + step, j);
+      }
+    }
+  });
+}
+
+void addAlongV(ConstraintList& list, Batches& batches, const ClothDef& def, int step, int colour,
+               int (*colourOf)(int)) {
+  addBatch(list, batches, [&] {
+    for (int j = 0; j + step < def.resolutionV; ++j) {
+      if (colourOf(j) != colour) continue;
+      for (int i = 0; i < def.resolutionU; ++i) addConstraint(list, def, i, j, i, j + step);
+    }
+  });
+}
+
+int parity(int k) { return k & 1; }            // neighbours one apart differ
+int pairParity(int k) { return (k >> 1) & 1; }  // neighbours two apart differ
+
+void addStructural(ConstraintList& list, Batches& batches, const ClothDef& def) {
+  for (int colour = 0; colour < 2; ++colour) addAlongU(list, batches, def, 1, colour, parity);
+  for (int colour = 0; colour < 2; ++colour) addAlongV(list, batches, def, 1, colour, parity);
+}
+
+void addShear(ConstraintList& list, Batches& batches, const ClothDef& def) {
+  // A diagonal of cell (i, j) shares particles only with diagonals of cells (i +- 1, ...): colour by
+  // column parity, one batch per direction and colour.
+  for (int direction = 0; direction < 2; ++direction) {
+    for (int colour = 0; colour < 2; ++colour) {
+      addBatch(list, batches, [&] {
+        for (int j = 0; j + 1 < def.resolutionV; ++j) {
+          for (int i = colour; i + 1 < def.resolutionU; i += 2) {
+            if (direction == 0) {
+              addConstraint(list, def, i, j, i + 1, j + 1);
+            } else {
+              addConstraint(list, def, i + 1, j, i, j + 1);
+            }
+          }
+        }
+      });
     }
   }
 }
 
-void addShear(ConstraintList& list, const ClothDef& def) {
-  for (int j = 0; j + 1 < def.resolutionV; ++j) {
-    for (int i = 0; i + 1 < def.resolutionU; ++i) {
-      addConstraint(list, def, i, j, i + 1, j + 1);
-      addConstraint(list, def, i + 1, j, i, j + 1);
-    }
-  }
-}
-
-void addBend(ConstraintList& list, const ClothDef& def) {
-  for (int j = 0; j < def.resolutionV; ++j) {
-    for (int i = 0; i < def.resolutionU; ++i) {
-      if (i + 2 < def.resolutionU) addConstraint(list, def, i, j, i + 2, j);
-      if (j + 2 < def.resolutionV) addConstraint(list, def, i, j, i, j + 2);
-    }
-  }
+void addBend(ConstraintList& list, Batches& batches, const ClothDef& def) {
+  for (int colour = 0; colour < 2; ++colour) addAlongU(list, batches, def, 2, colour, pairParity);
+  for (int colour = 0; colour < 2; ++colour) addAlongV(list, batches, def, 2, colour, pairParity);
 }
 
 // Two triangles per cell; the diagonal alternates like a checkerboard so the cloth has no preferred
@@ -94,10 +138,11 @@ ClothTopology buildGridTopology(const ClothDef& def) {
   topology.resolutionU = def.resolutionU;
   topology.resolutionV = def.resolutionV;
   const ConstraintParams* params[kConstraintKindCount] = {&def.structural, &def.shear, &def.bend};
-  void (*builders[kConstraintKindCount])(ConstraintList&, const ClothDef&) = {addStructural, addShear, addBend};
+  void (*builders[kConstraintKindCount])(ConstraintList&, Batches&, const ClothDef&) = {addStructural, addShear,
+                                                                                          addBend};
   for (int kind = 0; kind < kConstraintKindCount; ++kind) {
     topology.ranges[kind].begin = static_cast<std::uint32_t>(list.rest.size());
-    if (params[kind]->enabled) builders[kind](list, def);
+    if (params[kind]->enabled) builders[kind](list, topology.batches, def);
     topology.ranges[kind].end = static_cast<std::uint32_t>(list.rest.size());
   }
   topology.first = AlignedArray<std::uint32_t>(list.first.size());

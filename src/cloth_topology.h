@@ -36,6 +36,7 @@ struct ClothTopology {
   AlignedArray<std::uint32_t> second;  // particle index of each constraint's second end
   AlignedArray<float> rest;            // rest length, metres
   std::array<ConstraintRange, kConstraintKindCount> ranges;  // indexed by ConstraintKind
+  std::vector<ConstraintRange> batches;  // consecutive sets of constraints sharing no particle
   AlignedArray<std::uint32_t> triangles;  // three particle indices per triangle, two per cell
   std::vector<ClothPatch> patches;
 

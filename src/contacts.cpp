@@ -212,11 +212,13 @@ bool findTriangleContact(const MovingTriangle& t, Vec3 centre, Vec3 centreBefore
 
   const Barycentric now = barycentric(centre, t.a, e1, e2, areaSq);
   if (height <= 0.0f) {
-    // Past the plane: caught if its path crossed the plane within `reach` of the triangle, so that no
-    // gap opens between neighbouring triangles however the crossing point is rounded. A barycentric
-    // weight of -x lies x times the corner's altitude (|n| / opposite edge) outside the edge.
+    // Past the plane: caught if its path crossed the plane within half of `reach` outside the
+    // triangle, so that no gap opens between neighbouring triangles however the crossing point is
+    // rounded. (A full `reach` claims crossings that belong to neighbours tilted by the sphere, and
+    // their face normals then fling the light particles.) A barycentric weight of -x lies x times the
+    // corner's altitude (|n| / opposite edge) outside the edge.
     const Barycentric w = crossingPoint(t, centreBefore, side, height, now);
-    const float scale = reach / std::sqrt(areaSq);
+    const float scale = 0.5f * reach / std::sqrt(areaSq);
     if (w.a < -scale * length(t.c - t.b) || w.b < -scale * length(t.a - t.c) || w.c < -scale * length(e1)) {
       return false;  // crossed the plane beside this triangle: a neighbour's business, or none's
     }
@@ -236,43 +238,59 @@ bool findTriangleContact(const MovingTriangle& t, Vec3 centre, Vec3 centreBefore
   const Vec3 offset = centre - closest.point;
   const float distance = length(offset);
   if (distance >= reach || distance <= 0.0f) return false;
+  const Vec3 normal = offset / distance;
+  // Near the plane the closest boundary point pulls sideways, along the cloth: a sphere sunk that
+  // deep is the business of the faces under it, and sideways pushes would tear the grid apart. Edges
+  // and corners push only within 60 degrees of the face normal, which still covers folds and ridges.
+  if (dot(normal, faceNormal) < 0.5f) return false;
   std::copy(std::begin(closest.weights), std::end(closest.weights), contact.weights);
-  contact.normal = offset / distance;
+  contact.normal = normal;
   contact.depth = reach - distance;
   return true;
 }
 
-// One sphere against one triangle: shares the correction between the sphere and the triangle's
-// corners by inverse mass and barycentric weight (momentum is unchanged). Returns the depth removed
-// relative to the contact distance.
+// Moves a sphere and one cloth particle apart along `normal` by `depth`, shared by inverse mass
+// (weights: the particle's barycentric share of a touching point).
+void shareCorrection(SpherePool& spheres, std::uint32_t s, ParticleArrays& p, const std::uint32_t* corners,
+                     const float* weights, Vec3 normal, float depth) {
+  const float ws = spheres.inverseMass[s];
+  float generalisedInverseMass = ws;
+  for (int k = 0; k < 3; ++k) generalisedInverseMass += weights[k] * weights[k] * p.inverseMass[corners[k]];
+  if (generalisedInverseMass <= 0.0f) return;
+  const float lambda = depth / generalisedInverseMass;
+  spheres.x[s] += ws * lambda * normal.x;
+  spheres.y[s] += ws * lambda * normal.y;
+  spheres.z[s] += ws * lambda * normal.z;
+  for (int k = 0; k < 3; ++k) {
+    const std::uint32_t v = corners[k];
+    const float move = weights[k] * p.inverseMass[v] * lambda;
+    p.x[v] -= move * normal.x;
+    p.y[v] -= move * normal.y;
+    p.z[v] -= move * normal.z;
+  }
+}
+
+// One sphere against one triangle. Returns the depth removed relative to the contact distance.
 float projectSphereTriangle(Cloth& cloth, SpherePool& spheres, const SphereClothContact& contact) {
   ParticleArrays& p = cloth.particles;
   const std::uint32_t* corners = &cloth.topology->triangles[3 * static_cast<std::size_t>(contact.triangle)];
   const std::uint32_t s = contact.sphere;
   const float reach = spheres.radius[s] + cloth.thickness;
-  TriangleContact touch;
   const MovingTriangle triangle{particlePosition(p, corners[0]),         particlePosition(p, corners[1]),
                                 particlePosition(p, corners[2]),         particlePreviousPosition(p, corners[0]),
                                 particlePreviousPosition(p, corners[1]), particlePreviousPosition(p, corners[2])};
-  if (!findTriangleContact(triangle, spheres.position(s), spheres.previousPosition(s), contact.side, reach, touch)) {
-    return 0.0f;
-  }
-  const float ws = spheres.inverseMass[s];
-  float generalisedInverseMass = ws;
-  for (int k = 0; k < 3; ++k) generalisedInverseMass += touch.weights[k] * touch.weights[k] * p.inverseMass[corners[k]];
-  if (generalisedInverseMass <= 0.0f) return 0.0f;
-  const float lambda = touch.depth / generalisedInverseMass;
-
-  spheres.x[s] += ws * lambda * touch.normal.x;
-  spheres.y[s] += ws * lambda * touch.normal.y;
-  spheres.z[s] += ws * lambda * touch.normal.z;
-  for (int k = 0; k < 3; ++k) {
-    const std::uint32_t v = corners[k];
-    const float move = touch.weights[k] * p.inverseMass[v] * lambda;
-    p.x[v] -= move * touch.normal.x;
-    p.y[v] -= move * touch.normal.y;
-    p.z[v] -= move * touch.normal.z;
-  }
+  const Vec3 centre = spheres.position(s);
+  TriangleContact touch;
+  const Vec3 centreBefore = spheres.previousPosition(s);
+  if (!findTriangleContact(triangle, centre, centreBefore, contact.side, reach, touch)) return 0.0f;
+  // No contact can be deeper than the contact distance plus how far sphere and triangle moved
+  // towards each other this substep; a deeper one comes from a triangle that earlier corrections of
+  // this sweep tilted, and following it fully would fling the light particles.
+  const float travel = length(centre - centreBefore) +
+                       std::max({length(triangle.a - triangle.aBefore), length(triangle.b - triangle.bBefore),
+                                 length(triangle.c - triangle.cBefore)});
+  touch.depth = std::min(touch.depth, reach + travel);
+  shareCorrection(spheres, s, p, corners, touch.weights, touch.normal, touch.depth);
   return touch.depth / reach;
 }
 

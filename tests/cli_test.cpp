@@ -23,9 +23,9 @@ const std::string kHanging = kSceneDirectory + "/hanging.json";
 
 /// What one run of the program did.
 struct ProgramRun {
-  int status = -1;     ///< exit status
-  std::string out;     ///< standard output
-  std::string error;   ///< standard error
+  int status = -1;    ///< exit status
+  std::string out;    ///< standard output
+  std::string error;  ///< standard error
 };
 
 std::string readFile(const fs::path& file) {

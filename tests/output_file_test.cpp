@@ -19,8 +19,7 @@ class OutputFile : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    directory_ = fs::temp_directory_path() /
-                 ("drape_output_file_" + std::to_string(::getpid()) + "_" + test->name());
+    directory_ = fs::temp_directory_path() / ("drape_output_file_" + std::to_string(::getpid()) + "_" + test->name());
     fs::remove_all(directory_);
     fs::create_directories(directory_);
   }

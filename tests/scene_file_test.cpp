@@ -15,9 +15,9 @@
 
 namespace {
 
-using nlohmann::json;
 using drape_scene::parseScene;
 using drape_scene::SceneResult;
+using nlohmann::json;
 
 constexpr const char* kFile = "test.json";
 
@@ -50,7 +50,8 @@ SceneResult parse(const json& scene) { return parseScene(scene.dump(), kFile); }
   if (result.ok()) return ::testing::AssertionFailure() << "the scene was accepted";
   const std::string prefix = std::string(kFile) + ": " + fieldPath + ": ";
   if (result.error.rfind(prefix, 0) != 0)
-    return ::testing::AssertionFailure() << "message \"" << result.error << "\" does not start with \"" << prefix << "\"";
+    return ::testing::AssertionFailure() << "message \"" << result.error << "\" does not start with \"" << prefix
+                                         << "\"";
   if (result.error.find(words) == std::string::npos)
     return ::testing::AssertionFailure() << "message \"" << result.error << "\" does not contain \"" << words << "\"";
   return ::testing::AssertionSuccess();

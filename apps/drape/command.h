@@ -1,0 +1,39 @@
+#pragma once
+/// \file command.h
+/// Sub-commands of the drape program. Each lives in its own file and provides one add...Command
+/// function; main.cpp lists those functions in kCommands. Adding a sub-command is a new file, its
+/// declaration here and one entry in that list.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <iostream>
+#include <string_view>
+
+namespace drape_cli {
+
+/// Exit statuses of the program.
+inline constexpr int kExitOk = 0;         ///< success
+inline constexpr int kExitRunFailed = 1;  ///< a failure during the run (non-finite state, I/O error)
+inline constexpr int kExitBadInput = 2;   ///< bad command line, scene file or output path
+
+/// A sub-command registered with the program's parser.
+struct Command {
+  CLI::App* parser = nullptr;  ///< the sub-command's parser, owned by the program's parser
+  std::function<int()> run;    ///< runs the sub-command after parsing; returns the exit status
+};
+
+/// Adds a sub-command (its options bound to state the returned Command::run reads) to the program.
+using AddCommand = Command (*)(CLI::App& program);
+
+/// `drape run SCENE [--steps N | --seconds T] [--stats-every K] [--dump FILE]`.
+Command addRunCommand(CLI::App& program);
+/// `drape validate SCENE`.
+Command addValidateCommand(CLI::App& program);
+
+/// Prints "drape: <message>" on stderr.
+inline void printError(std::string_view message) { std::cerr << "drape: " << message << '\n'; }
+
+/// Prints "drape: warning: <message>" on stderr.
+inline void printWarning(std::string_view message) { std::cerr << "drape: warning: " << message << '\n'; }
+
+}  // namespace drape_cli

@@ -1,0 +1,78 @@
+#pragma once
+/// \file scene_file.h
+/// Scene files: JSON descriptions of a world (settings, cloths, spheres, cannons, a camera), read into
+/// the library's definition structs. Every field is checked; a failure is one message of the form
+/// "<file>: <field path>: <what is expected>", for example
+/// "scenes/x.json: cloths[0].resolution: expected two integers >= 2, got [1, 30]".
+/// The format is documented in docs/scene-format.md.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "drape/cloth_def.h"
+#include "drape/math.h"
+#include "drape/projectile.h"
+#include "drape/world_def.h"
+
+namespace drape_scene {
+
+/// A cloth of the scene with the name it has in the file.
+struct NamedCloth {
+  std::string name;       ///< unique in the scene, non-empty, without '#'
+  drape::ClothDef cloth;  ///< what the library builds
+};
+
+/// A placed sphere of the scene with the name it has in the file.
+struct NamedSphere {
+  std::string name;         ///< unique in the scene, non-empty, without '#'
+  drape::SphereDef sphere;  ///< what the library places
+};
+
+/// A cannon of the scene with the name it has in the file. Its shots are named "<name>#<k>".
+struct NamedCannon {
+  std::string name;         ///< unique in the scene, non-empty, without '#'
+  drape::CannonDef cannon;  ///< what the library adds
+};
+
+/// Where a renderer looks from. The simulation ignores it.
+struct SceneCamera {
+  drape::Vec3 position;  ///< eye position, metres
+  drape::Vec3 target;    ///< point looked at, metres (different from position)
+  float fov = 45.0f;     ///< vertical field of view, degrees, in (0, 180)
+};
+
+/// Everything a scene file describes, validated.
+struct Scene {
+  std::string path;                   ///< the file it was read from (as given), used in messages
+  std::string description;            ///< free text; empty when the file has none
+  drape::WorldDef world;              ///< settings of the world
+  std::vector<NamedCloth> cloths;     ///< in file order
+  std::vector<NamedSphere> spheres;   ///< in file order
+  std::vector<NamedCannon> cannons;   ///< in file order
+  std::optional<SceneCamera> camera;  ///< absent when the file has no "camera"
+};
+
+/// A scene, or why there is none.
+struct SceneResult {
+  std::optional<Scene> scene;  ///< set on success
+  /// On failure: "<file>: <field path>: <what is expected>" (or "<file>: <what went wrong>" when the
+  /// file cannot be read or is not JSON). Empty on success.
+  std::string error;
+
+  /// True when scene holds a valid scene.
+  bool ok() const { return scene.has_value(); }
+};
+
+/// Reads and validates a scene file. Never throws.
+SceneResult loadSceneFile(const std::string& path);
+
+/// Validates scene text; pathForMessages names it in error messages and becomes Scene::path.
+/// Never throws.
+SceneResult parseScene(std::string_view jsonText, const std::string& pathForMessages);
+
+/// Largest accepted substeps and iterations: a typo such as 10000 would make a step take seconds.
+inline constexpr int kMaxSolverCount = 1000;
+
+}  // namespace drape_scene

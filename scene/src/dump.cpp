@@ -1,0 +1,137 @@
+#include "drape_scene/dump.h"
+
+#include <charconv>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+
+namespace drape_scene {
+namespace {
+
+// ordered_json keeps the documented key order.
+using Json = nlohmann::ordered_json;
+
+/// A float as the double with the same shortest decimal form ("0.1", not "0.10000000149011612"):
+/// the JSON stays short and still reads back to exactly the same float.
+Json number(float value) {
+  char text[32];
+  const auto [end, error] = std::to_chars(text, text + sizeof text - 1, value);
+  if (error != std::errc()) return Json(double{value});
+  *end = '\0';
+  return Json(std::strtod(text, nullptr));
+}
+
+Json vector(drape::Vec3 v) { return Json::array({number(v.x), number(v.y), number(v.z)}); }
+
+Json clothJson(const std::string& name, const drape::ClothView& view) {
+  Json positions = Json::array();
+  for (std::size_t k = 0; k < view.x.size(); ++k)
+    positions.push_back(Json::array({number(view.x[k]), number(view.y[k]), number(view.z[k])}));
+  Json cloth = Json::object();
+  cloth["name"] = name;
+  cloth["positions"] = std::move(positions);
+  return cloth;
+}
+
+Json sphereJson(const std::string& name, const drape::SphereState& state) {
+  Json sphere = Json::object();
+  sphere["name"] = name;
+  sphere["active"] = state.active;
+  sphere["position"] = vector(state.position);
+  sphere["velocity"] = vector(state.velocity);
+  sphere["radius"] = number(state.radius);
+  sphere["mass"] = number(state.mass);
+  return sphere;
+}
+
+}  // namespace
+
+SphereHistory::SphereHistory(const Scene& scene, const SceneWorld& sceneWorld)
+    : shotsPerCannon_(scene.cannons.size(), 0) {
+  for (const NamedCannon& cannon : scene.cannons) cannonNames_.push_back(cannon.name);
+  for (std::size_t i = 0; i < scene.spheres.size() && i < sceneWorld.spheres.size(); ++i) {
+    const drape::SphereDef& def = scene.spheres[i].sphere;
+    drape::SphereState state;
+    state.position = def.position;
+    state.velocity = def.velocity;
+    state.radius = def.radius;
+    state.mass = def.mass;
+    state.active = true;
+    addEntry(scene.spheres[i].name, sceneWorld.spheres[i], state);
+  }
+}
+
+void SphereHistory::recordEvents(const drape::World& world) {
+  for (const drape::SphereEvent& event : world.events()) {
+    if (event.kind == drape::SphereEvent::Kind::Spawned)
+      recordSpawn(world, event);
+    else
+      recordCull(event);
+  }
+}
+
+void SphereHistory::addEntry(std::string name, drape::SphereId id, const drape::SphereState& state) {
+  liveBySlot_[id.index] = entries_.size();
+  entries_.push_back({std::move(name), id, state});
+}
+
+std::string SphereHistory::nameOfShot(drape::CannonId cannon) {
+  if (cannon.isValid() && cannon.index < cannonNames_.size())
+    return cannonNames_[cannon.index] + "#" + std::to_string(shotsPerCannon_[cannon.index]++);
+  return "sphere#" + std::to_string(unnamedSpheres_++);
+}
+
+void SphereHistory::recordSpawn(const drape::World& world, const drape::SphereEvent& event) {
+  // Placed scene spheres are known from buildWorld already; the world may report them as well.
+  const auto live = liveBySlot_.find(event.sphere.index);
+  if (live != liveBySlot_.end() && entries_[live->second].id == event.sphere) return;
+  drape::SphereState state;
+  if (world.isActive(event.sphere)) {
+    state = world.sphere(event.sphere);
+  } else {  // culled in the step that fired it: the Culled event that follows sets the final state
+    state.position = event.position;
+    state.velocity = event.velocity;
+    if (event.cannon.isValid() && static_cast<int>(event.cannon.index) < world.cannonCount()) {
+      state.radius = world.cannon(event.cannon).launch.radius;
+      state.mass = world.cannon(event.cannon).launch.mass;
+    }
+    state.cannon = event.cannon;
+    state.shot = event.shot;
+  }
+  state.active = true;
+  addEntry(nameOfShot(event.cannon), event.sphere, state);
+}
+
+void SphereHistory::recordCull(const drape::SphereEvent& event) {
+  const auto live = liveBySlot_.find(event.sphere.index);
+  if (live == liveBySlot_.end() || !(entries_[live->second].id == event.sphere)) return;
+  drape::SphereState& state = entries_[live->second].state;
+  state.position = event.position;
+  state.velocity = event.velocity;
+  state.active = false;
+  liveBySlot_.erase(live);
+}
+
+std::string dumpText(const Scene& scene, const SceneWorld& sceneWorld, const SphereHistory& history) {
+  const drape::World& world = sceneWorld.world;
+  Json document = Json::object();
+  document["time"] = world.time();
+  document["steps"] = world.stepCount();
+  Json cloths = Json::array();
+  for (std::size_t i = 0; i < scene.cloths.size() && i < sceneWorld.cloths.size(); ++i)
+    cloths.push_back(clothJson(scene.cloths[i].name, world.cloth(sceneWorld.cloths[i])));
+  document["cloths"] = std::move(cloths);
+  Json spheres = Json::array();
+  for (const SphereHistory::Entry& entry : history.entries()) {
+    if (entry.state.active && world.isActive(entry.id)) {
+      spheres.push_back(sphereJson(entry.name, world.sphere(entry.id)));
+    } else {
+      drape::SphereState culled = entry.state;
+      culled.active = false;
+      spheres.push_back(sphereJson(entry.name, culled));
+    }
+  }
+  document["spheres"] = std::move(spheres);
+  return document.dump() + "\n";
+}
+
+}  // namespace drape_scene

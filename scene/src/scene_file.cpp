@@ -1,0 +1,563 @@
+#include "drape_scene/scene_file.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <initializer_list>
+#include <limits>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
+#include <utility>
+
+namespace drape_scene {
+namespace {
+
+using Json = nlohmann::json;
+
+/// Largest accepted max_spheres and max_contacts: the world sizes its buffers from them up front.
+constexpr int kMaxSpheresLimit = 1 << 20;
+constexpr int kMaxContactsLimit = 1 << 24;
+
+/// What went wrong at one field. Thrown inside this file only; parseScene turns it into a message.
+struct FieldError {
+  std::string fieldPath;  ///< "cloths[0].resolution"; empty for the document as a whole
+  std::string expected;   ///< "expected two integers >= 2, got [1,30]"
+};
+
+[[noreturn]] void fail(const std::string& fieldPath, std::string expected) {
+  throw FieldError{fieldPath, std::move(expected)};
+}
+
+std::string childPath(const std::string& parent, std::string_view key) {
+  return parent.empty() ? std::string(key) : parent + "." + std::string(key);
+}
+
+std::string elementPath(const std::string& parent, std::size_t index) {
+  return parent + "[" + std::to_string(index) + "]";
+}
+
+/// A short description of a value for the "got ..." part of a message.
+std::string describe(const Json& value) {
+  constexpr std::size_t kLongest = 40;
+  if (value.is_object()) return "an object";
+  std::string text = value.dump();
+  if (text.size() <= kLongest) return text;
+  if (value.is_array()) return "an array of " + std::to_string(value.size()) + " elements";
+  return text.substr(0, kLongest) + "...";
+}
+
+[[noreturn]] void failWithValue(const std::string& fieldPath, const std::string& expected, const Json& value) {
+  fail(fieldPath, expected + ", got " + describe(value));
+}
+
+// ----- single values -----
+
+/// A condition on a number, with the words that say what it accepts.
+struct NumberRule {
+  const char* expected;
+  bool (*accepts)(float);
+};
+
+constexpr NumberRule kAnyNumber{"expected a finite number", [](float) { return true; }};
+constexpr NumberRule kPositive{"expected a number > 0", [](float v) { return v > 0.0f; }};
+constexpr NumberRule kNonNegative{"expected a number >= 0", [](float v) { return v >= 0.0f; }};
+constexpr NumberRule kStiffness{"expected a number in (0, 1]", [](float v) { return v > 0.0f && v <= 1.0f; }};
+constexpr NumberRule kFieldOfView{"expected an angle in degrees in (0, 180)",
+                                  [](float v) { return v > 0.0f && v < 180.0f; }};
+
+/// A JSON number as a finite float. A double beyond the float range (1e39) is rejected rather than
+/// silently becoming infinity.
+/// On failure the message shows shown (the whole vector when value is one component of it).
+float readFloat(const Json& value, const std::string& path, const NumberRule& rule, const Json& shown) {
+  if (!value.is_number()) failWithValue(path, rule.expected, shown);
+  const double wide = value.get<double>();
+  if (!std::isfinite(wide) || std::fabs(wide) > double{std::numeric_limits<float>::max()})
+    fail(path, std::string(rule.expected) + ", got " + describe(shown) +
+                   (&shown == &value ? ", which" : ", and " + describe(value)) + " does not fit in a float");
+  const float number = static_cast<float>(wide);
+  if (!rule.accepts(number)) failWithValue(path, rule.expected, shown);
+  return number;
+}
+
+float readFloat(const Json& value, const std::string& path, const NumberRule& rule) {
+  return readFloat(value, path, rule, value);
+}
+
+std::string integerExpectation(std::int64_t min, std::int64_t max) {
+  if (max >= std::numeric_limits<int>::max()) return "expected an integer >= " + std::to_string(min);
+  return "expected an integer from " + std::to_string(min) + " to " + std::to_string(max);
+}
+
+/// A JSON integer in [min, max], or nothing. 2.0 is not an integer here: a fraction where a count
+/// belongs is more likely a mistake than a style.
+std::optional<std::int64_t> integerIn(const Json& value, std::int64_t min, std::int64_t max) {
+  if (!value.is_number_integer()) return std::nullopt;
+  if (value.is_number_unsigned() && value.get<std::uint64_t>() > static_cast<std::uint64_t>(max)) return std::nullopt;
+  const std::int64_t number = value.get<std::int64_t>();
+  if (number < min || number > max) return std::nullopt;
+  return number;
+}
+
+/// A JSON integer in [min, max]; on failure the message shows shown (the whole pair when value is
+/// one element of it).
+std::int64_t readInteger(const Json& value, const std::string& path, std::int64_t min, std::int64_t max,
+                         const std::string& expected, const Json& shown) {
+  const std::optional<std::int64_t> number = integerIn(value, min, max);
+  if (!number) failWithValue(path, expected, shown);
+  return *number;
+}
+
+int readInt(const Json& value, const std::string& path, int min, int max) {
+  return static_cast<int>(readInteger(value, path, min, max, integerExpectation(min, max), value));
+}
+
+bool readBool(const Json& value, const std::string& path) {
+  if (!value.is_boolean()) failWithValue(path, "expected true or false", value);
+  return value.get<bool>();
+}
+
+std::string readString(const Json& value, const std::string& path) {
+  if (!value.is_string()) failWithValue(path, "expected a string", value);
+  return value.get<std::string>();
+}
+
+drape::Vec3 readVec3(const Json& value, const std::string& path) {
+  constexpr const char* kExpected = "expected three finite numbers [x, y, z]";
+  if (!value.is_array() || value.size() != 3) failWithValue(path, kExpected, value);
+  const NumberRule rule{kExpected, kAnyNumber.accepts};
+  return {readFloat(value[0], path, rule, value), readFloat(value[1], path, rule, value),
+          readFloat(value[2], path, rule, value)};
+}
+
+drape::Vec3 readNonZeroVec3(const Json& value, const std::string& path) {
+  const drape::Vec3 vector = readVec3(value, path);
+  if (!(drape::lengthSquared(vector) > 0.0f)) failWithValue(path, "expected a non-zero vector [x, y, z]", value);
+  return vector;
+}
+
+// ----- objects -----
+
+/// Reads the fields of one JSON object. Rejects fields it does not know on construction, so a typo
+/// ("radus") is reported as such instead of silently falling back to a default.
+class ObjectReader {
+ public:
+  ObjectReader(const Json& value, std::string path, std::initializer_list<std::string_view> fields)
+      : object_(value), path_(std::move(path)) {
+    if (!object_.is_object()) {
+      if (path_.empty()) fail("", "expected a JSON object at the top level, got " + describe(object_));
+      failWithValue(path_, "expected an object", object_);
+    }
+    rejectUnknownFields(fields);
+  }
+
+  /// The field's value, or nullptr when it is absent.
+  const Json* find(std::string_view key) const {
+    const auto found = object_.find(key);
+    return found == object_.end() ? nullptr : &*found;
+  }
+
+  /// The field's value; fails when it is absent.
+  const Json& require(std::string_view key) const {
+    const Json* value = find(key);
+    if (value == nullptr) fail(path(key), "missing required field");
+    return *value;
+  }
+
+  /// Field path of a field of this object.
+  std::string path(std::string_view key) const { return childPath(path_, key); }
+
+  /// Overwrites target when the field is present; target keeps its default otherwise.
+  void number(std::string_view key, float& target, const NumberRule& rule) const {
+    if (const Json* value = find(key)) target = readFloat(*value, path(key), rule);
+  }
+  void integer(std::string_view key, int& target, int min, int max) const {
+    if (const Json* value = find(key)) target = readInt(*value, path(key), min, max);
+  }
+  void boolean(std::string_view key, bool& target) const {
+    if (const Json* value = find(key)) target = readBool(*value, path(key));
+  }
+  void vector(std::string_view key, drape::Vec3& target) const {
+    if (const Json* value = find(key)) target = readVec3(*value, path(key));
+  }
+  void nonZeroVector(std::string_view key, drape::Vec3& target) const {
+    if (const Json* value = find(key)) target = readNonZeroVec3(*value, path(key));
+  }
+
+ private:
+  void rejectUnknownFields(std::initializer_list<std::string_view> fields) const {
+    for (const auto& [key, value] : object_.items()) {
+      bool known = false;
+      for (std::string_view field : fields) known = known || field == key;
+      if (known) continue;
+      std::string list;
+      for (std::string_view field : fields) list += (list.empty() ? "" : ", ") + std::string(field);
+      fail(path(key), "unknown field (expected one of: " + list + ")");
+    }
+  }
+
+  const Json& object_;
+  std::string path_;
+};
+
+/// Calls read(element, path) for each element of an optional array field.
+template <class Read>
+void forEachElement(const ObjectReader& reader, std::string_view key, Read read) {
+  const Json* list = reader.find(key);
+  if (list == nullptr) return;
+  if (!list->is_array()) failWithValue(reader.path(key), "expected an array", *list);
+  for (std::size_t i = 0; i < list->size(); ++i) read((*list)[i], elementPath(reader.path(key), i));
+}
+
+/// Object names: required, non-empty, free of '#' (it separates a cannon's name from the shot
+/// number in dumps) and unique across cloths, spheres and cannons.
+class NameRegistry {
+ public:
+  std::string claim(const ObjectReader& reader) {
+    const std::string path = reader.path("name");
+    const Json& value = reader.require("name");
+    constexpr const char* kExpected = "expected a non-empty string without '#'";
+    if (!value.is_string()) failWithValue(path, kExpected, value);
+    std::string name = value.get<std::string>();
+    if (name.empty() || name.find('#') != std::string::npos) failWithValue(path, kExpected, value);
+    const auto [existing, inserted] = owners_.emplace(name, path);
+    if (!inserted) fail(path, "expected a unique name, but \"" + name + "\" is also " + existing->second);
+    return name;
+  }
+
+ private:
+  std::map<std::string, std::string> owners_;  // name -> field path of its first use
+};
+
+// ----- world settings -----
+
+drape::GroundDef readGround(const Json& value, const std::string& path) {
+  const ObjectReader reader(value, path, {"height", "friction"});
+  drape::GroundDef ground;
+  reader.number("height", ground.height, kAnyNumber);
+  reader.number("friction", ground.friction, kNonNegative);
+  return ground;
+}
+
+drape::Aabb readBounds(const Json& value, const std::string& path) {
+  const ObjectReader reader(value, path, {"min", "max"});
+  drape::Aabb bounds{readVec3(reader.require("min"), reader.path("min")),
+                     readVec3(reader.require("max"), reader.path("max"))};
+  if (bounds.min.x > bounds.max.x || bounds.min.y > bounds.max.y || bounds.min.z > bounds.max.z)
+    failWithValue(reader.path("max"), "expected every component >= the one of bounds.min", *reader.find("max"));
+  return bounds;
+}
+
+drape::WorldDef readWorld(const ObjectReader& top) {
+  drape::WorldDef world;
+  top.number("timestep", world.timestep, kPositive);
+  top.integer("substeps", world.solver.substeps, 1, kMaxSolverCount);
+  top.integer("iterations", world.solver.iterations, 1, kMaxSolverCount);
+  top.number("tolerance", world.solver.tolerance, kNonNegative);
+  top.boolean("sqrt_approximation", world.solver.sqrtApproximation);
+  top.vector("gravity", world.gravity);
+  top.vector("wind", world.wind);
+  top.number("damping", world.damping, kNonNegative);
+  if (const Json* ground = top.find("ground")) world.ground = readGround(*ground, top.path("ground"));
+  if (const Json* bounds = top.find("bounds")) world.bounds = readBounds(*bounds, top.path("bounds"));
+  top.integer("max_spheres", world.maxSpheres, 0, kMaxSpheresLimit);
+  top.integer("max_contacts", world.maxContacts, 0, kMaxContactsLimit);
+  top.number("rest_speed", world.restSpeed, kNonNegative);
+  top.number("cull_rest_seconds", world.cullRestSeconds, kNonNegative);
+  return world;
+}
+
+SceneCamera readCamera(const Json& value, const std::string& path) {
+  const ObjectReader reader(value, path, {"position", "target", "fov"});
+  SceneCamera camera;
+  camera.position = readVec3(reader.require("position"), reader.path("position"));
+  camera.target = readVec3(reader.require("target"), reader.path("target"));
+  reader.number("fov", camera.fov, kFieldOfView);
+  if (camera.target == camera.position)
+    failWithValue(reader.path("target"), "expected a point different from camera.position", *reader.find("target"));
+  return camera;
+}
+
+// ----- cloths -----
+
+void readSize(const Json& value, const std::string& path, drape::ClothDef& cloth) {
+  constexpr NumberRule kRule{"expected two numbers > 0 [u, v] in metres", kPositive.accepts};
+  if (!value.is_array() || value.size() != 2) failWithValue(path, kRule.expected, value);
+  cloth.sizeU = readFloat(value[0], path, kRule, value);
+  cloth.sizeV = readFloat(value[1], path, kRule, value);
+}
+
+void readResolution(const Json& value, const std::string& path, drape::ClothDef& cloth) {
+  const std::string expected = "expected two integers >= 2";
+  if (!value.is_array() || value.size() != 2) failWithValue(path, expected, value);
+  const std::int64_t u = readInteger(value[0], path, 2, drape::kMaxClothParticles, expected, value);
+  const std::int64_t v = readInteger(value[1], path, 2, drape::kMaxClothParticles, expected, value);
+  if (u * v > drape::kMaxClothParticles)
+    fail(path, "expected at most " + std::to_string(drape::kMaxClothParticles) + " particles (u * v), got " +
+                   std::to_string(u) + " * " + std::to_string(v) + " = " + std::to_string(u * v));
+  cloth.resolutionU = static_cast<int>(u);
+  cloth.resolutionV = static_cast<int>(v);
+}
+
+drape::GridIndex readPinnedParticle(const Json& value, const std::string& path, const drape::ClothDef& cloth) {
+  const std::string expected = "expected [i, j] with 0 <= i < " + std::to_string(cloth.resolutionU) + " and 0 <= j < " +
+                               std::to_string(cloth.resolutionV);
+  if (!value.is_array() || value.size() != 2) failWithValue(path, expected, value);
+  const auto i = readInteger(value[0], path, 0, cloth.resolutionU - 1, expected, value);
+  const auto j = readInteger(value[1], path, 0, cloth.resolutionV - 1, expected, value);
+  return {static_cast<int>(i), static_cast<int>(j)};
+}
+
+std::vector<drape::GridIndex> readPinned(const Json& value, const std::string& path, const drape::ClothDef& cloth) {
+  if (value.is_array()) {
+    std::vector<drape::GridIndex> pinned;
+    for (std::size_t k = 0; k < value.size(); ++k)
+      pinned.push_back(readPinnedParticle(value[k], elementPath(path, k), cloth));
+    return pinned;
+  }
+  static const std::pair<const char*, drape::PinPattern> kPatterns[] = {
+      {"none", drape::PinPattern::None},
+      {"corners", drape::PinPattern::Corners},
+      {"first-row", drape::PinPattern::FirstRow},
+      {"first-row-ends", drape::PinPattern::FirstRowEnds},
+  };
+  if (value.is_string()) {
+    for (const auto& [name, pattern] : kPatterns) {
+      if (value.get<std::string>() == name)
+        return drape::pinnedParticles(pattern, cloth.resolutionU, cloth.resolutionV);
+    }
+  }
+  failWithValue(path, R"(expected "none", "corners", "first-row", "first-row-ends" or a list of [i, j] pairs)", value);
+}
+
+void readConstraintParams(const ObjectReader& cloth, std::string_view key, drape::ConstraintParams& params) {
+  const Json* value = cloth.find(key);
+  if (value == nullptr) return;
+  const ObjectReader reader(*value, cloth.path(key), {"enabled", "stiffness", "compliance"});
+  reader.boolean("enabled", params.enabled);
+  reader.number("stiffness", params.stiffness, kStiffness);
+  reader.number("compliance", params.compliance, kNonNegative);
+}
+
+void checkAxesNotParallel(const ObjectReader& reader, const drape::ClothDef& cloth) {
+  // The same threshold as the library: the sine of the angle between the axes above 1e-3.
+  const drape::Vec3 normal = drape::cross(drape::normalize(cloth.axisU), drape::normalize(cloth.axisV));
+  if (drape::lengthSquared(normal) < 1e-6f) {
+    const Json* axisV = reader.find("axis_v");
+    const std::string got = axisV == nullptr ? "the default [0, -1, 0]" : describe(*axisV);
+    fail(reader.path("axis_v"), "expected a direction not parallel to axis_u, got " + got);
+  }
+}
+
+NamedCloth readCloth(const Json& value, const std::string& path, NameRegistry& names) {
+  const ObjectReader reader(value, path,
+                            {"name", "origin", "axis_u", "axis_v", "size", "resolution", "mass", "thickness", "pinned",
+                             "structural", "shear", "bend"});
+  NamedCloth named;
+  named.name = names.claim(reader);
+  drape::ClothDef& cloth = named.cloth;
+  cloth.origin = readVec3(reader.require("origin"), reader.path("origin"));
+  reader.nonZeroVector("axis_u", cloth.axisU);
+  reader.nonZeroVector("axis_v", cloth.axisV);
+  checkAxesNotParallel(reader, cloth);
+  if (const Json* size = reader.find("size")) readSize(*size, reader.path("size"), cloth);
+  if (const Json* resolution = reader.find("resolution")) readResolution(*resolution, reader.path("resolution"), cloth);
+  reader.number("mass", cloth.mass, kPositive);
+  reader.number("thickness", cloth.thickness, kNonNegative);
+  if (const Json* pinned = reader.find("pinned")) cloth.pinned = readPinned(*pinned, reader.path("pinned"), cloth);
+  readConstraintParams(reader, "structural", cloth.structural);
+  readConstraintParams(reader, "shear", cloth.shear);
+  readConstraintParams(reader, "bend", cloth.bend);
+  return named;
+}
+
+// ----- spheres and cannons -----
+
+NamedSphere readSphere(const Json& value, const std::string& path, NameRegistry& names) {
+  const ObjectReader reader(value, path, {"name", "position", "velocity", "radius", "mass"});
+  NamedSphere named;
+  named.name = names.claim(reader);
+  drape::SphereDef& sphere = named.sphere;
+  sphere.position = readVec3(reader.require("position"), reader.path("position"));
+  reader.vector("velocity", sphere.velocity);
+  reader.number("radius", sphere.radius, kPositive);
+  reader.number("mass", sphere.mass, kPositive);
+  return named;
+}
+
+std::vector<float> readFireTimes(const Json& value, const std::string& path) {
+  if (!value.is_array()) failWithValue(path, "expected an array of times in seconds", value);
+  std::vector<float> times;
+  for (std::size_t k = 0; k < value.size(); ++k) {
+    const std::string elementAt = elementPath(path, k);
+    const float time = readFloat(value[k], elementAt, {"expected a time >= 0 in seconds", kNonNegative.accepts});
+    if (!times.empty() && time < times.back())
+      failWithValue(elementAt, "expected times in ascending order (>= " + value[k - 1].dump() + ")", value[k]);
+    times.push_back(time);
+  }
+  return times;
+}
+
+NamedCannon readCannon(const Json& value, const std::string& path, NameRegistry& names) {
+  const ObjectReader reader(value, path, {"name", "position", "direction", "speed", "radius", "mass", "fire_at"});
+  NamedCannon named;
+  named.name = names.claim(reader);
+  drape::CannonDef& cannon = named.cannon;
+  cannon.position = readVec3(reader.require("position"), reader.path("position"));
+  reader.nonZeroVector("direction", cannon.direction);
+  reader.number("speed", cannon.launch.speed, kNonNegative);
+  reader.number("radius", cannon.launch.radius, kPositive);
+  reader.number("mass", cannon.launch.mass, kPositive);
+  if (const Json* times = reader.find("fire_at")) cannon.fireTimes = readFireTimes(*times, reader.path("fire_at"));
+  return named;
+}
+
+// ----- the document -----
+
+/// The library's own checks, as a safety net: the reader above should already have rejected
+/// everything they reject, with a more precise field path.
+void checkWithLibrary(const Scene& scene) {
+  const auto check = [](const char* problem, const std::string& path) {
+    if (*problem != '\0') fail(path, std::string("rejected by the library: ") + problem);
+  };
+  check(drape::checkWorldDef(scene.world), "");
+  for (std::size_t i = 0; i < scene.cloths.size(); ++i)
+    check(drape::checkClothDef(scene.cloths[i].cloth), elementPath("cloths", i));
+  for (std::size_t i = 0; i < scene.spheres.size(); ++i)
+    check(drape::checkSphereDef(scene.spheres[i].sphere), elementPath("spheres", i));
+  for (std::size_t i = 0; i < scene.cannons.size(); ++i)
+    check(drape::checkCannonDef(scene.cannons[i].cannon), elementPath("cannons", i));
+}
+
+Scene readScene(const Json& document) {
+  const ObjectReader top(document, "",
+                         {"description", "timestep", "substeps", "iterations", "tolerance", "sqrt_approximation",
+                          "gravity", "wind", "damping", "ground", "bounds", "max_spheres", "max_contacts", "rest_speed",
+                          "cull_rest_seconds", "camera", "cloths", "spheres", "cannons"});
+  Scene scene;
+  if (const Json* description = top.find("description")) scene.description = readString(*description, "description");
+  scene.world = readWorld(top);
+  if (const Json* camera = top.find("camera")) scene.camera = readCamera(*camera, "camera");
+  NameRegistry names;
+  forEachElement(top, "cloths", [&](const Json& value, const std::string& path) {
+    scene.cloths.push_back(readCloth(value, path, names));
+  });
+  forEachElement(top, "spheres", [&](const Json& value, const std::string& path) {
+    scene.spheres.push_back(readSphere(value, path, names));
+  });
+  forEachElement(top, "cannons", [&](const Json& value, const std::string& path) {
+    scene.cannons.push_back(readCannon(value, path, names));
+  });
+  if (scene.spheres.size() > static_cast<std::size_t>(scene.world.maxSpheres))
+    fail("spheres", "expected at most max_spheres = " + std::to_string(scene.world.maxSpheres) + " spheres, got " +
+                        std::to_string(scene.spheres.size()));
+  checkWithLibrary(scene);
+  return scene;
+}
+
+/// Rejects a field given twice in one object: nlohmann keeps the last one silently, which hides
+/// copy-and-paste mistakes. Tracks the field path of the value being parsed from parser events.
+class DuplicateFieldDetector {
+ public:
+  bool operator()(int /*depth*/, Json::parse_event_t event, Json& parsed) {
+    switch (event) {
+      case Json::parse_event_t::object_start:
+      case Json::parse_event_t::array_start:
+        countElement();
+        frames_.push_back({event == Json::parse_event_t::array_start, {}, {}, 0});
+        break;
+      case Json::parse_event_t::object_end:
+      case Json::parse_event_t::array_end:
+        frames_.pop_back();
+        break;
+      case Json::parse_event_t::key: {
+        Frame& frame = frames_.back();
+        frame.key = parsed.get<std::string>();
+        if (!frame.keys.insert(frame.key).second) fail(currentPath(), "field given twice");
+        break;
+      }
+      case Json::parse_event_t::value:
+        countElement();
+        break;
+    }
+    return true;
+  }
+
+ private:
+  struct Frame {
+    bool isArray = false;
+    std::string key;             // the field being parsed, in an object
+    std::set<std::string> keys;  // fields seen so far, in an object
+    std::size_t elements = 0;    // elements seen so far, in an array
+  };
+
+  void countElement() {
+    if (!frames_.empty() && frames_.back().isArray) ++frames_.back().elements;
+  }
+
+  std::string currentPath() const {
+    std::string path;
+    for (const Frame& frame : frames_)
+      path = frame.isArray ? elementPath(path, frame.elements - 1) : childPath(path, frame.key);
+    return path;
+  }
+
+  std::vector<Frame> frames_;
+};
+
+/// "line 3, column 4: syntax error ..." from nlohmann's "[json.exception.parse_error.101] parse error
+/// at line 3, column 4: syntax error ...".
+std::string describeJsonError(const Json::exception& error) {
+  std::string text = error.what();
+  const std::size_t prefixEnd = text.find("] ");
+  if (prefixEnd != std::string::npos) text.erase(0, prefixEnd + 2);
+  constexpr std::string_view kParseError = "parse error at ";
+  if (text.starts_with(kParseError)) text.erase(0, kParseError.size());
+  return "invalid JSON: " + text;
+}
+
+std::string formatError(const std::string& file, const std::string& fieldPath, const std::string& expected) {
+  return fieldPath.empty() ? file + ": " + expected : file + ": " + fieldPath + ": " + expected;
+}
+
+SceneResult failure(std::string message) { return SceneResult{std::nullopt, std::move(message)}; }
+
+}  // namespace
+
+SceneResult parseScene(std::string_view jsonText, const std::string& pathForMessages) {
+  try {
+    const Json document = Json::parse(jsonText.begin(), jsonText.end(), DuplicateFieldDetector{});
+    Scene scene = readScene(document);
+    scene.path = pathForMessages;
+    return SceneResult{std::move(scene), {}};
+  } catch (const FieldError& error) {
+    return failure(formatError(pathForMessages, error.fieldPath, error.expected));
+  } catch (const Json::exception& error) {
+    return failure(formatError(pathForMessages, "", describeJsonError(error)));
+  } catch (const std::exception& error) {
+    return failure(formatError(pathForMessages, "", error.what()));
+  }
+}
+
+SceneResult loadSceneFile(const std::string& path) {
+  try {
+    const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
+    if (!file) return failure(formatError(path, "", std::string("cannot read the file: ") + std::strerror(errno)));
+    std::string text;
+    char buffer[1 << 16];
+    std::size_t count = 0;
+    while ((count = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) text.append(buffer, count);
+    // fread sets errno on Linux (for example EISDIR when the path is a directory).
+    if (std::ferror(file.get()))
+      return failure(formatError(path, "", std::string("cannot read the file: ") + std::strerror(errno)));
+    return parseScene(text, path);
+  } catch (const std::exception& error) {
+    return failure(formatError(path, "", error.what()));
+  }
+}
+
+}  // namespace drape_scene

@@ -1,0 +1,13 @@
+#include "drape_scene/scene_world.h"
+
+namespace drape_scene {
+
+SceneWorld buildWorld(const Scene& scene) {
+  SceneWorld built{drape::World(scene.world), {}, {}, {}};
+  for (const NamedCloth& cloth : scene.cloths) built.cloths.push_back(built.world.addCloth(cloth.cloth));
+  for (const NamedSphere& sphere : scene.spheres) built.spheres.push_back(built.world.addSphere(sphere.sphere));
+  for (const NamedCannon& cannon : scene.cannons) built.cannons.push_back(built.world.addCannon(cannon.cannon));
+  return built;
+}
+
+}  // namespace drape_scene

@@ -1,0 +1,17 @@
+# Tests of the scene loader (scene/) and the drape program (apps/drape/). Included from
+# tests/CMakeLists.txt, which defines drape_add_test.
+find_package(nlohmann_json 3 REQUIRED)
+
+drape_add_test(drape_scene_tests SOURCES
+  scene_file_test.cpp
+  output_file_test.cpp
+  LIBS drape_scene nlohmann_json::nlohmann_json
+)
+
+# Runs the built program, so it needs its path and must be built after it.
+drape_add_test(drape_cli_tests SOURCES
+  cli_test.cpp
+  LIBS nlohmann_json::nlohmann_json
+)
+target_compile_definitions(drape_cli_tests PRIVATE DRAPE_CLI_PATH="$<TARGET_FILE:drape_cli>")
+add_dependencies(drape_cli_tests drape_cli)
