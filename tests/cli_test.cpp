@@ -199,17 +199,20 @@ TEST_F(Cli, DumpIsByteIdenticalAcrossRunsAndHasTheDocumentedStructure) {
   // Top row pinned: particle (i, 0) of "left" stays at origin + i * 2 m / 29 along x.
   EXPECT_NEAR(dump["cloths"][0]["positions"][29][0].get<double>(), -0.25, 1e-5);
   EXPECT_NEAR(dump["cloths"][0]["positions"][29][1].get<double>(), 3.0, 1e-5);
-  // Shots at 0.5, 1.0, 1.5 (and perhaps 2.0) s, named in firing order.
+  // Shots at 0.5 (left), 1.0 (right), 1.5 (left) and perhaps 2.0 (right) s, in firing order, each
+  // cannon counting its own shots.
+  const std::vector<std::string> names = {"left_cannon#0", "right_cannon#0", "left_cannon#1", "right_cannon#1"};
   ASSERT_GE(dump["spheres"].size(), 3u);
+  ASSERT_LE(dump["spheres"].size(), names.size());
   for (std::size_t k = 0; k < dump["spheres"].size(); ++k) {
     const json& sphere = dump["spheres"][k];
-    EXPECT_EQ(sphere["name"], "cannon#" + std::to_string(k));
+    EXPECT_EQ(sphere["name"], names[k]);
     EXPECT_EQ(sphere.size(), 6u);
     EXPECT_TRUE(sphere["active"].is_boolean());
     EXPECT_EQ(sphere["position"].size(), 3u);
     EXPECT_EQ(sphere["velocity"].size(), 3u);
     EXPECT_FLOAT_EQ(sphere["radius"].get<float>(), 0.15f);
-    EXPECT_FLOAT_EQ(sphere["mass"].get<float>(), 0.75f);
+    EXPECT_FLOAT_EQ(sphere["mass"].get<float>(), 0.25f);
   }
 }
 
