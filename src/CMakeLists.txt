@@ -7,6 +7,7 @@ add_library(drape
   sphere_pool.cpp
   integrate.cpp
   distance_solver.cpp
+  distance_simd.cpp
   sphere_grid.cpp
   contacts.cpp
   world.cpp
@@ -18,5 +19,10 @@ target_include_directories(drape PUBLIC
 target_compile_features(drape PUBLIC cxx_std_20)
 target_link_libraries(drape PRIVATE $<BUILD_INTERFACE:drape_warnings>)
 # The solver never reads errno, so sqrt may compile to one instruction with no error branch.
-target_compile_options(drape PRIVATE -fno-math-errno)
+# No contraction of a * b + c into fused multiply-adds: kernels built for different instruction sets
+# (scalar, AVX2, AVX-512) must round identically, so results are the same bytes on every machine.
+target_compile_options(drape PRIVATE -fno-math-errno -ffp-contract=off)
 set_target_properties(drape PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# GCC 12 reports its own AVX-512 intrinsics (_mm512_undefined_ps inside gathers and reductions) as
+# "maybe uninitialized"; a known false positive of the compiler's headers, not of our code.
+set_source_files_properties(distance_simd.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

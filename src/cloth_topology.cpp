@@ -31,19 +31,16 @@ void addBatch(ConstraintList& list, Batches& batches, Emit&& emit) {
   if (end > begin) batches.push_back({begin, end});
 }
 
-// Links (i, j)-(i + step, j) whose column i has colour(i) == colour, row by row; and the same
-// along v.
-void addAlongU(ConstraintList& list, Batches& batches, const ClothDef& def, int step, int colour,
-               int (*colourOf)(int)) {
+// Links (i, j)-(i + 1, j) of columns i of one parity, row by row: a stride-2 sequence.
+void addStructuralAlongU(ConstraintList& list, Batches& batches, const ClothDef& def, int colour) {
   addBatch(list, batches, [&] {
     for (int j = 0; j < def.resolutionV; ++j) {
-      for (int i = 0; i + step < def.resolutionU; ++i) {
-        if (colourOf(i) == colour) addConstraint(list, def, i, j, i + step, j);
-      }
+      for (int i = colour; i + 1 < def.resolutionU; i += 2) addConstraint(list, def, i, j, i + 1, j);
     }
   });
 }
 
+// Links (i, j)-(i, j + step) of rows j with colourOf(j) == colour: whole rows, stride 1.
 void addAlongV(ConstraintList& list, Batches& batches, const ClothDef& def, int step, int colour,
                int (*colourOf)(int)) {
   addBatch(list, batches, [&] {
@@ -58,7 +55,7 @@ int parity(int k) { return k & 1; }            // neighbours one apart differ
 int pairParity(int k) { return (k >> 1) & 1; }  // neighbours two apart differ
 
 void addStructural(ConstraintList& list, Batches& batches, const ClothDef& def) {
-  for (int colour = 0; colour < 2; ++colour) addAlongU(list, batches, def, 1, colour, parity);
+  for (int colour = 0; colour < 2; ++colour) addStructuralAlongU(list, batches, def, colour);
   for (int colour = 0; colour < 2; ++colour) addAlongV(list, batches, def, 1, colour, parity);
 }
 
@@ -83,7 +80,18 @@ void addShear(ConstraintList& list, Batches& batches, const ClothDef& def) {
 }
 
 void addBend(ConstraintList& list, Batches& batches, const ClothDef& def) {
-  for (int colour = 0; colour < 2; ++colour) addAlongU(list, batches, def, 2, colour, pairParity);
+  // Links (i, j)-(i + 2, j) chain through i, i + 2, i + 4: colour by (i / 2) % 2. Each colour is
+  // emitted as two stride-4 sequences (i = 4m + 2 colour and 4m + 2 colour + 1) so that vector
+  // kernels read them with strided loads.
+  for (int colour = 0; colour < 2; ++colour) {
+    addBatch(list, batches, [&] {
+      for (int offset = 2 * colour; offset < 2 * colour + 2; ++offset) {
+        for (int j = 0; j < def.resolutionV; ++j) {
+          for (int i = offset; i + 2 < def.resolutionU; i += 4) addConstraint(list, def, i, j, i + 2, j);
+        }
+      }
+    });
+  }
   for (int colour = 0; colour < 2; ++colour) addAlongV(list, batches, def, 2, colour, pairParity);
 }
 
@@ -121,6 +129,34 @@ std::vector<ClothPatch> buildPatches(const ClothDef& def) {
 
 }  // namespace
 
+void appendRuns(const ClothTopology& topology, ConstraintRange batch, std::vector<ConstraintRun>& runs) {
+  const std::uint32_t* first = topology.first.data();
+  const std::uint32_t* second = topology.second.data();
+  std::uint32_t c = batch.begin;
+  while (c < batch.end) {
+    ConstraintRun run{c, 1, first[c], second[c], 0};
+    if (c + 1 < batch.end) {
+      const std::uint32_t stride = first[c + 1] - first[c];
+      const bool regular = (stride == 1 || stride == 2 || stride == 4) && second[c + 1] - second[c] == stride;
+      if (regular) {
+        run.stride = stride;
+        while (c + run.count < batch.end && first[c + run.count] == run.first + stride * run.count &&
+               second[c + run.count] == run.second + stride * run.count) {
+          ++run.count;
+        }
+      }
+    }
+    // Consecutive irregular constraints share one run, for the gathering kernel.
+    if (run.stride == 0 && c != batch.begin && !runs.empty() && runs.back().stride == 0 &&
+        runs.back().begin + runs.back().count == c) {
+      ++runs.back().count;
+    } else {
+      runs.push_back(run);
+    }
+    c += run.count;
+  }
+}
+
 Vec3 gridPosition(const ClothDef& def, int i, int j) {
   // In double, so that rest lengths of large cloths are not rounded differently along the grid.
   const double u = def.sizeU * static_cast<double>(i) / (def.resolutionU - 1);
@@ -151,6 +187,7 @@ ClothTopology buildGridTopology(const ClothDef& def) {
   std::copy(list.first.begin(), list.first.end(), topology.first.data());
   std::copy(list.second.begin(), list.second.end(), topology.second.data());
   std::copy(list.rest.begin(), list.rest.end(), topology.rest.data());
+  for (const ConstraintRange& batch : topology.batches) appendRuns(topology, batch, topology.runs);
   topology.triangles = buildTriangles(def);
   topology.patches = buildPatches(def);
   return topology;

@@ -20,6 +20,17 @@ struct ConstraintRange {
   std::uint32_t size() const { return end - begin; }
 };
 
+// A stretch of one batch whose two ends both advance by a fixed stride: constraint begin + k links
+// particles first + stride * k and second + stride * k. Vector kernels load such a stretch with
+// contiguous loads instead of gathers. stride 0 marks constraints with no such pattern.
+struct ConstraintRun {
+  std::uint32_t begin = 0;   // first constraint of the run
+  std::uint32_t count = 0;   // constraints in the run
+  std::uint32_t first = 0;   // particle at the first end of constraint `begin`
+  std::uint32_t second = 0;  // particle at the second end of constraint `begin`
+  std::uint32_t stride = 0;  // 1, 2 or 4 particles; 0 = irregular
+};
+
 // A rectangle of grid cells [cellU0, cellU1) x [cellV0, cellV1): the unit of the broad phase.
 struct ClothPatch {
   int cellU0 = 0, cellV0 = 0, cellU1 = 0, cellV1 = 0;
@@ -37,6 +48,7 @@ struct ClothTopology {
   AlignedArray<float> rest;            // rest length, metres
   std::array<ConstraintRange, kConstraintKindCount> ranges;  // indexed by ConstraintKind
   std::vector<ConstraintRange> batches;  // consecutive sets of constraints sharing no particle
+  std::vector<ConstraintRun> runs;       // every batch cut into strided runs, in constraint order
   AlignedArray<std::uint32_t> triangles;  // three particle indices per triangle, two per cell
   std::vector<ClothPatch> patches;
 
@@ -47,6 +59,9 @@ struct ClothTopology {
 
 // Where particle (i, j) of def starts.
 Vec3 gridPosition(const ClothDef& def, int i, int j);
+
+// Cuts the constraints of one batch into maximal strided runs.
+void appendRuns(const ClothTopology& topology, ConstraintRange batch, std::vector<ConstraintRun>& runs);
 
 // Builds constraints (in grid order, which is cache friendly and fixed), triangles and patches.
 ClothTopology buildGridTopology(const ClothDef& def);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "distance_simd.h"
+
 namespace drape {
 namespace {
 
@@ -71,6 +73,25 @@ float projectRange(ParticleArrays& p, const ClothTopology& topology, ConstraintR
   return maxViolation;
 }
 
+// Rigid links, run by run: as much of each run as the SIMD level takes in vectors, then the rest one
+// by one.
+float projectRigidRange(ParticleArrays& p, const ClothTopology& topology, ConstraintRange range,
+                        const ConstraintParams& params) {
+  const RigidArrays arrays{p.x.data(),          p.y.data(),           p.z.data(),           p.inverseMass.data(),
+                           topology.first.data(), topology.second.data(), topology.rest.data(), params.stiffness};
+  float maxViolation = 0.0f;
+  for (const ConstraintRun& run : topology.runs) {
+    if (run.begin < range.begin || run.begin >= range.end) continue;
+    const std::uint32_t left = projectRigidRunSimd(arrays, run, maxViolation);
+    const std::uint32_t end = run.begin + run.count;
+    if (left < end) {
+      maxViolation =
+          std::max(maxViolation, projectRange<Kernel::Rigid>(p, topology, {left, end}, params, 0.0f, nullptr));
+    }
+  }
+  return maxViolation;
+}
+
 }  // namespace
 
 float solveDistanceConstraints(Cloth& cloth, float dt, bool sqrtApproximation) {
@@ -88,7 +109,7 @@ float solveDistanceConstraints(Cloth& cloth, float dt, bool sqrtApproximation) {
     } else if (sqrtApproximation) {
       violation = projectRange<Kernel::SqrtApproximation>(cloth.particles, topology, range, params, 0.0f, nullptr);
     } else {
-      violation = projectRange<Kernel::Rigid>(cloth.particles, topology, range, params, 0.0f, nullptr);
+      violation = projectRigidRange(cloth.particles, topology, range, params);
     }
     maxViolation = std::max(maxViolation, violation);
   }

@@ -149,6 +149,20 @@ TEST(World, SameSceneSteppedTheSameWayGivesIdenticalBytes) {
   EXPECT_EQ(std::memcmp(first.data(), second.data(), first.size() * sizeof(float)), 0);
 }
 
+TEST(World, EverySimdLevelGivesTheSameBytes) {
+  const SimdLevel detected = detectedSimdLevel();
+  setSimdLevel(SimdLevel::Scalar);
+  const std::vector<float> scalar = simulateBusyScene();
+  for (SimdLevel level : {SimdLevel::Avx2, SimdLevel::Avx512}) {
+    if (static_cast<int>(level) > static_cast<int>(detected)) continue;  // not on this processor
+    ASSERT_EQ(setSimdLevel(level), level);
+    const std::vector<float> vector = simulateBusyScene();
+    ASSERT_EQ(vector.size(), scalar.size());
+    EXPECT_EQ(std::memcmp(vector.data(), scalar.data(), scalar.size() * sizeof(float)), 0) << simdLevelName(level);
+  }
+  setSimdLevel(detected);
+}
+
 TEST(World, NonFiniteStateIsReportedNotHidden) {
   World world(test::makeWorldDef());
   world.addCloth(test::makeCurtain(5, 1.0f, 1.0f, PinPattern::None));

@@ -7,5 +7,6 @@
 #include "drape/ids.h"
 #include "drape/math.h"
 #include "drape/projectile.h"
+#include "drape/simd.h"
 #include "drape/world.h"
 #include "drape/world_def.h"

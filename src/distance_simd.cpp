@@ -1,0 +1,287 @@
+#include "distance_simd.h"
+
+#include <algorithm>
+#include <atomic>
+
+#include "drape/simd.h"
+
+#if defined(__x86_64__) || defined(_M_X64)
+#define DRAPE_X86_64 1
+#include <immintrin.h>
+#endif
+
+namespace drape {
+namespace {
+
+#ifdef DRAPE_X86_64
+
+// Every kernel follows the scalar rigid kernel operation by operation (sums and products in the same
+// order, no fused multiply-add), so a vector lane gives exactly the scalar result.
+
+// ---- AVX-512 -------------------------------------------------------------------------------------
+
+// Lane k of a strided access reads element stride * k; these tables pick or spread those elements.
+alignas(64) constexpr std::int32_t kEvenElements[16] = {0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30};
+alignas(64) constexpr std::int32_t kEveryFourth[16] = {0, 4, 8, 12, 16, 20, 24, 28, 0, 0, 0, 0, 0, 0, 0, 0};
+alignas(64) constexpr std::int32_t kLowHalves[16] = {0, 1, 2, 3, 4, 5, 6, 7, 16, 17, 18, 19, 20, 21, 22, 23};
+alignas(64) constexpr std::int32_t kSpreadByTwo[2][16] = {{0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6, 7, 7},
+                                                          {8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13, 14, 14, 15, 15}};
+alignas(64) constexpr std::int32_t kSpreadByFour[4][16] = {{0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3},
+                                                           {4, 4, 4, 4, 5, 5, 5, 5, 6, 6, 6, 6, 7, 7, 7, 7},
+                                                           {8, 8, 8, 8, 9, 9, 9, 9, 10, 10, 10, 10, 11, 11, 11, 11},
+                                                           {12, 12, 12, 12, 13, 13, 13, 13, 14, 14, 14, 14, 15, 15, 15, 15}};
+
+constexpr __mmask16 prefixMask(std::int64_t n) {
+  return n >= 16 ? __mmask16{0xFFFF} : n <= 0 ? __mmask16{0} : static_cast<__mmask16>((1u << n) - 1u);
+}
+
+__attribute__((target("avx512f"), always_inline)) inline __m512i indexTable(const std::int32_t* table) {
+  return _mm512_load_si512(table);
+}
+
+// Loads lanes k < n of p[stride * k] (stride 1, 2 or 4) with contiguous masked loads, which touch only
+// memory between the first and last element used; lanes k >= n are zero.
+__attribute__((target("avx512f"), always_inline)) inline __m512 loadLanes(const float* p, std::uint32_t stride, std::uint32_t n) {
+  const std::int64_t extent = std::int64_t{stride} * (n - 1) + 1;
+  const auto part = [&](int q) __attribute__((target("avx512f"))) {
+    return _mm512_maskz_loadu_ps(prefixMask(extent - 16 * q), p + 16 * q);
+  };
+  if (stride == 1) return part(0);
+  if (stride == 2) return _mm512_permutex2var_ps(part(0), indexTable(kEvenElements), part(1));
+  const __m512 low = _mm512_permutex2var_ps(part(0), indexTable(kEveryFourth), part(1));
+  const __m512 high = _mm512_permutex2var_ps(part(2), indexTable(kEveryFourth), part(3));
+  return _mm512_permutex2var_ps(low, indexTable(kLowHalves), high);
+}
+
+// Stores lanes k < n of v to p[stride * k], leaving the elements in between untouched.
+__attribute__((target("avx512f"), always_inline)) inline void storeLanes(float* p, std::uint32_t stride, std::uint32_t n, __m512 v) {
+  const std::int64_t extent = std::int64_t{stride} * (n - 1) + 1;
+  if (stride == 1) {
+    _mm512_mask_storeu_ps(p, prefixMask(n), v);
+  } else if (stride == 2) {
+    for (int q = 0; q < 2; ++q) {
+      const __m512 spread = _mm512_permutexvar_ps(indexTable(kSpreadByTwo[q]), v);
+      _mm512_mask_storeu_ps(p + 16 * q, static_cast<__mmask16>(0x5555 & prefixMask(extent - 16 * q)), spread);
+    }
+  } else {
+    for (int q = 0; q < 4; ++q) {
+      const __m512 spread = _mm512_permutexvar_ps(indexTable(kSpreadByFour[q]), v);
+      _mm512_mask_storeu_ps(p + 16 * q, static_cast<__mmask16>(0x1111 & prefixMask(extent - 16 * q)), spread);
+    }
+  }
+}
+
+// The particle data of one end of 16 constraints.
+struct EndLanes {
+  __m512 x, y, z, w;
+};
+
+// The rigid projection of up to 16 constraints whose ends are loaded in a and b: updates their
+// positions in place and raises `largest`. `lanes` masks the constraints present.
+__attribute__((target("avx512f"), always_inline)) inline void projectLanes(EndLanes& a, EndLanes& b, __m512 rest, __mmask16 lanes,
+                                                     __m512 stiffness, __m512& largest) {
+  const __m512 zero = _mm512_setzero_ps();
+  const __m512 dx = _mm512_sub_ps(b.x, a.x), dy = _mm512_sub_ps(b.y, a.y), dz = _mm512_sub_ps(b.z, a.z);
+  const __m512 wSum = _mm512_add_ps(a.w, b.w);
+  const __m512 lengthSq =
+      _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy)), _mm512_mul_ps(dz, dz));
+  const __m512 len = _mm512_sqrt_ps(lengthSq);
+  const __m512 denominator = _mm512_mul_ps(len, wSum);
+  const __mmask16 active = _mm512_mask_cmp_ps_mask(lanes, denominator, zero, _CMP_GT_OQ);
+  const __m512 reciprocal = _mm512_maskz_div_ps(active, _mm512_set1_ps(1.0f), denominator);
+  const __m512 violation = _mm512_sub_ps(len, rest);
+  const __m512 measure = _mm512_mul_ps(_mm512_mul_ps(_mm512_abs_ps(violation), wSum), reciprocal);
+  largest = _mm512_mask_max_ps(largest, active, largest, measure);
+  // Lanes that are not active have reciprocal 0, so k = 0 and they keep what they read.
+  const __m512 k = _mm512_maskz_mul_ps(active, _mm512_mul_ps(violation, stiffness), reciprocal);
+  const __m512 ka = _mm512_mul_ps(a.w, k), kb = _mm512_mul_ps(b.w, k);
+  a.x = _mm512_add_ps(a.x, _mm512_mul_ps(ka, dx));
+  a.y = _mm512_add_ps(a.y, _mm512_mul_ps(ka, dy));
+  a.z = _mm512_add_ps(a.z, _mm512_mul_ps(ka, dz));
+  b.x = _mm512_sub_ps(b.x, _mm512_mul_ps(kb, dx));
+  b.y = _mm512_sub_ps(b.y, _mm512_mul_ps(kb, dy));
+  b.z = _mm512_sub_ps(b.z, _mm512_mul_ps(kb, dz));
+}
+
+__attribute__((target("avx512f"), always_inline)) inline EndLanes loadEnd(const RigidArrays& r, std::uint32_t particle,
+                                                    std::uint32_t stride, std::uint32_t n) {
+  return {loadLanes(r.x + particle, stride, n), loadLanes(r.y + particle, stride, n),
+          loadLanes(r.z + particle, stride, n), loadLanes(r.inverseMass + particle, stride, n)};
+}
+
+__attribute__((target("avx512f"), always_inline)) inline void storeEnd(const RigidArrays& r, std::uint32_t particle, std::uint32_t stride,
+                                                 std::uint32_t n, const EndLanes& end) {
+  storeLanes(r.x + particle, stride, n, end.x);
+  storeLanes(r.y + particle, stride, n, end.y);
+  storeLanes(r.z + particle, stride, n, end.z);
+}
+
+// A strided run, 16 constraints at a time, the last chunk masked: no scalar tail is left.
+__attribute__((target("avx512f"))) std::uint32_t projectStridedAvx512(const RigidArrays& r, const ConstraintRun& run,
+                                                                     float& maxViolation) {
+  const __m512 stiffness = _mm512_set1_ps(r.stiffness);
+  __m512 largest = _mm512_setzero_ps();
+  for (std::uint32_t k = 0; k < run.count; k += 16) {
+    const std::uint32_t n = std::min<std::uint32_t>(16, run.count - k);
+    const std::uint32_t firstParticle = run.first + run.stride * k;
+    const std::uint32_t secondParticle = run.second + run.stride * k;
+    EndLanes a = loadEnd(r, firstParticle, run.stride, n);
+    EndLanes b = loadEnd(r, secondParticle, run.stride, n);
+    const __m512 rest = _mm512_maskz_loadu_ps(prefixMask(n), r.rest + run.begin + k);
+    projectLanes(a, b, rest, prefixMask(n), stiffness, largest);
+    // The first end is stored before the second end is: where the two interleave (a horizontal
+    // link's ends are neighbours) the masked stores touch disjoint elements.
+    storeEnd(r, firstParticle, run.stride, n, a);
+    storeEnd(r, secondParticle, run.stride, n, b);
+  }
+  maxViolation = std::max(maxViolation, _mm512_reduce_max_ps(largest));
+  return run.begin + run.count;
+}
+
+// Irregular constraints, 16 at a time with gathers and scatters; whole vectors only.
+__attribute__((target("avx512f"))) std::uint32_t projectGatheredAvx512(const RigidArrays& r, std::uint32_t begin,
+                                                                      std::uint32_t end, float& maxViolation) {
+  const __m512 stiffness = _mm512_set1_ps(r.stiffness);
+  __m512 largest = _mm512_setzero_ps();
+  std::uint32_t c = begin;
+  for (; c + 16 <= end; c += 16) {
+    const __m512i ia = _mm512_loadu_si512(r.first + c);
+    const __m512i ib = _mm512_loadu_si512(r.second + c);
+    EndLanes a{_mm512_i32gather_ps(ia, r.x, 4), _mm512_i32gather_ps(ia, r.y, 4), _mm512_i32gather_ps(ia, r.z, 4),
+               _mm512_i32gather_ps(ia, r.inverseMass, 4)};
+    EndLanes b{_mm512_i32gather_ps(ib, r.x, 4), _mm512_i32gather_ps(ib, r.y, 4), _mm512_i32gather_ps(ib, r.z, 4),
+               _mm512_i32gather_ps(ib, r.inverseMass, 4)};
+    projectLanes(a, b, _mm512_loadu_ps(r.rest + c), 0xFFFF, stiffness, largest);
+    _mm512_i32scatter_ps(r.x, ia, a.x, 4);
+    _mm512_i32scatter_ps(r.y, ia, a.y, 4);
+    _mm512_i32scatter_ps(r.z, ia, a.z, 4);
+    _mm512_i32scatter_ps(r.x, ib, b.x, 4);
+    _mm512_i32scatter_ps(r.y, ib, b.y, 4);
+    _mm512_i32scatter_ps(r.z, ib, b.z, 4);
+  }
+  maxViolation = std::max(maxViolation, _mm512_reduce_max_ps(largest));
+  return c;
+}
+
+__attribute__((target("avx512f"))) std::uint32_t projectRunAvx512(const RigidArrays& r, const ConstraintRun& run,
+                                                                 float& maxViolation) {
+  if (run.stride != 0) return projectStridedAvx512(r, run, maxViolation);
+  return projectGatheredAvx512(r, run.begin, run.begin + run.count, maxViolation);
+}
+
+// ---- AVX2 ----------------------------------------------------------------------------------------
+
+// Any run, 8 constraints at a time with gathers (AVX2 has no scatter: results are written lane by
+// lane); whole vectors only.
+__attribute__((target("avx2"))) std::uint32_t projectRunAvx2(const RigidArrays& b, const ConstraintRun& run,
+                                                            float& maxViolation) {
+  const __m256 zero = _mm256_setzero_ps();
+  const __m256 one = _mm256_set1_ps(1.0f);
+  const __m256 stiffness = _mm256_set1_ps(b.stiffness);
+  const __m256 signMask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
+  __m256 largest = zero;
+  alignas(32) float out[6][8];
+  alignas(32) std::uint32_t index[2][8];
+  std::uint32_t c = run.begin;
+  const std::uint32_t end = run.begin + run.count;
+  for (; c + 8 <= end; c += 8) {
+    const __m256i ia = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(b.first + c));
+    const __m256i ib = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(b.second + c));
+    const __m256 xa = _mm256_i32gather_ps(b.x, ia, 4), xb = _mm256_i32gather_ps(b.x, ib, 4);
+    const __m256 ya = _mm256_i32gather_ps(b.y, ia, 4), yb = _mm256_i32gather_ps(b.y, ib, 4);
+    const __m256 za = _mm256_i32gather_ps(b.z, ia, 4), zb = _mm256_i32gather_ps(b.z, ib, 4);
+    const __m256 wa = _mm256_i32gather_ps(b.inverseMass, ia, 4);
+    const __m256 wb = _mm256_i32gather_ps(b.inverseMass, ib, 4);
+    const __m256 dx = _mm256_sub_ps(xb, xa), dy = _mm256_sub_ps(yb, ya), dz = _mm256_sub_ps(zb, za);
+    const __m256 wSum = _mm256_add_ps(wa, wb);
+    const __m256 lengthSq =
+        _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy)), _mm256_mul_ps(dz, dz));
+    const __m256 len = _mm256_sqrt_ps(lengthSq);
+    const __m256 denominator = _mm256_mul_ps(len, wSum);
+    const __m256 active = _mm256_cmp_ps(denominator, zero, _CMP_GT_OQ);
+    const __m256 reciprocal = _mm256_and_ps(active, _mm256_div_ps(one, denominator));
+    const __m256 violation = _mm256_sub_ps(len, _mm256_loadu_ps(b.rest + c));
+    const __m256 measure = _mm256_mul_ps(_mm256_mul_ps(_mm256_and_ps(violation, signMask), wSum), reciprocal);
+    largest = _mm256_max_ps(largest, _mm256_and_ps(active, measure));
+    const __m256 k = _mm256_and_ps(active, _mm256_mul_ps(_mm256_mul_ps(violation, stiffness), reciprocal));
+    const __m256 ka = _mm256_mul_ps(wa, k), kb = _mm256_mul_ps(wb, k);
+    _mm256_store_ps(out[0], _mm256_add_ps(xa, _mm256_mul_ps(ka, dx)));
+    _mm256_store_ps(out[1], _mm256_add_ps(ya, _mm256_mul_ps(ka, dy)));
+    _mm256_store_ps(out[2], _mm256_add_ps(za, _mm256_mul_ps(ka, dz)));
+    _mm256_store_ps(out[3], _mm256_sub_ps(xb, _mm256_mul_ps(kb, dx)));
+    _mm256_store_ps(out[4], _mm256_sub_ps(yb, _mm256_mul_ps(kb, dy)));
+    _mm256_store_ps(out[5], _mm256_sub_ps(zb, _mm256_mul_ps(kb, dz)));
+    _mm256_store_si256(reinterpret_cast<__m256i*>(index[0]), ia);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(index[1]), ib);
+    for (int lane = 0; lane < 8; ++lane) {
+      const std::uint32_t pa = index[0][lane], pb = index[1][lane];
+      b.x[pa] = out[0][lane];
+      b.y[pa] = out[1][lane];
+      b.z[pa] = out[2][lane];
+      b.x[pb] = out[3][lane];
+      b.y[pb] = out[4][lane];
+      b.z[pb] = out[5][lane];
+    }
+  }
+  alignas(32) float lanes[8];
+  _mm256_store_ps(lanes, largest);
+  for (float v : lanes) maxViolation = std::max(maxViolation, v);
+  return c;
+}
+
+SimdLevel detect() {
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx512f")) return SimdLevel::Avx512;
+  if (__builtin_cpu_supports("avx2")) return SimdLevel::Avx2;
+  return SimdLevel::Scalar;
+}
+
+#else
+
+SimdLevel detect() { return SimdLevel::Scalar; }
+
+#endif
+
+const SimdLevel g_detected = detect();
+std::atomic<SimdLevel> g_level{g_detected};
+
+}  // namespace
+
+SimdLevel detectedSimdLevel() { return g_detected; }
+SimdLevel simdLevel() { return g_level.load(std::memory_order_relaxed); }
+
+SimdLevel setSimdLevel(SimdLevel level) {
+  const SimdLevel chosen = static_cast<int>(level) < static_cast<int>(g_detected) ? level : g_detected;
+  g_level.store(chosen, std::memory_order_relaxed);
+  return chosen;
+}
+
+const char* simdLevelName(SimdLevel level) {
+  switch (level) {
+    case SimdLevel::Scalar:
+      return "scalar";
+    case SimdLevel::Avx2:
+      return "avx2";
+    case SimdLevel::Avx512:
+      return "avx512";
+  }
+  return "scalar";
+}
+
+std::uint32_t projectRigidRunSimd(const RigidArrays& arrays, const ConstraintRun& run, float& maxViolation) {
+#ifdef DRAPE_X86_64
+  switch (simdLevel()) {
+    case SimdLevel::Avx512:
+      return projectRunAvx512(arrays, run, maxViolation);
+    case SimdLevel::Avx2:
+      return projectRunAvx2(arrays, run, maxViolation);
+    case SimdLevel::Scalar:
+      break;
+  }
+#endif
+  (void)arrays;
+  (void)maxViolation;
+  return run.begin;
+}
+
+}  // namespace drape
