@@ -10,6 +10,7 @@ add_library(drape
   distance_simd.cpp
   sphere_grid.cpp
   contacts.cpp
+  sphere_cloth.cpp
   world.cpp
 )
 add_library(drape::drape ALIAS drape)

@@ -1,6 +1,10 @@
 #include "cloth_topology.h"
 
 #include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
 
 namespace drape {
 namespace {
@@ -115,6 +119,60 @@ AlignedArray<std::uint32_t> buildTriangles(const ClothDef& def) {
   return triangles;
 }
 
+// Each free particle's anchor is the pinned particle nearest to it along the cloth: found by a
+// multi-source Dijkstra over the grid's 8-neighbourhood from every pin. The tether's length is the
+// straight distance at rest (the cloth is flat at rest, so no path along it is shorter).
+void buildTethers(const ClothDef& def, ClothTopology& topology) {
+  const int nu = def.resolutionU, nv = def.resolutionV;
+  const std::size_t count = static_cast<std::size_t>(nu) * nv;
+  if (!def.tethers || def.pinned.empty()) return;
+  std::vector<float> distance(count, std::numeric_limits<float>::infinity());
+  std::vector<std::uint32_t> anchor(count, UINT32_MAX);
+  using Entry = std::pair<float, std::uint32_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> frontier;
+  for (const GridIndex& pin : def.pinned) {
+    const std::uint32_t k = topology.particleIndex(pin.i, pin.j);
+    distance[k] = 0.0f;
+    anchor[k] = k;
+    frontier.push({0.0f, k});
+  }
+  const double du = def.sizeU / static_cast<double>(nu - 1), dv = def.sizeV / static_cast<double>(nv - 1);
+  while (!frontier.empty()) {
+    const auto [d, k] = frontier.top();
+    frontier.pop();
+    if (d > distance[k]) continue;
+    const int i = static_cast<int>(k % nu), j = static_cast<int>(k / nu);
+    for (int dj = -1; dj <= 1; ++dj) {
+      for (int di = -1; di <= 1; ++di) {
+        const int ni = i + di, nj = j + dj;
+        if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= nu || nj >= nv) continue;
+        const std::uint32_t n = topology.particleIndex(ni, nj);
+        const auto step = static_cast<float>(std::hypot(di * du, dj * dv));
+        // Ties go to the smaller anchor index, so the result does not depend on the queue's order.
+        if (d + step < distance[n] || (d + step == distance[n] && anchor[k] < anchor[n])) {
+          distance[n] = d + step;
+          anchor[n] = anchor[k];
+          frontier.push({distance[n], n});
+        }
+      }
+    }
+  }
+  std::vector<std::uint32_t> particles;
+  for (std::uint32_t k = 0; k < count; ++k) {
+    if (anchor[k] != UINT32_MAX && anchor[k] != k) particles.push_back(k);
+  }
+  topology.tetherParticle = AlignedArray<std::uint32_t>(particles.size());
+  topology.tetherAnchor = AlignedArray<std::uint32_t>(particles.size());
+  topology.tetherLength = AlignedArray<float>(particles.size());
+  for (std::size_t t = 0; t < particles.size(); ++t) {
+    const std::uint32_t k = particles[t], a = anchor[k];
+    topology.tetherParticle[t] = k;
+    topology.tetherAnchor[t] = a;
+    topology.tetherLength[t] = length(gridPosition(def, static_cast<int>(k % nu), static_cast<int>(k / nu)) -
+                                      gridPosition(def, static_cast<int>(a % nu), static_cast<int>(a / nu)));
+  }
+}
+
 std::vector<ClothPatch> buildPatches(const ClothDef& def) {
   std::vector<ClothPatch> patches;
   const int cellsU = def.resolutionU - 1;
@@ -190,6 +248,7 @@ ClothTopology buildGridTopology(const ClothDef& def) {
   for (const ConstraintRange& batch : topology.batches) appendRuns(topology, batch, topology.runs);
   topology.triangles = buildTriangles(def);
   topology.patches = buildPatches(def);
+  buildTethers(def, topology);
   return topology;
 }
 

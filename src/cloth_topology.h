@@ -51,6 +51,11 @@ struct ClothTopology {
   std::vector<ConstraintRun> runs;       // every batch cut into strided runs, in constraint order
   AlignedArray<std::uint32_t> triangles;  // three particle indices per triangle, two per cell
   std::vector<ClothPatch> patches;
+  // Long-range attachments: particle tetherParticle[k] may be at most tetherLength[k] from the
+  // pinned particle tetherAnchor[k]. Sorted by particle, for memory order.
+  AlignedArray<std::uint32_t> tetherParticle;
+  AlignedArray<std::uint32_t> tetherAnchor;
+  AlignedArray<float> tetherLength;
 
   std::uint32_t constraintCount() const { return static_cast<std::uint32_t>(rest.size()); }
   std::uint32_t triangleCount() const { return static_cast<std::uint32_t>(triangles.size() / 3); }

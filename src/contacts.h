@@ -3,11 +3,8 @@
 // and sphere-cloth. Candidates are gathered once per substep from the swept boxes of the spheres
 // (so a fast sphere finds what lies along its path) and then projected every iteration.
 //
-// Sphere-cloth contacts are against the cloth's triangles, two-way: the correction is shared by the
-// sphere and the triangle's three particles in proportion to inverse mass and barycentric weight,
-// so momentum is conserved and the cloth slows the sphere. Each contact remembers on which side of
-// the triangle the sphere was at the start of the substep and pushes it back to that side: a sphere
-// that moved through the cloth within one substep is caught (continuous collision without substeps).
+// Sphere-cloth contacts are against the cloth's triangles, two-way, with a contact plane fixed at the
+// start of each substep (sphere_cloth.h).
 
 #include <cstdint>
 #include <span>
@@ -15,6 +12,7 @@
 #include "aligned_array.h"
 #include "cloth.h"
 #include "drape/world_def.h"
+#include "sphere_cloth.h"
 #include "sphere_grid.h"
 #include "sphere_pool.h"
 
@@ -22,13 +20,6 @@ namespace drape {
 
 struct SpherePairContact {
   std::uint32_t a = 0, b = 0;  // sphere slots
-};
-
-struct SphereClothContact {
-  std::uint32_t sphere = 0;
-  std::uint32_t cloth = 0;
-  std::uint32_t triangle = 0;
-  float side = 1.0f;  // +1 or -1: the side of the triangle's plane the sphere must stay on
 };
 
 // Contacts of one substep, in fixed-capacity arrays.
@@ -72,7 +63,7 @@ void solveGroundForSpheres(SpherePool& spheres, std::span<const std::uint32_t> l
 // Separates overlapping spheres, sharing the correction by inverse mass. Returns the deepest overlap
 // met, relative to the sum of radii.
 float solveSpherePairs(SpherePool& spheres, const ContactSet& contacts);
-// Keeps spheres out of cloth triangles, on the side they came from. Returns the deepest penetration
+// Keeps spheres in front of their contact planes with the cloth. Returns the deepest penetration
 // met, relative to radius plus thickness.
 float solveSphereCloth(std::span<Cloth> cloths, SpherePool& spheres, const ContactSet& contacts);
 

@@ -39,37 +39,50 @@ __attribute__((target("avx512f"), always_inline)) inline __m512i indexTable(cons
   return _mm512_load_si512(table);
 }
 
-// Loads lanes k < n of p[stride * k] (stride 1, 2 or 4) with contiguous masked loads, which touch only
-// memory between the first and last element used; lanes k >= n are zero.
-__attribute__((target("avx512f"), always_inline)) inline __m512 loadLanes(const float* p, std::uint32_t stride, std::uint32_t n) {
-  const std::int64_t extent = std::int64_t{stride} * (n - 1) + 1;
-  const auto part = [&](int q) __attribute__((target("avx512f"))) {
-    return _mm512_maskz_loadu_ps(prefixMask(extent - 16 * q), p + 16 * q);
-  };
-  if (stride == 1) return part(0);
-  if (stride == 2) return _mm512_permutex2var_ps(part(0), indexTable(kEvenElements), part(1));
-  const __m512 low = _mm512_permutex2var_ps(part(0), indexTable(kEveryFourth), part(1));
-  const __m512 high = _mm512_permutex2var_ps(part(2), indexTable(kEveryFourth), part(3));
-  return _mm512_permutex2var_ps(low, indexTable(kLowHalves), high);
-}
+// Up to 16 lanes of a strided access: lane k is element Stride * k. The masks of the contiguous
+// memory vectors involved are computed once per chunk and shared by every array of that end. Masked
+// loads and stores touch only the elements between the first and the last lane used, so nothing
+// outside a particle array is read and elements in between are left untouched.
+template <int Stride>
+struct StridedLanes {
+  __mmask16 memory[Stride];  // which floats of each 16-float memory vector hold a lane (or lie between)
+  __mmask16 lanes[Stride];   // the same, only the lanes themselves (for stores)
 
-// Stores lanes k < n of v to p[stride * k], leaving the elements in between untouched.
-__attribute__((target("avx512f"), always_inline)) inline void storeLanes(float* p, std::uint32_t stride, std::uint32_t n, __m512 v) {
-  const std::int64_t extent = std::int64_t{stride} * (n - 1) + 1;
-  if (stride == 1) {
-    _mm512_mask_storeu_ps(p, prefixMask(n), v);
-  } else if (stride == 2) {
-    for (int q = 0; q < 2; ++q) {
-      const __m512 spread = _mm512_permutexvar_ps(indexTable(kSpreadByTwo[q]), v);
-      _mm512_mask_storeu_ps(p + 16 * q, static_cast<__mmask16>(0x5555 & prefixMask(extent - 16 * q)), spread);
-    }
-  } else {
-    for (int q = 0; q < 4; ++q) {
-      const __m512 spread = _mm512_permutexvar_ps(indexTable(kSpreadByFour[q]), v);
-      _mm512_mask_storeu_ps(p + 16 * q, static_cast<__mmask16>(0x1111 & prefixMask(extent - 16 * q)), spread);
+  __attribute__((target("avx512f"), always_inline)) inline explicit StridedLanes(std::uint32_t n) {
+    const std::int64_t extent = std::int64_t{Stride} * (n - 1) + 1;
+    constexpr __mmask16 pattern = Stride == 1 ? 0xFFFF : Stride == 2 ? 0x5555 : 0x1111;
+    for (int q = 0; q < Stride; ++q) {
+      memory[q] = prefixMask(extent - 16 * q);
+      lanes[q] = static_cast<__mmask16>(pattern & memory[q]);
     }
   }
-}
+
+  __attribute__((target("avx512f"), always_inline)) inline __m512 load(const float* p) const {
+    if constexpr (Stride == 1) {
+      return _mm512_maskz_loadu_ps(memory[0], p);
+    } else if constexpr (Stride == 2) {
+      return _mm512_permutex2var_ps(_mm512_maskz_loadu_ps(memory[0], p), indexTable(kEvenElements),
+                                    _mm512_maskz_loadu_ps(memory[1], p + 16));
+    } else {
+      const __m512i everyFourth = indexTable(kEveryFourth);
+      const __m512 low = _mm512_permutex2var_ps(_mm512_maskz_loadu_ps(memory[0], p), everyFourth,
+                                                _mm512_maskz_loadu_ps(memory[1], p + 16));
+      const __m512 high = _mm512_permutex2var_ps(_mm512_maskz_loadu_ps(memory[2], p + 32), everyFourth,
+                                                 _mm512_maskz_loadu_ps(memory[3], p + 48));
+      return _mm512_permutex2var_ps(low, indexTable(kLowHalves), high);
+    }
+  }
+
+  __attribute__((target("avx512f"), always_inline)) inline void store(float* p, __m512 v) const {
+    if constexpr (Stride == 1) {
+      _mm512_mask_storeu_ps(p, lanes[0], v);
+    } else if constexpr (Stride == 2) {
+      for (int q = 0; q < 2; ++q) _mm512_mask_storeu_ps(p + 16 * q, lanes[q], _mm512_permutexvar_ps(indexTable(kSpreadByTwo[q]), v));
+    } else {
+      for (int q = 0; q < 4; ++q) _mm512_mask_storeu_ps(p + 16 * q, lanes[q], _mm512_permutexvar_ps(indexTable(kSpreadByFour[q]), v));
+    }
+  }
+};
 
 // The particle data of one end of 16 constraints.
 struct EndLanes {
@@ -103,39 +116,29 @@ __attribute__((target("avx512f"), always_inline)) inline void projectLanes(EndLa
   b.z = _mm512_sub_ps(b.z, _mm512_mul_ps(kb, dz));
 }
 
-__attribute__((target("avx512f"), always_inline)) inline EndLanes loadEnd(const RigidArrays& r, std::uint32_t particle,
-                                                    std::uint32_t stride, std::uint32_t n) {
-  return {loadLanes(r.x + particle, stride, n), loadLanes(r.y + particle, stride, n),
-          loadLanes(r.z + particle, stride, n), loadLanes(r.inverseMass + particle, stride, n)};
-}
-
-__attribute__((target("avx512f"), always_inline)) inline void storeEnd(const RigidArrays& r, std::uint32_t particle, std::uint32_t stride,
-                                                 std::uint32_t n, const EndLanes& end) {
-  storeLanes(r.x + particle, stride, n, end.x);
-  storeLanes(r.y + particle, stride, n, end.y);
-  storeLanes(r.z + particle, stride, n, end.z);
-}
-
 // A strided run, 16 constraints at a time, the last chunk masked: no scalar tail is left.
-__attribute__((target("avx512f"))) std::uint32_t projectStridedAvx512(const RigidArrays& r, const ConstraintRun& run,
-                                                                     float& maxViolation) {
+template <int Stride>
+__attribute__((target("avx512f"))) void projectStridedAvx512(const RigidArrays& r, const ConstraintRun& run,
+                                                            __m512& largest) {
   const __m512 stiffness = _mm512_set1_ps(r.stiffness);
-  __m512 largest = _mm512_setzero_ps();
   for (std::uint32_t k = 0; k < run.count; k += 16) {
     const std::uint32_t n = std::min<std::uint32_t>(16, run.count - k);
-    const std::uint32_t firstParticle = run.first + run.stride * k;
-    const std::uint32_t secondParticle = run.second + run.stride * k;
-    EndLanes a = loadEnd(r, firstParticle, run.stride, n);
-    EndLanes b = loadEnd(r, secondParticle, run.stride, n);
+    const StridedLanes<Stride> lanes(n);
+    const std::uint32_t pa = run.first + Stride * k;
+    const std::uint32_t pb = run.second + Stride * k;
+    EndLanes a{lanes.load(r.x + pa), lanes.load(r.y + pa), lanes.load(r.z + pa), lanes.load(r.inverseMass + pa)};
+    EndLanes b{lanes.load(r.x + pb), lanes.load(r.y + pb), lanes.load(r.z + pb), lanes.load(r.inverseMass + pb)};
     const __m512 rest = _mm512_maskz_loadu_ps(prefixMask(n), r.rest + run.begin + k);
     projectLanes(a, b, rest, prefixMask(n), stiffness, largest);
-    // The first end is stored before the second end is: where the two interleave (a horizontal
-    // link's ends are neighbours) the masked stores touch disjoint elements.
-    storeEnd(r, firstParticle, run.stride, n, a);
-    storeEnd(r, secondParticle, run.stride, n, b);
+    // The first end is stored before the second end: where the two interleave (a horizontal link's
+    // ends are neighbours) the masked stores touch disjoint elements.
+    lanes.store(r.x + pa, a.x);
+    lanes.store(r.y + pa, a.y);
+    lanes.store(r.z + pa, a.z);
+    lanes.store(r.x + pb, b.x);
+    lanes.store(r.y + pb, b.y);
+    lanes.store(r.z + pb, b.z);
   }
-  maxViolation = std::max(maxViolation, _mm512_reduce_max_ps(largest));
-  return run.begin + run.count;
 }
 
 // Irregular constraints, 16 at a time with gathers and scatters; whole vectors only.
@@ -165,8 +168,13 @@ __attribute__((target("avx512f"))) std::uint32_t projectGatheredAvx512(const Rig
 
 __attribute__((target("avx512f"))) std::uint32_t projectRunAvx512(const RigidArrays& r, const ConstraintRun& run,
                                                                  float& maxViolation) {
-  if (run.stride != 0) return projectStridedAvx512(r, run, maxViolation);
-  return projectGatheredAvx512(r, run.begin, run.begin + run.count, maxViolation);
+  if (run.stride == 0) return projectGatheredAvx512(r, run.begin, run.begin + run.count, maxViolation);
+  __m512 largest = _mm512_setzero_ps();
+  if (run.stride == 1) projectStridedAvx512<1>(r, run, largest);
+  if (run.stride == 2) projectStridedAvx512<2>(r, run, largest);
+  if (run.stride == 4) projectStridedAvx512<4>(r, run, largest);
+  maxViolation = std::max(maxViolation, _mm512_reduce_max_ps(largest));
+  return run.begin + run.count;
 }
 
 // ---- AVX2 ----------------------------------------------------------------------------------------

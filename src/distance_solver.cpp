@@ -116,6 +116,32 @@ float solveDistanceConstraints(Cloth& cloth, float dt, bool sqrtApproximation) {
   return maxViolation;
 }
 
+float solveTethers(Cloth& cloth) {
+  const ClothTopology& topology = *cloth.topology;
+  ParticleArrays& p = cloth.particles;
+  float* __restrict x = p.x.data();
+  float* __restrict y = p.y.data();
+  float* __restrict z = p.z.data();
+  const float* __restrict w = p.inverseMass.data();
+  float overshoot = 0.0f;
+  for (std::size_t t = 0; t < topology.tetherParticle.size(); ++t) {
+    const std::uint32_t k = topology.tetherParticle[t];
+    const std::uint32_t a = topology.tetherAnchor[t];
+    const float dx = x[k] - x[a], dy = y[k] - y[a], dz = z[k] - z[a];
+    const float distanceSq = dx * dx + dy * dy + dz * dz;
+    const float limit = topology.tetherLength[t];
+    // Unilateral: only a particle beyond reach is moved, and not one held by a drag (mass 0).
+    if (distanceSq <= limit * limit || w[k] == 0.0f) continue;
+    const float distance = std::sqrt(distanceSq);
+    const float pull = (distance - limit) / distance;
+    overshoot = std::max(overshoot, pull);
+    x[k] -= dx * pull;
+    y[k] -= dy * pull;
+    z[k] -= dz * pull;
+  }
+  return overshoot;
+}
+
 void resetMultipliers(Cloth& cloth) { std::fill(cloth.lambda.data(), cloth.lambda.data() + cloth.lambda.size(), 0.0f); }
 
 }  // namespace drape

@@ -15,6 +15,10 @@ namespace drape {
 // before projecting (the residual of the previous sweep). dt is the substep, for XPBD.
 float solveDistanceConstraints(Cloth& cloth, float dt, bool sqrtApproximation);
 
+// Pulls every tethered particle back within its tether's length of its anchor (which is pinned, so
+// only the particle moves). Returns the largest relative overshoot (d - L) / d met.
+float solveTethers(Cloth& cloth);
+
 // Zeroes the XPBD multipliers at the start of a substep.
 void resetMultipliers(Cloth& cloth);
 

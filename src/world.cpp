@@ -107,6 +107,7 @@ float World::State::relaxationSweep(float dt, float& maxViolation) {
   maxViolation = 0.0f;
   for (Cloth& cloth : cloths) {
     maxViolation = std::max(maxViolation, solveDistanceConstraints(cloth, dt, def.solver.sqrtApproximation));
+    solveTethers(cloth);
   }
   if (def.ground) {
     for (Cloth& cloth : cloths) {

@@ -86,6 +86,7 @@ float complianceStretch(int iterations, int substeps) {
   clothDef.structural.compliance = 0.001f;  // m/N: 9.81 N stretches by 9.81 mm
   clothDef.shear.enabled = false;
   clothDef.bend.enabled = false;
+  clothDef.tethers = false;  // tethers would forbid the stretch measured here
   const ClothId cloth = world.addCloth(clothDef);
   for (int step = 0; step < 600; ++step) world.step();
   return (2.0f - 1.0f) - world.cloth(cloth).y[2];
@@ -116,11 +117,34 @@ TEST(Relaxation, LowerStiffnessStretchesMore) {
     World world(def);
     ClothDef clothDef = test::makeCurtain(20, 1.0f, 2.0f, PinPattern::FirstRow);
     clothDef.structural.stiffness = stiffness;
+    clothDef.tethers = false;  // tethers would cap the stretch measured here
     const ClothId cloth = world.addCloth(clothDef);
     for (int step = 0; step < 300; ++step) world.step();
     return 2.0f - test::lowestParticle(world.cloth(cloth));
   };
   EXPECT_GT(sag(0.2f), sag(1.0f) + 1e-3f);
+}
+
+// Sag of the bottom edge below its rest height of a curtain solved with only 2 sweeps per step:
+// relaxation alone leaves it stretched; tethers hold every particle within its rest distance of the
+// pinned top row.
+float bottomStretch(bool tethers) {
+  WorldDef def = test::makeWorldDef(2);
+  World world(def);
+  ClothDef clothDef = test::makeCurtain(30, 2.0f, 2.0f, PinPattern::FirstRow);
+  clothDef.tethers = tethers;
+  const ClothId cloth = world.addCloth(clothDef);
+  float worst = 0.0f;
+  for (int step = 0; step < 120; ++step) {
+    world.step();
+    worst = std::max(worst, 0.0f - test::lowestParticle(world.cloth(cloth)));
+  }
+  return worst;
+}
+
+TEST(Relaxation, TethersKeepAPinnedClothFromStretchingWhateverTheIterationCount) {
+  EXPECT_GT(bottomStretch(false), 0.02f);  // 2 sweeps: the 2 m curtain sags more than 2 cm
+  EXPECT_LT(bottomStretch(true), 1e-4f);   // tethered: within rounding of its rest length
 }
 
 }  // namespace

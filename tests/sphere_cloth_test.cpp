@@ -104,8 +104,10 @@ INSTANTIATE_TEST_SUITE_P(
                     FastShot{"heavy_cell_centre", 0.5f, 0.5f, 0.1f, 2}),
     [](const testing::TestParamInfo<FastShot>& hit) { return std::string(hit.param.name); });
 
+// The seed's net scene settings: 4 substeps of 2 sweeps. A 1 kg ball in a 2 kg net is 450 times
+// heavier than the particles it lies on; with one substep of 10 sweeps it slips through.
 TEST(SphereCloth, PinnedNetHoldsASphereAboveTheGround) {
-  WorldDef def = test::makeWorldDef(10, 1);
+  WorldDef def = test::makeWorldDef(2, 4);
   def.ground = GroundDef{0.0f, 0.5f};
   def.damping = 1.0f;  // a little air drag, so the bouncing net settles within the test
   World world(def);

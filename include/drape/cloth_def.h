@@ -67,6 +67,11 @@ struct ClothDef {
   ConstraintParams structural;   ///< stretch constraints
   ConstraintParams shear;        ///< diagonal constraints
   ConstraintParams bend{true, 1.0f, 0.0f};  ///< skip-one constraints
+  /// Long-range attachments (Kim, Chentanez, Mueller, "Long Range Attachments", 2012): each free
+  /// particle may be no farther from its nearest pinned particle than it was at rest. They stop a
+  /// pinned cloth from stretching however few the iterations, and cost one check per particle.
+  /// Ignored when nothing is pinned.
+  bool tethers = true;
 };
 
 /// The particles a pattern pins on a resolutionU x resolutionV grid.

@@ -356,7 +356,7 @@ void checkAxesNotParallel(const ObjectReader& reader, const drape::ClothDef& clo
 NamedCloth readCloth(const Json& value, const std::string& path, NameRegistry& names) {
   const ObjectReader reader(value, path,
                             {"name", "origin", "axis_u", "axis_v", "size", "resolution", "mass", "thickness", "pinned",
-                             "structural", "shear", "bend"});
+                             "structural", "shear", "bend", "tethers"});
   NamedCloth named;
   named.name = names.claim(reader);
   drape::ClothDef& cloth = named.cloth;
@@ -372,6 +372,7 @@ NamedCloth readCloth(const Json& value, const std::string& path, NameRegistry& n
   readConstraintParams(reader, "structural", cloth.structural);
   readConstraintParams(reader, "shear", cloth.shear);
   readConstraintParams(reader, "bend", cloth.bend);
+  reader.boolean("tethers", cloth.tethers);
   return named;
 }
 

@@ -1,0 +1,107 @@
+#include "sphere_cloth.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace drape {
+namespace {
+
+Vec3 previousPosition(const ParticleArrays& p, std::uint32_t k) {
+  return {p.previousX[k], p.previousY[k], p.previousZ[k]};
+}
+
+struct ClosestPoint {
+  Vec3 point;
+  float weights[3];
+};
+
+ClosestPoint closestOnSegment(Vec3 p, Vec3 q, Vec3 x, int first, int second) {
+  const Vec3 pq = q - p;
+  const float lengthSq = lengthSquared(pq);
+  const float t = lengthSq > 0.0f ? std::clamp(dot(x - p, pq) / lengthSq, 0.0f, 1.0f) : 0.0f;
+  ClosestPoint result{p + pq * t, {0.0f, 0.0f, 0.0f}};
+  result.weights[first] = 1.0f - t;
+  result.weights[second] = t;
+  return result;
+}
+
+// The point of triangle (a, b, c) closest to x: the projection onto the face when it falls inside,
+// otherwise the closest point of the three edges.
+ClosestPoint closestOnTriangle(Vec3 a, Vec3 b, Vec3 c, Vec3 x) {
+  const Vec3 e1 = b - a, e2 = c - a, ax = x - a;
+  const float d00 = dot(e1, e1), d01 = dot(e1, e2), d11 = dot(e2, e2);
+  const float d20 = dot(ax, e1), d21 = dot(ax, e2);
+  const float denominator = d00 * d11 - d01 * d01;  // |e1 x e2|^2
+  if (denominator > 0.0f) {
+    const float wb = (d11 * d20 - d01 * d21) / denominator;
+    const float wc = (d00 * d21 - d01 * d20) / denominator;
+    const float wa = 1.0f - wb - wc;
+    if (wa >= 0.0f && wb >= 0.0f && wc >= 0.0f) return {a * wa + b * wb + c * wc, {wa, wb, wc}};
+  }
+  ClosestPoint best = closestOnSegment(a, b, x, 0, 1);
+  for (const ClosestPoint& other : {closestOnSegment(b, c, x, 1, 2), closestOnSegment(c, a, x, 2, 0)}) {
+    if (lengthSquared(x - other.point) < lengthSquared(x - best.point)) best = other;
+  }
+  return best;
+}
+
+}  // namespace
+
+SphereClothContact makeSphereClothContact(const Cloth& cloth, std::uint32_t clothIndex, std::uint32_t triangle,
+                                          const SpherePool& spheres, std::uint32_t sphere) {
+  const ParticleArrays& p = cloth.particles;
+  const std::uint32_t* corners = &cloth.topology->triangles[3 * static_cast<std::size_t>(triangle)];
+  const Vec3 a = previousPosition(p, corners[0]);
+  const Vec3 b = previousPosition(p, corners[1]);
+  const Vec3 c = previousPosition(p, corners[2]);
+  const Vec3 centre = spheres.previousPosition(sphere);
+  const ClosestPoint closest = closestOnTriangle(a, b, c, centre);
+
+  SphereClothContact contact{sphere, clothIndex, triangle, {}, {}};
+  std::copy(std::begin(closest.weights), std::end(closest.weights), contact.weights);
+  const Vec3 offset = centre - closest.point;
+  const float distance = length(offset);
+  if (distance > 1e-6f) {
+    contact.normal = offset / distance;
+  } else {
+    // The centre lies on the triangle: push it back against the way it is going.
+    const Vec3 face = normalize(cross(b - a, c - a));
+    const Vec3 motion = spheres.position(sphere) - centre;
+    contact.normal = dot(motion, face) > 0.0f ? -face : face;
+    if (lengthSquared(contact.normal) == 0.0f) contact.normal = {0.0f, 1.0f, 0.0f};  // a collapsed triangle
+  }
+  return contact;
+}
+
+float projectSphereClothContact(Cloth& cloth, SpherePool& spheres, const SphereClothContact& contact) {
+  ParticleArrays& p = cloth.particles;
+  const std::uint32_t* corners = &cloth.topology->triangles[3 * static_cast<std::size_t>(contact.triangle)];
+  const std::uint32_t s = contact.sphere;
+  const Vec3 n = contact.normal;
+  const float* w = contact.weights;
+  const Vec3 point = Vec3{p.x[corners[0]], p.y[corners[0]], p.z[corners[0]]} * w[0] +
+                     Vec3{p.x[corners[1]], p.y[corners[1]], p.z[corners[1]]} * w[1] +
+                     Vec3{p.x[corners[2]], p.y[corners[2]], p.z[corners[2]]} * w[2];
+  const float reach = spheres.radius[s] + cloth.thickness;
+  const float depth = reach - dot(spheres.position(s) - point, n);
+  if (depth <= 0.0f) return 0.0f;
+
+  const float ws = spheres.inverseMass[s];
+  float generalisedInverseMass = ws;
+  for (int k = 0; k < 3; ++k) generalisedInverseMass += w[k] * w[k] * p.inverseMass[corners[k]];
+  if (generalisedInverseMass <= 0.0f) return 0.0f;
+  const float lambda = depth / generalisedInverseMass;
+  spheres.x[s] += ws * lambda * n.x;
+  spheres.y[s] += ws * lambda * n.y;
+  spheres.z[s] += ws * lambda * n.z;
+  for (int k = 0; k < 3; ++k) {
+    const std::uint32_t v = corners[k];
+    const float move = w[k] * p.inverseMass[v] * lambda;
+    p.x[v] -= move * n.x;
+    p.y[v] -= move * n.y;
+    p.z[v] -= move * n.z;
+  }
+  return depth / reach;
+}
+
+}  // namespace drape

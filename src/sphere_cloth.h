@@ -1,0 +1,42 @@
+#pragma once
+// Sphere-cloth contacts, two-way, against the cloth's triangles.
+//
+// Each candidate (sphere, triangle) found by the broad phase becomes a contact plane fixed for the
+// substep, computed from where sphere and triangle were at its start: the closest point of the
+// triangle to the sphere's centre (as barycentric weights) and the unit normal from that point to
+// the centre. Every sweep then keeps the centre at least radius + thickness in front of the moving
+// point that those weights pick on the triangle, along that normal:
+//     C = dot(c - (w0 x0 + w1 x1 + w2 x2), n) - reach >= 0,
+// and removes a violation by moving sphere and corners along n in proportion to their inverse
+// masses and weights (momentum is conserved: the cloth slows the sphere and the sphere pushes it).
+//
+// Fixing the plane at the start of the substep (as Jolt does for soft-body vertices) is what makes it
+// robust: a sphere that moves through the cloth within one substep is pushed back to the side it came
+// from (continuous collision without substeps), a cloth sweeping past a sphere is caught the same
+// way, and the normal cannot flip or tilt as corrections bend the triangles within a sweep, which
+// would fling the light particles away from a heavy sphere.
+
+#include <cstdint>
+#include <span>
+
+#include "cloth.h"
+#include "sphere_pool.h"
+
+namespace drape {
+
+struct SphereClothContact {
+  std::uint32_t sphere = 0;
+  std::uint32_t cloth = 0;
+  std::uint32_t triangle = 0;
+  float weights[3] = {1.0f, 0.0f, 0.0f};  // barycentric weights of the contact point
+  Vec3 normal;                            // unit, from the triangle towards the sphere
+};
+
+// The contact plane of a sphere and a triangle from their positions at the start of the substep.
+SphereClothContact makeSphereClothContact(const Cloth& cloth, std::uint32_t clothIndex, std::uint32_t triangle,
+                                          const SpherePool& spheres, std::uint32_t sphere);
+
+// Projects one contact. Returns the depth removed relative to radius + thickness (0 if none).
+float projectSphereClothContact(Cloth& cloth, SpherePool& spheres, const SphereClothContact& contact);
+
+}  // namespace drape
