@@ -30,25 +30,64 @@ Cloth makeCloth(const ClothDef& def) {
   std::copy(p.inverseMass.data(), p.inverseMass.data() + count, p.baseInverseMass.data());
   cloth.params = {def.structural, def.shear, def.bend};
   cloth.lambda = AlignedArray<float>(cloth.topology->constraintCount());
+  cloth.shareFirst = AlignedArray<float>(cloth.topology->constraintCount());
+  cloth.shareSecond = AlignedArray<float>(cloth.topology->constraintCount());
+  updateConstraintShares(cloth);
   cloth.thickness = def.thickness;
   cloth.windPerPressure = def.sizeU * def.sizeV / def.mass;
   cloth.patchBounds.resize(cloth.topology->patches.size());
+  const std::size_t tethers = cloth.topology->tetherAnchor.size();
+  cloth.anchorX = AlignedArray<float>(tethers);
+  cloth.anchorY = AlignedArray<float>(tethers);
+  cloth.anchorZ = AlignedArray<float>(tethers);
+  updateTetherAnchors(cloth);
   updateClothBounds(cloth);
   return cloth;
 }
 
+void updateConstraintShares(Cloth& cloth) {
+  const ClothTopology& topology = *cloth.topology;
+  const float* w = cloth.particles.inverseMass.data();
+  for (std::uint32_t c = 0; c < topology.constraintCount(); ++c) {
+    const float wa = w[topology.first[c]], wb = w[topology.second[c]];
+    const float sum = wa + wb;
+    cloth.shareFirst[c] = sum > 0.0f ? wa / sum : 0.0f;
+    cloth.shareSecond[c] = sum > 0.0f ? wb / sum : 0.0f;
+  }
+}
+
+void updateTetherAnchors(Cloth& cloth) {
+  const ParticleArrays& p = cloth.particles;
+  const AlignedArray<std::uint32_t>& anchor = cloth.topology->tetherAnchor;
+  for (std::size_t k = 0; k < anchor.size(); ++k) {
+    cloth.anchorX[k] = p.x[anchor[k]];
+    cloth.anchorY[k] = p.y[anchor[k]];
+    cloth.anchorZ[k] = p.z[anchor[k]];
+  }
+}
+
 namespace {
+
+// Smallest and largest of a[begin, end) and b[begin, end), folded into low and high. Plain loops of
+// min and max, which the compiler vectorises (this file is built with -ffinite-math-only
+// -fno-signed-zeros, under which min and max reductions may be reordered; positions are finite
+// here, and a non-finite state is caught by the step's own check).
+void growRange(const float* __restrict a, const float* __restrict b, std::size_t begin, std::size_t end, float& low,
+               float& high) {
+  float lo = low, hi = high;
+  for (std::size_t k = begin; k < end; ++k) {
+    lo = std::min(lo, std::min(a[k], b[k]));
+    hi = std::max(hi, std::max(a[k], b[k]));
+  }
+  low = lo;
+  high = hi;
+}
 
 // Grows box by the current and previous positions of particles [begin, end).
 void growBounds(const ParticleArrays& p, std::size_t begin, std::size_t end, Aabb& box) {
-  for (std::size_t k = begin; k < end; ++k) {
-    box.min.x = std::min({box.min.x, p.x[k], p.previousX[k]});
-    box.min.y = std::min({box.min.y, p.y[k], p.previousY[k]});
-    box.min.z = std::min({box.min.z, p.z[k], p.previousZ[k]});
-    box.max.x = std::max({box.max.x, p.x[k], p.previousX[k]});
-    box.max.y = std::max({box.max.y, p.y[k], p.previousY[k]});
-    box.max.z = std::max({box.max.z, p.z[k], p.previousZ[k]});
-  }
+  growRange(p.x.data(), p.previousX.data(), begin, end, box.min.x, box.max.x);
+  growRange(p.y.data(), p.previousY.data(), begin, end, box.min.y, box.max.y);
+  growRange(p.z.data(), p.previousZ.data(), begin, end, box.min.z, box.max.z);
 }
 
 constexpr float kHuge = std::numeric_limits<float>::max();

@@ -16,17 +16,32 @@ struct Cloth {
   std::shared_ptr<const ClothTopology> topology;
   ParticleArrays particles;
   AlignedArray<float> lambda;  // XPBD Lagrange multipliers, one per constraint, zeroed every substep
+  // Per constraint, each end's share of a rigid correction: w_end / (w_first + w_second), 0 when both
+  // ends are pinned. Inverse masses change only when a particle is pinned or released, so these are
+  // kept here rather than recomputed from two gathered masses in every projection.
+  AlignedArray<float> shareFirst, shareSecond;
   std::array<ConstraintParams, kConstraintKindCount> params;
   float thickness = 0.0f;          // metres
   float windPerPressure = 0.0f;    // acceleration per unit of wind pressure: area / mass (m^2/kg)
   Aabb bounds;                     // of current and previous positions, refreshed per substep
   std::vector<Aabb> patchBounds;   // same, per patch of the topology
+  // Where each particle's tether anchor is (topology.tetherAnchor). Anchors are pinned, so their
+  // positions change only through World::setParticle; keeping a copy beside the particles lets the
+  // tether sweep read them with contiguous loads instead of gathers.
+  AlignedArray<float> anchorX, anchorY, anchorZ;
 
   bool isCompliant() const;  // some family has compliance > 0, so XPBD multipliers are needed
 };
 
 // Builds a cloth from a definition that passed checkClothDef.
 Cloth makeCloth(const ClothDef& def);
+
+// Recomputes shareFirst and shareSecond from the inverse masses (after a particle was pinned or
+// released).
+void updateConstraintShares(Cloth& cloth);
+
+// Copies the anchor positions of the tethers from the particles (after a pinned particle moved).
+void updateTetherAnchors(Cloth& cloth);
 
 // Refreshes bounds and patchBounds from the current and previous positions.
 void updateClothBounds(Cloth& cloth);

@@ -22,9 +22,8 @@ void addConstraint(ConstraintList& list, const ClothDef& def, int i0, int j0, in
 
 // Each family is emitted as batches of constraints that share no particle (a colouring of the
 // grid): horizontal links of even columns, then of odd columns, and so on. Within a batch no
-// projection waits for the one before it, so the processor overlaps them (and SIMD or threads
-// can take a batch at once later); across batches the sweep is still Gauss-Seidel. Rows run in order
-// within a batch, so memory is read front to back.
+// projection waits for the one before it, so vector kernels take many at once (and threads could);
+// across batches the sweep is still Gauss-Seidel.
 using Batches = std::vector<ConstraintRange>;
 
 template <typename Emit>
@@ -35,10 +34,33 @@ void addBatch(ConstraintList& list, Batches& batches, Emit&& emit) {
   if (end > begin) batches.push_back({begin, end});
 }
 
+// The order in which a batch visits its rows: every kRowSpacing-th row first, then the ones after
+// them, and so on. Within a batch any order gives the same result; this one keeps consecutive vector
+// chunks away from the rows the previous chunks have just written, whose masked stores (rows are
+// not whole vectors long) a load of a neighbouring address would otherwise wait for.
+constexpr int kRowSpacing = 8;
+
+std::vector<int> spacedRows(const std::vector<int>& rows) {
+  std::vector<int> order;
+  for (int offset = 0; offset < kRowSpacing; ++offset) {
+    for (std::size_t k = offset; k < rows.size(); k += kRowSpacing) order.push_back(rows[k]);
+  }
+  return order;
+}
+
+// Rows 0 .. count - 1 whose colourOf(j) is colour (every row when colourOf is null), spaced.
+std::vector<int> batchRows(int count, int colour = 0, int (*colourOf)(int) = nullptr) {
+  std::vector<int> rows;
+  for (int j = 0; j < count; ++j) {
+    if (colourOf == nullptr || colourOf(j) == colour) rows.push_back(j);
+  }
+  return spacedRows(rows);
+}
+
 // Links (i, j)-(i + 1, j) of columns i of one parity, row by row: a stride-2 sequence.
 void addStructuralAlongU(ConstraintList& list, Batches& batches, const ClothDef& def, int colour) {
   addBatch(list, batches, [&] {
-    for (int j = 0; j < def.resolutionV; ++j) {
+    for (int j : batchRows(def.resolutionV)) {
       for (int i = colour; i + 1 < def.resolutionU; i += 2) addConstraint(list, def, i, j, i + 1, j);
     }
   });
@@ -48,8 +70,7 @@ void addStructuralAlongU(ConstraintList& list, Batches& batches, const ClothDef&
 void addAlongV(ConstraintList& list, Batches& batches, const ClothDef& def, int step, int colour,
                int (*colourOf)(int)) {
   addBatch(list, batches, [&] {
-    for (int j = 0; j + step < def.resolutionV; ++j) {
-      if (colourOf(j) != colour) continue;
+    for (int j : batchRows(def.resolutionV - step, colour, colourOf)) {
       for (int i = 0; i < def.resolutionU; ++i) addConstraint(list, def, i, j, i, j + step);
     }
   });
@@ -69,7 +90,7 @@ void addShear(ConstraintList& list, Batches& batches, const ClothDef& def) {
   for (int direction = 0; direction < 2; ++direction) {
     for (int colour = 0; colour < 2; ++colour) {
       addBatch(list, batches, [&] {
-        for (int j = 0; j + 1 < def.resolutionV; ++j) {
+        for (int j : batchRows(def.resolutionV - 1)) {
           for (int i = colour; i + 1 < def.resolutionU; i += 2) {
             if (direction == 0) {
               addConstraint(list, def, i, j, i + 1, j + 1);
@@ -90,7 +111,7 @@ void addBend(ConstraintList& list, Batches& batches, const ClothDef& def) {
   for (int colour = 0; colour < 2; ++colour) {
     addBatch(list, batches, [&] {
       for (int offset = 2 * colour; offset < 2 * colour + 2; ++offset) {
-        for (int j = 0; j < def.resolutionV; ++j) {
+        for (int j : batchRows(def.resolutionV)) {
           for (int i = offset; i + 2 < def.resolutionU; i += 4) addConstraint(list, def, i, j, i + 2, j);
         }
       }
@@ -125,7 +146,7 @@ AlignedArray<std::uint32_t> buildTriangles(const ClothDef& def) {
 void buildTethers(const ClothDef& def, ClothTopology& topology) {
   const int nu = def.resolutionU, nv = def.resolutionV;
   const std::size_t count = static_cast<std::size_t>(nu) * nv;
-  if (!def.tethers || def.pinned.empty()) return;
+  if (!def.tethers || def.pinned.empty()) return;  // no arrays: the solver skips the cloth
   std::vector<float> distance(count, std::numeric_limits<float>::infinity());
   std::vector<std::uint32_t> anchor(count, UINT32_MAX);
   using Entry = std::pair<float, std::uint32_t>;
@@ -157,18 +178,13 @@ void buildTethers(const ClothDef& def, ClothTopology& topology) {
       }
     }
   }
-  std::vector<std::uint32_t> particles;
+  topology.tetherAnchor = AlignedArray<std::uint32_t>(count);
+  topology.tetherLength = AlignedArray<float>(count, std::numeric_limits<float>::infinity());
   for (std::uint32_t k = 0; k < count; ++k) {
-    if (anchor[k] != UINT32_MAX && anchor[k] != k) particles.push_back(k);
-  }
-  topology.tetherParticle = AlignedArray<std::uint32_t>(particles.size());
-  topology.tetherAnchor = AlignedArray<std::uint32_t>(particles.size());
-  topology.tetherLength = AlignedArray<float>(particles.size());
-  for (std::size_t t = 0; t < particles.size(); ++t) {
-    const std::uint32_t k = particles[t], a = anchor[k];
-    topology.tetherParticle[t] = k;
-    topology.tetherAnchor[t] = a;
-    topology.tetherLength[t] = length(gridPosition(def, static_cast<int>(k % nu), static_cast<int>(k / nu)) -
+    const std::uint32_t a = anchor[k] == UINT32_MAX ? k : anchor[k];
+    topology.tetherAnchor[k] = a;
+    if (a == k) continue;
+    topology.tetherLength[k] = length(gridPosition(def, static_cast<int>(k % nu), static_cast<int>(k / nu)) -
                                       gridPosition(def, static_cast<int>(a % nu), static_cast<int>(a / nu)));
   }
 }
@@ -187,6 +203,11 @@ std::vector<ClothPatch> buildPatches(const ClothDef& def) {
 
 }  // namespace
 
+// Strided runs shorter than this go to the gathering kernel instead (merged with their neighbours in
+// the batch): a vector mostly empty costs more than gathering full ones (measured with drape_bench:
+// 8 to 12 is best for the 30 x 30 seed cloths, whose skip-one links come in runs of 7).
+constexpr std::uint32_t kShortestStridedRun = 8;
+
 void appendRuns(const ClothTopology& topology, ConstraintRange batch, std::vector<ConstraintRun>& runs) {
   const std::uint32_t* first = topology.first.data();
   const std::uint32_t* second = topology.second.data();
@@ -204,10 +225,11 @@ void appendRuns(const ClothTopology& topology, ConstraintRange batch, std::vecto
         }
       }
     }
+    if (run.count < kShortestStridedRun) run.stride = 0;
     // Consecutive irregular constraints share one run, for the gathering kernel.
     if (run.stride == 0 && c != batch.begin && !runs.empty() && runs.back().stride == 0 &&
         runs.back().begin + runs.back().count == c) {
-      ++runs.back().count;
+      runs.back().count += run.count;
     } else {
       runs.push_back(run);
     }

@@ -51,9 +51,9 @@ struct ClothTopology {
   std::vector<ConstraintRun> runs;       // every batch cut into strided runs, in constraint order
   AlignedArray<std::uint32_t> triangles;  // three particle indices per triangle, two per cell
   std::vector<ClothPatch> patches;
-  // Long-range attachments: particle tetherParticle[k] may be at most tetherLength[k] from the
-  // pinned particle tetherAnchor[k]. Sorted by particle, for memory order.
-  AlignedArray<std::uint32_t> tetherParticle;
+  // Long-range attachments, one per particle: particle k may be at most tetherLength[k] from the
+  // pinned particle tetherAnchor[k]. Untethered particles are their own anchor, with an infinite
+  // length. One entry per particle keeps the sweep over positions contiguous (vector loads).
   AlignedArray<std::uint32_t> tetherAnchor;
   AlignedArray<float> tetherLength;
 

@@ -84,30 +84,30 @@ struct StridedLanes {
   }
 };
 
-// The particle data of one end of 16 constraints.
+// The positions of one end of 16 constraints.
 struct EndLanes {
-  __m512 x, y, z, w;
+  __m512 x, y, z;
 };
 
 // The rigid projection of up to 16 constraints whose ends are loaded in a and b: updates their
 // positions in place and raises `largest`. `lanes` masks the constraints present.
-__attribute__((target("avx512f"), always_inline)) inline void projectLanes(EndLanes& a, EndLanes& b, __m512 rest, __mmask16 lanes,
-                                                     __m512 stiffness, __m512& largest) {
-  const __m512 zero = _mm512_setzero_ps();
+__attribute__((target("avx512f"), always_inline)) inline void projectLanes(EndLanes& a, EndLanes& b, __m512 rest,
+                                                                          __m512 shareA, __m512 shareB,
+                                                                          __mmask16 lanes, __m512 stiffness,
+                                                                          __m512& largest) {
   const __m512 dx = _mm512_sub_ps(b.x, a.x), dy = _mm512_sub_ps(b.y, a.y), dz = _mm512_sub_ps(b.z, a.z);
-  const __m512 wSum = _mm512_add_ps(a.w, b.w);
   const __m512 lengthSq =
       _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy)), _mm512_mul_ps(dz, dz));
   const __m512 len = _mm512_sqrt_ps(lengthSq);
-  const __m512 denominator = _mm512_mul_ps(len, wSum);
-  const __mmask16 active = _mm512_mask_cmp_ps_mask(lanes, denominator, zero, _CMP_GT_OQ);
-  const __m512 reciprocal = _mm512_maskz_div_ps(active, _mm512_set1_ps(1.0f), denominator);
+  const __mmask16 active = _mm512_mask_cmp_ps_mask(lanes, len, _mm512_setzero_ps(), _CMP_GT_OQ);
+  const __m512 reciprocal = _mm512_maskz_div_ps(active, _mm512_set1_ps(1.0f), len);
   const __m512 violation = _mm512_sub_ps(len, rest);
-  const __m512 measure = _mm512_mul_ps(_mm512_mul_ps(_mm512_abs_ps(violation), wSum), reciprocal);
+  const __m512 measure =
+      _mm512_mul_ps(_mm512_mul_ps(_mm512_abs_ps(violation), reciprocal), _mm512_add_ps(shareA, shareB));
   largest = _mm512_mask_max_ps(largest, active, largest, measure);
   // Lanes that are not active have reciprocal 0, so k = 0 and they keep what they read.
   const __m512 k = _mm512_maskz_mul_ps(active, _mm512_mul_ps(violation, stiffness), reciprocal);
-  const __m512 ka = _mm512_mul_ps(a.w, k), kb = _mm512_mul_ps(b.w, k);
+  const __m512 ka = _mm512_mul_ps(shareA, k), kb = _mm512_mul_ps(shareB, k);
   a.x = _mm512_add_ps(a.x, _mm512_mul_ps(ka, dx));
   a.y = _mm512_add_ps(a.y, _mm512_mul_ps(ka, dy));
   a.z = _mm512_add_ps(a.z, _mm512_mul_ps(ka, dz));
@@ -126,10 +126,12 @@ __attribute__((target("avx512f"))) void projectStridedAvx512(const RigidArrays& 
     const StridedLanes<Stride> lanes(n);
     const std::uint32_t pa = run.first + Stride * k;
     const std::uint32_t pb = run.second + Stride * k;
-    EndLanes a{lanes.load(r.x + pa), lanes.load(r.y + pa), lanes.load(r.z + pa), lanes.load(r.inverseMass + pa)};
-    EndLanes b{lanes.load(r.x + pb), lanes.load(r.y + pb), lanes.load(r.z + pb), lanes.load(r.inverseMass + pb)};
-    const __m512 rest = _mm512_maskz_loadu_ps(prefixMask(n), r.rest + run.begin + k);
-    projectLanes(a, b, rest, prefixMask(n), stiffness, largest);
+    EndLanes a{lanes.load(r.x + pa), lanes.load(r.y + pa), lanes.load(r.z + pa)};
+    EndLanes b{lanes.load(r.x + pb), lanes.load(r.y + pb), lanes.load(r.z + pb)};
+    const std::uint32_t c = run.begin + k;
+    const __mmask16 present = prefixMask(n);
+    projectLanes(a, b, _mm512_maskz_loadu_ps(present, r.rest + c), _mm512_maskz_loadu_ps(present, r.shareFirst + c),
+                 _mm512_maskz_loadu_ps(present, r.shareSecond + c), present, stiffness, largest);
     // The first end is stored before the second end: where the two interleave (a horizontal link's
     // ends are neighbours) the masked stores touch disjoint elements.
     lanes.store(r.x + pa, a.x);
@@ -150,11 +152,10 @@ __attribute__((target("avx512f"))) std::uint32_t projectGatheredAvx512(const Rig
   for (; c + 16 <= end; c += 16) {
     const __m512i ia = _mm512_loadu_si512(r.first + c);
     const __m512i ib = _mm512_loadu_si512(r.second + c);
-    EndLanes a{_mm512_i32gather_ps(ia, r.x, 4), _mm512_i32gather_ps(ia, r.y, 4), _mm512_i32gather_ps(ia, r.z, 4),
-               _mm512_i32gather_ps(ia, r.inverseMass, 4)};
-    EndLanes b{_mm512_i32gather_ps(ib, r.x, 4), _mm512_i32gather_ps(ib, r.y, 4), _mm512_i32gather_ps(ib, r.z, 4),
-               _mm512_i32gather_ps(ib, r.inverseMass, 4)};
-    projectLanes(a, b, _mm512_loadu_ps(r.rest + c), 0xFFFF, stiffness, largest);
+    EndLanes a{_mm512_i32gather_ps(ia, r.x, 4), _mm512_i32gather_ps(ia, r.y, 4), _mm512_i32gather_ps(ia, r.z, 4)};
+    EndLanes b{_mm512_i32gather_ps(ib, r.x, 4), _mm512_i32gather_ps(ib, r.y, 4), _mm512_i32gather_ps(ib, r.z, 4)};
+    projectLanes(a, b, _mm512_loadu_ps(r.rest + c), _mm512_loadu_ps(r.shareFirst + c), _mm512_loadu_ps(r.shareSecond + c),
+                 0xFFFF, stiffness, largest);
     _mm512_i32scatter_ps(r.x, ia, a.x, 4);
     _mm512_i32scatter_ps(r.y, ia, a.y, 4);
     _mm512_i32scatter_ps(r.z, ia, a.z, 4);
@@ -175,6 +176,34 @@ __attribute__((target("avx512f"))) std::uint32_t projectRunAvx512(const RigidArr
   if (run.stride == 4) projectStridedAvx512<4>(r, run, largest);
   maxViolation = std::max(maxViolation, _mm512_reduce_max_ps(largest));
   return run.begin + run.count;
+}
+
+// Tethers of 16 consecutive particles, all loads and stores contiguous.
+__attribute__((target("avx512f"))) std::uint32_t projectTethersAvx512(const TetherArrays& t, std::uint32_t count,
+                                                                     float& overshoot) {
+  const __m512 zero = _mm512_setzero_ps();
+  __m512 largest = zero;
+  std::uint32_t k = 0;
+  for (; k + 16 <= count; k += 16) {
+    const __m512 x = _mm512_loadu_ps(t.x + k), y = _mm512_loadu_ps(t.y + k), z = _mm512_loadu_ps(t.z + k);
+    const __m512 dx = _mm512_sub_ps(x, _mm512_loadu_ps(t.anchorX + k));
+    const __m512 dy = _mm512_sub_ps(y, _mm512_loadu_ps(t.anchorY + k));
+    const __m512 dz = _mm512_sub_ps(z, _mm512_loadu_ps(t.anchorZ + k));
+    const __m512 distanceSq =
+        _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy)), _mm512_mul_ps(dz, dz));
+    const __m512 limit = _mm512_loadu_ps(t.length + k);
+    const __mmask16 free = _mm512_cmp_ps_mask(_mm512_loadu_ps(t.inverseMass + k), zero, _CMP_NEQ_UQ);
+    const __mmask16 beyond = _mm512_mask_cmp_ps_mask(free, distanceSq, _mm512_mul_ps(limit, limit), _CMP_GT_OQ);
+    if (beyond == 0) continue;
+    const __m512 distance = _mm512_sqrt_ps(distanceSq);
+    const __m512 pull = _mm512_maskz_div_ps(beyond, _mm512_sub_ps(distance, limit), distance);
+    largest = _mm512_mask_max_ps(largest, beyond, largest, pull);
+    _mm512_mask_storeu_ps(t.x + k, beyond, _mm512_sub_ps(x, _mm512_mul_ps(dx, pull)));
+    _mm512_mask_storeu_ps(t.y + k, beyond, _mm512_sub_ps(y, _mm512_mul_ps(dy, pull)));
+    _mm512_mask_storeu_ps(t.z + k, beyond, _mm512_sub_ps(z, _mm512_mul_ps(dz, pull)));
+  }
+  overshoot = std::max(overshoot, _mm512_reduce_max_ps(largest));
+  return k;
 }
 
 // ---- AVX2 ----------------------------------------------------------------------------------------
@@ -198,21 +227,19 @@ __attribute__((target("avx2"))) std::uint32_t projectRunAvx2(const RigidArrays& 
     const __m256 xa = _mm256_i32gather_ps(b.x, ia, 4), xb = _mm256_i32gather_ps(b.x, ib, 4);
     const __m256 ya = _mm256_i32gather_ps(b.y, ia, 4), yb = _mm256_i32gather_ps(b.y, ib, 4);
     const __m256 za = _mm256_i32gather_ps(b.z, ia, 4), zb = _mm256_i32gather_ps(b.z, ib, 4);
-    const __m256 wa = _mm256_i32gather_ps(b.inverseMass, ia, 4);
-    const __m256 wb = _mm256_i32gather_ps(b.inverseMass, ib, 4);
+    const __m256 shareA = _mm256_loadu_ps(b.shareFirst + c), shareB = _mm256_loadu_ps(b.shareSecond + c);
     const __m256 dx = _mm256_sub_ps(xb, xa), dy = _mm256_sub_ps(yb, ya), dz = _mm256_sub_ps(zb, za);
-    const __m256 wSum = _mm256_add_ps(wa, wb);
     const __m256 lengthSq =
         _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy)), _mm256_mul_ps(dz, dz));
     const __m256 len = _mm256_sqrt_ps(lengthSq);
-    const __m256 denominator = _mm256_mul_ps(len, wSum);
-    const __m256 active = _mm256_cmp_ps(denominator, zero, _CMP_GT_OQ);
-    const __m256 reciprocal = _mm256_and_ps(active, _mm256_div_ps(one, denominator));
+    const __m256 active = _mm256_cmp_ps(len, zero, _CMP_GT_OQ);
+    const __m256 reciprocal = _mm256_and_ps(active, _mm256_div_ps(one, len));
     const __m256 violation = _mm256_sub_ps(len, _mm256_loadu_ps(b.rest + c));
-    const __m256 measure = _mm256_mul_ps(_mm256_mul_ps(_mm256_and_ps(violation, signMask), wSum), reciprocal);
+    const __m256 measure = _mm256_mul_ps(_mm256_mul_ps(_mm256_and_ps(violation, signMask), reciprocal),
+                                         _mm256_add_ps(shareA, shareB));
     largest = _mm256_max_ps(largest, _mm256_and_ps(active, measure));
     const __m256 k = _mm256_and_ps(active, _mm256_mul_ps(_mm256_mul_ps(violation, stiffness), reciprocal));
-    const __m256 ka = _mm256_mul_ps(wa, k), kb = _mm256_mul_ps(wb, k);
+    const __m256 ka = _mm256_mul_ps(shareA, k), kb = _mm256_mul_ps(shareB, k);
     _mm256_store_ps(out[0], _mm256_add_ps(xa, _mm256_mul_ps(ka, dx)));
     _mm256_store_ps(out[1], _mm256_add_ps(ya, _mm256_mul_ps(ka, dy)));
     _mm256_store_ps(out[2], _mm256_add_ps(za, _mm256_mul_ps(ka, dz)));
@@ -235,6 +262,36 @@ __attribute__((target("avx2"))) std::uint32_t projectRunAvx2(const RigidArrays& 
   _mm256_store_ps(lanes, largest);
   for (float v : lanes) maxViolation = std::max(maxViolation, v);
   return c;
+}
+
+__attribute__((target("avx2"))) std::uint32_t projectTethersAvx2(const TetherArrays& t, std::uint32_t count,
+                                                                  float& overshoot) {
+  const __m256 zero = _mm256_setzero_ps();
+  __m256 largest = zero;
+  std::uint32_t k = 0;
+  for (; k + 8 <= count; k += 8) {
+    const __m256 x = _mm256_loadu_ps(t.x + k), y = _mm256_loadu_ps(t.y + k), z = _mm256_loadu_ps(t.z + k);
+    const __m256 dx = _mm256_sub_ps(x, _mm256_loadu_ps(t.anchorX + k));
+    const __m256 dy = _mm256_sub_ps(y, _mm256_loadu_ps(t.anchorY + k));
+    const __m256 dz = _mm256_sub_ps(z, _mm256_loadu_ps(t.anchorZ + k));
+    const __m256 distanceSq =
+        _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy)), _mm256_mul_ps(dz, dz));
+    const __m256 limit = _mm256_loadu_ps(t.length + k);
+    const __m256 free = _mm256_cmp_ps(_mm256_loadu_ps(t.inverseMass + k), zero, _CMP_NEQ_UQ);
+    const __m256 beyond = _mm256_and_ps(free, _mm256_cmp_ps(distanceSq, _mm256_mul_ps(limit, limit), _CMP_GT_OQ));
+    if (_mm256_movemask_ps(beyond) == 0) continue;
+    const __m256 distance = _mm256_sqrt_ps(distanceSq);
+    const __m256 pull = _mm256_and_ps(beyond, _mm256_div_ps(_mm256_sub_ps(distance, limit), distance));
+    largest = _mm256_max_ps(largest, pull);
+    const __m256i store = _mm256_castps_si256(beyond);
+    _mm256_maskstore_ps(t.x + k, store, _mm256_sub_ps(x, _mm256_mul_ps(dx, pull)));
+    _mm256_maskstore_ps(t.y + k, store, _mm256_sub_ps(y, _mm256_mul_ps(dy, pull)));
+    _mm256_maskstore_ps(t.z + k, store, _mm256_sub_ps(z, _mm256_mul_ps(dz, pull)));
+  }
+  alignas(32) float lanes[8];
+  _mm256_store_ps(lanes, largest);
+  for (float v : lanes) overshoot = std::max(overshoot, v);
+  return k;
 }
 
 SimdLevel detect() {
@@ -274,6 +331,23 @@ const char* simdLevelName(SimdLevel level) {
       return "avx512";
   }
   return "scalar";
+}
+
+std::uint32_t projectTethersSimd(const TetherArrays& arrays, std::uint32_t count, float& overshoot) {
+#ifdef DRAPE_X86_64
+  switch (simdLevel()) {
+    case SimdLevel::Avx512:
+      return projectTethersAvx512(arrays, count, overshoot);
+    case SimdLevel::Avx2:
+      return projectTethersAvx2(arrays, count, overshoot);
+    case SimdLevel::Scalar:
+      break;
+  }
+#endif
+  (void)arrays;
+  (void)count;
+  (void)overshoot;
+  return 0;
 }
 
 std::uint32_t projectRigidRunSimd(const RigidArrays& arrays, const ConstraintRun& run, float& maxViolation) {

@@ -8,7 +8,34 @@
 namespace drape {
 namespace {
 
-enum class Kernel { Rigid, SqrtApproximation, Compliant };
+enum class Kernel { SqrtApproximation, Compliant };
+
+// The rigid kernel one constraint at a time, for what the vector kernels leave (RigidArrays has the
+// formula). Returns the largest |l - r| / l of a constraint that can move.
+float projectRigidScalar(const RigidArrays& r, std::uint32_t begin, std::uint32_t end) {
+  float maxViolation = 0.0f;
+  for (std::uint32_t c = begin; c < end; ++c) {
+    const std::uint32_t a = r.first[c];
+    const std::uint32_t b = r.second[c];
+    const float dx = r.x[b] - r.x[a];
+    const float dy = r.y[b] - r.y[a];
+    const float dz = r.z[b] - r.z[a];
+    const float len = std::sqrt(dx * dx + dy * dy + dz * dz);
+    if (!(len > 0.0f)) continue;  // coincident ends: no direction
+    const float reciprocal = 1.0f / len;
+    const float violation = len - r.rest[c];
+    const float sa = r.shareFirst[c], sb = r.shareSecond[c];
+    maxViolation = std::max(maxViolation, std::fabs(violation) * reciprocal * (sa + sb));
+    const float k = violation * r.stiffness * reciprocal;
+    r.x[a] += sa * k * dx;
+    r.y[a] += sa * k * dy;
+    r.z[a] += sa * k * dz;
+    r.x[b] -= sb * k * dx;
+    r.y[b] -= sb * k * dy;
+    r.z[b] -= sb * k * dz;
+  }
+  return maxViolation;
+}
 
 // Projects constraints [range.begin, range.end). Each projection moves the two ends by
 //   dp_first = +w_first * k * d,  dp_second = -w_second * k * d,  d = x_second - x_first,
@@ -51,17 +78,10 @@ float projectRange(ParticleArrays& p, const ClothTopology& topology, ConstraintR
       const float denominator = len * wSum;
       if (denominator <= 0.0f) continue;  // both ends pinned, or coincident ends: no direction
       const float violation = len - r;
-      if constexpr (kernel == Kernel::Rigid) {
-        // One division gives both 1/l (for the violation measure) and 1/(l * wSum) (for k).
-        const float reciprocal = 1.0f / denominator;
-        maxViolation = std::max(maxViolation, std::fabs(violation) * wSum * reciprocal);
-        k = violation * stiffness * reciprocal;
-      } else {
-        maxViolation = std::max(maxViolation, std::fabs(violation) / len);
-        const float deltaLambda = (-violation - alphaTilde * lambda[c]) / (wSum + alphaTilde) * stiffness;
-        lambda[c] += deltaLambda;
-        k = -deltaLambda / len;
-      }
+      maxViolation = std::max(maxViolation, std::fabs(violation) / len);
+      const float deltaLambda = (-violation - alphaTilde * lambda[c]) / (wSum + alphaTilde) * stiffness;
+      lambda[c] += deltaLambda;
+      k = -deltaLambda / len;
     }
     x[a] += wa * k * dx;
     y[a] += wa * k * dy;
@@ -75,19 +95,23 @@ float projectRange(ParticleArrays& p, const ClothTopology& topology, ConstraintR
 
 // Rigid links, run by run: as much of each run as the SIMD level takes in vectors, then the rest one
 // by one.
-float projectRigidRange(ParticleArrays& p, const ClothTopology& topology, ConstraintRange range,
-                        const ConstraintParams& params) {
-  const RigidArrays arrays{p.x.data(),          p.y.data(),           p.z.data(),           p.inverseMass.data(),
-                           topology.first.data(), topology.second.data(), topology.rest.data(), params.stiffness};
+float projectRigidRange(Cloth& cloth, ConstraintRange range, const ConstraintParams& params) {
+  const ClothTopology& topology = *cloth.topology;
+  ParticleArrays& p = cloth.particles;
+  const RigidArrays arrays{p.x.data(),
+                           p.y.data(),
+                           p.z.data(),
+                           cloth.shareFirst.data(),
+                           cloth.shareSecond.data(),
+                           topology.first.data(),
+                           topology.second.data(),
+                           topology.rest.data(),
+                           params.stiffness};
   float maxViolation = 0.0f;
   for (const ConstraintRun& run : topology.runs) {
     if (run.begin < range.begin || run.begin >= range.end) continue;
     const std::uint32_t left = projectRigidRunSimd(arrays, run, maxViolation);
-    const std::uint32_t end = run.begin + run.count;
-    if (left < end) {
-      maxViolation =
-          std::max(maxViolation, projectRange<Kernel::Rigid>(p, topology, {left, end}, params, 0.0f, nullptr));
-    }
+    maxViolation = std::max(maxViolation, projectRigidScalar(arrays, left, run.begin + run.count));
   }
   return maxViolation;
 }
@@ -109,37 +133,47 @@ float solveDistanceConstraints(Cloth& cloth, float dt, bool sqrtApproximation) {
     } else if (sqrtApproximation) {
       violation = projectRange<Kernel::SqrtApproximation>(cloth.particles, topology, range, params, 0.0f, nullptr);
     } else {
-      violation = projectRigidRange(cloth.particles, topology, range, params);
+      violation = projectRigidRange(cloth, range, params);
     }
     maxViolation = std::max(maxViolation, violation);
   }
   return maxViolation;
 }
 
-float solveTethers(Cloth& cloth) {
-  const ClothTopology& topology = *cloth.topology;
-  ParticleArrays& p = cloth.particles;
-  float* __restrict x = p.x.data();
-  float* __restrict y = p.y.data();
-  float* __restrict z = p.z.data();
-  const float* __restrict w = p.inverseMass.data();
+namespace {
+
+// Tethers [begin, end), one per particle. An anchor is pinned, so only the particle moves.
+float projectTethers(const TetherArrays& t, std::uint32_t begin, std::uint32_t end) {
   float overshoot = 0.0f;
-  for (std::size_t t = 0; t < topology.tetherParticle.size(); ++t) {
-    const std::uint32_t k = topology.tetherParticle[t];
-    const std::uint32_t a = topology.tetherAnchor[t];
-    const float dx = x[k] - x[a], dy = y[k] - y[a], dz = z[k] - z[a];
+  for (std::uint32_t k = begin; k < end; ++k) {
+    const float dx = t.x[k] - t.anchorX[k], dy = t.y[k] - t.anchorY[k], dz = t.z[k] - t.anchorZ[k];
     const float distanceSq = dx * dx + dy * dy + dz * dz;
-    const float limit = topology.tetherLength[t];
+    const float limit = t.length[k];
     // Unilateral: only a particle beyond reach is moved, and not one held by a drag (mass 0).
-    if (distanceSq <= limit * limit || w[k] == 0.0f) continue;
+    if (!(distanceSq > limit * limit) || t.inverseMass[k] == 0.0f) continue;
     const float distance = std::sqrt(distanceSq);
     const float pull = (distance - limit) / distance;
     overshoot = std::max(overshoot, pull);
-    x[k] -= dx * pull;
-    y[k] -= dy * pull;
-    z[k] -= dz * pull;
+    t.x[k] -= dx * pull;
+    t.y[k] -= dy * pull;
+    t.z[k] -= dz * pull;
   }
   return overshoot;
+}
+
+}  // namespace
+
+float solveTethers(Cloth& cloth) {
+  const ClothTopology& topology = *cloth.topology;
+  const auto count = static_cast<std::uint32_t>(topology.tetherAnchor.size());
+  if (count == 0) return 0.0f;
+  ParticleArrays& p = cloth.particles;
+  const TetherArrays arrays{p.x.data(),           p.y.data(),           p.z.data(),
+                            p.inverseMass.data(), cloth.anchorX.data(), cloth.anchorY.data(),
+                            cloth.anchorZ.data(), topology.tetherLength.data()};
+  float overshoot = 0.0f;
+  const std::uint32_t left = projectTethersSimd(arrays, count, overshoot);
+  return std::max(overshoot, projectTethers(arrays, left, count));
 }
 
 void resetMultipliers(Cloth& cloth) { std::fill(cloth.lambda.data(), cloth.lambda.data() + cloth.lambda.size(), 0.0f); }

@@ -3,13 +3,14 @@
 namespace drape {
 namespace {
 
-// One component of every particle; written as a plain loop over packed arrays so that it vectorises.
+// One component of every particle; written as a branch-free loop over packed arrays so that it
+// vectorises: a pinned particle (inverse mass 0) takes a zero step.
 void integrateComponent(float* __restrict x, float* __restrict previous, const float* __restrict inverseMass,
                         std::size_t count, float step, float keep) {
   for (std::size_t k = 0; k < count; ++k) {
     const float current = x[k];
-    const float moved = current + (current - previous[k]) * keep + step;
-    x[k] = inverseMass[k] > 0.0f ? moved : current;
+    const float movable = inverseMass[k] > 0.0f ? 1.0f : 0.0f;
+    x[k] = current + movable * ((current - previous[k]) * keep + step);
     previous[k] = current;
   }
 }

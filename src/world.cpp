@@ -299,7 +299,13 @@ void World::setParticle(ClothId cloth, int index, Vec3 position, bool pinned) {
   p.x[k] = p.previousX[k] = position.x;
   p.y[k] = p.previousY[k] = position.y;
   p.z[k] = p.previousZ[k] = position.z;
-  p.inverseMass[k] = pinned ? 0.0f : p.baseInverseMass[k];
+  const float inverseMass = pinned ? 0.0f : p.baseInverseMass[k];
+  if (inverseMass != p.inverseMass[k]) {
+    p.inverseMass[k] = inverseMass;
+    updateConstraintShares(state_->cloths[cloth.index]);
+  }
+  // A tether anchor (a pinned particle) that moved takes its tethers with it.
+  if (p.baseInverseMass[k] == 0.0f) updateTetherAnchors(state_->cloths[cloth.index]);
 }
 
 const WorldDef& World::def() const { return state_->def; }
