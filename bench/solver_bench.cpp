@@ -36,9 +36,9 @@ void hangingCloth(benchmark::State& state) {
   state.counters["particles"] = counts.particles;
   state.counters["constraints"] = constraints;
   state.counters["steps_per_s"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["ns_per_projection"] = benchmark::Counter(
-      1e-9 * constraints * def.solver.iterations,
-      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_projection"] =
+      benchmark::Counter(1e-9 * constraints * def.solver.iterations,
+                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(hangingCloth)->Arg(32)->Arg(64)->Arg(128)->Arg(256)->Unit(benchmark::kMicrosecond);
 

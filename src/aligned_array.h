@@ -21,7 +21,7 @@ class AlignedArray {
   AlignedArray() = default;
   explicit AlignedArray(std::size_t count, T value = T{}) : size_(count) {
     if (count > 0) {
-      data_ = static_cast<T*>(::operator new(count * sizeof(T), std::align_val_t{kArrayAlignment}));
+      data_ = static_cast<T*>(::operator new (count * sizeof(T), std::align_val_t{kArrayAlignment}));
       std::fill(data_, data_ + count, value);
     }
   }
@@ -36,7 +36,7 @@ class AlignedArray {
     return *this;
   }
   ~AlignedArray() {
-    if (data_ != nullptr) ::operator delete(data_, std::align_val_t{kArrayAlignment});
+    if (data_ != nullptr) ::operator delete (data_, std::align_val_t{kArrayAlignment});
   }
 
   T* data() { return data_; }

@@ -21,10 +21,10 @@ struct Cloth {
   // kept here rather than recomputed from two gathered masses in every projection.
   AlignedArray<float> shareFirst, shareSecond;
   std::array<ConstraintParams, kConstraintKindCount> params;
-  float thickness = 0.0f;          // metres
-  float windPerPressure = 0.0f;    // acceleration per unit of wind pressure: area / mass (m^2/kg)
-  Aabb bounds;                     // of current and previous positions, refreshed per substep
-  std::vector<Aabb> patchBounds;   // same, per patch of the topology
+  float thickness = 0.0f;         // metres
+  float windPerPressure = 0.0f;   // acceleration per unit of wind pressure: area / mass (m^2/kg)
+  Aabb bounds;                    // of current and previous positions, refreshed per substep
+  std::vector<Aabb> patchBounds;  // same, per patch of the topology
   // Where each particle's tether anchor is (topology.tetherAnchor). Anchors are pinned, so their
   // positions change only through World::setParticle; keeping a copy beside the particles lets the
   // tether sweep read them with contiguous loads instead of gathers.

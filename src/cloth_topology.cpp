@@ -76,7 +76,7 @@ void addAlongV(ConstraintList& list, Batches& batches, const ClothDef& def, int 
   });
 }
 
-int parity(int k) { return k & 1; }            // neighbours one apart differ
+int parity(int k) { return k & 1; }             // neighbours one apart differ
 int pairParity(int k) { return (k >> 1) & 1; }  // neighbours two apart differ
 
 void addStructural(ConstraintList& list, Batches& batches, const ClothDef& def) {
@@ -255,7 +255,7 @@ ClothTopology buildGridTopology(const ClothDef& def) {
   topology.resolutionV = def.resolutionV;
   const ConstraintParams* params[kConstraintKindCount] = {&def.structural, &def.shear, &def.bend};
   void (*builders[kConstraintKindCount])(ConstraintList&, Batches&, const ClothDef&) = {addStructural, addShear,
-                                                                                          addBend};
+                                                                                        addBend};
   for (int kind = 0; kind < kConstraintKindCount; ++kind) {
     topology.ranges[kind].begin = static_cast<std::uint32_t>(list.rest.size());
     if (params[kind]->enabled) builders[kind](list, topology.batches, def);

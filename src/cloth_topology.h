@@ -43,13 +43,13 @@ inline constexpr int kPatchCells = 8;
 struct ClothTopology {
   int resolutionU = 0;
   int resolutionV = 0;
-  AlignedArray<std::uint32_t> first;   // particle index of each constraint's first end
-  AlignedArray<std::uint32_t> second;  // particle index of each constraint's second end
-  AlignedArray<float> rest;            // rest length, metres
+  AlignedArray<std::uint32_t> first;                         // particle index of each constraint's first end
+  AlignedArray<std::uint32_t> second;                        // particle index of each constraint's second end
+  AlignedArray<float> rest;                                  // rest length, metres
   std::array<ConstraintRange, kConstraintKindCount> ranges;  // indexed by ConstraintKind
-  std::vector<ConstraintRange> batches;  // consecutive sets of constraints sharing no particle
-  std::vector<ConstraintRun> runs;       // every batch cut into strided runs, in constraint order
-  AlignedArray<std::uint32_t> triangles;  // three particle indices per triangle, two per cell
+  std::vector<ConstraintRange> batches;                      // consecutive sets of constraints sharing no particle
+  std::vector<ConstraintRun> runs;                           // every batch cut into strided runs, in constraint order
+  AlignedArray<std::uint32_t> triangles;                     // three particle indices per triangle, two per cell
   std::vector<ClothPatch> patches;
   // Long-range attachments, one per particle: particle k may be at most tetherLength[k] from the
   // pinned particle tetherAnchor[k]. Untethered particles are their own anchor, with an infinite

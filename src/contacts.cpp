@@ -7,8 +7,8 @@ namespace drape {
 namespace {
 
 bool overlaps(const Aabb& a, const Aabb& b) {
-  return a.min.x <= b.max.x && b.min.x <= a.max.x && a.min.y <= b.max.y && b.min.y <= a.max.y &&
-         a.min.z <= b.max.z && b.min.z <= a.max.z;
+  return a.min.x <= b.max.x && b.min.x <= a.max.x && a.min.y <= b.max.y && b.min.y <= a.max.y && a.min.z <= b.max.z &&
+         b.min.z <= a.max.z;
 }
 
 Vec3 extent(const Aabb& box) { return box.max - box.min; }
@@ -103,8 +103,7 @@ void applyGroundFriction(float& x, float& z, float previousX, float previousZ, f
 
 }  // namespace
 
-void gatherContacts(std::span<Cloth> cloths, const SpherePool& spheres, BroadPhase& broadPhase,
-                    ContactSet& contacts) {
+void gatherContacts(std::span<Cloth> cloths, const SpherePool& spheres, BroadPhase& broadPhase, ContactSet& contacts) {
   contacts.pairCount = 0;
   contacts.clothContactCount = 0;
   contacts.overflowed = false;
@@ -165,8 +164,7 @@ void solveGroundForSpheres(SpherePool& spheres, std::span<const std::uint32_t> l
     if (spheres.y[k] >= floor) continue;
     const float depth = floor - spheres.y[k];
     spheres.y[k] = floor;
-    applyGroundFriction(spheres.x[k], spheres.z[k], spheres.previousX[k], spheres.previousZ[k], depth,
-                        ground.friction);
+    applyGroundFriction(spheres.x[k], spheres.z[k], spheres.previousX[k], spheres.previousZ[k], depth, ground.friction);
   }
 }
 

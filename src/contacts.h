@@ -41,17 +41,16 @@ struct BroadPhase {
       : grid(sphereCapacity), sphereBoxes(sphereCapacity), liveSpheres(sphereCapacity) {}
 
   SphereGrid grid;
-  AlignedArray<Aabb> sphereBoxes;          // swept box of each live slot, with contact margin
-  AlignedArray<std::uint32_t> liveSpheres; // live slots in slot order
+  AlignedArray<Aabb> sphereBoxes;           // swept box of each live slot, with contact margin
+  AlignedArray<std::uint32_t> liveSpheres;  // live slots in slot order
   std::uint32_t liveCount = 0;
-  float maxSphereTravel = 0.0f;            // largest distance a sphere moved in this substep
+  float maxSphereTravel = 0.0f;  // largest distance a sphere moved in this substep
   std::span<const std::uint32_t> live() const { return {liveSpheres.data(), liveCount}; }
 };
 
 // Lists the live spheres and gathers sphere-sphere and sphere-cloth candidates for this substep.
 // Expects cloth bounds to be fresh (updateClothBounds after integration).
-void gatherContacts(std::span<Cloth> cloths, const SpherePool& spheres, BroadPhase& broadPhase,
-                    ContactSet& contacts);
+void gatherContacts(std::span<Cloth> cloths, const SpherePool& spheres, BroadPhase& broadPhase, ContactSet& contacts);
 
 // True when the ground may touch this cloth during this substep.
 bool isNearGround(const Cloth& cloth, const GroundDef& ground, float maxSphereTravel);

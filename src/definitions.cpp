@@ -1,7 +1,6 @@
-#include "drape/cloth_def.h"
-
 #include <cmath>
 
+#include "drape/cloth_def.h"
 #include "drape/projectile.h"
 #include "drape/world_def.h"
 
@@ -89,8 +88,8 @@ const char* checkWorldDef(const WorldDef& def) {
   if (!isFinite(def.gravity)) return "gravity must be finite";
   if (!isFinite(def.wind)) return "wind must be finite";
   if (!(std::isfinite(def.damping) && def.damping >= 0.0f)) return "damping must be >= 0";
-  if (def.ground && !(std::isfinite(def.ground->height) && std::isfinite(def.ground->friction) &&
-                      def.ground->friction >= 0.0f))
+  if (def.ground &&
+      !(std::isfinite(def.ground->height) && std::isfinite(def.ground->friction) && def.ground->friction >= 0.0f))
     return "ground height must be finite and friction >= 0";
   if (!isFinite(def.bounds.min) || !isFinite(def.bounds.max) || def.bounds.min.x > def.bounds.max.x ||
       def.bounds.min.y > def.bounds.max.y || def.bounds.min.z > def.bounds.max.z)

@@ -26,10 +26,11 @@ alignas(64) constexpr std::int32_t kEveryFourth[16] = {0, 4, 8, 12, 16, 20, 24, 
 alignas(64) constexpr std::int32_t kLowHalves[16] = {0, 1, 2, 3, 4, 5, 6, 7, 16, 17, 18, 19, 20, 21, 22, 23};
 alignas(64) constexpr std::int32_t kSpreadByTwo[2][16] = {{0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6, 7, 7},
                                                           {8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13, 14, 14, 15, 15}};
-alignas(64) constexpr std::int32_t kSpreadByFour[4][16] = {{0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3},
-                                                           {4, 4, 4, 4, 5, 5, 5, 5, 6, 6, 6, 6, 7, 7, 7, 7},
-                                                           {8, 8, 8, 8, 9, 9, 9, 9, 10, 10, 10, 10, 11, 11, 11, 11},
-                                                           {12, 12, 12, 12, 13, 13, 13, 13, 14, 14, 14, 14, 15, 15, 15, 15}};
+alignas(64) constexpr std::int32_t kSpreadByFour[4][16] = {
+    {0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3},
+    {4, 4, 4, 4, 5, 5, 5, 5, 6, 6, 6, 6, 7, 7, 7, 7},
+    {8, 8, 8, 8, 9, 9, 9, 9, 10, 10, 10, 10, 11, 11, 11, 11},
+    {12, 12, 12, 12, 13, 13, 13, 13, 14, 14, 14, 14, 15, 15, 15, 15}};
 
 constexpr __mmask16 prefixMask(std::int64_t n) {
   return n >= 16 ? __mmask16{0xFFFF} : n <= 0 ? __mmask16{0} : static_cast<__mmask16>((1u << n) - 1u);
@@ -77,9 +78,11 @@ struct StridedLanes {
     if constexpr (Stride == 1) {
       _mm512_mask_storeu_ps(p, lanes[0], v);
     } else if constexpr (Stride == 2) {
-      for (int q = 0; q < 2; ++q) _mm512_mask_storeu_ps(p + 16 * q, lanes[q], _mm512_permutexvar_ps(indexTable(kSpreadByTwo[q]), v));
+      for (int q = 0; q < 2; ++q)
+        _mm512_mask_storeu_ps(p + 16 * q, lanes[q], _mm512_permutexvar_ps(indexTable(kSpreadByTwo[q]), v));
     } else {
-      for (int q = 0; q < 4; ++q) _mm512_mask_storeu_ps(p + 16 * q, lanes[q], _mm512_permutexvar_ps(indexTable(kSpreadByFour[q]), v));
+      for (int q = 0; q < 4; ++q)
+        _mm512_mask_storeu_ps(p + 16 * q, lanes[q], _mm512_permutexvar_ps(indexTable(kSpreadByFour[q]), v));
     }
   }
 };
@@ -92,9 +95,9 @@ struct EndLanes {
 // The rigid projection of up to 16 constraints whose ends are loaded in a and b: updates their
 // positions in place and raises `largest`. `lanes` masks the constraints present.
 __attribute__((target("avx512f"), always_inline)) inline void projectLanes(EndLanes& a, EndLanes& b, __m512 rest,
-                                                                          __m512 shareA, __m512 shareB,
-                                                                          __mmask16 lanes, __m512 stiffness,
-                                                                          __m512& largest) {
+                                                                           __m512 shareA, __m512 shareB,
+                                                                           __mmask16 lanes, __m512 stiffness,
+                                                                           __m512& largest) {
   const __m512 dx = _mm512_sub_ps(b.x, a.x), dy = _mm512_sub_ps(b.y, a.y), dz = _mm512_sub_ps(b.z, a.z);
   const __m512 lengthSq =
       _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy)), _mm512_mul_ps(dz, dz));
@@ -119,7 +122,7 @@ __attribute__((target("avx512f"), always_inline)) inline void projectLanes(EndLa
 // A strided run, 16 constraints at a time, the last chunk masked: no scalar tail is left.
 template <int Stride>
 __attribute__((target("avx512f"))) void projectStridedAvx512(const RigidArrays& r, const ConstraintRun& run,
-                                                            __m512& largest) {
+                                                             __m512& largest) {
   const __m512 stiffness = _mm512_set1_ps(r.stiffness);
   for (std::uint32_t k = 0; k < run.count; k += 16) {
     const std::uint32_t n = std::min<std::uint32_t>(16, run.count - k);
@@ -145,7 +148,7 @@ __attribute__((target("avx512f"))) void projectStridedAvx512(const RigidArrays& 
 
 // Irregular constraints, 16 at a time with gathers and scatters; whole vectors only.
 __attribute__((target("avx512f"))) std::uint32_t projectGatheredAvx512(const RigidArrays& r, std::uint32_t begin,
-                                                                      std::uint32_t end, float& maxViolation) {
+                                                                       std::uint32_t end, float& maxViolation) {
   const __m512 stiffness = _mm512_set1_ps(r.stiffness);
   __m512 largest = _mm512_setzero_ps();
   std::uint32_t c = begin;
@@ -154,8 +157,8 @@ __attribute__((target("avx512f"))) std::uint32_t projectGatheredAvx512(const Rig
     const __m512i ib = _mm512_loadu_si512(r.second + c);
     EndLanes a{_mm512_i32gather_ps(ia, r.x, 4), _mm512_i32gather_ps(ia, r.y, 4), _mm512_i32gather_ps(ia, r.z, 4)};
     EndLanes b{_mm512_i32gather_ps(ib, r.x, 4), _mm512_i32gather_ps(ib, r.y, 4), _mm512_i32gather_ps(ib, r.z, 4)};
-    projectLanes(a, b, _mm512_loadu_ps(r.rest + c), _mm512_loadu_ps(r.shareFirst + c), _mm512_loadu_ps(r.shareSecond + c),
-                 0xFFFF, stiffness, largest);
+    projectLanes(a, b, _mm512_loadu_ps(r.rest + c), _mm512_loadu_ps(r.shareFirst + c),
+                 _mm512_loadu_ps(r.shareSecond + c), 0xFFFF, stiffness, largest);
     _mm512_i32scatter_ps(r.x, ia, a.x, 4);
     _mm512_i32scatter_ps(r.y, ia, a.y, 4);
     _mm512_i32scatter_ps(r.z, ia, a.z, 4);
@@ -168,7 +171,7 @@ __attribute__((target("avx512f"))) std::uint32_t projectGatheredAvx512(const Rig
 }
 
 __attribute__((target("avx512f"))) std::uint32_t projectRunAvx512(const RigidArrays& r, const ConstraintRun& run,
-                                                                 float& maxViolation) {
+                                                                  float& maxViolation) {
   if (run.stride == 0) return projectGatheredAvx512(r, run.begin, run.begin + run.count, maxViolation);
   __m512 largest = _mm512_setzero_ps();
   if (run.stride == 1) projectStridedAvx512<1>(r, run, largest);
@@ -180,7 +183,7 @@ __attribute__((target("avx512f"))) std::uint32_t projectRunAvx512(const RigidArr
 
 // Tethers of 16 consecutive particles, all loads and stores contiguous.
 __attribute__((target("avx512f"))) std::uint32_t projectTethersAvx512(const TetherArrays& t, std::uint32_t count,
-                                                                     float& overshoot) {
+                                                                      float& overshoot) {
   const __m512 zero = _mm512_setzero_ps();
   __m512 largest = zero;
   std::uint32_t k = 0;
@@ -211,7 +214,7 @@ __attribute__((target("avx512f"))) std::uint32_t projectTethersAvx512(const Teth
 // Any run, 8 constraints at a time with gathers (AVX2 has no scatter: results are written lane by
 // lane); whole vectors only.
 __attribute__((target("avx2"))) std::uint32_t projectRunAvx2(const RigidArrays& b, const ConstraintRun& run,
-                                                            float& maxViolation) {
+                                                             float& maxViolation) {
   const __m256 zero = _mm256_setzero_ps();
   const __m256 one = _mm256_set1_ps(1.0f);
   const __m256 stiffness = _mm256_set1_ps(b.stiffness);
@@ -235,8 +238,8 @@ __attribute__((target("avx2"))) std::uint32_t projectRunAvx2(const RigidArrays& 
     const __m256 active = _mm256_cmp_ps(len, zero, _CMP_GT_OQ);
     const __m256 reciprocal = _mm256_and_ps(active, _mm256_div_ps(one, len));
     const __m256 violation = _mm256_sub_ps(len, _mm256_loadu_ps(b.rest + c));
-    const __m256 measure = _mm256_mul_ps(_mm256_mul_ps(_mm256_and_ps(violation, signMask), reciprocal),
-                                         _mm256_add_ps(shareA, shareB));
+    const __m256 measure =
+        _mm256_mul_ps(_mm256_mul_ps(_mm256_and_ps(violation, signMask), reciprocal), _mm256_add_ps(shareA, shareB));
     largest = _mm256_max_ps(largest, _mm256_and_ps(active, measure));
     const __m256 k = _mm256_and_ps(active, _mm256_mul_ps(_mm256_mul_ps(violation, stiffness), reciprocal));
     const __m256 ka = _mm256_mul_ps(shareA, k), kb = _mm256_mul_ps(shareB, k);
@@ -265,7 +268,7 @@ __attribute__((target("avx2"))) std::uint32_t projectRunAvx2(const RigidArrays& 
 }
 
 __attribute__((target("avx2"))) std::uint32_t projectTethersAvx2(const TetherArrays& t, std::uint32_t count,
-                                                                  float& overshoot) {
+                                                                 float& overshoot) {
   const __m256 zero = _mm256_setzero_ps();
   __m256 largest = zero;
   std::uint32_t k = 0;

@@ -38,7 +38,7 @@ struct TetherArrays {
   const float* anchorX;  // per particle: where its anchor is
   const float* anchorY;
   const float* anchorZ;
-  const float* length;   // per particle: the tether's length (infinite: no tether)
+  const float* length;  // per particle: the tether's length (infinite: no tether)
 };
 
 // Projects the tethers of particles [0, count) in whole vectors; returns the first particle left for

@@ -128,8 +128,8 @@ float solveDistanceConstraints(Cloth& cloth, float dt, bool sqrtApproximation) {
     float violation = 0.0f;
     if (params.compliance > 0.0f) {
       const float alphaTilde = params.compliance / (dt * dt);
-      violation = projectRange<Kernel::Compliant>(cloth.particles, topology, range, params, alphaTilde,
-                                                  cloth.lambda.data());
+      violation =
+          projectRange<Kernel::Compliant>(cloth.particles, topology, range, params, alphaTilde, cloth.lambda.data());
     } else if (sqrtApproximation) {
       violation = projectRange<Kernel::SqrtApproximation>(cloth.particles, topology, range, params, 0.0f, nullptr);
     } else {
@@ -168,9 +168,9 @@ float solveTethers(Cloth& cloth) {
   const auto count = static_cast<std::uint32_t>(topology.tetherAnchor.size());
   if (count == 0) return 0.0f;
   ParticleArrays& p = cloth.particles;
-  const TetherArrays arrays{p.x.data(),           p.y.data(),           p.z.data(),
-                            p.inverseMass.data(), cloth.anchorX.data(), cloth.anchorY.data(),
-                            cloth.anchorZ.data(), topology.tetherLength.data()};
+  const TetherArrays arrays{
+      p.x.data(),           p.y.data(),           p.z.data(),           p.inverseMass.data(),
+      cloth.anchorX.data(), cloth.anchorY.data(), cloth.anchorZ.data(), topology.tetherLength.data()};
   float overshoot = 0.0f;
   const std::uint32_t left = projectTethersSimd(arrays, count, overshoot);
   return std::max(overshoot, projectTethers(arrays, left, count));

@@ -12,8 +12,14 @@ namespace drape {
 struct ParticleArrays {
   ParticleArrays() = default;
   explicit ParticleArrays(std::size_t count)
-      : x(count), y(count), z(count), previousX(count), previousY(count), previousZ(count),
-        inverseMass(count), baseInverseMass(count) {}
+      : x(count),
+        y(count),
+        z(count),
+        previousX(count),
+        previousY(count),
+        previousZ(count),
+        inverseMass(count),
+        baseInverseMass(count) {}
 
   std::size_t size() const { return x.size(); }
 

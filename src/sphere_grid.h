@@ -29,9 +29,9 @@ class SphereGrid {
   std::uint32_t cellHash(int ix, int iy, int iz) const;
   int cellCoordinate(float value) const { return static_cast<int>(std::floor(value * inverseCellSize_)); }
 
-  AlignedArray<std::uint32_t> cellStart_;   // bucket b holds entries [cellStart_[b], cellStart_[b + 1])
-  AlignedArray<std::uint32_t> entries_;     // sphere indices, grouped by bucket
-  AlignedArray<std::uint32_t> entryBucket_; // bucket of each pending entry during build
+  AlignedArray<std::uint32_t> cellStart_;    // bucket b holds entries [cellStart_[b], cellStart_[b + 1])
+  AlignedArray<std::uint32_t> entries_;      // sphere indices, grouped by bucket
+  AlignedArray<std::uint32_t> entryBucket_;  // bucket of each pending entry during build
   AlignedArray<std::uint32_t> entrySphere_;
   AlignedArray<std::uint32_t> visitStamp_;  // per sphere slot: last query that reported it
   std::uint32_t bucketMask_ = 0;

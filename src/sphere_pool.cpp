@@ -3,9 +3,19 @@
 namespace drape {
 
 SpherePool::SpherePool(int capacity)
-    : x(capacity), y(capacity), z(capacity), previousX(capacity), previousY(capacity), previousZ(capacity),
-      radius(capacity), inverseMass(capacity), restSeconds(capacity), live(capacity), generation(capacity),
-      cannon(capacity, UINT32_MAX), shot(capacity, -1) {
+    : x(capacity),
+      y(capacity),
+      z(capacity),
+      previousX(capacity),
+      previousY(capacity),
+      previousZ(capacity),
+      radius(capacity),
+      inverseMass(capacity),
+      restSeconds(capacity),
+      live(capacity),
+      generation(capacity),
+      cannon(capacity, UINT32_MAX),
+      shot(capacity, -1) {
   freeSlots.reserve(static_cast<std::size_t>(capacity));
 }
 

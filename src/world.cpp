@@ -26,7 +26,7 @@ struct World::State {
   std::vector<CannonState> cannons;
   BroadPhase broadPhase;
   ContactSet contacts;
-  std::vector<SphereEvent> events;  // reserved: a step never grows it past 2 x maxSpheres
+  std::vector<SphereEvent> events;          // reserved: a step never grows it past 2 x maxSpheres
   std::size_t eventsBeforeLastStepEnd = 0;  // events already reported by the previous step
   std::int64_t steps = 0;
 
@@ -47,8 +47,7 @@ struct World::State {
   void cullSpheres();
 };
 
-SphereId World::State::spawnSphere(Vec3 position, Vec3 velocity, float radius, float mass, CannonId cannon,
-                                   int shot) {
+SphereId World::State::spawnSphere(Vec3 position, Vec3 velocity, float radius, float mass, CannonId cannon, int shot) {
   const Vec3 previous = previousPositionFor(position, velocity, def.gravity, substepSeconds());
   const SphereId id = spheres.spawn(position, previous, radius, mass, cannon, shot);
   if (id.isValid()) {
@@ -61,8 +60,7 @@ SphereId World::State::fireCannon(CannonId id) {
   CannonState& cannon = cannons[id.index];
   const LaunchParams& launch = cannon.def.launch;
   const Vec3 velocity = normalize(cannon.def.direction) * launch.speed;
-  const SphereId sphere = spawnSphere(cannon.def.position, velocity, launch.radius, launch.mass, id,
-                                      cannon.shotsFired);
+  const SphereId sphere = spawnSphere(cannon.def.position, velocity, launch.radius, launch.mass, id, cannon.shotsFired);
   if (sphere.isValid()) ++cannon.shotsFired;
   return sphere;
 }
@@ -323,8 +321,15 @@ ClothView World::cloth(ClothId cloth) const {
   DRAPE_ASSERT(cloth.index < state_->cloths.size(), "no such cloth");
   const Cloth& c = state_->cloths[cloth.index];
   const ParticleArrays& p = c.particles;
-  return {c.topology->resolutionU, c.topology->resolutionV, p.x.span(), p.y.span(), p.z.span(),
-          p.previousX.span(), p.previousY.span(), p.previousZ.span(), p.inverseMass.span(),
+  return {c.topology->resolutionU,
+          c.topology->resolutionV,
+          p.x.span(),
+          p.y.span(),
+          p.z.span(),
+          p.previousX.span(),
+          p.previousY.span(),
+          p.previousZ.span(),
+          p.inverseMass.span(),
           c.topology->triangles.span()};
 }
 
@@ -345,7 +350,7 @@ SphereState World::sphere(SphereId sphere) const {
   DRAPE_ASSERT(state_->spheres.isLive(sphere), "sphere() needs a live sphere");
   const SpherePool& pool = state_->spheres;
   const std::uint32_t k = sphere.index;
-  return {pool.position(k), state_->velocityOf(k), pool.radius[k], 1.0f / pool.inverseMass[k], true,
+  return {pool.position(k),         state_->velocityOf(k), pool.radius[k], 1.0f / pool.inverseMass[k], true,
           CannonId{pool.cannon[k]}, pool.shot[k]};
 }
 

@@ -82,7 +82,7 @@ float complianceStretch(int iterations, int substeps) {
   def.damping = 5.0f;
   World world(def);
   ClothDef clothDef = test::makeCurtain(2, 1.0f, 2.0f, PinPattern::FirstRow);
-  clothDef.mass = 4.0f;  // 1 kg per particle
+  clothDef.mass = 4.0f;                     // 1 kg per particle
   clothDef.structural.compliance = 0.001f;  // m/N: 9.81 N stretches by 9.81 mm
   clothDef.shear.enabled = false;
   clothDef.bend.enabled = false;

@@ -60,7 +60,7 @@ TEST(SphereCloth, SphereHittingAFreeClothConservesTotalMomentum) {
 struct FastShot {
   const char* name;
   float cellsU, cellsV;
-  float mass;     // kg
+  float mass;  // kg
   int substeps;
 };
 
@@ -68,9 +68,9 @@ class FastSphere : public testing::TestWithParam<FastShot> {};
 
 // A 0.04 m sphere at 14 m/s moves 0.23 m per 1/60 s step (more than five radii, three cells) against
 // a 30 x 30, 2 m curtain pinned at its border. It must never get behind the cloth and must end
-// bounced back, moving away in front of it. With one substep the contacts' memory of the side each sphere came from is what
-// catches it. (A sphere much heavier than the particles it touches stretches the cloth locally
-// beyond what 10 sweeps of one substep restore, which is what the 0.1 kg cases need 2 substeps for.)
+// bounced back, moving away in front of it. With one substep the contacts' memory of the side each sphere came from is
+// what catches it. (A sphere much heavier than the particles it touches stretches the cloth locally beyond what 10
+// sweeps of one substep restore, which is what the 0.1 kg cases need 2 substeps for.)
 TEST_P(FastSphere, SmallFastSphereDoesNotPassThroughTheCloth) {
   const FastShot shot = GetParam();
   World world(test::makeWorldDef(10, shot.substeps));
@@ -99,9 +99,8 @@ INSTANTIATE_TEST_SUITE_P(
     WhereverItHits, FastSphere,
     testing::Values(FastShot{"vertex", 0.0f, 0.0f, 0.02f, 1}, FastShot{"edge", 0.5f, 0.0f, 0.02f, 1},
                     FastShot{"cell_centre", 0.5f, 0.5f, 0.02f, 1}, FastShot{"diagonal", 0.3f, 0.7f, 0.02f, 1},
-                    FastShot{"off_centre_vertex", -4.0f, 6.0f, 0.02f, 1},
-                    FastShot{"heavy_vertex", 0.0f, 0.0f, 0.1f, 2}, FastShot{"heavy_edge", 0.5f, 0.0f, 0.1f, 2},
-                    FastShot{"heavy_cell_centre", 0.5f, 0.5f, 0.1f, 2}),
+                    FastShot{"off_centre_vertex", -4.0f, 6.0f, 0.02f, 1}, FastShot{"heavy_vertex", 0.0f, 0.0f, 0.1f, 2},
+                    FastShot{"heavy_edge", 0.5f, 0.0f, 0.1f, 2}, FastShot{"heavy_cell_centre", 0.5f, 0.5f, 0.1f, 2}),
     [](const testing::TestParamInfo<FastShot>& hit) { return std::string(hit.param.name); });
 
 // The seed's net scene settings: 4 substeps of 2 sweeps. A 1 kg ball in a 2 kg net is 450 times

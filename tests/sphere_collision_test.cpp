@@ -9,8 +9,8 @@ namespace {
 
 struct Collision {
   Vec3 momentumBefore, momentumAfter;
-  float gap = 0.0f;          // distance between surfaces at the end
-  float closingSpeed = 0.0f; // rate at which the centres approach at the end (<= 0: not approaching)
+  float gap = 0.0f;           // distance between surfaces at the end
+  float closingSpeed = 0.0f;  // rate at which the centres approach at the end (<= 0: not approaching)
 };
 
 Collision collide(Vec3 velocityA, Vec3 velocityB, float massA, float massB, Vec3 offsetB) {

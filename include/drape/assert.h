@@ -20,7 +20,7 @@ AssertHandler setAssertHandler(AssertHandler handler);
 }  // namespace drape
 
 /// Checks a condition that only a programming error can break.
-#define DRAPE_ASSERT(condition, message)                                  \
-  do {                                                                    \
+#define DRAPE_ASSERT(condition, message)                                              \
+  do {                                                                                \
     if (!(condition)) ::drape::assertFailed(#condition, message, __FILE__, __LINE__); \
   } while (false)

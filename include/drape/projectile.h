@@ -11,26 +11,26 @@ namespace drape {
 
 /// A sphere placed in the world directly.
 struct SphereDef {
-  Vec3 position;      ///< centre, metres
-  Vec3 velocity;      ///< initial velocity, metres per second
+  Vec3 position;        ///< centre, metres
+  Vec3 velocity;        ///< initial velocity, metres per second
   float radius = 0.1f;  ///< metres (> 0)
   float mass = 1.0f;    ///< kilograms (> 0)
 };
 
 /// What a cannon shot looks like: how fast and how big the projectile is.
 struct LaunchParams {
-  float speed = 10.0f;   ///< muzzle speed, metres per second (>= 0)
-  float radius = 0.1f;   ///< projectile radius, metres (> 0)
-  float mass = 1.0f;     ///< projectile mass, kilograms (> 0)
+  float speed = 10.0f;  ///< muzzle speed, metres per second (>= 0)
+  float radius = 0.1f;  ///< projectile radius, metres (> 0)
+  float mass = 1.0f;    ///< projectile mass, kilograms (> 0)
 };
 
 /// A cannon: a position, an aim and launch parameters. Shots are fired by World::fire, and also at the
 /// scripted times in fireTimes.
 struct CannonDef {
-  Vec3 position;                       ///< muzzle position: projectiles start here, metres
-  Vec3 direction{0.0f, 0.0f, -1.0f};   ///< aim; normalised on use (non-zero)
-  LaunchParams launch;                 ///< projectile speed, size and mass
-  std::vector<float> fireTimes;        ///< scripted shots, seconds of world time, ascending
+  Vec3 position;                      ///< muzzle position: projectiles start here, metres
+  Vec3 direction{0.0f, 0.0f, -1.0f};  ///< aim; normalised on use (non-zero)
+  LaunchParams launch;                ///< projectile speed, size and mass
+  std::vector<float> fireTimes;       ///< scripted shots, seconds of world time, ascending
 };
 
 /// Unit aim direction for a yaw (radians about +y, 0 = towards -z) and pitch (radians above the

@@ -26,18 +26,18 @@ namespace drape {
 
 /// Bits of StepResult::flags.
 enum StepFlags : std::uint32_t {
-  kStepNonFinite = 1u << 0,         ///< a position became NaN or infinite; the state is unusable
-  kStepSphereCapacity = 1u << 1,    ///< a scripted shot was refused: maxSpheres live already
-  kStepContactCapacity = 1u << 2,   ///< more contacts than maxContacts; the extra ones were dropped
+  kStepNonFinite = 1u << 0,        ///< a position became NaN or infinite; the state is unusable
+  kStepSphereCapacity = 1u << 1,   ///< a scripted shot was refused: maxSpheres live already
+  kStepContactCapacity = 1u << 2,  ///< more contacts than maxContacts; the extra ones were dropped
 };
 
 /// What one step did.
 struct StepResult {
-  int iterations = 0;          ///< relaxation sweeps used, the most over this step's substeps
-  float maxViolation = 0.0f;   ///< largest relative stretch |l - r| / l met in the last sweep
-  int contacts = 0;            ///< sphere-sphere plus sphere-cloth candidate contacts, last substep
-  int liveSpheres = 0;         ///< active spheres after the step
-  std::uint32_t flags = 0;     ///< StepFlags
+  int iterations = 0;         ///< relaxation sweeps used, the most over this step's substeps
+  float maxViolation = 0.0f;  ///< largest relative stretch |l - r| / l met in the last sweep
+  int contacts = 0;           ///< sphere-sphere plus sphere-cloth candidate contacts, last substep
+  int liveSpheres = 0;        ///< active spheres after the step
+  std::uint32_t flags = 0;    ///< StepFlags
 };
 
 /// Why a sphere left the simulation.
@@ -50,13 +50,13 @@ enum class CullReason : std::uint8_t {
 /// A sphere appeared or left during the last step (or by a call since).
 struct SphereEvent {
   enum class Kind : std::uint8_t { Spawned, Culled };
-  Kind kind = Kind::Spawned;   ///< what happened
-  SphereId sphere;             ///< which sphere (stale after a Culled event)
-  CannonId cannon;             ///< the cannon that fired it, if any
-  int shot = -1;               ///< shot number of that cannon, from 0; -1 for placed spheres
+  Kind kind = Kind::Spawned;                ///< what happened
+  SphereId sphere;                          ///< which sphere (stale after a Culled event)
+  CannonId cannon;                          ///< the cannon that fired it, if any
+  int shot = -1;                            ///< shot number of that cannon, from 0; -1 for placed spheres
   CullReason reason = CullReason::Resting;  ///< for Culled events
-  Vec3 position;               ///< position at the moment of the event
-  Vec3 velocity;               ///< velocity at the moment of the event
+  Vec3 position;                            ///< position at the moment of the event
+  Vec3 velocity;                            ///< velocity at the moment of the event
 };
 
 /// State of one sphere.
@@ -72,12 +72,12 @@ struct SphereState {
 
 /// Read-only view of a cloth's particles, valid until the world changes shape (an object is added).
 struct ClothView {
-  int resolutionU = 0;                  ///< particles along axis_u
-  int resolutionV = 0;                  ///< particles along axis_v
-  std::span<const float> x, y, z;       ///< positions, index j*resolutionU + i
+  int resolutionU = 0;             ///< particles along axis_u
+  int resolutionV = 0;             ///< particles along axis_v
+  std::span<const float> x, y, z;  ///< positions, index j*resolutionU + i
   /// Positions one substep ago: velocity = (x - previousX) / World::substepSeconds().
   std::span<const float> previousX, previousY, previousZ;
-  std::span<const float> inverseMass;   ///< 0 for pinned particles
+  std::span<const float> inverseMass;        ///< 0 for pinned particles
   std::span<const std::uint32_t> triangles;  ///< three particle indices per triangle
 };
 

@@ -10,8 +10,8 @@ namespace drape {
 
 /// Settings of the relaxation (non-linear Gauss-Seidel over all constraints and contacts).
 struct SolverSettings {
-  int substeps = 1;      ///< each step is split into this many equal substeps (>= 1)
-  int iterations = 10;   ///< most relaxation sweeps per substep (>= 1)
+  int substeps = 1;     ///< each step is split into this many equal substeps (>= 1)
+  int iterations = 10;  ///< most relaxation sweeps per substep (>= 1)
   /// Stop sweeping once every distance constraint is within this relative stretch |l - r| / l
   /// (0 = always run all iterations).
   float tolerance = 1e-3f;
@@ -28,21 +28,21 @@ struct GroundDef {
 
 /// Everything a World needs before objects are added.
 struct WorldDef {
-  float timestep = 1.0f / 60.0f;      ///< seconds per step (> 0)
-  SolverSettings solver;              ///< relaxation settings
-  Vec3 gravity{0.0f, -9.81f, 0.0f};   ///< acceleration of every particle and sphere, m/s^2
+  float timestep = 1.0f / 60.0f;     ///< seconds per step (> 0)
+  SolverSettings solver;             ///< relaxation settings
+  Vec3 gravity{0.0f, -9.81f, 0.0f};  ///< acceleration of every particle and sphere, m/s^2
   /// Wind pressure on cloth, newtons per square metre of cloth, spread over its particles (a constant
   /// force vector; spheres feel no wind).
   Vec3 wind;
   /// Velocity damping rate, 1/s: each substep keeps a fraction max(0, 1 - damping*dt) of the velocity.
   float damping = 0.0f;
-  std::optional<GroundDef> ground;    ///< absent: no ground
+  std::optional<GroundDef> ground;  ///< absent: no ground
   /// Spheres whose centre leaves this box are culled.
   Aabb bounds{{-100.0f, -100.0f, -100.0f}, {100.0f, 100.0f, 100.0f}};
-  int maxSpheres = 1024;              ///< cap on live spheres; a shot beyond it is refused
-  int maxContacts = 1 << 16;          ///< cap on sphere contacts gathered per substep
-  float restSpeed = 0.05f;            ///< a sphere on the ground slower than this (m/s) is resting
-  float cullRestSeconds = 2.0f;       ///< a sphere resting this long on the ground is culled
+  int maxSpheres = 1024;         ///< cap on live spheres; a shot beyond it is refused
+  int maxContacts = 1 << 16;     ///< cap on sphere contacts gathered per substep
+  float restSpeed = 0.05f;       ///< a sphere on the ground slower than this (m/s) is resting
+  float cullRestSeconds = 2.0f;  ///< a sphere resting this long on the ground is culled
 };
 
 /// Empty string when def is usable, otherwise what is wrong with it.

@@ -1,7 +1,7 @@
 // Drops a sphere onto the ground with the installed library; exits 0 if it lands and stays above it.
-#include <cstdio>
-
 #include <drape/drape.h>
+
+#include <cstdio>
 
 int main() {
   drape::WorldDef def;
