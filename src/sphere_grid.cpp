@@ -36,22 +36,13 @@ void SphereGrid::build(std::span<const std::uint32_t> spheres, const Aabb* boxes
 
   std::uint32_t entryCount = 0;
   for (std::uint32_t sphere : spheres) {
-    const Aabb& box = boxes[sphere];
-    const int x0 = cellCoordinate(box.min.x), x1 = cellCoordinate(box.max.x);
-    const int y0 = cellCoordinate(box.min.y), y1 = cellCoordinate(box.max.y);
-    const int z0 = cellCoordinate(box.min.z), z1 = cellCoordinate(box.max.z);
-    for (int ix = x0; ix <= x1; ++ix) {
-      for (int iy = y0; iy <= y1; ++iy) {
-        for (int iz = z0; iz <= z1; ++iz) {
-          if (entryCount == entries_.size()) continue;  // only if a box outgrew the cell size
-          const std::uint32_t bucket = cellHash(ix, iy, iz);
-          entryBucket_[entryCount] = bucket;
-          entrySphere_[entryCount] = sphere;
-          ++entryCount;
-          ++cellStart_[bucket + 1];
-        }
-      }
-    }
+    forEachCell(boxes[sphere], [&](std::uint32_t bucket) {
+      if (entryCount == entries_.size()) return;  // only if a box outgrew the cell size
+      entryBucket_[entryCount] = bucket;
+      entrySphere_[entryCount] = sphere;
+      ++entryCount;
+      ++cellStart_[bucket + 1];
+    });
   }
   for (std::size_t b = 0; b < bucketCount; ++b) cellStart_[b + 1] += cellStart_[b];
   // Place entries; cellStart_[b] walks forward while filling and is restored afterwards.

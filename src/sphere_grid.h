@@ -26,6 +26,9 @@ class SphereGrid {
   void forEachCandidate(const Aabb& box, Visit&& visit);
 
  private:
+  // Calls visit(bucket) for the bucket of every cell that box overlaps.
+  template <typename Visit>
+  void forEachCell(const Aabb& box, Visit&& visit) const;
   std::uint32_t cellHash(int ix, int iy, int iz) const;
   int cellCoordinate(float value) const { return static_cast<int>(std::floor(value * inverseCellSize_)); }
 
@@ -40,28 +43,32 @@ class SphereGrid {
 };
 
 template <typename Visit>
+void SphereGrid::forEachCell(const Aabb& box, Visit&& visit) const {
+  const int x0 = cellCoordinate(box.min.x), x1 = cellCoordinate(box.max.x);
+  const int y0 = cellCoordinate(box.min.y), y1 = cellCoordinate(box.max.y);
+  const int z0 = cellCoordinate(box.min.z), z1 = cellCoordinate(box.max.z);
+  for (int ix = x0; ix <= x1; ++ix) {
+    for (int iy = y0; iy <= y1; ++iy) {
+      for (int iz = z0; iz <= z1; ++iz) visit(cellHash(ix, iy, iz));
+    }
+  }
+}
+
+template <typename Visit>
 void SphereGrid::forEachCandidate(const Aabb& box, Visit&& visit) {
   if (bucketMask_ == 0) return;
   if (++query_ == 0) {  // the stamp wrapped: forget every old stamp
     std::fill(visitStamp_.data(), visitStamp_.data() + visitStamp_.size(), 0u);
     query_ = 1;
   }
-  const int x0 = cellCoordinate(box.min.x), x1 = cellCoordinate(box.max.x);
-  const int y0 = cellCoordinate(box.min.y), y1 = cellCoordinate(box.max.y);
-  const int z0 = cellCoordinate(box.min.z), z1 = cellCoordinate(box.max.z);
-  for (int ix = x0; ix <= x1; ++ix) {
-    for (int iy = y0; iy <= y1; ++iy) {
-      for (int iz = z0; iz <= z1; ++iz) {
-        const std::uint32_t bucket = cellHash(ix, iy, iz);
-        for (std::uint32_t e = cellStart_[bucket]; e < cellStart_[bucket + 1]; ++e) {
-          const std::uint32_t sphere = entries_[e];
-          if (visitStamp_[sphere] == query_) continue;
-          visitStamp_[sphere] = query_;
-          visit(sphere);
-        }
-      }
+  forEachCell(box, [&](std::uint32_t bucket) {
+    for (std::uint32_t e = cellStart_[bucket]; e < cellStart_[bucket + 1]; ++e) {
+      const std::uint32_t sphere = entries_[e];
+      if (visitStamp_[sphere] == query_) continue;
+      visitStamp_[sphere] = query_;
+      visit(sphere);
     }
-  }
+  });
 }
 
 }  // namespace drape

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "temporary_directory.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -28,37 +30,15 @@ struct ProgramRun {
   std::string error;  ///< standard error
 };
 
-std::string readFile(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using drape::test::readFile;
 
 void writeFile(const fs::path& file, const std::string& text) { std::ofstream(file, std::ios::binary) << text; }
 
 std::string quoted(const std::string& text) { return "'" + text + "'"; }
 
-/// A fresh empty directory per test for scenes and dumps, removed afterwards.
-class Cli : public ::testing::Test {
+/// A fresh empty directory per test for scenes and dumps.
+class Cli : public drape::test::TemporaryDirectoryTest {
  protected:
-  void SetUp() override {
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    directory_ = fs::temp_directory_path() / ("drape_cli_test_" + std::to_string(::getpid()) + "_" + test->name());
-    fs::remove_all(directory_);
-    fs::create_directories(directory_);
-  }
-  void TearDown() override { fs::remove_all(directory_); }
-
-  std::string path(const std::string& name) const { return (directory_ / name).string(); }
-
-  std::vector<std::string> filesInDirectory() const {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(directory_)) names.push_back(entry.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-
   /// Runs `drape <arguments>` (a shell word list), capturing both streams.
   ProgramRun drape(const std::string& arguments) const {
     const std::string errorFile = path("stderr.txt");
@@ -82,8 +62,6 @@ class Cli : public ::testing::Test {
     writeFile(scene, R"({"cloths": [{"name": "c", "origin": [0, 0, 0], "resolution": [1, 30]}]})");
     return scene;
   }
-
-  fs::path directory_;
 };
 
 int countLinesStartingWith(const std::string& text, const std::string& prefix) {

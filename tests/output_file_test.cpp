@@ -10,33 +10,16 @@
 #include <sstream>
 #include <string>
 
+#include "temporary_directory.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-/// A fresh empty directory per test, removed afterwards.
-class OutputFile : public ::testing::Test {
+class OutputFile : public drape::test::TemporaryDirectoryTest {
  protected:
-  void SetUp() override {
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    directory_ = fs::temp_directory_path() / ("drape_output_file_" + std::to_string(::getpid()) + "_" + test->name());
-    fs::remove_all(directory_);
-    fs::create_directories(directory_);
-  }
-  void TearDown() override { fs::remove_all(directory_); }
-
-  std::string path(const std::string& name) const { return (directory_ / name).string(); }
-  std::size_t fileCount() const {
-    return static_cast<std::size_t>(std::distance(fs::directory_iterator(directory_), fs::directory_iterator()));
-  }
-  static std::string contents(const std::string& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-  }
-
-  fs::path directory_;
+  std::size_t fileCount() const { return filesInDirectory().size(); }
+  static std::string contents(const std::string& file) { return drape::test::readFile(file); }
 };
 
 TEST_F(OutputFile, WritesTheTextAndLeavesNoTemporaryFile) {
