@@ -184,6 +184,32 @@ TEST(World, DraggedParticleIsHeldAndReleased) {
   EXPECT_LT(world.cloth(cloth).y[index], 1.5f);  // falls again once released
 }
 
+TEST(World, MovingAPinnedParticleTakesItsTetheredClothAlong) {
+  World world(test::makeWorldDef(10));
+  const ClothDef def = test::makeCurtain(10, 1.0f, 2.0f, PinPattern::FirstRowEnds);
+  const ClothId cloth = world.addCloth(def);
+  for (int step = 0; step < 60; ++step) world.step();
+  // Drag both pins 3 m to the left: after one step every particle is again within its rest distance
+  // of its nearer pin (its tether), however far that is from where it was.
+  const Vec3 shift{-3.0f, 0.0f, 0.0f};
+  const Vec3 pins[2] = {test::particle(world.cloth(cloth), 0) + shift, test::particle(world.cloth(cloth), 9) + shift};
+  world.setParticle(cloth, 0, pins[0], true);
+  world.setParticle(cloth, 9, pins[1], true);
+  world.step();
+  const ClothView view = world.cloth(cloth);
+  for (int j = 0; j < 10; ++j) {
+    for (int i = 0; i < 10; ++i) {
+      const Vec3 rest{def.origin.x + static_cast<float>(i) / 9.0f, def.origin.y - 2.0f * static_cast<float>(j) / 9.0f,
+                      0.0f};
+      const float toLeft = length(rest - def.origin), toRight = length(rest - (def.origin + Vec3{1.0f, 0, 0}));
+      const int nearer = toLeft <= toRight ? 0 : 1;
+      const float allowed = std::min(toLeft, toRight) + 1e-3f;
+      EXPECT_LE(length(test::particle(view, static_cast<std::size_t>(j * 10 + i)) - pins[nearer]), allowed)
+          << "particle (" << i << ", " << j << ")";
+    }
+  }
+}
+
 TEST(World, AssertHandlerCatchesProgrammerErrors) {
   static bool called = false;
   const AssertHandler previous = setAssertHandler([](const char*, const char*, const char*, int) {
