@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Draws a `drape run --dump` file as a PNG: cloths as shaded surfaces, spheres as balls, the ground
 as a grid. A stand-in picture until the OpenGL renderer (`drape render`) exists.
 

@@ -6,8 +6,8 @@
 /// One step, split into SolverSettings::substeps substeps, runs these stages in this order:
 ///  1. fire the cannons whose scripted time has come;
 ///  2. per substep: integrate (Verlet, gravity, wind, damping), gather contacts (sphere-sphere and
-///     sphere-cloth candidates from a uniform grid), relax (distance constraints, then ground,
-///     sphere-sphere and sphere-cloth contacts, repeated to the tolerance or the iteration cap);
+///     sphere-cloth candidates from a uniform grid), relax (distance constraints and tethers, then
+///     ground, sphere-sphere and sphere-cloth contacts, repeated to the tolerance or the iteration cap);
 ///  3. finish: check for non-finite state, cull resting or escaped spheres, count.
 /// The order of work is fixed, so the same world stepped the same way gives identical bytes.
 /// step() allocates nothing: every buffer is sized when objects are added.
