@@ -140,13 +140,11 @@ AlignedArray<std::uint32_t> buildTriangles(const ClothDef& def) {
   return triangles;
 }
 
-// Each free particle's anchor is the pinned particle nearest to it along the cloth: found by a
-// multi-source Dijkstra over the grid's 8-neighbourhood from every pin. The tether's length is the
-// straight distance at rest (the cloth is flat at rest, so no path along it is shorter).
-void buildTethers(const ClothDef& def, ClothTopology& topology) {
+// For every particle, the pinned particle nearest to it along the cloth: a multi-source Dijkstra over
+// the grid's 8-neighbourhood from every pin. UINT32_MAX where no pin is reachable (none pinned).
+std::vector<std::uint32_t> nearestPins(const ClothDef& def, const ClothTopology& topology) {
   const int nu = def.resolutionU, nv = def.resolutionV;
   const std::size_t count = static_cast<std::size_t>(nu) * nv;
-  if (!def.tethers || def.pinned.empty()) return;  // no arrays: the solver skips the cloth
   std::vector<float> distance(count, std::numeric_limits<float>::infinity());
   std::vector<std::uint32_t> anchor(count, UINT32_MAX);
   using Entry = std::pair<float, std::uint32_t>;
@@ -178,14 +176,24 @@ void buildTethers(const ClothDef& def, ClothTopology& topology) {
       }
     }
   }
-  topology.tetherAnchor = AlignedArray<std::uint32_t>(count);
-  topology.tetherLength = AlignedArray<float>(count, std::numeric_limits<float>::infinity());
-  for (std::uint32_t k = 0; k < count; ++k) {
+  return anchor;
+}
+
+// Tethers each free particle to its nearest pin. The tether's length is the straight distance at
+// rest (the cloth is flat at rest, so no path along it is shorter).
+void buildTethers(const ClothDef& def, ClothTopology& topology) {
+  if (!def.tethers || def.pinned.empty()) return;  // no arrays: the solver skips the cloth
+  const std::vector<std::uint32_t> anchor = nearestPins(def, topology);
+  const auto nu = static_cast<std::uint32_t>(def.resolutionU);
+  const auto restPosition = [&](std::uint32_t k) {
+    return gridPosition(def, static_cast<int>(k % nu), static_cast<int>(k / nu));
+  };
+  topology.tetherAnchor = AlignedArray<std::uint32_t>(anchor.size());
+  topology.tetherLength = AlignedArray<float>(anchor.size(), std::numeric_limits<float>::infinity());
+  for (std::uint32_t k = 0; k < anchor.size(); ++k) {
     const std::uint32_t a = anchor[k] == UINT32_MAX ? k : anchor[k];
     topology.tetherAnchor[k] = a;
-    if (a == k) continue;
-    topology.tetherLength[k] = length(gridPosition(def, static_cast<int>(k % nu), static_cast<int>(k / nu)) -
-                                      gridPosition(def, static_cast<int>(a % nu), static_cast<int>(a / nu)));
+    if (a != k) topology.tetherLength[k] = length(restPosition(k) - restPosition(a));
   }
 }
 
