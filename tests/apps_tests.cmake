@@ -5,6 +5,7 @@ find_package(nlohmann_json 3 REQUIRED)
 drape_add_test(drape_scene_tests SOURCES
   scene_file_test.cpp
   output_file_test.cpp
+  scene_mutation_test.cpp
   LIBS drape_scene nlohmann_json::nlohmann_json
 )
 
