@@ -211,10 +211,125 @@ __attribute__((target("avx512f"))) std::uint32_t projectTethersAvx512(const Teth
 
 // ---- AVX2 ----------------------------------------------------------------------------------------
 
-// Any run, 8 constraints at a time with gathers (AVX2 has no scatter: results are written lane by
-// lane); whole vectors only.
-__attribute__((target("avx2"))) std::uint32_t projectRunAvx2(const RigidArrays& b, const ConstraintRun& run,
-                                                             float& maxViolation) {
+// Lane masks for AVX2 masked loads and stores: kPrefixLanes[n] enables lanes 0 .. n-1.
+alignas(32) constexpr std::int32_t kPrefixLanes[9][8] = {
+    {0, 0, 0, 0, 0, 0, 0, 0},       {-1, 0, 0, 0, 0, 0, 0, 0},       {-1, -1, 0, 0, 0, 0, 0, 0},
+    {-1, -1, -1, 0, 0, 0, 0, 0},    {-1, -1, -1, -1, 0, 0, 0, 0},    {-1, -1, -1, -1, -1, 0, 0, 0},
+    {-1, -1, -1, -1, -1, -1, 0, 0}, {-1, -1, -1, -1, -1, -1, -1, 0}, {-1, -1, -1, -1, -1, -1, -1, -1}};
+alignas(32) constexpr std::int32_t kEvenLanes[8] = {-1, 0, -1, 0, -1, 0, -1, 0};
+alignas(32) constexpr std::int32_t kEveryFourthLane[8] = {-1, 0, 0, 0, -1, 0, 0, 0};
+alignas(32) constexpr std::int32_t kElementsZeroAndFour[8] = {0, 4, 0, 4, 0, 4, 0, 4};
+alignas(32) constexpr std::int32_t kSpreadByFour8[4][8] = {
+    {0, 0, 0, 0, 1, 1, 1, 1}, {2, 2, 2, 2, 3, 3, 3, 3}, {4, 4, 4, 4, 5, 5, 5, 5}, {6, 6, 6, 6, 7, 7, 7, 7}};
+alignas(32) constexpr std::int32_t kSpreadLow[8] = {0, 0, 1, 1, 2, 2, 3, 3};
+alignas(32) constexpr std::int32_t kSpreadHigh[8] = {4, 4, 5, 5, 6, 6, 7, 7};
+
+__attribute__((target("avx2"), always_inline)) inline __m256i tableLanes(const std::int32_t* table) {
+  return _mm256_load_si256(reinterpret_cast<const __m256i*>(table));
+}
+
+__attribute__((target("avx2"), always_inline)) inline __m256i prefixLanes(std::int64_t n) {
+  return tableLanes(kPrefixLanes[std::clamp<std::int64_t>(n, 0, 8)]);
+}
+
+// Up to 8 lanes of a strided access (stride 1, 2 or 4), lane k at element Stride * k: the AVX2 form
+// of StridedLanes. Masked loads and stores touch only the elements between the first and last lane.
+template <int Stride>
+struct StridedLanes8 {
+  __m256i memory[Stride];
+  __m256i lanes[Stride];
+
+  __attribute__((target("avx2"), always_inline)) inline explicit StridedLanes8(std::uint32_t n) {
+    const std::int64_t extent = std::int64_t{Stride} * (n - 1) + 1;
+    for (int q = 0; q < Stride; ++q) {
+      memory[q] = prefixLanes(extent - 8 * q);
+      const std::int32_t* pattern = Stride == 2 ? kEvenLanes : kEveryFourthLane;
+      lanes[q] = Stride == 1 ? memory[q] : _mm256_and_si256(memory[q], tableLanes(pattern));
+    }
+  }
+
+  __attribute__((target("avx2"), always_inline)) inline __m256 load(const float* p) const {
+    if constexpr (Stride == 1) {
+      return _mm256_maskload_ps(p, memory[0]);
+    } else if constexpr (Stride == 2) {
+      const __m256 low = _mm256_maskload_ps(p, memory[0]), high = _mm256_maskload_ps(p + 8, memory[1]);
+      // The even elements of low and high, interleaved by 128-bit half, then put in order.
+      const __m256 evens = _mm256_shuffle_ps(low, high, _MM_SHUFFLE(2, 0, 2, 0));
+      return _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(evens), _MM_SHUFFLE(3, 1, 2, 0)));
+    } else {
+      // Elements 0 and 4 of each of the four vectors become lanes 2q and 2q + 1.
+      __m256 result = _mm256_setzero_ps();
+      for (int q = 0; q < 4; ++q) {
+        const __m256 picked =
+            _mm256_permutevar8x32_ps(_mm256_maskload_ps(p + 8 * q, memory[q]), tableLanes(kElementsZeroAndFour));
+        result = q == 0 ? picked : _mm256_blendv_ps(result, picked, _mm256_castsi256_ps(pairMask(q)));
+      }
+      return result;
+    }
+  }
+
+  // Lanes 2q and 2q + 1.
+  __attribute__((target("avx2"), always_inline)) static inline __m256i pairMask(int q) {
+    return _mm256_andnot_si256(prefixLanes(2 * q), prefixLanes(2 * q + 2));
+  }
+
+  __attribute__((target("avx2"), always_inline)) inline void store(float* p, __m256 v) const {
+    if constexpr (Stride == 1) {
+      _mm256_maskstore_ps(p, lanes[0], v);
+    } else if constexpr (Stride == 2) {
+      _mm256_maskstore_ps(p, lanes[0], _mm256_permutevar8x32_ps(v, tableLanes(kSpreadLow)));
+      _mm256_maskstore_ps(p + 8, lanes[1], _mm256_permutevar8x32_ps(v, tableLanes(kSpreadHigh)));
+    } else {
+      for (int q = 0; q < 4; ++q) {
+        _mm256_maskstore_ps(p + 8 * q, lanes[q], _mm256_permutevar8x32_ps(v, tableLanes(kSpreadByFour8[q])));
+      }
+    }
+  }
+};
+
+// A strided run, 8 constraints at a time, the last chunk masked.
+template <int Stride>
+__attribute__((target("avx2"))) void projectStridedAvx2(const RigidArrays& r, const ConstraintRun& run,
+                                                        __m256& largest) {
+  const __m256 zero = _mm256_setzero_ps();
+  const __m256 one = _mm256_set1_ps(1.0f);
+  const __m256 stiffness = _mm256_set1_ps(r.stiffness);
+  const __m256 signMask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
+  for (std::uint32_t k = 0; k < run.count; k += 8) {
+    const std::uint32_t n = std::min<std::uint32_t>(8, run.count - k);
+    const StridedLanes8<Stride> lanes(n);
+    const __m256i present = prefixLanes(n);
+    const std::uint32_t pa = run.first + Stride * k, pb = run.second + Stride * k, c = run.begin + k;
+    const __m256 xa = lanes.load(r.x + pa), ya = lanes.load(r.y + pa), za = lanes.load(r.z + pa);
+    const __m256 xb = lanes.load(r.x + pb), yb = lanes.load(r.y + pb), zb = lanes.load(r.z + pb);
+    const __m256 shareA = _mm256_maskload_ps(r.shareFirst + c, present);
+    const __m256 shareB = _mm256_maskload_ps(r.shareSecond + c, present);
+    const __m256 dx = _mm256_sub_ps(xb, xa), dy = _mm256_sub_ps(yb, ya), dz = _mm256_sub_ps(zb, za);
+    const __m256 lengthSq =
+        _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy)), _mm256_mul_ps(dz, dz));
+    const __m256 len = _mm256_sqrt_ps(lengthSq);
+    const __m256 active = _mm256_and_ps(_mm256_castsi256_ps(present), _mm256_cmp_ps(len, zero, _CMP_GT_OQ));
+    const __m256 reciprocal = _mm256_and_ps(active, _mm256_div_ps(one, len));
+    const __m256 violation = _mm256_sub_ps(len, _mm256_maskload_ps(r.rest + c, present));
+    const __m256 measure =
+        _mm256_mul_ps(_mm256_mul_ps(_mm256_and_ps(violation, signMask), reciprocal), _mm256_add_ps(shareA, shareB));
+    largest = _mm256_max_ps(largest, _mm256_and_ps(active, measure));
+    const __m256 scale = _mm256_and_ps(active, _mm256_mul_ps(_mm256_mul_ps(violation, stiffness), reciprocal));
+    const __m256 ka = _mm256_mul_ps(shareA, scale), kb = _mm256_mul_ps(shareB, scale);
+    // The first end is stored before the second end, as in the AVX-512 kernel.
+    lanes.store(r.x + pa, _mm256_add_ps(xa, _mm256_mul_ps(ka, dx)));
+    lanes.store(r.y + pa, _mm256_add_ps(ya, _mm256_mul_ps(ka, dy)));
+    lanes.store(r.z + pa, _mm256_add_ps(za, _mm256_mul_ps(ka, dz)));
+    lanes.store(r.x + pb, _mm256_sub_ps(xb, _mm256_mul_ps(kb, dx)));
+    lanes.store(r.y + pb, _mm256_sub_ps(yb, _mm256_mul_ps(kb, dy)));
+    lanes.store(r.z + pb, _mm256_sub_ps(zb, _mm256_mul_ps(kb, dz)));
+  }
+}
+
+// Irregular runs, 8 constraints at a time with gathers (AVX2 has no scatter: results
+// are written lane by lane); whole vectors only.
+__attribute__((target("avx2"))) std::uint32_t projectGatheredAvx2(const RigidArrays& b, const ConstraintRun& run,
+                                                                  float& maxViolation) {
   const __m256 zero = _mm256_setzero_ps();
   const __m256 one = _mm256_set1_ps(1.0f);
   const __m256 stiffness = _mm256_set1_ps(b.stiffness);
@@ -295,6 +410,19 @@ __attribute__((target("avx2"))) std::uint32_t projectTethersAvx2(const TetherArr
   _mm256_store_ps(lanes, largest);
   for (float v : lanes) overshoot = std::max(overshoot, v);
   return k;
+}
+
+__attribute__((target("avx2"))) std::uint32_t projectRunAvx2(const RigidArrays& r, const ConstraintRun& run,
+                                                             float& maxViolation) {
+  if (run.stride == 0) return projectGatheredAvx2(r, run, maxViolation);
+  __m256 largest = _mm256_setzero_ps();
+  if (run.stride == 1) projectStridedAvx2<1>(r, run, largest);
+  if (run.stride == 2) projectStridedAvx2<2>(r, run, largest);
+  if (run.stride == 4) projectStridedAvx2<4>(r, run, largest);
+  alignas(32) float lanes[8];
+  _mm256_store_ps(lanes, largest);
+  for (float v : lanes) maxViolation = std::max(maxViolation, v);
+  return run.begin + run.count;
 }
 
 SimdLevel detect() {

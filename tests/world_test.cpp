@@ -149,16 +149,34 @@ TEST(World, SameSceneSteppedTheSameWayGivesIdenticalBytes) {
   EXPECT_EQ(std::memcmp(first.data(), second.data(), first.size() * sizeof(float)), 0);
 }
 
+// A large cloth of awkward size (rows not whole vectors, every run kind long enough for the vector
+// kernels) hit by a ball.
+std::vector<float> simulateLargeCloth() {
+  World world(test::makeWorldDef(10, 1));
+  ClothDef def = test::makeCurtain(61, 3.0f, 3.0f, PinPattern::FirstRowEnds);
+  def.resolutionV = 47;
+  const ClothId cloth = world.addCloth(def);
+  world.addSphere({{0.1f, 1.5f, 2.0f}, {0.0f, 0.0f, -10.0f}, 0.2f, 0.3f});
+  for (int step = 0; step < 40; ++step) world.step();
+  const ClothView view = world.cloth(cloth);
+  std::vector<float> state(view.x.begin(), view.x.end());
+  state.insert(state.end(), view.y.begin(), view.y.end());
+  state.insert(state.end(), view.z.begin(), view.z.end());
+  return state;
+}
+
 TEST(World, EverySimdLevelGivesTheSameBytes) {
   const SimdLevel detected = detectedSimdLevel();
-  setSimdLevel(SimdLevel::Scalar);
-  const std::vector<float> scalar = simulateBusyScene();
-  for (SimdLevel level : {SimdLevel::Avx2, SimdLevel::Avx512}) {
-    if (static_cast<int>(level) > static_cast<int>(detected)) continue;  // not on this processor
-    ASSERT_EQ(setSimdLevel(level), level);
-    const std::vector<float> vector = simulateBusyScene();
-    ASSERT_EQ(vector.size(), scalar.size());
-    EXPECT_EQ(std::memcmp(vector.data(), scalar.data(), scalar.size() * sizeof(float)), 0) << simdLevelName(level);
+  for (auto simulate : {simulateBusyScene, simulateLargeCloth}) {
+    setSimdLevel(SimdLevel::Scalar);
+    const std::vector<float> scalar = simulate();
+    for (SimdLevel level : {SimdLevel::Avx2, SimdLevel::Avx512}) {
+      if (static_cast<int>(level) > static_cast<int>(detected)) continue;  // not on this processor
+      ASSERT_EQ(setSimdLevel(level), level);
+      const std::vector<float> vector = simulate();
+      ASSERT_EQ(vector.size(), scalar.size());
+      EXPECT_EQ(std::memcmp(vector.data(), scalar.data(), scalar.size() * sizeof(float)), 0) << simdLevelName(level);
+    }
   }
   setSimdLevel(detected);
 }
