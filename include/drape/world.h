@@ -49,6 +49,7 @@ enum class CullReason : std::uint8_t {
 
 /// A sphere appeared or left during the last step (or by a call since).
 struct SphereEvent {
+  /// What happened to the sphere.
   enum class Kind : std::uint8_t { Spawned, Culled };
   Kind kind = Kind::Spawned;                ///< what happened
   SphereId sphere;                          ///< which sphere (stale after a Culled event)
