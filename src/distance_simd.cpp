@@ -287,98 +287,102 @@ struct StridedLanes8 {
   }
 };
 
+// The positions of one end of 8 constraints.
+struct EndLanes8 {
+  __m256 x, y, z;
+};
+
+// The rigid projection of up to 8 constraints whose ends are loaded in a and b (the AVX2 form of
+// projectLanes): updates their positions in place and raises `largest`. `present` masks the
+// constraints present (all bits set per lane).
+__attribute__((target("avx2"), always_inline)) inline void projectLanes8(EndLanes8& a, EndLanes8& b, __m256 rest,
+                                                                         __m256 shareA, __m256 shareB, __m256 present,
+                                                                         __m256 stiffness, __m256& largest) {
+  const __m256 signMask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
+  const __m256 dx = _mm256_sub_ps(b.x, a.x), dy = _mm256_sub_ps(b.y, a.y), dz = _mm256_sub_ps(b.z, a.z);
+  const __m256 lengthSq =
+      _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy)), _mm256_mul_ps(dz, dz));
+  const __m256 len = _mm256_sqrt_ps(lengthSq);
+  const __m256 active = _mm256_and_ps(present, _mm256_cmp_ps(len, _mm256_setzero_ps(), _CMP_GT_OQ));
+  const __m256 reciprocal = _mm256_and_ps(active, _mm256_div_ps(_mm256_set1_ps(1.0f), len));
+  const __m256 violation = _mm256_sub_ps(len, rest);
+  const __m256 measure =
+      _mm256_mul_ps(_mm256_mul_ps(_mm256_and_ps(violation, signMask), reciprocal), _mm256_add_ps(shareA, shareB));
+  largest = _mm256_max_ps(largest, _mm256_and_ps(active, measure));
+  // Lanes that are not active have k = 0 and keep what they read.
+  const __m256 k = _mm256_and_ps(active, _mm256_mul_ps(_mm256_mul_ps(violation, stiffness), reciprocal));
+  const __m256 ka = _mm256_mul_ps(shareA, k), kb = _mm256_mul_ps(shareB, k);
+  a.x = _mm256_add_ps(a.x, _mm256_mul_ps(ka, dx));
+  a.y = _mm256_add_ps(a.y, _mm256_mul_ps(ka, dy));
+  a.z = _mm256_add_ps(a.z, _mm256_mul_ps(ka, dz));
+  b.x = _mm256_sub_ps(b.x, _mm256_mul_ps(kb, dx));
+  b.y = _mm256_sub_ps(b.y, _mm256_mul_ps(kb, dy));
+  b.z = _mm256_sub_ps(b.z, _mm256_mul_ps(kb, dz));
+}
+
+__attribute__((target("avx2"), always_inline)) inline float reduceMax8(__m256 v) {
+  alignas(32) float lanes[8];
+  _mm256_store_ps(lanes, v);
+  return *std::max_element(std::begin(lanes), std::end(lanes));
+}
+
 // A strided run, 8 constraints at a time, the last chunk masked.
 template <int Stride>
 __attribute__((target("avx2"))) void projectStridedAvx2(const RigidArrays& r, const ConstraintRun& run,
                                                         __m256& largest) {
-  const __m256 zero = _mm256_setzero_ps();
-  const __m256 one = _mm256_set1_ps(1.0f);
   const __m256 stiffness = _mm256_set1_ps(r.stiffness);
-  const __m256 signMask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
   for (std::uint32_t k = 0; k < run.count; k += 8) {
     const std::uint32_t n = std::min<std::uint32_t>(8, run.count - k);
     const StridedLanes8<Stride> lanes(n);
     const __m256i present = prefixLanes(n);
     const std::uint32_t pa = run.first + Stride * k, pb = run.second + Stride * k, c = run.begin + k;
-    const __m256 xa = lanes.load(r.x + pa), ya = lanes.load(r.y + pa), za = lanes.load(r.z + pa);
-    const __m256 xb = lanes.load(r.x + pb), yb = lanes.load(r.y + pb), zb = lanes.load(r.z + pb);
-    const __m256 shareA = _mm256_maskload_ps(r.shareFirst + c, present);
-    const __m256 shareB = _mm256_maskload_ps(r.shareSecond + c, present);
-    const __m256 dx = _mm256_sub_ps(xb, xa), dy = _mm256_sub_ps(yb, ya), dz = _mm256_sub_ps(zb, za);
-    const __m256 lengthSq =
-        _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy)), _mm256_mul_ps(dz, dz));
-    const __m256 len = _mm256_sqrt_ps(lengthSq);
-    const __m256 active = _mm256_and_ps(_mm256_castsi256_ps(present), _mm256_cmp_ps(len, zero, _CMP_GT_OQ));
-    const __m256 reciprocal = _mm256_and_ps(active, _mm256_div_ps(one, len));
-    const __m256 violation = _mm256_sub_ps(len, _mm256_maskload_ps(r.rest + c, present));
-    const __m256 measure =
-        _mm256_mul_ps(_mm256_mul_ps(_mm256_and_ps(violation, signMask), reciprocal), _mm256_add_ps(shareA, shareB));
-    largest = _mm256_max_ps(largest, _mm256_and_ps(active, measure));
-    const __m256 scale = _mm256_and_ps(active, _mm256_mul_ps(_mm256_mul_ps(violation, stiffness), reciprocal));
-    const __m256 ka = _mm256_mul_ps(shareA, scale), kb = _mm256_mul_ps(shareB, scale);
+    EndLanes8 a{lanes.load(r.x + pa), lanes.load(r.y + pa), lanes.load(r.z + pa)};
+    EndLanes8 b{lanes.load(r.x + pb), lanes.load(r.y + pb), lanes.load(r.z + pb)};
+    projectLanes8(a, b, _mm256_maskload_ps(r.rest + c, present), _mm256_maskload_ps(r.shareFirst + c, present),
+                  _mm256_maskload_ps(r.shareSecond + c, present), _mm256_castsi256_ps(present), stiffness, largest);
     // The first end is stored before the second end, as in the AVX-512 kernel.
-    lanes.store(r.x + pa, _mm256_add_ps(xa, _mm256_mul_ps(ka, dx)));
-    lanes.store(r.y + pa, _mm256_add_ps(ya, _mm256_mul_ps(ka, dy)));
-    lanes.store(r.z + pa, _mm256_add_ps(za, _mm256_mul_ps(ka, dz)));
-    lanes.store(r.x + pb, _mm256_sub_ps(xb, _mm256_mul_ps(kb, dx)));
-    lanes.store(r.y + pb, _mm256_sub_ps(yb, _mm256_mul_ps(kb, dy)));
-    lanes.store(r.z + pb, _mm256_sub_ps(zb, _mm256_mul_ps(kb, dz)));
+    lanes.store(r.x + pa, a.x);
+    lanes.store(r.y + pa, a.y);
+    lanes.store(r.z + pa, a.z);
+    lanes.store(r.x + pb, b.x);
+    lanes.store(r.y + pb, b.y);
+    lanes.store(r.z + pb, b.z);
   }
 }
 
-// Irregular runs, 8 constraints at a time with gathers (AVX2 has no scatter: results
-// are written lane by lane); whole vectors only.
-__attribute__((target("avx2"))) std::uint32_t projectGatheredAvx2(const RigidArrays& b, const ConstraintRun& run,
+// Irregular runs, 8 constraints at a time with gathers (AVX2 has no scatter: results are written
+// lane by lane); whole vectors only.
+__attribute__((target("avx2"))) std::uint32_t projectGatheredAvx2(const RigidArrays& r, const ConstraintRun& run,
                                                                   float& maxViolation) {
-  const __m256 zero = _mm256_setzero_ps();
-  const __m256 one = _mm256_set1_ps(1.0f);
-  const __m256 stiffness = _mm256_set1_ps(b.stiffness);
-  const __m256 signMask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
-  __m256 largest = zero;
+  const __m256 stiffness = _mm256_set1_ps(r.stiffness);
+  const __m256 all = _mm256_castsi256_ps(_mm256_set1_epi32(-1));
+  __m256 largest = _mm256_setzero_ps();
   alignas(32) float out[6][8];
   alignas(32) std::uint32_t index[2][8];
   std::uint32_t c = run.begin;
   const std::uint32_t end = run.begin + run.count;
   for (; c + 8 <= end; c += 8) {
-    const __m256i ia = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(b.first + c));
-    const __m256i ib = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(b.second + c));
-    const __m256 xa = _mm256_i32gather_ps(b.x, ia, 4), xb = _mm256_i32gather_ps(b.x, ib, 4);
-    const __m256 ya = _mm256_i32gather_ps(b.y, ia, 4), yb = _mm256_i32gather_ps(b.y, ib, 4);
-    const __m256 za = _mm256_i32gather_ps(b.z, ia, 4), zb = _mm256_i32gather_ps(b.z, ib, 4);
-    const __m256 shareA = _mm256_loadu_ps(b.shareFirst + c), shareB = _mm256_loadu_ps(b.shareSecond + c);
-    const __m256 dx = _mm256_sub_ps(xb, xa), dy = _mm256_sub_ps(yb, ya), dz = _mm256_sub_ps(zb, za);
-    const __m256 lengthSq =
-        _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy)), _mm256_mul_ps(dz, dz));
-    const __m256 len = _mm256_sqrt_ps(lengthSq);
-    const __m256 active = _mm256_cmp_ps(len, zero, _CMP_GT_OQ);
-    const __m256 reciprocal = _mm256_and_ps(active, _mm256_div_ps(one, len));
-    const __m256 violation = _mm256_sub_ps(len, _mm256_loadu_ps(b.rest + c));
-    const __m256 measure =
-        _mm256_mul_ps(_mm256_mul_ps(_mm256_and_ps(violation, signMask), reciprocal), _mm256_add_ps(shareA, shareB));
-    largest = _mm256_max_ps(largest, _mm256_and_ps(active, measure));
-    const __m256 k = _mm256_and_ps(active, _mm256_mul_ps(_mm256_mul_ps(violation, stiffness), reciprocal));
-    const __m256 ka = _mm256_mul_ps(shareA, k), kb = _mm256_mul_ps(shareB, k);
-    _mm256_store_ps(out[0], _mm256_add_ps(xa, _mm256_mul_ps(ka, dx)));
-    _mm256_store_ps(out[1], _mm256_add_ps(ya, _mm256_mul_ps(ka, dy)));
-    _mm256_store_ps(out[2], _mm256_add_ps(za, _mm256_mul_ps(ka, dz)));
-    _mm256_store_ps(out[3], _mm256_sub_ps(xb, _mm256_mul_ps(kb, dx)));
-    _mm256_store_ps(out[4], _mm256_sub_ps(yb, _mm256_mul_ps(kb, dy)));
-    _mm256_store_ps(out[5], _mm256_sub_ps(zb, _mm256_mul_ps(kb, dz)));
+    const __m256i ia = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(r.first + c));
+    const __m256i ib = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(r.second + c));
+    EndLanes8 a{_mm256_i32gather_ps(r.x, ia, 4), _mm256_i32gather_ps(r.y, ia, 4), _mm256_i32gather_ps(r.z, ia, 4)};
+    EndLanes8 b{_mm256_i32gather_ps(r.x, ib, 4), _mm256_i32gather_ps(r.y, ib, 4), _mm256_i32gather_ps(r.z, ib, 4)};
+    projectLanes8(a, b, _mm256_loadu_ps(r.rest + c), _mm256_loadu_ps(r.shareFirst + c),
+                  _mm256_loadu_ps(r.shareSecond + c), all, stiffness, largest);
+    const __m256 results[6] = {a.x, a.y, a.z, b.x, b.y, b.z};
+    for (int k = 0; k < 6; ++k) _mm256_store_ps(out[k], results[k]);
     _mm256_store_si256(reinterpret_cast<__m256i*>(index[0]), ia);
     _mm256_store_si256(reinterpret_cast<__m256i*>(index[1]), ib);
     for (int lane = 0; lane < 8; ++lane) {
       const std::uint32_t pa = index[0][lane], pb = index[1][lane];
-      b.x[pa] = out[0][lane];
-      b.y[pa] = out[1][lane];
-      b.z[pa] = out[2][lane];
-      b.x[pb] = out[3][lane];
-      b.y[pb] = out[4][lane];
-      b.z[pb] = out[5][lane];
+      r.x[pa] = out[0][lane];
+      r.y[pa] = out[1][lane];
+      r.z[pa] = out[2][lane];
+      r.x[pb] = out[3][lane];
+      r.y[pb] = out[4][lane];
+      r.z[pb] = out[5][lane];
     }
   }
-  alignas(32) float lanes[8];
-  _mm256_store_ps(lanes, largest);
-  for (float v : lanes) maxViolation = std::max(maxViolation, v);
+  maxViolation = std::max(maxViolation, reduceMax8(largest));
   return c;
 }
 
@@ -406,9 +410,7 @@ __attribute__((target("avx2"))) std::uint32_t projectTethersAvx2(const TetherArr
     _mm256_maskstore_ps(t.y + k, store, _mm256_sub_ps(y, _mm256_mul_ps(dy, pull)));
     _mm256_maskstore_ps(t.z + k, store, _mm256_sub_ps(z, _mm256_mul_ps(dz, pull)));
   }
-  alignas(32) float lanes[8];
-  _mm256_store_ps(lanes, largest);
-  for (float v : lanes) overshoot = std::max(overshoot, v);
+  overshoot = std::max(overshoot, reduceMax8(largest));
   return k;
 }
 
@@ -419,9 +421,7 @@ __attribute__((target("avx2"))) std::uint32_t projectRunAvx2(const RigidArrays& 
   if (run.stride == 1) projectStridedAvx2<1>(r, run, largest);
   if (run.stride == 2) projectStridedAvx2<2>(r, run, largest);
   if (run.stride == 4) projectStridedAvx2<4>(r, run, largest);
-  alignas(32) float lanes[8];
-  _mm256_store_ps(lanes, largest);
-  for (float v : lanes) maxViolation = std::max(maxViolation, v);
+  maxViolation = std::max(maxViolation, reduceMax8(largest));
   return run.begin + run.count;
 }
 
