@@ -25,6 +25,7 @@ struct Cloth {
   float windPerPressure = 0.0f;   // acceleration per unit of wind pressure: area / mass (m^2/kg)
   Aabb bounds;                    // of current and previous positions, refreshed per substep
   std::vector<Aabb> patchBounds;  // same, per patch of the topology
+  bool nearSpheres = false;       // a live sphere's box overlaps bounds (set by gatherContacts)
   // Where each particle's tether anchor is (topology.tetherAnchor). Anchors are pinned, so their
   // positions change only through World::setParticle; keeping a copy beside the particles lets the
   // tether sweep read them with contiguous loads instead of gathers.

@@ -125,8 +125,9 @@ void gatherContacts(std::span<Cloth> cloths, const SpherePool& spheres, BroadPha
   }
   if (broadPhase.liveCount == 0) return;
 
-  for (const Cloth& cloth : cloths) {
-    if (!touchesAnySphere(cloth, broadPhase)) continue;
+  for (Cloth& cloth : cloths) {
+    cloth.nearSpheres = touchesAnySphere(cloth, broadPhase);
+    if (!cloth.nearSpheres) continue;
     for (const Aabb& box : cloth.patchBounds) cellSize = std::max(cellSize, largestSide(box));
   }
   // A little larger than every box, so that rounding cannot make a box span three cells.
@@ -134,7 +135,7 @@ void gatherContacts(std::span<Cloth> cloths, const SpherePool& spheres, BroadPha
 
   gatherSpherePairs(broadPhase, contacts);
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
-    if (!touchesAnySphere(cloths[c], broadPhase)) continue;
+    if (!cloths[c].nearSpheres) continue;
     for (std::size_t patch = 0; patch < cloths[c].patchBounds.size(); ++patch) {
       gatherPatchContacts(cloths[c], c, patch, spheres, broadPhase, contacts);
     }
