@@ -3,6 +3,7 @@ project(drape VERSION 0.1.0 LANGUAGES CXX)
 
 # drape: real-time cloth and projectile physics.
 # Targets: drape (library, no GL / window / file formats), drape_scene (JSON scene files),
+# drape_render (OpenGL renderer), drape_demo (the window),
 # drape (program), tests, benchmarks, examples.
 
 set(CMAKE_CXX_STANDARD 20)
@@ -31,6 +32,7 @@ endif()
 add_subdirectory(src)
 if(DRAPE_BUILD_APPS)
   add_subdirectory(scene)
+  add_subdirectory(render)
   add_subdirectory(apps/drape)
 endif()
 if(DRAPE_BUILD_EXAMPLES)

@@ -29,6 +29,10 @@ using AddCommand = Command (*)(CLI::App& program);
 Command addRunCommand(CLI::App& program);
 /// `drape validate SCENE`.
 Command addValidateCommand(CLI::App& program);
+/// `drape render SCENE --frames N --size WxH --out FILE.mp4|FILE.png|DIR/`.
+Command addRenderCommand(CLI::App& program);
+/// `drape demo [SCENE]`: the interactive window.
+Command addDemoCommand(CLI::App& program);
 
 /// Prints "drape: <message>" on stderr.
 inline void printError(std::string_view message) { std::cerr << "drape: " << message << '\n'; }

@@ -15,6 +15,8 @@ using namespace drape_cli;
 constexpr AddCommand kCommands[] = {
     addRunCommand,
     addValidateCommand,
+    addRenderCommand,
+    addDemoCommand,
 };
 
 /// "unknown command 'frob' (expected run or validate)" when the first argument names no

@@ -1,0 +1,653 @@
+/// \file renderer.cpp
+/// One frame: stream the cloth vertices and sphere instances into their buffers, draw the shadow map
+/// from the sun, then sky, ground, cloth, spheres and cannons from the camera.
+
+#include "drape_render/renderer.h"
+
+#include <epoxy/gl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "drape/world.h"
+#include "gl_program.h"
+#include "meshes.h"
+#include "shaders.h"
+
+namespace drape_render {
+namespace {
+
+using drape::Vec3;
+
+constexpr int kShadowMapSize = 1024;
+constexpr float kNearPlane = 0.05f;
+constexpr float kFarPlane = 500.0f;
+constexpr float kGroundExtent = 60.0f;  // half size of the ground quad; fog hides its edge
+constexpr int kGroundGrid = 48;         // cells per side: fog is interpolated over 2.5 m cells
+constexpr int kSkyGrid = 16;            // cells per side of the screen
+constexpr float kHighlightRadius = 0.045f;
+const Vec3 kSunDirection = drape::normalize(Vec3{0.35f, 0.85f, 0.5f});
+const Vec3 kHorizonColour{0.78f, 0.82f, 0.86f};
+
+/// Front colours of cloths, by cloth index; the back is the same hue, paler.
+const Vec3 kClothColours[] = {
+    {0.72f, 0.10f, 0.10f},  // crimson
+    {0.06f, 0.46f, 0.50f},  // teal
+    {0.40f, 0.16f, 0.55f},  // violet
+    {0.18f, 0.48f, 0.14f},  // green
+};
+const Vec3 kBackTint{0.92f, 0.90f, 0.82f};
+const Vec3 kCannonBallColour{0.95f, 0.68f, 0.08f};  // amber
+const Vec3 kPlacedSphereColour{0.80f, 0.80f, 0.83f};
+const Vec3 kHighlightColour{1.0f, 0.95f, 0.2f};
+const Vec3 kBarrelColour{0.16f, 0.17f, 0.19f};
+const Vec3 kCarriageColour{0.42f, 0.26f, 0.13f};
+
+Vec3 backColour(Vec3 front) { return front + (kBackTint - front) * 0.35f; }
+
+// --- small matrix helpers (column-major, as Mat4) ---
+
+Mat4 translation(Vec3 t) {
+  Mat4 m;
+  m.m[12] = t.x;
+  m.m[13] = t.y;
+  m.m[14] = t.z;
+  return m;
+}
+
+Mat4 scaling(Vec3 s) {
+  Mat4 m;
+  m.m[0] = s.x;
+  m.m[5] = s.y;
+  m.m[10] = s.z;
+  return m;
+}
+
+Mat4 rotationY(float angle) {
+  Mat4 m;
+  m.m[0] = std::cos(angle);
+  m.m[2] = -std::sin(angle);
+  m.m[8] = std::sin(angle);
+  m.m[10] = std::cos(angle);
+  return m;
+}
+
+Mat4 rotationX(float angle) {
+  Mat4 m;
+  m.m[5] = std::cos(angle);
+  m.m[6] = std::sin(angle);
+  m.m[9] = -std::sin(angle);
+  m.m[10] = std::cos(angle);
+  return m;
+}
+
+Mat4 rotationZ(float angle) {
+  Mat4 m;
+  m.m[0] = std::cos(angle);
+  m.m[1] = std::sin(angle);
+  m.m[4] = -std::sin(angle);
+  m.m[5] = std::cos(angle);
+  return m;
+}
+
+Mat4 orthographic(float halfWidth, float nearPlane, float farPlane) {
+  Mat4 m;
+  m.m[0] = 1.0f / halfWidth;
+  m.m[5] = 1.0f / halfWidth;
+  m.m[10] = -2.0f / (farPlane - nearPlane);
+  m.m[14] = -(farPlane + nearPlane) / (farPlane - nearPlane);
+  return m;
+}
+
+Mat4 operator*(const Mat4& a, const Mat4& b) { return multiply(a, b); }
+
+/// Growing box; empty until the first point.
+struct Bounds {
+  Vec3 min{1e30f, 1e30f, 1e30f}, max{-1e30f, -1e30f, -1e30f};
+  void include(Vec3 p) {
+    min = {std::min(min.x, p.x), std::min(min.y, p.y), std::min(min.z, p.z)};
+    max = {std::max(max.x, p.x), std::max(max.y, p.y), std::max(max.z, p.z)};
+  }
+  bool empty() const { return min.x > max.x; }
+};
+
+/// A static mesh in GL buffers: attributes 0 (position) and 1 (normal).
+struct GpuMesh {
+  GLuint vao = 0, vbo = 0, ebo = 0;
+  GLsizei indexCount = 0;
+
+  void create(const MeshData& mesh) {
+    glGenVertexArrays(1, &vao);
+    glBindVertexArray(vao);
+    glGenBuffers(1, &vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.vertices.size() * sizeof(float)), mesh.vertices.data(),
+                 GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                          reinterpret_cast<const void*>(3 * sizeof(float)));
+    glGenBuffers(1, &ebo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(std::uint32_t)), mesh.indices.data(),
+                 GL_STATIC_DRAW);
+    indexCount = GLsizei(mesh.indices.size());
+    glBindVertexArray(0);
+  }
+
+  void destroy() {
+    glDeleteVertexArrays(1, &vao);
+    glDeleteBuffers(1, &vbo);
+    glDeleteBuffers(1, &ebo);
+    *this = {};
+  }
+};
+
+/// One cloth's GL buffers and the CPU copy of its vertices (positions and normals) streamed per frame.
+struct ClothMesh {
+  GLuint vao = 0, vbo = 0, ebo = 0;
+  GLsizei indexCount = 0;
+  const std::uint32_t* triangles = nullptr;  // the topology the buffers were made for
+  std::vector<float> vertices;               // 6 floats per particle
+
+  void create(const drape::ClothView& cloth) {
+    vertices.assign(cloth.x.size() * 6, 0.0f);
+    triangles = cloth.triangles.data();
+    glGenVertexArrays(1, &vao);
+    glBindVertexArray(vao);
+    glGenBuffers(1, &vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(float)), nullptr, GL_STREAM_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                          reinterpret_cast<const void*>(3 * sizeof(float)));
+    glGenBuffers(1, &ebo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(cloth.triangles.size_bytes()), cloth.triangles.data(),
+                 GL_STATIC_DRAW);
+    indexCount = GLsizei(cloth.triangles.size());
+    glBindVertexArray(0);
+  }
+
+  void destroy() {
+    glDeleteVertexArrays(1, &vao);
+    glDeleteBuffers(1, &vbo);
+    glDeleteBuffers(1, &ebo);
+    vao = vbo = ebo = 0;
+  }
+
+  bool fits(const drape::ClothView& cloth) const {
+    return triangles == cloth.triangles.data() && indexCount == GLsizei(cloth.triangles.size()) &&
+           vertices.size() == cloth.x.size() * 6;
+  }
+
+  /// Copies positions and recomputes smooth normals (area-weighted face normals), then uploads.
+  void stream(const drape::ClothView& cloth, Bounds& bounds) {
+    const std::size_t count = cloth.x.size();
+    for (std::size_t p = 0; p < count; ++p) {
+      float* v = &vertices[p * 6];
+      v[0] = cloth.x[p];
+      v[1] = cloth.y[p];
+      v[2] = cloth.z[p];
+      v[3] = v[4] = v[5] = 0.0f;
+      bounds.include({v[0], v[1], v[2]});
+    }
+    for (std::size_t t = 0; t + 2 < cloth.triangles.size(); t += 3) {
+      float* a = &vertices[cloth.triangles[t] * 6];
+      float* b = &vertices[cloth.triangles[t + 1] * 6];
+      float* c = &vertices[cloth.triangles[t + 2] * 6];
+      const Vec3 n =
+          drape::cross(Vec3{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, Vec3{c[0] - a[0], c[1] - a[1], c[2] - a[2]});
+      for (float* v : {a, b, c}) {
+        v[3] += n.x;
+        v[4] += n.y;
+        v[5] += n.z;
+      }
+    }
+    for (std::size_t p = 0; p < count; ++p) {
+      float* v = &vertices[p * 6 + 3];
+      const float length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      if (length > 1e-12f) {
+        v[0] /= length;
+        v[1] /= length;
+        v[2] /= length;
+      } else {
+        v[0] = v[2] = 0.0f;
+        v[1] = 1.0f;
+      }
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(vertices.size() * sizeof(float)), vertices.data());
+  }
+};
+
+/// One part of a cannon model: a mesh, its model matrix and colour.
+struct Part {
+  const GpuMesh* mesh = nullptr;
+  Mat4 model;
+  Vec3 colour;
+};
+
+constexpr int kFloatsPerInstance = 7;  // offset xyz, scale, colour rgb
+
+/// Triangles of an n x n grid over [-1, 1]^2, two floats per vertex, counter-clockwise seen from +z
+/// (the ground's quad maps y to z, which makes it face up; the sky's faces the camera).
+std::vector<float> gridCorners(int n) {
+  std::vector<float> corners;
+  auto corner = [&corners, n](int i, int j) {
+    corners.push_back(-1.0f + 2.0f * float(i) / float(n));
+    corners.push_back(-1.0f + 2.0f * float(j) / float(n));
+  };
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      corner(i, j), corner(i + 1, j), corner(i + 1, j + 1);
+      corner(i, j), corner(i + 1, j + 1), corner(i, j + 1);
+    }
+  }
+  return corners;
+}
+
+void createGrid(int n, GLuint& vao, GLuint& vbo, GLsizei& vertexCount) {
+  const std::vector<float> corners = gridCorners(n);
+  glGenVertexArrays(1, &vao);
+  glBindVertexArray(vao);
+  glGenBuffers(1, &vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(corners.size() * sizeof(float)), corners.data(), GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+  glBindVertexArray(0);
+  vertexCount = GLsizei(corners.size() / 2);
+}
+
+}  // namespace
+
+struct Renderer::State {
+  std::string error;
+  GlProgram lit, depth, ground, sky;
+  GpuMesh sphere, cylinder, box;
+  GLuint sphereVao = 0;  // the sphere mesh plus per-instance attributes 2 and 3
+  GLuint instanceBuffer = 0;
+  int instanceCapacity = 0;
+  std::vector<float> instances;
+  std::vector<drape::SphereId> liveSpheres;
+  int instanceCount = 0;
+  GLuint groundVao = 0, groundVbo = 0, skyVao = 0, skyVbo = 0;
+  GLsizei groundVertices = 0, skyVertices = 0;
+  GLuint shadowFramebuffer = 0, shadowTexture = 0;
+  std::vector<ClothMesh> cloths;
+  std::vector<Part> parts;  // cannon parts of this frame, capacity kept
+  Bounds sceneBounds;       // cloths and cannons of this frame, for the shadow map
+  Mat4 viewProjection, lightViewProjection;
+
+  bool build();
+  void destroy();
+  void createSphereInstances();
+  void createShadowMap();
+
+  void syncCloths(const drape::World& world);
+  void streamCloths(const drape::World& world);
+  void streamSpheres(const drape::World& world, const RenderOptions& options);
+  void buildCannons(const drape::World& world);
+  void computeLight();
+
+  void drawCasters(const GlProgram& program, bool wireframe);
+  void drawShadowMap(bool wireframe);
+  void drawSky(const Camera& camera, float aspect);
+  void drawGround(const drape::World& world, const Camera& camera, bool shadows);
+  void drawLit(const Camera& camera, bool shadows, bool wireframe);
+};
+
+bool Renderer::State::build() {
+  if (epoxy_gl_version() < 33) {
+    error = "OpenGL 3.3 is needed; the context has " + std::to_string(epoxy_gl_version() / 10) + "." +
+            std::to_string(epoxy_gl_version() % 10);
+    return false;
+  }
+  const struct {
+    GlProgram* program;
+    const char* name;
+    const char* vertex;
+    const char* fragment;
+  } programs[] = {
+      {&lit, "lit shader", shaders::kLitVertex, shaders::kLitFragment},
+      {&depth, "shadow shader", shaders::kDepthVertex, shaders::kDepthFragment},
+      {&ground, "ground shader", shaders::kGroundVertex, shaders::kGroundFragment},
+      {&sky, "sky shader", shaders::kSkyVertex, shaders::kSkyFragment},
+  };
+  for (const auto& p : programs) {
+    error = p.program->build(p.name, p.vertex, p.fragment);
+    if (!error.empty()) return false;
+  }
+  sphere.create(sphereMesh(24, 16));
+  cylinder.create(cylinderMesh(20));
+  box.create(boxMesh());
+  createSphereInstances();
+  createGrid(kGroundGrid, groundVao, groundVbo, groundVertices);
+  createGrid(kSkyGrid, skyVao, skyVbo, skyVertices);
+  createShadowMap();
+  return true;
+}
+
+void Renderer::State::createSphereInstances() {
+  glGenVertexArrays(1, &sphereVao);
+  glBindVertexArray(sphereVao);
+  glBindBuffer(GL_ARRAY_BUFFER, sphere.vbo);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<const void*>(3 * sizeof(float)));
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, sphere.ebo);
+  glGenBuffers(1, &instanceBuffer);
+  glBindBuffer(GL_ARRAY_BUFFER, instanceBuffer);
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, kFloatsPerInstance * sizeof(float), nullptr);
+  glVertexAttribDivisor(2, 1);
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, kFloatsPerInstance * sizeof(float),
+                        reinterpret_cast<const void*>(4 * sizeof(float)));
+  glVertexAttribDivisor(3, 1);
+  glBindVertexArray(0);
+}
+
+void Renderer::State::createShadowMap() {
+  glGenTextures(1, &shadowTexture);
+  glBindTexture(GL_TEXTURE_2D, shadowTexture);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, kShadowMapSize, kShadowMapSize, 0, GL_DEPTH_COMPONENT,
+               GL_UNSIGNED_INT, nullptr);
+  // Linear filtering with compare mode: each lookup is a 2x2 percentage-closer filter.
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  glGenFramebuffers(1, &shadowFramebuffer);
+  GLint previous = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
+  glBindFramebuffer(GL_FRAMEBUFFER, shadowFramebuffer);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadowTexture, 0);
+  glDrawBuffer(GL_NONE);
+  glReadBuffer(GL_NONE);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    error = "the shadow framebuffer is incomplete";
+  glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
+}
+
+void Renderer::State::destroy() {
+  for (ClothMesh& cloth : cloths) cloth.destroy();
+  cloths.clear();
+  sphere.destroy();
+  cylinder.destroy();
+  box.destroy();
+  glDeleteVertexArrays(1, &sphereVao);
+  glDeleteBuffers(1, &instanceBuffer);
+  glDeleteVertexArrays(1, &groundVao);
+  glDeleteBuffers(1, &groundVbo);
+  glDeleteVertexArrays(1, &skyVao);
+  glDeleteBuffers(1, &skyVbo);
+  glDeleteFramebuffers(1, &shadowFramebuffer);
+  glDeleteTextures(1, &shadowTexture);
+}
+
+/// Rebuilds the cloth buffers when the world's cloths are not those of the last frame (a new world,
+/// another scene). The only allocation of a frame, and only then.
+void Renderer::State::syncCloths(const drape::World& world) {
+  bool same = int(cloths.size()) == world.clothCount();
+  for (int i = 0; same && i < world.clothCount(); ++i) same = cloths[i].fits(world.cloth(world.clothId(i)));
+  if (same) return;
+  for (ClothMesh& cloth : cloths) cloth.destroy();
+  cloths.resize(std::size_t(world.clothCount()));
+  for (int i = 0; i < world.clothCount(); ++i) cloths[i].create(world.cloth(world.clothId(i)));
+}
+
+void Renderer::State::streamCloths(const drape::World& world) {
+  syncCloths(world);
+  for (int i = 0; i < world.clothCount(); ++i) cloths[i].stream(world.cloth(world.clothId(i)), sceneBounds);
+}
+
+void Renderer::State::streamSpheres(const drape::World& world, const RenderOptions& options) {
+  const int capacity = world.def().maxSpheres + 1;  // + the highlight marker
+  if (capacity != instanceCapacity) {
+    instanceCapacity = capacity;
+    instances.assign(std::size_t(capacity) * kFloatsPerInstance, 0.0f);
+    liveSpheres.assign(std::size_t(world.def().maxSpheres), drape::SphereId{});
+    glBindBuffer(GL_ARRAY_BUFFER, instanceBuffer);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(instances.size() * sizeof(float)), nullptr, GL_STREAM_DRAW);
+  }
+  auto add = [this](Vec3 centre, float radius, Vec3 colour) {
+    float* v = &instances[std::size_t(instanceCount++) * kFloatsPerInstance];
+    v[0] = centre.x;
+    v[1] = centre.y;
+    v[2] = centre.z;
+    v[3] = radius;
+    v[4] = colour.x;
+    v[5] = colour.y;
+    v[6] = colour.z;
+  };
+  instanceCount = 0;
+  const int live = world.liveSpheres(liveSpheres);
+  for (int i = 0; i < live; ++i) {
+    const drape::SphereState s = world.sphere(liveSpheres[i]);
+    add(s.position, s.radius, s.cannon.isValid() ? kCannonBallColour : kPlacedSphereColour);
+  }
+  if (options.highlightCloth.isValid() && options.highlightParticle >= 0) {
+    const drape::ClothView cloth = world.cloth(options.highlightCloth);
+    const std::size_t p = std::size_t(options.highlightParticle);
+    if (p < cloth.x.size()) add({cloth.x[p], cloth.y[p], cloth.z[p]}, kHighlightRadius, kHighlightColour);
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, instanceBuffer);
+  glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(std::size_t(instanceCount) * kFloatsPerInstance * sizeof(float)),
+                  instances.data());
+}
+
+/// A cannon: barrel (tube, muzzle ring, breech knob) turned by yaw and pitch about its trunnions,
+/// on a carriage (trunnion block, post, base, two wheels) turned by yaw, standing on the ground.
+void Renderer::State::buildCannons(const drape::World& world) {
+  parts.clear();
+  constexpr float kBarrelLength = 0.9f, kBarrelRadius = 0.085f;
+  const float groundHeight = world.def().ground ? world.def().ground->height : -1e30f;
+  for (int i = 0; i < world.cannonCount(); ++i) {
+    const drape::CannonDef& cannon = world.cannon(drape::CannonId{static_cast<std::uint32_t>(i)});
+    const Vec3 d = drape::normalize(cannon.direction);
+    const float yaw = std::atan2(-d.x, -d.z);
+    const float pitch = std::asin(std::clamp(d.y, -1.0f, 1.0f));
+    const Vec3 pivot = cannon.position - d * (0.6f * kBarrelLength);
+    const float floor = std::max(groundHeight, pivot.y - 1.6f);  // no ground: a short post
+    const float post = std::max(pivot.y - floor, 0.05f);
+    // Barrel frame: origin at the muzzle, -z along the aim. Cylinders run along +y; turn them to -z.
+    const Mat4 barrel = translation(cannon.position) * rotationY(yaw) * rotationX(pitch);
+    const Mat4 alongBack = rotationX(std::numbers::pi_v<float> / 2.0f);  // +y -> +z (towards the breech)
+    const Mat4 carriage = translation({pivot.x, floor, pivot.z}) * rotationY(yaw);
+    parts.push_back(
+        {&cylinder, barrel * alongBack * scaling({kBarrelRadius, kBarrelLength, kBarrelRadius}), kBarrelColour});
+    parts.push_back({&cylinder, barrel * alongBack * scaling({kBarrelRadius * 1.35f, 0.07f, kBarrelRadius * 1.35f}),
+                     kBarrelColour});
+    parts.push_back({&sphere,
+                     barrel * translation({0, 0, kBarrelLength}) * scaling(Vec3{1, 1, 1} * (kBarrelRadius * 1.3f)),
+                     kBarrelColour});
+    parts.push_back({&box, carriage * translation({0, post, 0}) * scaling({0.34f, 0.16f, 0.22f}), kCarriageColour});
+    parts.push_back({&cylinder, carriage * scaling({0.05f, post, 0.05f}), kCarriageColour});
+    parts.push_back({&box, carriage * translation({0, 0.05f, 0}) * scaling({0.5f, 0.1f, 0.7f}), kCarriageColour});
+    // Wheels: cylinders turned from +y to +x, centred on their axle at each side of the base.
+    for (const float side : {-0.3f, 0.3f}) {
+      parts.push_back({&cylinder,
+                       carriage * translation({side, 0.16f, 0.0f}) * rotationZ(-std::numbers::pi_v<float> / 2.0f) *
+                           scaling({0.16f, 0.06f, 0.16f}) * translation({0.0f, -0.5f, 0.0f}),
+                       kBarrelColour});
+    }
+    sceneBounds.include(cannon.position);
+    sceneBounds.include({pivot.x, floor, pivot.z});
+  }
+}
+
+/// An orthographic sun camera that covers this frame's cloths and cannons.
+void Renderer::State::computeLight() {
+  Vec3 centre{0.0f, 1.0f, 0.0f};
+  float radius = 5.0f;
+  if (!sceneBounds.empty()) {
+    centre = (sceneBounds.min + sceneBounds.max) * 0.5f;
+    radius = std::max(1.0f, 0.5f * drape::length(sceneBounds.max - sceneBounds.min) + 0.5f);
+  }
+  const float distance = radius + 10.0f;
+  const Camera sun{centre + kSunDirection * distance, centre, 45.0f};
+  lightViewProjection = orthographic(radius, distance - radius - 1.0f, distance + radius + 1.0f) * viewMatrix(sun);
+}
+
+void Renderer::State::drawCasters(const GlProgram& program, bool wireframe) {
+  program.set("uModel", Mat4{});
+  glVertexAttrib4f(2, 0.0f, 0.0f, 0.0f, 1.0f);
+  program.set("uTwoSided", 1);
+  program.set("uShininess", 12.0f);
+  glDisable(GL_CULL_FACE);
+  if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  for (std::size_t i = 0; i < cloths.size(); ++i) {
+    const Vec3 front = kClothColours[i % std::size(kClothColours)];
+    glVertexAttrib3f(3, front.x, front.y, front.z);
+    program.set("uBackColour", backColour(front));
+    glBindVertexArray(cloths[i].vao);
+    glDrawElements(GL_TRIANGLES, cloths[i].indexCount, GL_UNSIGNED_INT, nullptr);
+  }
+  if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  program.set("uTwoSided", 0);
+  program.set("uShininess", 48.0f);
+  glEnable(GL_CULL_FACE);
+  if (instanceCount > 0) {
+    glBindVertexArray(sphereVao);
+    glDrawElementsInstanced(GL_TRIANGLES, sphere.indexCount, GL_UNSIGNED_INT, nullptr, instanceCount);
+  }
+  for (const Part& part : parts) {
+    program.set("uModel", part.model);
+    glVertexAttrib3f(3, part.colour.x, part.colour.y, part.colour.z);
+    glBindVertexArray(part.mesh->vao);
+    glDrawElements(GL_TRIANGLES, part.mesh->indexCount, GL_UNSIGNED_INT, nullptr);
+  }
+  glBindVertexArray(0);
+}
+
+void Renderer::State::drawShadowMap(bool wireframe) {
+  GLint previous = 0, viewport[4] = {};
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  glBindFramebuffer(GL_FRAMEBUFFER, shadowFramebuffer);
+  glViewport(0, 0, kShadowMapSize, kShadowMapSize);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  // Slope-scaled offset keeps lit surfaces from shadowing themselves (acne).
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(1.5f, 2.0f);
+  depth.use();
+  depth.set("uLightViewProjection", lightViewProjection);
+  drawCasters(depth, wireframe);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
+  glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+}
+
+void Renderer::State::drawSky(const Camera& camera, float aspect) {
+  const Vec3 back = drape::normalize(camera.position - camera.target);
+  Vec3 right = drape::cross(Vec3{0.0f, 1.0f, 0.0f}, back);
+  right = drape::lengthSquared(right) < 1e-12f ? Vec3{1.0f, 0.0f, 0.0f} : drape::normalize(right);
+  const Vec3 up = drape::cross(back, right);
+  const float halfHeight = std::tan(0.5f * camera.fovDegrees * std::numbers::pi_v<float> / 180.0f);
+  glDepthFunc(GL_LEQUAL);  // the sky is at depth 1: only where nothing was drawn
+  glDepthMask(GL_FALSE);
+  sky.use();
+  sky.set("uRight", right * (halfHeight * aspect));
+  sky.set("uUp", up * halfHeight);
+  sky.set("uForward", -back);
+  sky.set("uHorizonColour", kHorizonColour);
+  glBindVertexArray(skyVao);
+  glDrawArrays(GL_TRIANGLES, 0, skyVertices);
+  glDepthMask(GL_TRUE);
+  glDepthFunc(GL_LESS);
+}
+
+void Renderer::State::drawGround(const drape::World& world, const Camera& camera, bool shadows) {
+  if (!world.def().ground) return;
+  ground.use();
+  ground.set("uHeight", world.def().ground->height);
+  ground.set("uExtent", kGroundExtent);
+  glUniform2f(ground.uniform("uCentre"), camera.target.x, camera.target.z);
+  ground.set("uViewProjection", viewProjection);
+  ground.set("uLightViewProjection", lightViewProjection);
+  ground.set("uSunDirection", kSunDirection);
+  ground.set("uEye", camera.position);
+  ground.set("uShadowMap", 0);
+  ground.set("uShadows", shadows ? 1 : 0);
+  ground.set("uShadowTexel", 1.0f / kShadowMapSize);
+  ground.set("uHorizonColour", kHorizonColour);
+  glDisable(GL_CULL_FACE);
+  glBindVertexArray(groundVao);
+  glDrawArrays(GL_TRIANGLES, 0, groundVertices);
+}
+
+void Renderer::State::drawLit(const Camera& camera, bool shadows, bool wireframe) {
+  lit.use();
+  lit.set("uViewProjection", viewProjection);
+  lit.set("uLightViewProjection", lightViewProjection);
+  lit.set("uSunDirection", kSunDirection);
+  lit.set("uEye", camera.position);
+  lit.set("uShadowMap", 0);
+  lit.set("uShadows", shadows ? 1 : 0);
+  lit.set("uShadowTexel", 1.0f / kShadowMapSize);
+  drawCasters(lit, wireframe);
+}
+
+Renderer::Renderer() : state_(std::make_unique<State>()) {
+  if (!state_->build()) return;
+}
+
+Renderer::~Renderer() {
+  if (epoxy_gl_version() >= 33) state_->destroy();
+}
+
+const std::string& Renderer::error() const { return state_->error; }
+
+FrameStats Renderer::draw(const drape::World& world, const Camera& camera, int width, int height,
+                          const RenderOptions& options) {
+  FrameStats stats;
+  State& s = *state_;
+  if (!s.error.empty() || width <= 0 || height <= 0) return stats;
+  const float aspect = float(width) / float(height);
+  s.sceneBounds = {};
+  s.streamCloths(world);
+  s.streamSpheres(world, options);
+  s.buildCannons(world);
+  s.computeLight();
+  s.viewProjection = projectionMatrix(camera, aspect, kNearPlane, kFarPlane) * viewMatrix(camera);
+
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_BLEND);
+  glDisable(GL_SCISSOR_TEST);
+  glFrontFace(GL_CCW);
+  glCullFace(GL_BACK);
+  if (options.shadows) s.drawShadowMap(options.wireframe);
+  glViewport(0, 0, width, height);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, s.shadowTexture);
+  // Front to back, sky last at the far plane: hidden pixels fail the depth test before shading, which
+  // matters when the rasteriser is software (llvmpipe).
+  s.drawLit(camera, options.shadows, options.wireframe);
+  s.drawGround(world, camera, options.shadows);
+  s.drawSky(camera, aspect);
+  glDisable(GL_CULL_FACE);
+
+  for (const ClothMesh& cloth : s.cloths) stats.triangles += cloth.indexCount / 3;
+  stats.spheres = s.instanceCount;
+  stats.cannons = world.cannonCount();
+  return stats;
+}
+
+std::string Renderer::rendererName() {
+  const GLubyte* name = glGetString(GL_RENDERER);
+  return name ? reinterpret_cast<const char*>(name) : "unknown";
+}
+
+}  // namespace drape_render

@@ -1,0 +1,394 @@
+// Tests of drape_render: camera math, picking, and images of the seed scenes rendered offscreen
+// (EGL surfaceless, Mesa llvmpipe), checked for what the camera should see and against a reference.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+#include "drape/drape.h"
+#include "drape_render/camera.h"
+#include "drape_render/image.h"
+#include "drape_render/offscreen.h"
+#include "drape_render/picking.h"
+#include "drape_render/renderer.h"
+#include "drape_scene/scene_file.h"
+#include "drape_scene/scene_world.h"
+#include "test_support.h"
+
+// Mesa's GL driver keeps allocations until exit; under AddressSanitizer they would be reported as leaks.
+extern "C" const char* __asan_default_options() { return "detect_leaks=0"; }
+
+namespace {
+
+using drape::Vec3;
+using drape_render::Camera;
+using drape_render::Image;
+
+constexpr int kWidth = 320;
+constexpr int kHeight = 180;
+
+// --- projection helpers ---
+
+struct Pixel {
+  float x = 0.0f, y = 0.0f;  // image coordinates, y down
+  bool inFront = false;
+};
+
+Pixel project(const Camera& camera, Vec3 p, int width = kWidth, int height = kHeight) {
+  const drape_render::Mat4 m =
+      drape_render::multiply(drape_render::projectionMatrix(camera, float(width) / float(height), 0.05f, 500.0f),
+                             drape_render::viewMatrix(camera));
+  float clip[4];
+  for (int row = 0; row < 4; ++row)
+    clip[row] = m.m[0 * 4 + row] * p.x + m.m[1 * 4 + row] * p.y + m.m[2 * 4 + row] * p.z + m.m[3 * 4 + row];
+  return {(clip[0] / clip[3] + 1.0f) * 0.5f * float(width), (1.0f - clip[1] / clip[3]) * 0.5f * float(height),
+          clip[3] > 0.0f};
+}
+
+struct Rect {
+  float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
+  void include(Pixel p) {
+    x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+  }
+  bool contains(int x, int y) const {
+    const float cx = float(x) + 0.5f, cy = float(y) + 0.5f;
+    return cx >= x0 && cx <= x1 && cy >= y0 && cy <= y1;
+  }
+  float area() const { return std::max(0.0f, x1 - x0) * std::max(0.0f, y1 - y0); }
+};
+
+Rect clothRect(const drape::World& world, int cloth, const Camera& camera) {
+  const drape::ClothView view = world.cloth(world.clothId(cloth));
+  Rect rect;
+  for (std::size_t k = 0; k < view.x.size(); ++k) rect.include(project(camera, drape::test::particle(view, k)));
+  return rect;
+}
+
+// --- pixel classes (the renderer's palette: crimson and teal cloth, amber cannon balls) ---
+
+bool isCrimson(const std::uint8_t* p) { return p[0] > 60 && p[0] > 1.5 * p[1] && p[0] > 1.5 * p[2]; }
+bool isTeal(const std::uint8_t* p) {
+  return p[1] > 60 && p[2] > 60 && p[0] < 0.8 * p[1] && std::abs(int(p[1]) - int(p[2])) < 0.25 * std::max(p[1], p[2]);
+}
+bool isAmber(const std::uint8_t* p) { return p[0] > 150 && p[1] > 80 && p[0] > p[1] && p[2] < 0.45 * p[1]; }
+
+template <class Predicate>
+int countPixels(const Image& image, Predicate predicate, const Rect* inside = nullptr) {
+  int count = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x)
+      if (predicate(image.at(x, y)) && (inside == nullptr || inside->contains(x, y))) ++count;
+  return count;
+}
+
+// --- rendering ---
+
+drape_scene::Scene loadScene(const std::string& name) {
+  const drape_scene::SceneResult loaded = drape_scene::loadSceneFile(std::string(DRAPE_SOURCE_DIR) + "/scenes/" + name);
+  EXPECT_TRUE(loaded.ok()) << loaded.error;
+  return *loaded.scene;
+}
+
+Camera sceneCamera(const drape_scene::Scene& scene) {
+  return {scene.camera->position, scene.camera->target, scene.camera->fov};
+}
+
+/// One offscreen target and renderer for the whole test program (a context per test would also work,
+/// but costs time).
+class Offscreen : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    target_ = new drape_render::OffscreenTarget(kWidth, kHeight);
+    ASSERT_EQ(target_->error(), "");
+    renderer_ = new drape_render::Renderer();
+    ASSERT_EQ(renderer_->error(), "");
+  }
+  static void TearDownTestSuite() {
+    delete renderer_;
+    delete target_;
+  }
+
+  static Image render(const drape::World& world, const Camera& camera,
+                      const drape_render::RenderOptions& options = {}) {
+    target_->bind();
+    renderer_->draw(world, camera, kWidth, kHeight, options);
+    Image image;
+    target_->read(image);
+    return image;
+  }
+
+  static void steps(drape::World& world, int count) {
+    for (int i = 0; i < count; ++i) world.step();
+  }
+
+  static drape_render::OffscreenTarget* target_;
+  static drape_render::Renderer* renderer_;
+};
+
+drape_render::OffscreenTarget* Offscreen::target_ = nullptr;
+drape_render::Renderer* Offscreen::renderer_ = nullptr;
+
+/// Saves an image next to the test binary when an assertion about it fails, to look at.
+void keepForInspection(const Image& image, const std::string& name) {
+  std::ofstream(name + ".png", std::ios::binary) << drape_render::encodePng(image);
+}
+
+}  // namespace
+
+// --- camera and picking (no GL) ---
+
+TEST(Camera, TargetProjectsToTheImageCentreAndTheRayThroughTheCentreHitsIt) {
+  const Camera camera{{1.0f, 3.0f, 7.0f}, {-0.5f, 1.0f, 0.0f}, 50.0f};
+  const Pixel centre = project(camera, camera.target);
+  EXPECT_NEAR(centre.x, kWidth / 2.0f, 1e-3f);
+  EXPECT_NEAR(centre.y, kHeight / 2.0f, 1e-3f);
+  const drape_render::Ray ray = drape_render::cameraRay(camera, float(kWidth) / kHeight, 0.0f, 0.0f);
+  const Vec3 expected = drape::normalize(camera.target - camera.position);
+  EXPECT_NEAR(drape::dot(ray.direction, expected), 1.0f, 1e-6f);
+}
+
+TEST(Camera, RayThroughAPixelPassesThroughThePointThatProjectsThere) {
+  const Camera camera{{0.0f, 2.5f, 9.0f}, {0.0f, 1.6f, 0.0f}, 45.0f};
+  const Vec3 point{1.3f, 0.4f, -2.0f};
+  const Pixel pixel = project(camera, point);
+  const float ndcX = pixel.x / kWidth * 2.0f - 1.0f, ndcY = 1.0f - pixel.y / kHeight * 2.0f;
+  const drape_render::Ray ray = drape_render::cameraRay(camera, float(kWidth) / kHeight, ndcX, ndcY);
+  const Vec3 toPoint = point - ray.origin;
+  const float offRay = drape::length(toPoint - ray.direction * drape::dot(toPoint, ray.direction));
+  EXPECT_LT(offRay, 1e-4f);
+}
+
+TEST(Camera, OrbitRoundTripsACameraAndClampsPitchAndDistance) {
+  const Camera camera{{2.0f, 4.0f, 6.0f}, {0.0f, 1.0f, 0.0f}, 40.0f};
+  drape_render::OrbitCamera orbit = drape_render::OrbitCamera::fromCamera(camera);
+  const Camera back = orbit.camera();
+  EXPECT_LT(drape::length(back.position - camera.position), 1e-4f);
+  EXPECT_EQ(back.fovDegrees, 40.0f);
+  orbit.rotate(0.0f, 10.0f);
+  EXPECT_LT(orbit.pitch, 1.56f);  // +-89 degrees
+  orbit.zoom(1e-6f);
+  EXPECT_GE(orbit.distance, 0.2f);
+  orbit.zoom(1e9f);
+  EXPECT_LE(orbit.distance, 500.0f);
+  const Vec3 target = orbit.target;
+  orbit.pan(0.1f, 0.0f);  // moves sideways, perpendicular to the view
+  const Vec3 moved = orbit.target - target;
+  EXPECT_NEAR(drape::length(moved), 0.1f * orbit.distance, 1e-4f);
+  EXPECT_NEAR(drape::dot(moved, drape::normalize(orbit.camera().position - orbit.target)), 0.0f, 1e-4f);
+}
+
+TEST(Camera, FrameWorldKeepsEveryClothParticleInTheImage) {
+  drape::World world(drape::test::makeWorldDef());
+  world.addCloth(drape::test::makeCurtain(10, 3.0f, 4.0f, drape::PinPattern::FirstRow));
+  drape::CannonDef cannon;
+  cannon.position = {4.0f, 1.0f, 6.0f};
+  world.addCannon(cannon);
+  const Camera camera = drape_render::frameWorld(world);
+  const Rect rect = clothRect(world, 0, camera);
+  EXPECT_GE(rect.x0, 0.0f);
+  EXPECT_LE(rect.x1, kWidth);
+  EXPECT_GE(rect.y0, 0.0f);
+  EXPECT_LE(rect.y1, kHeight);
+  const Pixel muzzle = project(camera, cannon.position);
+  EXPECT_TRUE(muzzle.inFront && muzzle.x >= 0 && muzzle.x <= kWidth && muzzle.y >= 0 && muzzle.y <= kHeight);
+}
+
+TEST(Picking, RayThroughAParticlePicksItAndARayBesideTheClothPicksNothing) {
+  drape::World world(drape::test::makeWorldDef());
+  const drape::ClothId cloth = world.addCloth(drape::test::makeCurtain(11, 2.0f, 3.0f, drape::PinPattern::FirstRow));
+  const drape::ClothView view = world.cloth(cloth);
+  const std::size_t wanted = 5 * 11 + 7;
+  const Vec3 eye{0.3f, 2.0f, 5.0f};
+  const drape_render::Ray ray{eye, drape::normalize(drape::test::particle(view, wanted) - eye)};
+  const auto pick = drape_render::pickParticle(world, ray, 0.05f);
+  ASSERT_TRUE(pick.has_value());
+  EXPECT_EQ(pick->cloth, cloth);
+  EXPECT_EQ(pick->particle, int(wanted));
+  EXPECT_NEAR(pick->depth, drape::length(drape::test::particle(view, wanted) - eye), 1e-4f);
+  EXPECT_FALSE(drape_render::pickParticle(world, {eye, drape::normalize(Vec3{3.0f, 0.0f, -1.0f})}, 0.05f));
+  EXPECT_FALSE(drape_render::pickParticle(world, {eye, drape::normalize(Vec3{0.0f, 0.0f, 1.0f})}, 0.05f))
+      << "the cloth is behind this ray";
+}
+
+// --- images (EGL, llvmpipe) ---
+
+TEST_F(Offscreen, ReportsTheRendererName) {
+  EXPECT_FALSE(drape_render::Renderer::rendererName().empty());
+  EXPECT_NE(drape_render::Renderer::rendererName(), "unknown");
+}
+
+TEST_F(Offscreen, HangingSceneShowsBothCurtainsWhereTheCameraSeesThem) {
+  const drape_scene::Scene scene = loadScene("hanging.json");
+  drape_scene::SceneWorld sceneWorld = drape_scene::buildWorld(scene);
+  steps(sceneWorld.world, 1);
+  const Camera camera = sceneCamera(scene);
+  const Image image = render(sceneWorld.world, camera);
+  const Rect left = clothRect(sceneWorld.world, 0, camera), right = clothRect(sceneWorld.world, 1, camera);
+  const int crimson = countPixels(image, isCrimson), teal = countPixels(image, isTeal);
+  // A flat curtain fills its projected rectangle; allow for shading and edges.
+  EXPECT_GT(countPixels(image, isCrimson, &left), 0.8 * left.area());
+  EXPECT_GT(countPixels(image, isTeal, &right), 0.8 * right.area());
+  // And its colour is nowhere else (a little slack for antialiased edges).
+  EXPECT_GT(countPixels(image, isCrimson, &left), 0.97 * crimson);
+  EXPECT_GT(countPixels(image, isTeal, &right), 0.97 * teal);
+  EXPECT_EQ(countPixels(image, isAmber), 0) << "no ball fired yet";
+  if (HasFailure()) keepForInspection(image, "hanging_curtains");
+}
+
+TEST_F(Offscreen, SpheresAppearAfterTheCannonsFire) {
+  const drape_scene::Scene scene = loadScene("hanging.json");
+  drape_scene::SceneWorld sceneWorld = drape_scene::buildWorld(scene);
+  const Camera camera = sceneCamera(scene);
+  steps(sceneWorld.world, 20);  // 0.33 s: nothing fired (first shot at 0.5 s)
+  EXPECT_EQ(countPixels(render(sceneWorld.world, camera), isAmber), 0);
+  steps(sceneWorld.world, 20);  // 0.67 s: the left cannon's first ball is in flight
+  ASSERT_EQ(sceneWorld.world.liveSphereCount(), 1);
+  drape::SphereId ball[1];
+  sceneWorld.world.liveSpheres(ball);
+  const drape::SphereState state = sceneWorld.world.sphere(ball[0]);
+  const Image image = render(sceneWorld.world, camera);
+  // The ball's disc on screen: radius r at distance d covers about (r / d) / tan(fov / 2) * h / 2 pixels.
+  const float distance = drape::length(state.position - camera.position);
+  const float pixels =
+      state.radius / distance / std::tan(0.5f * camera.fovDegrees * 3.14159265f / 180.0f) * kHeight / 2;
+  const Pixel centre = project(camera, state.position);
+  Rect around;
+  around.include({centre.x - pixels - 1, centre.y - pixels - 1, true});
+  around.include({centre.x + pixels + 1, centre.y + pixels + 1, true});
+  const int amber = countPixels(image, isAmber);
+  EXPECT_GT(amber, 0.5 * 3.14159 * pixels * pixels);
+  EXPECT_EQ(countPixels(image, isAmber, &around), amber) << "amber only where the ball is";
+  if (HasFailure()) keepForInspection(image, "hanging_ball");
+}
+
+TEST_F(Offscreen, ImageIsNeitherBlankNorUniform) {
+  const drape_scene::Scene scene = loadScene("net.json");
+  drape_scene::SceneWorld sceneWorld = drape_scene::buildWorld(scene);
+  const Image image = render(sceneWorld.world, sceneCamera(scene));
+  double sum = 0.0, sumSquares = 0.0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint8_t* p = image.at(x, y);
+      const double luminance = 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2];
+      sum += luminance;
+      sumSquares += luminance * luminance;
+    }
+  }
+  const double n = double(image.width) * image.height;
+  const double mean = sum / n, deviation = std::sqrt(std::max(0.0, sumSquares / n - mean * mean));
+  EXPECT_GT(mean, 40.0) << "not black";
+  EXPECT_LT(mean, 235.0) << "not white";
+  EXPECT_GT(deviation, 12.0) << "sky, ground and cloth differ";
+}
+
+TEST_F(Offscreen, SkyIsBlueAboveAndTheGroundIsCheckered) {
+  const drape_scene::Scene scene = loadScene("hanging.json");
+  drape_scene::SceneWorld sceneWorld = drape_scene::buildWorld(scene);
+  const Image image = render(sceneWorld.world, sceneCamera(scene));
+  const std::uint8_t* top = image.at(kWidth / 2, 0);
+  EXPECT_GT(int(top[2]) - int(top[0]), 40) << "the sky is blue at the top";
+  // Along a row near the bottom (ground close to the camera) the brightness alternates.
+  int changes = 0;
+  bool brighter = false;
+  for (int x = 1; x < kWidth; ++x) {
+    const int step = int(image.at(x, kHeight - 30)[1]) - int(image.at(x - 1, kHeight - 30)[1]);
+    if (std::abs(step) > 12 && (step > 0) != brighter) ++changes, brighter = step > 0;
+  }
+  EXPECT_GE(changes, 6) << "light and dark squares";
+  if (HasFailure()) keepForInspection(image, "hanging_sky_ground");
+}
+
+TEST_F(Offscreen, FrontAndBackOfTheClothAreDistinguishable) {
+  drape::WorldDef def = drape::test::makeWorldDef();
+  def.gravity = {};
+  drape::World world(def);
+  world.addCloth(drape::test::makeCurtain(10, 2.0f, 2.0f, drape::PinPattern::FirstRow));  // faces -z
+  const Camera fromFront{{0.0f, 1.0f, -5.0f}, {0.0f, 1.0f, 0.0f}, 45.0f};
+  const Camera fromBack{{0.0f, 1.0f, 5.0f}, {0.0f, 1.0f, 0.0f}, 45.0f};
+  const Image front = render(world, fromFront), back = render(world, fromBack);
+  const std::uint8_t* f = front.at(kWidth / 2, kHeight / 2);
+  const std::uint8_t* b = back.at(kWidth / 2, kHeight / 2);
+  EXPECT_TRUE(isCrimson(f) && isCrimson(b))
+      << "both sides are the cloth's colour: front " << int(f[0]) << "," << int(f[1]) << "," << int(f[2]) << " back "
+      << int(b[0]) << "," << int(b[1]) << "," << int(b[2]);
+  EXPECT_GT(std::abs(int(f[1]) - int(b[1])) + std::abs(int(f[2]) - int(b[2])), 60) << "but not the same shade";
+}
+
+TEST_F(Offscreen, CannonTurnsWithItsAim) {
+  drape::WorldDef def = drape::test::makeWorldDef();
+  def.ground = drape::GroundDef{};
+  drape::World world(def);
+  drape::CannonDef cannon;
+  cannon.position = {0.0f, 1.0f, 0.0f};
+  const drape::CannonId id = world.addCannon(cannon);
+  const Camera camera{{0.0f, 2.0f, 4.0f}, {0.0f, 0.7f, 0.0f}, 45.0f};
+  const Image ahead = render(world, camera);
+  world.aimCannon(id, drape::aimDirection(1.2f, 0.0f));
+  const Image turned = render(world, camera);
+  world.aimCannon(id, drape::aimDirection(1.2f, 0.8f));
+  const Image raised = render(world, camera);
+  auto differing = [](const Image& a, const Image& b) {
+    int count = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); i += 3)
+      count +=
+          std::abs(int(a.pixels[i]) - int(b.pixels[i])) + std::abs(int(a.pixels[i + 1]) - int(b.pixels[i + 1])) > 40;
+    return count;
+  };
+  EXPECT_GT(differing(ahead, turned), 300);
+  EXPECT_GT(differing(turned, raised), 300);
+}
+
+TEST_F(Offscreen, RenderingDoesNotChangeTheSimulation) {
+  const drape_scene::Scene scene = loadScene("net.json");
+  drape_scene::SceneWorld drawn = drape_scene::buildWorld(scene), plain = drape_scene::buildWorld(scene);
+  for (int i = 0; i < 120; ++i) {
+    drawn.world.step();
+    plain.world.step();
+    if (i % 10 == 0) render(drawn.world, sceneCamera(scene));
+  }
+  const drape::ClothView a = drawn.world.cloth(drawn.cloths[0]), b = plain.world.cloth(plain.cloths[0]);
+  for (std::size_t k = 0; k < a.x.size(); ++k) {
+    ASSERT_EQ(a.x[k], b.x[k]);
+    ASSERT_EQ(a.y[k], b.y[k]);
+    ASSERT_EQ(a.z[k], b.z[k]);
+  }
+}
+
+// The net scene after 1.5 s against tests/data/net_320x180.png. Mesa's llvmpipe is deterministic
+// for the same build, so the tolerance only absorbs rounding differences between Mesa versions; a
+// moved camera, a missing object, a changed colour or broken lighting changes far more pixels.
+// Regenerate after an intended change with DRAPE_UPDATE_REFERENCE=1 and look at the new image.
+TEST_F(Offscreen, NetSceneMatchesTheReferenceImage) {
+  const drape_scene::Scene scene = loadScene("net.json");
+  drape_scene::SceneWorld sceneWorld = drape_scene::buildWorld(scene);
+  steps(sceneWorld.world, 90);
+  const Image image = render(sceneWorld.world, sceneCamera(scene));
+  const std::string referencePath = std::string(DRAPE_SOURCE_DIR) + "/tests/data/net_320x180.png";
+  if (std::getenv("DRAPE_UPDATE_REFERENCE") != nullptr) {
+    std::ofstream(referencePath, std::ios::binary) << drape_render::encodePng(image);
+    GTEST_SKIP() << "wrote " << referencePath;
+  }
+  Image reference;
+  std::string error;
+  ASSERT_TRUE(drape_render::readImageFile(referencePath, reference, error)) << error;
+  ASSERT_EQ(reference.width, image.width);
+  ASSERT_EQ(reference.height, image.height);
+  double totalDifference = 0.0;
+  int differingPixels = 0;
+  for (std::size_t i = 0; i < image.pixels.size(); i += 3) {
+    int largest = 0;
+    for (int c = 0; c < 3; ++c) {
+      const int d = std::abs(int(image.pixels[i + c]) - int(reference.pixels[i + c]));
+      totalDifference += d;
+      largest = std::max(largest, d);
+    }
+    differingPixels += largest > 48;
+  }
+  const double pixelCount = double(image.width) * image.height;
+  EXPECT_LT(totalDifference / (3.0 * pixelCount), 2.0) << "mean difference per channel, of 255";
+  EXPECT_LT(differingPixels, 0.01 * pixelCount) << "pixels that changed a lot";
+  if (HasFailure()) keepForInspection(image, "net_actual");
+}

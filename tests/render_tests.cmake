@@ -1,0 +1,7 @@
+# Tests of the renderer (render/): camera math and picking, and images of the seed scenes rendered
+# offscreen through EGL (Mesa's surfaceless platform, so no display is needed). Included from
+# apps_tests.cmake.
+drape_add_test(drape_render_tests SOURCES
+  render_test.cpp
+  LIBS drape_render drape_scene
+)
