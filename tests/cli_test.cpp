@@ -1,7 +1,6 @@
 // The drape program, run as a user runs it: exit statuses, messages, statistics lines and dumps.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "program_run.h"
 #include "temporary_directory.h"
 
 namespace {
@@ -23,37 +23,18 @@ using nlohmann::json;
 const std::string kSceneDirectory = std::string(DRAPE_SOURCE_DIR) + "/scenes";
 const std::string kHanging = kSceneDirectory + "/hanging.json";
 
-/// What one run of the program did.
-struct ProgramRun {
-  int status = -1;    ///< exit status
-  std::string out;    ///< standard output
-  std::string error;  ///< standard error
-};
-
+using drape::test::ProgramRun;
+using drape::test::quoted;
 using drape::test::readFile;
 
 void writeFile(const fs::path& file, const std::string& text) { std::ofstream(file, std::ios::binary) << text; }
-
-std::string quoted(const std::string& text) { return "'" + text + "'"; }
 
 /// A fresh empty directory per test for scenes and dumps.
 class Cli : public drape::test::TemporaryDirectoryTest {
  protected:
   /// Runs `drape <arguments>` (a shell word list), capturing both streams.
   ProgramRun drape(const std::string& arguments) const {
-    const std::string errorFile = path("stderr.txt");
-    const std::string command = quoted(DRAPE_CLI_PATH) + " " + arguments + " 2>" + quoted(errorFile);
-    ProgramRun run;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (pipe == nullptr) return run;
-    char buffer[4096];
-    std::size_t count = 0;
-    while ((count = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, count);
-    const int status = ::pclose(pipe);
-    run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    run.error = readFile(errorFile);
-    fs::remove(errorFile);
-    return run;
+    return drape::test::runShell(quoted(DRAPE_CLI_PATH) + " " + arguments, path("stderr.txt"));
   }
 
   /// A scene file in the test directory whose cloth resolution is invalid.

@@ -5,3 +5,11 @@ drape_add_test(drape_render_tests SOURCES
   render_test.cpp
   LIBS drape_render drape_scene
 )
+
+# `drape render` run as a program.
+drape_add_test(drape_render_cli_tests SOURCES
+  render_cli_test.cpp
+  LIBS drape_render
+)
+target_compile_definitions(drape_render_cli_tests PRIVATE DRAPE_CLI_PATH="$<TARGET_FILE:drape_cli>")
+add_dependencies(drape_render_cli_tests drape_cli)
