@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <string>
 
 #include "drape/drape.h"
@@ -385,10 +386,12 @@ TEST_F(Offscreen, NetSceneMatchesTheReferenceImage) {
       totalDifference += d;
       largest = std::max(largest, d);
     }
-    differingPixels += largest > 48;
+    differingPixels += largest > 16;
   }
   const double pixelCount = double(image.width) * image.height;
-  EXPECT_LT(totalDifference / (3.0 * pixelCount), 2.0) << "mean difference per channel, of 255";
+  std::cout << "mean difference " << totalDifference / (3.0 * pixelCount)
+            << ", pixels off by more than 16: " << differingPixels << " of " << pixelCount << "\n";
+  EXPECT_LT(totalDifference / (3.0 * pixelCount), 1.0) << "mean difference per channel, of 255";
   EXPECT_LT(differingPixels, 0.01 * pixelCount) << "pixels that changed a lot";
   if (HasFailure()) keepForInspection(image, "net_actual");
 }

@@ -21,7 +21,7 @@ namespace {
 
 using drape::Vec3;
 
-constexpr int kShadowMapSize = 1024;
+constexpr int kShadowMapSize = 1024;  // texels per side; the map is fitted to the cloths and cannons
 constexpr float kNearPlane = 0.05f;
 constexpr float kFarPlane = 500.0f;
 constexpr float kGroundExtent = 60.0f;  // half size of the ground quad; fog hides its edge

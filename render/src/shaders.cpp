@@ -47,45 +47,41 @@ namespace {
 
 }  // namespace
 
-const char* const kLitVertex = DRAPE_GLSL_VERSION DRAPE_GLSL_LIT_INPUTS
+// Lit surfaces are shaded per vertex (Gouraud), both faces at once, and the fragment stage only picks
+// the face: in a software rasteriser most of a small triangle's cost is its fragment shader, run on
+// whole 4x4 blocks of pixels, and the cloth is thousands of small triangles. The cloth's vertices are
+// about 7 cm apart, which keeps the shading smooth and gives ball shadows on it a soft edge.
+const char* const kLitVertex = DRAPE_GLSL_VERSION DRAPE_GLSL_LIT_INPUTS DRAPE_GLSL_LIGHTING
     "uniform mat4 uViewProjection;\n"
     "uniform mat4 uLightViewProjection;\n"
-    "out vec3 vWorld;\n"
-    "out vec3 vNormal;\n"
-    "out vec3 vColour;\n"
-    "out vec4 vLightClip;\n"
+    "uniform int uTwoSided;\n"  // cloth: the back face has its own colour and the flipped normal
+    "uniform vec3 uBackColour;\n"
+    "uniform float uShininess;\n"
+    "out vec3 vFront;\n"
+    "out vec3 vBack;\n"
+    // Colours are given in display space; light adds up in linear space (gamma 2: squared, then sqrt).
+    "vec3 shade(vec3 colour, vec3 n, vec3 world, vec4 lightClip) {\n"
+    "  colour *= colour;\n"
+    "  float facing = dot(n, uSunDirection);\n"
+    "  float lit = facing > 0.0 ? sunlight(lightClip, 1.0 - facing, 4) : 0.0;\n"
+    "  vec3 h = normalize(uSunDirection + normalize(uEye - world));\n"
+    "  float specular = pow(max(dot(n, h), 0.0), uShininess) * 0.35 * lit;\n"
+    "  return sqrt(colour * (ambient(n) + kSunColour * max(facing, 0.0) * lit) + kSunColour * specular);\n"
+    "}\n"
     "void main() {\n"
     "  vec4 world = worldPosition();\n"
-    "  vWorld = world.xyz;\n"
-    "  vNormal = mat3(uModel) * aNormal;\n"
-    "  vColour = aColour;\n"
-    "  vLightClip = uLightViewProjection * world;\n"
+    "  vec3 n = normalize(mat3(uModel) * aNormal);\n"
+    "  vec4 lightClip = uLightViewProjection * world;\n"
+    "  vFront = shade(aColour, n, world.xyz, lightClip);\n"
+    "  vBack = uTwoSided == 1 ? shade(uBackColour, -n, world.xyz, lightClip) : vFront;\n"
     "  gl_Position = uViewProjection * world;\n"
     "}\n";
 
-const char* const kLitFragment = DRAPE_GLSL_VERSION DRAPE_GLSL_LIGHTING
-    "uniform int uTwoSided;\n"  // cloth: the back face gets its own colour and a flipped normal
-    "uniform vec3 uBackColour;\n"
-    "uniform float uShininess;\n"
-    "in vec3 vWorld;\n"
-    "in vec3 vNormal;\n"
-    "in vec3 vColour;\n"
-    "in vec4 vLightClip;\n"
+const char* const kLitFragment = DRAPE_GLSL_VERSION
+    "in vec3 vFront;\n"
+    "in vec3 vBack;\n"
     "out vec4 fragColour;\n"
-    "void main() {\n"
-    "  vec3 n = normalize(vNormal);\n"
-    // Colours are given in display space; light adds up in linear space (gamma 2: squared, then sqrt).
-    "  vec3 colour = vColour;\n"
-    "  if (uTwoSided == 1 && !gl_FrontFacing) { n = -n; colour = uBackColour; }\n"
-    "  colour *= colour;\n"
-    "  float facing = dot(n, uSunDirection);\n"
-    "  float lit = facing > 0.0 ? sunlight(vLightClip, 1.0 - facing, 4) : 0.0;\n"
-    "  vec3 v = normalize(uEye - vWorld);\n"
-    "  vec3 h = normalize(uSunDirection + v);\n"
-    "  float specular = pow(max(dot(n, h), 0.0), uShininess) * 0.35 * lit;\n"
-    "  vec3 shade = colour * (ambient(n) + kSunColour * max(facing, 0.0) * lit) + kSunColour * specular;\n"
-    "  fragColour = vec4(sqrt(shade), 1.0);\n"
-    "}\n";
+    "void main() { fragColour = vec4(gl_FrontFacing ? vFront : vBack, 1.0); }\n";
 
 const char* const kDepthVertex = DRAPE_GLSL_VERSION DRAPE_GLSL_LIT_INPUTS
     "uniform mat4 uLightViewProjection;\n"
@@ -126,11 +122,10 @@ const char* const kGroundFragment = DRAPE_GLSL_VERSION DRAPE_GLSL_LIGHTING
     "  float checker = mix(edge.x, 1.0 - edge.x, edge.y);\n"
     "  float fade = clamp(max(width.x, width.y) * 2.0, 0.0, 1.0);\n"
     "  checker = mix(checker, 0.5, fade);\n"
-    "  vec3 colour = mix(vec3(0.50, 0.52, 0.48), vec3(0.66, 0.68, 0.63), checker);\n"
-    "  colour *= colour;\n"
-    "  vec3 n = vec3(0.0, 1.0, 0.0);\n"
-    "  float lit = sunlight(vLightClip, 1.0 - uSunDirection.y, 1);\n"
-    "  vec3 shade = colour * (ambient(n) + kSunColour * max(uSunDirection.y, 0.0) * lit);\n"
+    // The two squares' colours, squared (linear), lit by sky and sun; the shadow takes the sun away.
+    "  vec3 colour = mix(vec3(0.25, 0.27, 0.23), vec3(0.436, 0.462, 0.397), checker);\n"
+    "  float sun = max(uSunDirection.y, 0.0) * sunlight(vLightClip, 1.0 - uSunDirection.y, 1);\n"
+    "  vec3 shade = colour * (ambient(vec3(0.0, 1.0, 0.0)) + kSunColour * sun);\n"
     "  fragColour = vec4(mix(sqrt(shade), uHorizonColour, vFog), 1.0);\n"
     "}\n";
 
