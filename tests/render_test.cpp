@@ -70,7 +70,10 @@ Rect clothRect(const drape::World& world, int cloth, const Camera& camera) {
 
 // --- pixel classes (the renderer's palette: crimson and teal cloth, amber cannon balls) ---
 
-bool isCrimson(const std::uint8_t* p) { return p[0] > 60 && p[0] > 1.5 * p[1] && p[0] > 1.5 * p[2]; }
+// Crimson: red well above equal green and blue (the brown carriage has green well above blue).
+bool isCrimson(const std::uint8_t* p) {
+  return p[0] > 60 && p[0] > 1.5 * p[1] && p[0] > 1.5 * p[2] && std::abs(int(p[1]) - int(p[2])) <= 0.3 * p[1] + 6;
+}
 bool isTeal(const std::uint8_t* p) {
   return p[1] > 60 && p[2] > 60 && p[0] < 0.8 * p[1] && std::abs(int(p[1]) - int(p[2])) < 0.25 * std::max(p[1], p[2]);
 }

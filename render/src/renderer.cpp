@@ -27,6 +27,10 @@ constexpr float kFarPlane = 500.0f;
 constexpr float kGroundExtent = 60.0f;  // half size of the ground quad; fog hides its edge
 constexpr int kGroundGrid = 48;         // cells per side: fog is interpolated over 2.5 m cells
 constexpr int kSkyGrid = 16;            // cells per side of the screen
+constexpr float kBarrelLength = 1.0f;   // cannon model, metres
+constexpr float kBarrelRadius = 0.1f;
+constexpr float kYokeDepth = 0.2f;     // trunnions to the bottom of the yoke
+constexpr float kTallestStand = 1.8f;  // higher cannons have no stand to the ground
 constexpr float kHighlightRadius = 0.045f;
 const Vec3 kSunDirection = drape::normalize(Vec3{0.35f, 0.85f, 0.5f});
 const Vec3 kHorizonColour{0.78f, 0.82f, 0.86f};
@@ -294,6 +298,9 @@ struct Renderer::State {
   void streamCloths(const drape::World& world);
   void streamSpheres(const drape::World& world, const RenderOptions& options);
   void buildCannons(const drape::World& world);
+  void addBarrel(const Mat4& frame);
+  void addYoke(const Mat4& frame);
+  void addStand(const Mat4& frame, float height);
   void computeLight();
 
   void drawCasters(const GlProgram& program, bool wireframe);
@@ -446,11 +453,11 @@ void Renderer::State::streamSpheres(const drape::World& world, const RenderOptio
                   instances.data());
 }
 
-/// A cannon: barrel (tube, muzzle ring, breech knob) turned by yaw and pitch about its trunnions,
-/// on a carriage (trunnion block, post, base, two wheels) turned by yaw, standing on the ground.
+/// A cannon: a barrel (tube, muzzle ring, breech knob) turned by yaw and pitch about its trunnions,
+/// held by a yoke turned by yaw. A cannon near the ground stands on it (post, base, two wheels); one
+/// higher up (a dropper above a net) has only the yoke.
 void Renderer::State::buildCannons(const drape::World& world) {
   parts.clear();
-  constexpr float kBarrelLength = 0.9f, kBarrelRadius = 0.085f;
   const float groundHeight = world.def().ground ? world.def().ground->height : -1e30f;
   for (int i = 0; i < world.cannonCount(); ++i) {
     const drape::CannonDef& cannon = world.cannon(drape::CannonId{static_cast<std::uint32_t>(i)});
@@ -458,31 +465,58 @@ void Renderer::State::buildCannons(const drape::World& world) {
     const float yaw = std::atan2(-d.x, -d.z);
     const float pitch = std::asin(std::clamp(d.y, -1.0f, 1.0f));
     const Vec3 pivot = cannon.position - d * (0.6f * kBarrelLength);
-    const float floor = std::max(groundHeight, pivot.y - 1.6f);  // no ground: a short post
-    const float post = std::max(pivot.y - floor, 0.05f);
-    // Barrel frame: origin at the muzzle, -z along the aim. Cylinders run along +y; turn them to -z.
-    const Mat4 barrel = translation(cannon.position) * rotationY(yaw) * rotationX(pitch);
-    const Mat4 alongBack = rotationX(std::numbers::pi_v<float> / 2.0f);  // +y -> +z (towards the breech)
-    const Mat4 carriage = translation({pivot.x, floor, pivot.z}) * rotationY(yaw);
-    parts.push_back(
-        {&cylinder, barrel * alongBack * scaling({kBarrelRadius, kBarrelLength, kBarrelRadius}), kBarrelColour});
-    parts.push_back({&cylinder, barrel * alongBack * scaling({kBarrelRadius * 1.35f, 0.07f, kBarrelRadius * 1.35f}),
-                     kBarrelColour});
-    parts.push_back({&sphere,
-                     barrel * translation({0, 0, kBarrelLength}) * scaling(Vec3{1, 1, 1} * (kBarrelRadius * 1.3f)),
-                     kBarrelColour});
-    parts.push_back({&box, carriage * translation({0, post, 0}) * scaling({0.34f, 0.16f, 0.22f}), kCarriageColour});
-    parts.push_back({&cylinder, carriage * scaling({0.05f, post, 0.05f}), kCarriageColour});
-    parts.push_back({&box, carriage * translation({0, 0.05f, 0}) * scaling({0.5f, 0.1f, 0.7f}), kCarriageColour});
-    // Wheels: cylinders turned from +y to +x, centred on their axle at each side of the base.
-    for (const float side : {-0.3f, 0.3f}) {
-      parts.push_back({&cylinder,
-                       carriage * translation({side, 0.16f, 0.0f}) * rotationZ(-std::numbers::pi_v<float> / 2.0f) *
-                           scaling({0.16f, 0.06f, 0.16f}) * translation({0.0f, -0.5f, 0.0f}),
-                       kBarrelColour});
-    }
+    addBarrel(translation(cannon.position) * rotationY(yaw) * rotationX(pitch));
+    addYoke(translation(pivot) * rotationY(yaw));
+    const float standHeight = pivot.y - kYokeDepth - groundHeight;
+    if (standHeight >= 0.0f && standHeight <= kTallestStand)
+      addStand(translation({pivot.x, groundHeight, pivot.z}) * rotationY(yaw), standHeight);
     sceneBounds.include(cannon.position);
-    sceneBounds.include({pivot.x, floor, pivot.z});
+    sceneBounds.include(pivot - Vec3{0.0f, standHeight <= kTallestStand ? standHeight : 0.0f, 0.0f});
+  }
+}
+
+// Barrel frame: origin at the muzzle, -z along the aim. Cylinders run along +y; alongBack turns them
+// to +z, towards the breech.
+void Renderer::State::addBarrel(const Mat4& frame) {
+  const Mat4 alongBack = rotationX(std::numbers::pi_v<float> / 2.0f);
+  const float r = kBarrelRadius;
+  parts.push_back({&cylinder, frame * alongBack * scaling({r, kBarrelLength, r}), kBarrelColour});
+  parts.push_back({&cylinder, frame * alongBack * scaling({r * 1.35f, 0.07f, r * 1.35f}), kBarrelColour});
+  parts.push_back({&cylinder,
+                   frame * translation({0, 0, 0.75f * kBarrelLength}) * alongBack *
+                       scaling({r * 1.2f, 0.25f * kBarrelLength, r * 1.2f}),
+                   kBarrelColour});  // reinforced breech end
+  parts.push_back(
+      {&sphere, frame * translation({0, 0, kBarrelLength}) * scaling(Vec3{1, 1, 1} * (r * 1.25f)), kBarrelColour});
+}
+
+// Yoke frame: origin at the trunnions (pivot), turned by yaw only. Two cheeks either side of the
+// barrel, a pin through them, and a block underneath.
+void Renderer::State::addYoke(const Mat4& frame) {
+  const float r = kBarrelRadius;
+  const Mat4 acrossX = rotationZ(-std::numbers::pi_v<float> / 2.0f);  // +y -> +x
+  for (const float side : {-1.0f, 1.0f})
+    parts.push_back({&box,
+                     frame * translation({side * (r + 0.035f), -0.5f * kYokeDepth + 0.02f, 0.0f}) *
+                         scaling({0.05f, kYokeDepth + 0.04f, 0.22f}),
+                     kCarriageColour});
+  parts.push_back({&cylinder,
+                   frame * translation({-(r + 0.08f), 0, 0}) * acrossX * scaling({0.03f, 2 * r + 0.16f, 0.03f}),
+                   kBarrelColour});
+  parts.push_back({&box, frame * translation({0, -kYokeDepth + 0.03f, 0}) * scaling({2 * r + 0.12f, 0.06f, 0.24f}),
+                   kCarriageColour});
+}
+
+// Stand frame: origin on the ground under the pivot, turned by yaw. A post up to the yoke, a base and
+// two wheels (cylinders turned from +y to +x).
+void Renderer::State::addStand(const Mat4& frame, float height) {
+  parts.push_back({&cylinder, frame * scaling({0.05f, height, 0.05f}), kCarriageColour});
+  parts.push_back({&box, frame * translation({0, 0.05f, 0}) * scaling({0.5f, 0.1f, 0.7f}), kCarriageColour});
+  for (const float side : {-0.3f, 0.3f}) {
+    parts.push_back({&cylinder,
+                     frame * translation({side, 0.16f, 0.0f}) * rotationZ(-std::numbers::pi_v<float> / 2.0f) *
+                         scaling({0.16f, 0.06f, 0.16f}) * translation({0.0f, -0.5f, 0.0f}),
+                     kBarrelColour});
   }
 }
 
