@@ -11,6 +11,7 @@ add_library(drape_render STATIC
   src/picking.cpp
   src/image.cpp
   src/offscreen.cpp
+  src/render_target.cpp
   src/gl_program.cpp
   src/meshes.cpp
   src/shaders.cpp

@@ -16,3 +16,5 @@ drape_add_test(drape_cli_tests SOURCES
 )
 target_compile_definitions(drape_cli_tests PRIVATE DRAPE_CLI_PATH="$<TARGET_FILE:drape_cli>")
 add_dependencies(drape_cli_tests drape_cli)
+include(${CMAKE_CURRENT_SOURCE_DIR}/demo_tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/render_tests.cmake)

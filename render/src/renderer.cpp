@@ -7,6 +7,7 @@
 #include <epoxy/gl.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -25,12 +26,16 @@ constexpr int kShadowMapSize = 1024;  // texels per side; the map is fitted to t
 constexpr float kNearPlane = 0.05f;
 constexpr float kFarPlane = 500.0f;
 constexpr float kGroundExtent = 60.0f;  // half size of the ground quad; fog hides its edge
-constexpr int kGroundGrid = 48;         // cells per side: fog is interpolated over 2.5 m cells
-constexpr int kSkyGrid = 16;            // cells per side of the screen
-constexpr float kBarrelLength = 1.0f;   // cannon model, metres
+// Cells per side of the grids that carry per-vertex fog and sky colour. Few and large: llvmpipe pays
+// per triangle as well as per pixel (a 48 x 48 ground cost 2 ms more than 16 x 16).
+constexpr int kGroundGrid = 16;  // 7.5 m cells; fog changes slowly over them
+constexpr int kPatchGrid = 4;    // the shadowed patch, a few metres across
+constexpr int kSkyGrid = 8;
+constexpr float kBarrelLength = 1.0f;  // cannon model, metres
 constexpr float kBarrelRadius = 0.1f;
-constexpr float kYokeDepth = 0.2f;     // trunnions to the bottom of the yoke
-constexpr float kTallestStand = 1.8f;  // higher cannons have no stand to the ground
+constexpr float kYokeDepth = 0.2f;            // trunnions to the bottom of the yoke
+constexpr float kTallestStand = 1.8f;         // higher cannons have no stand to the ground
+constexpr float kShadowedSphereReach = 5.0f;  // metres around the cloths and cannons
 constexpr float kHighlightRadius = 0.045f;
 const Vec3 kSunDirection = drape::normalize(Vec3{0.35f, 0.85f, 0.5f});
 const Vec3 kHorizonColour{0.78f, 0.82f, 0.86f};
@@ -273,7 +278,7 @@ void createGrid(int n, GLuint& vao, GLuint& vbo, GLsizei& vertexCount) {
 
 struct Renderer::State {
   std::string error;
-  GlProgram lit, depth, ground, sky;
+  GlProgram lit, depth, ground, groundUnshadowed, sky;
   GpuMesh sphere, cylinder, box;
   GLuint sphereVao = 0;  // the sphere mesh plus per-instance attributes 2 and 3
   GLuint instanceBuffer = 0;
@@ -281,12 +286,13 @@ struct Renderer::State {
   std::vector<float> instances;
   std::vector<drape::SphereId> liveSpheres;
   int instanceCount = 0;
-  GLuint groundVao = 0, groundVbo = 0, skyVao = 0, skyVbo = 0;
-  GLsizei groundVertices = 0, skyVertices = 0;
+  GLuint groundVao = 0, groundVbo = 0, patchVao = 0, patchVbo = 0, skyVao = 0, skyVbo = 0;
+  GLsizei groundVertices = 0, patchVertices = 0, skyVertices = 0;
   GLuint shadowFramebuffer = 0, shadowTexture = 0;
   std::vector<ClothMesh> cloths;
   std::vector<Part> parts;  // cannon parts of this frame, capacity kept
   Bounds sceneBounds;       // cloths and cannons of this frame, for the shadow map
+  Bounds shadowPatch;       // where on the ground (x, z) their shadows can fall
   Mat4 viewProjection, lightViewProjection;
 
   bool build();
@@ -307,6 +313,9 @@ struct Renderer::State {
   void drawShadowMap(bool wireframe);
   void drawSky(const Camera& camera, float aspect);
   void drawGround(const drape::World& world, const Camera& camera, bool shadows);
+  void drawGroundPart(const GlProgram& program, float height, std::array<float, 2> centre,
+                      std::array<float, 2> halfSize, const Camera& camera, GLsizei vertices);
+  void findShadowPatch(float groundHeight);
   void drawLit(const Camera& camera, bool shadows, bool wireframe);
 };
 
@@ -325,17 +334,19 @@ bool Renderer::State::build() {
       {&lit, "lit shader", shaders::kLitVertex, shaders::kLitFragment},
       {&depth, "shadow shader", shaders::kDepthVertex, shaders::kDepthFragment},
       {&ground, "ground shader", shaders::kGroundVertex, shaders::kGroundFragment},
+      {&groundUnshadowed, "unshadowed ground shader", shaders::kGroundVertex, shaders::kGroundUnshadowedFragment},
       {&sky, "sky shader", shaders::kSkyVertex, shaders::kSkyFragment},
   };
   for (const auto& p : programs) {
     error = p.program->build(p.name, p.vertex, p.fragment);
     if (!error.empty()) return false;
   }
-  sphere.create(sphereMesh(24, 16));
-  cylinder.create(cylinderMesh(20));
+  sphere.create(sphereMesh(18, 12));  // small on screen; llvmpipe pays per triangle
+  cylinder.create(cylinderMesh(16));
   box.create(boxMesh());
   createSphereInstances();
   createGrid(kGroundGrid, groundVao, groundVbo, groundVertices);
+  createGrid(kPatchGrid, patchVao, patchVbo, patchVertices);
   createGrid(kSkyGrid, skyVao, skyVbo, skyVertices);
   createShadowMap();
   return true;
@@ -396,6 +407,8 @@ void Renderer::State::destroy() {
   glDeleteBuffers(1, &instanceBuffer);
   glDeleteVertexArrays(1, &groundVao);
   glDeleteBuffers(1, &groundVbo);
+  glDeleteVertexArrays(1, &patchVao);
+  glDeleteBuffers(1, &patchVbo);
   glDeleteVertexArrays(1, &skyVao);
   glDeleteBuffers(1, &skyVbo);
   glDeleteFramebuffers(1, &shadowFramebuffer);
@@ -438,10 +451,17 @@ void Renderer::State::streamSpheres(const drape::World& world, const RenderOptio
     v[6] = colour.z;
   };
   instanceCount = 0;
+  // Spheres near the cloths and cannons cast shadows too; far ones would spread the shadow map thin.
+  Bounds near = sceneBounds;
+  if (!near.empty()) near.min -= Vec3{1, 1, 1} * kShadowedSphereReach, near.max += Vec3{1, 1, 1} * kShadowedSphereReach;
   const int live = world.liveSpheres(liveSpheres);
   for (int i = 0; i < live; ++i) {
     const drape::SphereState s = world.sphere(liveSpheres[i]);
     add(s.position, s.radius, s.cannon.isValid() ? kCannonBallColour : kPlacedSphereColour);
+    if (near.empty() || drape::Aabb{near.min, near.max}.contains(s.position)) {
+      sceneBounds.include(s.position - Vec3{1, 1, 1} * s.radius);
+      sceneBounds.include(s.position + Vec3{1, 1, 1} * s.radius);
+    }
   }
   if (options.highlightCloth.isValid() && options.highlightParticle >= 0) {
     const drape::ClothView cloth = world.cloth(options.highlightCloth);
@@ -533,6 +553,23 @@ void Renderer::State::computeLight() {
   lightViewProjection = orthographic(radius, distance - radius - 1.0f, distance + radius + 1.0f) * viewMatrix(sun);
 }
 
+/// The casters' box and its shadow on the ground: each corner moved along the sunlight down to the
+/// ground, as an x-z rectangle (y unused), with a margin for the soft edge.
+void Renderer::State::findShadowPatch(float groundHeight) {
+  shadowPatch = {};
+  if (sceneBounds.empty()) return;
+  const float lowest = std::max(sceneBounds.min.y, groundHeight);
+  for (int corner = 0; corner < 8; ++corner) {
+    const Vec3 p{corner & 1 ? sceneBounds.max.x : sceneBounds.min.x, corner & 2 ? sceneBounds.max.y : lowest,
+                 corner & 4 ? sceneBounds.max.z : sceneBounds.min.z};
+    const float drop = std::max(p.y - groundHeight, 0.0f) / kSunDirection.y;
+    shadowPatch.include(p);
+    shadowPatch.include(p - kSunDirection * drop);
+  }
+  shadowPatch.min -= Vec3{0.5f, 0.0f, 0.5f};
+  shadowPatch.max += Vec3{0.5f, 0.0f, 0.5f};
+}
+
 void Renderer::State::drawCasters(const GlProgram& program, bool wireframe) {
   program.set("uModel", Mat4{});
   glVertexAttrib4f(2, 0.0f, 0.0f, 0.0f, 1.0f);
@@ -601,23 +638,42 @@ void Renderer::State::drawSky(const Camera& camera, float aspect) {
   glDepthFunc(GL_LESS);
 }
 
+/// The ground is drawn in two parts: the patch where shadows can fall, with the shadow lookup, then
+/// everything with the cheaper unshadowed program, pushed back by a polygon offset so that it fails
+/// the depth test where the patch was drawn. In a software rasteriser the lookup is a third of the
+/// ground's cost, and the patch is usually a small part of what the camera sees.
 void Renderer::State::drawGround(const drape::World& world, const Camera& camera, bool shadows) {
   if (!world.def().ground) return;
-  ground.use();
-  ground.set("uHeight", world.def().ground->height);
-  ground.set("uExtent", kGroundExtent);
-  glUniform2f(ground.uniform("uCentre"), camera.target.x, camera.target.z);
-  ground.set("uViewProjection", viewProjection);
-  ground.set("uLightViewProjection", lightViewProjection);
-  ground.set("uSunDirection", kSunDirection);
-  ground.set("uEye", camera.position);
-  ground.set("uShadowMap", 0);
-  ground.set("uShadows", shadows ? 1 : 0);
-  ground.set("uShadowTexel", 1.0f / kShadowMapSize);
-  ground.set("uHorizonColour", kHorizonColour);
+  const float height = world.def().ground->height;
   glDisable(GL_CULL_FACE);
+  if (shadows && !shadowPatch.empty()) {
+    const Vec3 centre = (shadowPatch.min + shadowPatch.max) * 0.5f, half = (shadowPatch.max - shadowPatch.min) * 0.5f;
+    glBindVertexArray(patchVao);
+    drawGroundPart(ground, height, {centre.x, centre.z}, {half.x, half.z}, camera, patchVertices);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.0f, 4.0f);
+  }
   glBindVertexArray(groundVao);
-  glDrawArrays(GL_TRIANGLES, 0, groundVertices);
+  drawGroundPart(groundUnshadowed, height, {camera.target.x, camera.target.z}, {kGroundExtent, kGroundExtent}, camera,
+                 groundVertices);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
+void Renderer::State::drawGroundPart(const GlProgram& program, float height, std::array<float, 2> centre,
+                                     std::array<float, 2> halfSize, const Camera& camera, GLsizei vertices) {
+  program.use();
+  program.set("uHeight", height);
+  glUniform2f(program.uniform("uExtent"), halfSize[0], halfSize[1]);
+  glUniform2f(program.uniform("uCentre"), centre[0], centre[1]);
+  program.set("uViewProjection", viewProjection);
+  program.set("uLightViewProjection", lightViewProjection);
+  program.set("uSunDirection", kSunDirection);
+  program.set("uEye", camera.position);
+  program.set("uShadowMap", 0);
+  program.set("uShadows", 1);
+  program.set("uShadowTexel", 1.0f / kShadowMapSize);
+  program.set("uHorizonColour", kHorizonColour);
+  glDrawArrays(GL_TRIANGLES, 0, vertices);
 }
 
 void Renderer::State::drawLit(const Camera& camera, bool shadows, bool wireframe) {
@@ -650,9 +706,10 @@ FrameStats Renderer::draw(const drape::World& world, const Camera& camera, int w
   const float aspect = float(width) / float(height);
   s.sceneBounds = {};
   s.streamCloths(world);
-  s.streamSpheres(world, options);
   s.buildCannons(world);
+  s.streamSpheres(world, options);
   s.computeLight();
+  s.findShadowPatch(world.def().ground ? world.def().ground->height : 0.0f);
   s.viewProjection = projectionMatrix(camera, aspect, kNearPlane, kFarPlane) * viewMatrix(camera);
 
   glEnable(GL_DEPTH_TEST);
@@ -663,7 +720,8 @@ FrameStats Renderer::draw(const drape::World& world, const Camera& camera, int w
   glCullFace(GL_BACK);
   if (options.shadows) s.drawShadowMap(options.wireframe);
   glViewport(0, 0, width, height);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  // No colour clear: the sky, drawn last, covers every pixel nothing else did.
+  glClear(GL_DEPTH_BUFFER_BIT);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, s.shadowTexture);
   // Front to back, sky last at the far plane: hidden pixels fail the depth test before shading, which

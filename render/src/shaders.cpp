@@ -92,7 +92,7 @@ const char* const kDepthFragment = DRAPE_GLSL_VERSION "void main() {}\n";
 const char* const kGroundVertex = DRAPE_GLSL_VERSION
     "layout(location = 0) in vec2 aCorner;\n"  // -1..1
     "uniform float uHeight;\n"
-    "uniform float uExtent;\n"
+    "uniform vec2 uExtent;\n"  // half sizes along x and z
     "uniform vec2 uCentre;\n"
     "uniform mat4 uViewProjection;\n"
     "uniform mat4 uLightViewProjection;\n"
@@ -101,33 +101,39 @@ const char* const kGroundVertex = DRAPE_GLSL_VERSION
     "out vec4 vLightClip;\n"
     "out float vFog;\n"  // per vertex of a fine grid: saves a square root per pixel
     "void main() {\n"
-    "  vec4 world = vec4(uCentre.x + aCorner.x * uExtent, uHeight, uCentre.y + aCorner.y * uExtent, 1.0);\n"
+    "  vec4 world = vec4(uCentre.x + aCorner.x * uExtent.x, uHeight, uCentre.y + aCorner.y * uExtent.y, 1.0);\n"
     "  vWorld = world.xyz;\n"
     "  vFog = clamp((length(world.xyz - uEye) - 15.0) / 45.0, 0.0, 1.0);\n"
     "  vLightClip = uLightViewProjection * world;\n"
     "  gl_Position = uViewProjection * world;\n"
     "}\n";
 
-const char* const kGroundFragment = DRAPE_GLSL_VERSION DRAPE_GLSL_LIGHTING
-    "uniform vec3 uHorizonColour;\n"
-    "in vec3 vWorld;\n"
-    "in vec4 vLightClip;\n"
-    "in float vFog;\n"
-    "out vec4 fragColour;\n"
-    "void main() {\n"
-    // Checker of 1 m squares, its edges smoothed over one pixel (fwidth) against aliasing far away.
-    "  vec2 cell = vWorld.xz;\n"
-    "  vec2 width = max(fwidth(cell), vec2(1e-4));\n"
-    "  vec2 edge = clamp((abs(fract(cell) - 0.5) - 0.25) / width + 0.5, 0.0, 1.0);\n"
-    "  float checker = mix(edge.x, 1.0 - edge.x, edge.y);\n"
-    "  float fade = clamp(max(width.x, width.y) * 2.0, 0.0, 1.0);\n"
-    "  checker = mix(checker, 0.5, fade);\n"
-    // The two squares' colours, squared (linear), lit by sky and sun; the shadow takes the sun away.
-    "  vec3 colour = mix(vec3(0.25, 0.27, 0.23), vec3(0.436, 0.462, 0.397), checker);\n"
-    "  float sun = max(uSunDirection.y, 0.0) * sunlight(vLightClip, 1.0 - uSunDirection.y, 1);\n"
-    "  vec3 shade = colour * (ambient(vec3(0.0, 1.0, 0.0)) + kSunColour * sun);\n"
-    "  fragColour = vec4(mix(sqrt(shade), uHorizonColour, vFog), 1.0);\n"
-    "}\n";
+// The ground's fragment stage, with or without the shadow lookup. llvmpipe runs both sides of every
+// branch, so the renderer draws the patch of ground where shadows can fall with the first and the
+// rest with the second, rather than one program that tests.
+#define DRAPE_GLSL_GROUND_FRAGMENT(SUNLIGHT)                                                                         \
+  DRAPE_GLSL_VERSION DRAPE_GLSL_LIGHTING                                                                             \
+      "uniform vec3 uHorizonColour;\n"                                                                               \
+      "in vec3 vWorld;\n"                                                                                            \
+      "in vec4 vLightClip;\n"                                                                                        \
+      "in float vFog;\n"                                                                                             \
+      "out vec4 fragColour;\n"                                                                                       \
+      "void main() {\n" /* Checker of 1 m squares, its edges smoothed over one pixel (fwidth) against aliasing. */   \
+      "  vec2 cell = vWorld.xz;\n"                                                                                   \
+      "  vec2 width = max(fwidth(cell), vec2(1e-4));\n"                                                              \
+      "  vec2 edge = clamp((abs(fract(cell) - 0.5) - 0.25) / width + 0.5, 0.0, 1.0);\n"                              \
+      "  float checker = mix(edge.x, 1.0 - edge.x, edge.y);\n"                                                       \
+      "  float fade = clamp(max(width.x, width.y) * 2.0, 0.0, 1.0);\n"                                               \
+      "  checker = mix(checker, 0.5, fade);\n" /* The two squares' colours, squared (linear), lit by sky and sun. */ \
+      "  vec3 colour = mix(vec3(0.25, 0.27, 0.23), vec3(0.436, 0.462, 0.397), checker);\n"                           \
+      "  float sun = max(uSunDirection.y, 0.0) * " SUNLIGHT                                                          \
+      ";\n"                                                                                                          \
+      "  vec3 shade = colour * (ambient(vec3(0.0, 1.0, 0.0)) + kSunColour * sun);\n"                                 \
+      "  fragColour = vec4(mix(sqrt(shade), uHorizonColour, vFog), 1.0);\n"                                          \
+      "}\n"
+
+const char* const kGroundFragment = DRAPE_GLSL_GROUND_FRAGMENT("sunlight(vLightClip, 1.0 - uSunDirection.y, 1)");
+const char* const kGroundUnshadowedFragment = DRAPE_GLSL_GROUND_FRAGMENT("1.0");
 
 const char* const kSkyVertex = DRAPE_GLSL_VERSION
     // A screen-covering grid at the far plane; the gradient is computed per vertex and interpolated,

@@ -1,13 +1,14 @@
 #pragma once
 /// \file offscreen.h
-/// Rendering with no display: an EGL surfaceless OpenGL 3.3 core context (Mesa) and a multisampled
-/// framebuffer to draw into, read back as RGB pixels.
+/// Rendering with no display: an EGL surfaceless OpenGL 3.3 core context (Mesa) and a render target
+/// (multisampled by default) to draw into, read back as RGB pixels.
 
 #include <cstdint>
 #include <memory>
 #include <string>
 
 #include "drape_render/image.h"
+#include "drape_render/render_target.h"
 
 namespace drape_render {
 
@@ -26,10 +27,12 @@ class OffscreenTarget {
   int width() const;   ///< pixels
   int height() const;  ///< pixels
 
-  /// Binds the multisampled framebuffer for drawing (the renderer draws into what is bound).
+  /// The framebuffer drawn into (valid when error() is empty).
+  RenderTarget& target();
+  /// Binds the framebuffer for drawing (the renderer draws into what is bound).
   void bind();
   /// Resolves the samples and reads the image, top row first, into out (resized only when its size
-  /// differs). Leaves the multisampled framebuffer bound.
+  /// differs). Leaves the framebuffer bound for drawing.
   void read(Image& out);
 
  private:
