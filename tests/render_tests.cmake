@@ -13,3 +13,9 @@ drape_add_test(drape_render_cli_tests SOURCES
 )
 target_compile_definitions(drape_render_cli_tests PRIVATE DRAPE_CLI_PATH="$<TARGET_FILE:drape_cli>")
 add_dependencies(drape_render_cli_tests drape_cli)
+
+# Renderer::draw allocates nothing per frame (a counting operator new of its own).
+drape_add_test(drape_render_allocation_tests SOURCES
+  render_allocation_test.cpp
+  LIBS drape_render drape_scene
+)

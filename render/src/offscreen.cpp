@@ -87,5 +87,6 @@ int OffscreenTarget::height() const { return state_->target ? state_->target->he
 RenderTarget& OffscreenTarget::target() { return *state_->target; }
 void OffscreenTarget::bind() { state_->target->bind(); }
 void OffscreenTarget::read(Image& out) { state_->target->read(out); }
+void OffscreenTarget::finish() { glFinish(); }
 
 }  // namespace drape_render

@@ -34,6 +34,8 @@ class OffscreenTarget {
   /// Resolves the samples and reads the image, top row first, into out (resized only when its size
   /// differs). Leaves the framebuffer bound for drawing.
   void read(Image& out);
+  /// Waits until everything drawn so far is finished (glFinish): for timing frames.
+  void finish();
 
  private:
   struct State;

@@ -1,0 +1,73 @@
+// Drawing a frame allocates nothing once the world's buffers exist: Renderer::draw streams vertices
+// and instances into buffers made on the first frame. Counts operator new in this program (our code
+// and the C++ parts of Mesa's shader compiler; Mesa's C allocations are not counted).
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "drape_render/offscreen.h"
+#include "drape_render/renderer.h"
+#include "drape_scene/scene_file.h"
+#include "drape_scene/scene_world.h"
+
+extern "C" const char* __asan_default_options() { return "detect_leaks=0"; }
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+void* operator new(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new(std::size_t size, std::align_val_t alignment) {
+  ++g_allocations;
+  const auto align = static_cast<std::size_t>(alignment);
+  if (void* p = std::aligned_alloc(align, (size + align - 1) / align * align)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+namespace {
+
+TEST(RenderAllocation, DrawingFramesOfABusySceneAllocatesNothing) {
+  const drape_scene::SceneResult loaded =
+      drape_scene::loadSceneFile(std::string(DRAPE_SOURCE_DIR) + "/scenes/hanging.json");
+  ASSERT_TRUE(loaded.ok()) << loaded.error;
+  drape_render::OffscreenTarget target(160, 90);
+  ASSERT_EQ(target.error(), "");
+  drape_render::Renderer renderer;
+  ASSERT_EQ(renderer.error(), "");
+  drape_scene::SceneWorld sceneWorld = drape_scene::buildWorld(*loaded.scene);
+  drape::World& world = sceneWorld.world;
+  const drape_render::Camera camera{loaded.scene->camera->position, loaded.scene->camera->target,
+                                    loaded.scene->camera->fov};
+  drape_render::RenderOptions grabbing;
+  grabbing.highlightCloth = sceneWorld.cloths[0];
+  grabbing.highlightParticle = 10;
+  // Warm-up: the first frames make the buffers and let the driver compile its shader variants, with
+  // and without spheres and the highlight.
+  for (int frame = 0; frame < 50; ++frame) {
+    world.step();
+    renderer.draw(world, camera, 160, 90, frame % 2 == 0 ? grabbing : drape_render::RenderOptions{});
+  }
+  ASSERT_GT(world.liveSphereCount(), 0);
+  long during = 0;
+  for (int frame = 0; frame < 120; ++frame) {
+    world.step();
+    if (frame % 20 == 0) world.fire(sceneWorld.cannons[0]);
+    const long before = g_allocations.load();
+    renderer.draw(world, camera, 160, 90, frame % 2 == 0 ? grabbing : drape_render::RenderOptions{});
+    during += g_allocations.load() - before;
+  }
+  EXPECT_EQ(during, 0);
+}
+
+}  // namespace
