@@ -17,11 +17,6 @@ drape_add_test(drape_demo_cli_tests SOURCES
 target_compile_definitions(drape_demo_cli_tests PRIVATE DRAPE_CLI_PATH="$<TARGET_FILE:drape_cli>")
 add_dependencies(drape_demo_cli_tests drape_cli)
 
-# drape_add_test registers each case as Suite.Name (StepClock.NoDriftOverIrregularFrames, ...); these
-# two entries run the same programs whole under names that `ctest -R demo` selects.
-add_test(NAME demo_unit_tests COMMAND drape_demo_tests)
-add_test(NAME demo_cli_tests COMMAND drape_demo_cli_tests)
-
 find_program(XVFB_RUN xvfb-run)
 if(NOT XVFB_RUN)
   set(XVFB_RUN xvfb-run-not-found)  # the scripts below then fail with a message naming the package

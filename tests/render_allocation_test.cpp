@@ -4,36 +4,13 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
+#include "allocation_counter.h"
 #include "drape_render/offscreen.h"
 #include "drape_render/renderer.h"
 #include "drape_scene/scene_file.h"
 #include "drape_scene/scene_world.h"
 
 extern "C" const char* __asan_default_options() { return "detect_leaks=0"; }
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new(std::size_t size, std::align_val_t alignment) {
-  ++g_allocations;
-  const auto align = static_cast<std::size_t>(alignment);
-  if (void* p = std::aligned_alloc(align, (size + align - 1) / align * align)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -63,9 +40,9 @@ TEST(RenderAllocation, DrawingFramesOfABusySceneAllocatesNothing) {
   for (int frame = 0; frame < 120; ++frame) {
     world.step();
     if (frame % 20 == 0) world.fire(sceneWorld.cannons[0]);
-    const long before = g_allocations.load();
+    const long before = drape::test::allocationCount.load();
     renderer.draw(world, camera, 160, 90, frame % 2 == 0 ? grabbing : drape_render::RenderOptions{});
-    during += g_allocations.load() - before;
+    during += drape::test::allocationCount.load() - before;
   }
   EXPECT_EQ(during, 0);
 }

@@ -12,6 +12,7 @@ add_executable(drape_cli
   render_command.cpp
   render_job.cpp
   image_size.cpp
+  number_options.cpp
   demo_command.cpp
 )
 set_target_properties(drape_cli PROPERTIES OUTPUT_NAME drape)

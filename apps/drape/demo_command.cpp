@@ -17,6 +17,7 @@
 #include "drape_scene/output_file.h"
 #include "drape_scene/scene_file.h"
 #include "image_size.h"
+#include "number_options.h"
 #include "render_job.h"
 
 namespace drape_cli {
@@ -42,42 +43,6 @@ struct DemoCommandOptions {
   bool reportFps = false;
   int msaaSamples = -1;  // -1: the demo's default
 };
-
-/// Accepts a whole number from 1 to most. CLI11's Range would call "abc" out of range.
-CLI::Validator wholeNumberValidator(long long most, const char* name) {
-  return CLI::Validator(
-      [most](const std::string& text) -> std::string {
-        std::size_t end = 0;
-        long long value = 0;
-        try {
-          value = std::stoll(text, &end);
-        } catch (const std::exception&) {
-          end = 0;
-        }
-        if (end == 0 || end != text.size() || value < 1 || value > most)
-          return "expected a whole number from 1 to " + std::to_string(most) + ", got '" + text + "'";
-        return "";
-      },
-      name);
-}
-
-/// Accepts a finite number of seconds > 0.
-CLI::Validator secondsValidator() {
-  return CLI::Validator(
-      [](const std::string& text) -> std::string {
-        std::size_t end = 0;
-        double value = 0.0;
-        try {
-          value = std::stod(text, &end);
-        } catch (const std::exception&) {
-          end = 0;
-        }
-        if (end == 0 || end != text.size() || !std::isfinite(value) || value <= 0.0)
-          return "expected a number of seconds > 0, got '" + text + "'";
-        return "";
-      },
-      "SECONDS");
-}
 
 /// The scene the demo starts with when none is given: hanging.json of the scenes directory.
 std::string defaultScenePath(const std::string& scenesDirectory) { return scenesDirectory + "/hanging.json"; }

@@ -6,6 +6,7 @@
 
 #include "command.h"
 #include "image_size.h"
+#include "number_options.h"
 #include "render_job.h"
 
 namespace drape_cli {
@@ -23,7 +24,7 @@ Command addRenderCommand(CLI::App& program) {
       "render", "Render a scene offscreen to FILE.mp4 (ffmpeg), FILE.png (the last frame) or DIR/ (PNG frames)");
   parser->add_option("scene", job->scenePath, "Scene file (JSON)")->required();
   parser->add_option("--frames", job->frames, "Frames to render, one 60 fps frame apart (default 300)")
-      ->check(CLI::Range(1, kMaxFrames).description("COUNT"));
+      ->check(wholeNumberValidator(kMaxFrames, "COUNT"));
   parser->add_option("--size", *size, "Image size WxH in pixels (default 1280x720)")->check(imageSizeValidator());
   parser->add_option("--out", job->out, "FILE.mp4, FILE.png or DIR/")->required();
   return {parser, [job, size] {

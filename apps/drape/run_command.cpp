@@ -16,6 +16,7 @@
 #include "drape_scene/output_file.h"
 #include "drape_scene/scene_file.h"
 #include "drape_scene/scene_world.h"
+#include "number_options.h"
 
 namespace drape_cli {
 namespace {
@@ -66,42 +67,6 @@ struct CapacityWarnings {
     if (droppedContactSteps > 1) printWarning(std::to_string(droppedContactSteps) + " steps dropped contacts in all");
   }
 };
-
-/// Accepts a whole number from 1 to kMaxSteps. CLI11's Range would call "abc" out of range.
-CLI::Validator countValidator() {
-  return CLI::Validator(
-      [](const std::string& text) -> std::string {
-        std::size_t end = 0;
-        long long value = 0;
-        try {
-          value = std::stoll(text, &end);
-        } catch (const std::exception&) {
-          end = 0;
-        }
-        if (end == 0 || end != text.size() || value < 1 || value > kMaxSteps)
-          return "expected a whole number from 1 to " + std::to_string(kMaxSteps) + ", got '" + text + "'";
-        return "";
-      },
-      "COUNT");
-}
-
-/// Accepts a finite number of seconds > 0.
-CLI::Validator secondsValidator() {
-  return CLI::Validator(
-      [](const std::string& text) -> std::string {
-        std::size_t end = 0;
-        double value = 0.0;
-        try {
-          value = std::stod(text, &end);
-        } catch (const std::exception&) {
-          end = 0;
-        }
-        if (end == 0 || end != text.size() || !std::isfinite(value) || value <= 0.0)
-          return "expected a number of seconds > 0, got '" + text + "'";
-        return "";
-      },
-      "SECONDS");
-}
 
 /// Whole steps that cover the seconds, without adding a step for rounding noise (1.0 / (1/60) is
 /// 60, not 61).
@@ -203,14 +168,14 @@ Command addRunCommand(CLI::App& program) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* parser = program.add_subcommand("run", "Simulate a scene headless and print statistics");
   parser->add_option("scene", options->scenePath, "Scene file (JSON)")->required();
-  CLI::Option* steps =
-      parser->add_option("--steps", options->steps, "Steps to simulate (default 600)")->check(countValidator());
+  CLI::Option* steps = parser->add_option("--steps", options->steps, "Steps to simulate (default 600)")
+                           ->check(wholeNumberValidator(kMaxSteps, "COUNT"));
   CLI::Option* seconds =
       parser->add_option("--seconds", options->seconds, "Seconds to simulate, rounded up to whole steps")
           ->check(secondsValidator());
   steps->excludes(seconds);
   parser->add_option("--stats-every", options->statsEvery, "Print a statistics line every K steps (default 60)")
-      ->check(countValidator());
+      ->check(wholeNumberValidator(kMaxSteps, "COUNT"));
   CLI::Option* dump = parser->add_option("--dump", options->dumpPath, "Write the final state to FILE (JSON)");
   return {parser, [options, dump] {
             options->dumpGiven = dump->count() > 0;

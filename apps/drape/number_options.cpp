@@ -1,0 +1,46 @@
+/// \file number_options.cpp
+/// Whole numbers and seconds on the command line.
+
+#include "number_options.h"
+
+#include <cmath>
+#include <exception>
+#include <string>
+
+namespace drape_cli {
+
+CLI::Validator wholeNumberValidator(long long most, const char* name) {
+  return CLI::Validator(
+      [most](const std::string& text) -> std::string {
+        std::size_t end = 0;
+        long long value = 0;
+        try {
+          value = std::stoll(text, &end);
+        } catch (const std::exception&) {
+          end = 0;
+        }
+        if (end == 0 || end != text.size() || value < 1 || value > most)
+          return "expected a whole number from 1 to " + std::to_string(most) + ", got '" + text + "'";
+        return "";
+      },
+      name);
+}
+
+CLI::Validator secondsValidator() {
+  return CLI::Validator(
+      [](const std::string& text) -> std::string {
+        std::size_t end = 0;
+        double value = 0.0;
+        try {
+          value = std::stod(text, &end);
+        } catch (const std::exception&) {
+          end = 0;
+        }
+        if (end == 0 || end != text.size() || !std::isfinite(value) || value <= 0.0)
+          return "expected a number of seconds > 0, got '" + text + "'";
+        return "";
+      },
+      "SECONDS");
+}
+
+}  // namespace drape_cli
