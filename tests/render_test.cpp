@@ -268,6 +268,29 @@ TEST_F(Offscreen, SpheresAppearAfterTheCannonsFire) {
   if (HasFailure()) keepForInspection(image, "hanging_ball");
 }
 
+TEST_F(Offscreen, NetSceneShowsTheNetWhereTheCameraSeesItAndTheBallsItCatches) {
+  const drape_scene::Scene scene = loadScene("net.json");
+  drape_scene::SceneWorld sceneWorld = drape_scene::buildWorld(scene);
+  const Camera camera = sceneCamera(scene);
+  steps(sceneWorld.world, 20);  // 0.33 s: the first ball is fired at 0.5 s
+  Image image = render(sceneWorld.world, camera);
+  const Rect net = clothRect(sceneWorld.world, 0, camera);
+  const int crimson = countPixels(image, isCrimson);
+  // Seen from above at a slant the square net projects to a trapezoid: more than half its bounding
+  // rectangle, and nearly all of the crimson is inside that rectangle.
+  EXPECT_GT(countPixels(image, isCrimson, &net), 0.5 * net.area());
+  EXPECT_GT(countPixels(image, isCrimson, &net), 0.97 * crimson);
+  EXPECT_EQ(countPixels(image, isAmber), 0) << "no ball fired yet";
+  steps(sceneWorld.world, 280);  // 5 s: all four balls fired and caught
+  image = render(sceneWorld.world, camera);
+  EXPECT_EQ(sceneWorld.world.liveSphereCount(), 4);
+  const Rect held = clothRect(sceneWorld.world, 0, camera);
+  const int amber = countPixels(image, isAmber);
+  EXPECT_GT(amber, 4 * 20) << "four balls of several pixels each";
+  EXPECT_GT(countPixels(image, isAmber, &held), 0.95 * amber) << "the balls are over the net";
+  if (HasFailure()) keepForInspection(image, "net_balls");
+}
+
 TEST_F(Offscreen, ImageIsNeitherBlankNorUniform) {
   const drape_scene::Scene scene = loadScene("net.json");
   drape_scene::SceneWorld sceneWorld = drape_scene::buildWorld(scene);
