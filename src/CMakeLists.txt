@@ -1,4 +1,4 @@
-# The simulation library: standard C++ only.
+# The simulation library: standard C++ only (and its threads).
 add_library(drape
   assert.cpp
   definitions.cpp
@@ -12,13 +12,15 @@ add_library(drape
   contacts.cpp
   sphere_cloth.cpp
   world.cpp
+  thread_pool.cpp
 )
 add_library(drape::drape ALIAS drape)
 target_include_directories(drape PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(drape PUBLIC cxx_std_20)
-target_link_libraries(drape PRIVATE $<BUILD_INTERFACE:drape_warnings>)
+find_package(Threads REQUIRED)
+target_link_libraries(drape PUBLIC Threads::Threads PRIVATE $<BUILD_INTERFACE:drape_warnings>)
 # The solver never reads errno, so sqrt may compile to one instruction with no error branch.
 # No contraction of a * b + c into fused multiply-adds: kernels built for different instruction sets
 # (scalar, AVX2, AVX-512) must round identically, so results are the same bytes on every machine.

@@ -275,7 +275,11 @@ ClothTopology buildGridTopology(const ClothDef& def) {
   std::copy(list.first.begin(), list.first.end(), topology.first.data());
   std::copy(list.second.begin(), list.second.end(), topology.second.data());
   std::copy(list.rest.begin(), list.rest.end(), topology.rest.data());
-  for (const ConstraintRange& batch : topology.batches) appendRuns(topology, batch, topology.runs);
+  topology.batchRuns.push_back(0);
+  for (const ConstraintRange& batch : topology.batches) {
+    appendRuns(topology, batch, topology.runs);
+    topology.batchRuns.push_back(static_cast<std::uint32_t>(topology.runs.size()));
+  }
   topology.triangles = buildTriangles(def);
   topology.patches = buildPatches(def);
   buildTethers(def, topology);

@@ -49,6 +49,7 @@ struct ClothTopology {
   std::array<ConstraintRange, kConstraintKindCount> ranges;  // indexed by ConstraintKind
   std::vector<ConstraintRange> batches;                      // consecutive sets of constraints sharing no particle
   std::vector<ConstraintRun> runs;                           // every batch cut into strided runs, in constraint order
+  std::vector<std::uint32_t> batchRuns;                      // batch b's runs are [batchRuns[b], batchRuns[b + 1])
   AlignedArray<std::uint32_t> triangles;                     // three particle indices per triangle, two per cell
   std::vector<ClothPatch> patches;
   // Long-range attachments, one per particle: particle k may be at most tetherLength[k] from the

@@ -98,6 +98,7 @@ const char* checkWorldDef(const WorldDef& def) {
   if (def.maxContacts < 0) return "maxContacts must be >= 0";
   if (!(std::isfinite(def.restSpeed) && def.restSpeed >= 0.0f)) return "restSpeed must be >= 0";
   if (!(std::isfinite(def.cullRestSeconds) && def.cullRestSeconds >= 0.0f)) return "cullRestSeconds must be >= 0";
+  if (def.threads < 0 || def.threads > kMaxThreads) return "threads must be from 0 (all) to kMaxThreads";
   return "";
 }
 

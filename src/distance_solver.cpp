@@ -93,49 +93,76 @@ float projectRange(ParticleArrays& p, const ClothTopology& topology, ConstraintR
   return maxViolation;
 }
 
-// Rigid links, run by run: as much of each run as the SIMD level takes in vectors, then the rest one
-// by one.
-float projectRigidRange(Cloth& cloth, ConstraintRange range, const ConstraintParams& params) {
+// Projects one batch, run by run, with projectRun(run) returning the run's largest violation. Split
+// between threads by where a run starts: thread t takes the runs whose first particle lies in its
+// share of the particles. Every batch is split by the same shares, so each thread keeps working on the
+// same part of the cloth and its particles stay in that core's cache (splitting by constraint order
+// would move half the cloth between the cores at every batch). Any split gives the same result: a
+// batch's constraints share no particle, and a run is always projected whole by one thread.
+template <class ProjectRun>
+float projectBatch(const Cloth& cloth, std::uint32_t batch, ThreadPool& pool, ProjectRun&& projectRun) {
   const ClothTopology& topology = *cloth.topology;
-  ParticleArrays& p = cloth.particles;
-  const RigidArrays arrays{p.x.data(),
-                           p.y.data(),
-                           p.z.data(),
-                           cloth.shareFirst.data(),
-                           cloth.shareSecond.data(),
-                           topology.first.data(),
-                           topology.second.data(),
-                           topology.rest.data(),
-                           params.stiffness};
-  float maxViolation = 0.0f;
-  for (const ConstraintRun& run : topology.runs) {
-    if (run.begin < range.begin || run.begin >= range.end) continue;
-    const std::uint32_t left = projectRigidRunSimd(arrays, run, maxViolation);
-    maxViolation = std::max(maxViolation, projectRigidScalar(arrays, left, run.begin + run.count));
-  }
-  return maxViolation;
+  const ConstraintRun* runs = topology.runs.data();
+  const std::uint32_t firstRun = topology.batchRuns[batch], endRun = topology.batchRuns[batch + 1];
+  const auto particles = static_cast<std::uint32_t>(cloth.particles.size());
+  const bool split = worthSplitting(particles, pool);
+  return parallelMax(pool, split, [&](int worker, int workers) {
+    const Share mine = shareOf(particles, worker, workers, kParticleAlign);
+    float maxViolation = 0.0f;
+    for (std::uint32_t r = firstRun; r < endRun; ++r) {
+      const ConstraintRun& run = runs[r];
+      if (workers > 1 && (run.first < mine.begin || run.first >= mine.end)) continue;
+      maxViolation = std::max(maxViolation, projectRun(run));
+    }
+    return maxViolation;
+  });
 }
 
 }  // namespace
 
-float solveDistanceConstraints(Cloth& cloth, float dt, bool sqrtApproximation) {
+float solveDistanceConstraints(Cloth& cloth, float dt, bool sqrtApproximation, ThreadPool& pool) {
   const ClothTopology& topology = *cloth.topology;
+  ParticleArrays& p = cloth.particles;
   float maxViolation = 0.0f;
   for (int kind = 0; kind < kConstraintKindCount; ++kind) {
     const ConstraintRange range = topology.ranges[kind];
     if (range.size() == 0) continue;
     const ConstraintParams& params = cloth.params[kind];
-    float violation = 0.0f;
-    if (params.compliance > 0.0f) {
-      const float alphaTilde = params.compliance / (dt * dt);
-      violation =
-          projectRange<Kernel::Compliant>(cloth.particles, topology, range, params, alphaTilde, cloth.lambda.data());
-    } else if (sqrtApproximation) {
-      violation = projectRange<Kernel::SqrtApproximation>(cloth.particles, topology, range, params, 0.0f, nullptr);
-    } else {
-      violation = projectRigidRange(cloth, range, params);
+    const float alphaTilde = params.compliance / (dt * dt);
+    const RigidArrays rigid{p.x.data(),
+                            p.y.data(),
+                            p.z.data(),
+                            cloth.shareFirst.data(),
+                            cloth.shareSecond.data(),
+                            topology.first.data(),
+                            topology.second.data(),
+                            topology.rest.data(),
+                            params.stiffness};
+    // A kind's constraints are its batches, one after another.
+    for (std::uint32_t b = 0; b < topology.batches.size(); ++b) {
+      const ConstraintRange batch = topology.batches[b];
+      if (batch.begin < range.begin || batch.begin >= range.end) continue;
+      float violation = 0.0f;
+      if (params.compliance > 0.0f) {
+        violation = projectBatch(cloth, b, pool, [&](const ConstraintRun& run) {
+          return projectRange<Kernel::Compliant>(p, topology, {run.begin, run.begin + run.count}, params, alphaTilde,
+                                                 cloth.lambda.data());
+        });
+      } else if (sqrtApproximation) {
+        violation = projectBatch(cloth, b, pool, [&](const ConstraintRun& run) {
+          return projectRange<Kernel::SqrtApproximation>(p, topology, {run.begin, run.begin + run.count}, params, 0.0f,
+                                                         nullptr);
+        });
+      } else {
+        // As much of each run as the SIMD level takes in vectors, then the rest one by one.
+        violation = projectBatch(cloth, b, pool, [&](const ConstraintRun& run) {
+          float runViolation = 0.0f;
+          const std::uint32_t left = projectRigidRunSimd(rigid, run, runViolation);
+          return std::max(runViolation, projectRigidScalar(rigid, left, run.begin + run.count));
+        });
+      }
+      maxViolation = std::max(maxViolation, violation);
     }
-    maxViolation = std::max(maxViolation, violation);
   }
   return maxViolation;
 }
@@ -163,17 +190,23 @@ float projectTethers(const TetherArrays& t, std::uint32_t begin, std::uint32_t e
 
 }  // namespace
 
-float solveTethers(Cloth& cloth) {
+float solveTethers(Cloth& cloth, ThreadPool& pool) {
   const ClothTopology& topology = *cloth.topology;
   const auto count = static_cast<std::uint32_t>(topology.tetherAnchor.size());
   if (count == 0) return 0.0f;
   ParticleArrays& p = cloth.particles;
-  const TetherArrays arrays{
-      p.x.data(),           p.y.data(),           p.z.data(),           p.inverseMass.data(),
-      cloth.anchorX.data(), cloth.anchorY.data(), cloth.anchorZ.data(), topology.tetherLength.data()};
-  float overshoot = 0.0f;
-  const std::uint32_t left = projectTethersSimd(arrays, count, overshoot);
-  return std::max(overshoot, projectTethers(arrays, left, count));
+  // Shares start at multiples of 16 particles, so each share's vectors are aligned as the whole
+  // array's are. The vector and scalar kernels round identically, so where a share's vectors end
+  // does not change the result.
+  return parallelMaxOverRange(pool, worthSplitting(count, pool), count, [&](std::uint32_t begin, std::uint32_t end) {
+    const TetherArrays arrays{p.x.data() + begin,           p.y.data() + begin,
+                              p.z.data() + begin,           p.inverseMass.data() + begin,
+                              cloth.anchorX.data() + begin, cloth.anchorY.data() + begin,
+                              cloth.anchorZ.data() + begin, topology.tetherLength.data() + begin};
+    float overshoot = 0.0f;
+    const std::uint32_t left = projectTethersSimd(arrays, end - begin, overshoot);
+    return std::max(overshoot, projectTethers(arrays, left, end - begin));
+  });
 }
 
 void resetMultipliers(Cloth& cloth) { std::fill(cloth.lambda.data(), cloth.lambda.data() + cloth.lambda.size(), 0.0f); }

@@ -8,16 +8,20 @@
 //    not depend on iteration count or time step.
 
 #include "cloth.h"
+#include "thread_pool.h"
 
 namespace drape {
 
 // One sweep over all constraints of a cloth. Returns the largest relative violation |l - r| / l met
-// before projecting (the residual of the previous sweep). dt is the substep, for XPBD.
-float solveDistanceConstraints(Cloth& cloth, float dt, bool sqrtApproximation);
+// before projecting (the residual of the previous sweep). dt is the substep, for XPBD. Batch by
+// batch, a large batch's constraints are split between the pool's threads: they share no particle,
+// so the result does not depend on how they are split.
+float solveDistanceConstraints(Cloth& cloth, float dt, bool sqrtApproximation, ThreadPool& pool);
 
 // Pulls every tethered particle back within its tether's length of its anchor (which is pinned, so
-// only the particle moves). Returns the largest relative overshoot (d - L) / d met.
-float solveTethers(Cloth& cloth);
+// only the particle moves). Returns the largest relative overshoot (d - L) / d met. Particles are
+// split between the pool's threads.
+float solveTethers(Cloth& cloth, ThreadPool& pool);
 
 // Zeroes the XPBD multipliers at the start of a substep.
 void resetMultipliers(Cloth& cloth);

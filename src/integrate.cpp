@@ -17,12 +17,19 @@ void integrateComponent(float* __restrict x, float* __restrict previous, const f
 
 }  // namespace
 
-void integrateCloth(Cloth& cloth, Vec3 acceleration, float dt, float keep) {
+void integrateCloth(Cloth& cloth, Vec3 acceleration, float dt, float keep, ThreadPool& pool) {
   ParticleArrays& p = cloth.particles;
   const float dt2 = dt * dt;
-  integrateComponent(p.x.data(), p.previousX.data(), p.inverseMass.data(), p.size(), acceleration.x * dt2, keep);
-  integrateComponent(p.y.data(), p.previousY.data(), p.inverseMass.data(), p.size(), acceleration.y * dt2, keep);
-  integrateComponent(p.z.data(), p.previousZ.data(), p.inverseMass.data(), p.size(), acceleration.z * dt2, keep);
+  parallelMaxOverRange(
+      pool, worthSplitting(p.size(), pool), static_cast<std::uint32_t>(p.size()),
+      [&](std::uint32_t begin, std::uint32_t end) {
+        const std::size_t count = end - begin;
+        const float* w = p.inverseMass.data() + begin;
+        integrateComponent(p.x.data() + begin, p.previousX.data() + begin, w, count, acceleration.x * dt2, keep);
+        integrateComponent(p.y.data() + begin, p.previousY.data() + begin, w, count, acceleration.y * dt2, keep);
+        integrateComponent(p.z.data() + begin, p.previousZ.data() + begin, w, count, acceleration.z * dt2, keep);
+        return 0.0f;
+      });
 }
 
 void integrateSpheres(SpherePool& spheres, Vec3 acceleration, float dt, float keep) {

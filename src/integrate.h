@@ -6,10 +6,12 @@
 
 #include "cloth.h"
 #include "sphere_pool.h"
+#include "thread_pool.h"
 
 namespace drape {
 
-void integrateCloth(Cloth& cloth, Vec3 acceleration, float dt, float keep);
+// Particles are split between the pool's threads (each particle's step is independent).
+void integrateCloth(Cloth& cloth, Vec3 acceleration, float dt, float keep, ThreadPool& pool);
 void integrateSpheres(SpherePool& spheres, Vec3 acceleration, float dt, float keep);
 
 // The previous position that makes a body at `position` move with `velocity` now and then follow

@@ -10,6 +10,7 @@
 #include "drape/assert.h"
 #include "integrate.h"
 #include "sphere_pool.h"
+#include "thread_pool.h"
 
 namespace drape {
 
@@ -29,6 +30,7 @@ struct World::State {
   std::vector<SphereEvent> events;          // reserved: a step never grows it past 2 x maxSpheres
   std::size_t eventsBeforeLastStepEnd = 0;  // events already reported by the previous step
   std::int64_t steps = 0;
+  ThreadPool pool;  // the calling thread plus def.threads - 1 workers
 
   float substepSeconds() const { return def.timestep / static_cast<float>(def.solver.substeps); }
   Vec3 velocityOf(std::uint32_t k) const {
@@ -92,7 +94,7 @@ std::uint32_t World::State::fireScheduledCannons() {
 void World::State::integrate(float dt) {
   const float keep = std::max(0.0f, 1.0f - def.damping * dt);
   for (Cloth& cloth : cloths) {
-    integrateCloth(cloth, def.gravity + def.wind * cloth.windPerPressure, dt, keep);
+    integrateCloth(cloth, def.gravity + def.wind * cloth.windPerPressure, dt, keep, pool);
     updateClothBounds(cloth);
     if (cloth.isCompliant()) resetMultipliers(cloth);
   }
@@ -104,8 +106,8 @@ void World::State::integrate(float dt) {
 float World::State::relaxationSweep(float dt, float& maxViolation) {
   maxViolation = 0.0f;
   for (Cloth& cloth : cloths) {
-    maxViolation = std::max(maxViolation, solveDistanceConstraints(cloth, dt, def.solver.sqrtApproximation));
-    solveTethers(cloth);
+    maxViolation = std::max(maxViolation, solveDistanceConstraints(cloth, dt, def.solver.sqrtApproximation, pool));
+    solveTethers(cloth, pool);
   }
   if (def.ground) {
     for (Cloth& cloth : cloths) {
@@ -165,6 +167,7 @@ World::World(const WorldDef& def) : state_(std::make_unique<State>()) {
   state_->broadPhase = BroadPhase(def.maxSpheres);
   state_->contacts = ContactSet(def.maxContacts);
   state_->events.reserve(2 * static_cast<std::size_t>(def.maxSpheres) + 16);
+  setThreads(def.threads);
 }
 
 World::~World() = default;
@@ -287,6 +290,14 @@ void World::setDamping(float damping) {
   DRAPE_ASSERT(std::isfinite(damping) && damping >= 0.0f, "damping must be >= 0");
   state_->def.damping = damping;
 }
+
+void World::setThreads(int threads) {
+  DRAPE_ASSERT(threads >= 0 && threads <= kMaxThreads, "threads must be from 0 (all) to kMaxThreads");
+  state_->def.threads = threads;
+  state_->pool.resize(threads == 0 ? std::min(hardwareThreads(), kMaxThreads) : threads);
+}
+
+int World::threadCount() const { return state_->pool.size(); }
 
 void World::setParticle(ClothId cloth, int index, Vec3 position, bool pinned) {
   DRAPE_ASSERT(cloth.index < state_->cloths.size(), "no such cloth");

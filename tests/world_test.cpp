@@ -181,6 +181,57 @@ TEST(World, EverySimdLevelGivesTheSameBytes) {
   setSimdLevel(detected);
 }
 
+// A cloth large enough that its batches, integration and tethers are split between threads
+// (at least 8192 constraints or particles per thread), ragged so that shares end
+// inside vectors and runs, with rigid structural links, compliant shear links, a ball and the ground.
+std::vector<float> simulateThreadedCloth(int threads, bool sqrtApproximation) {
+  WorldDef worldDef = test::makeWorldDef(4, 2);
+  worldDef.solver.sqrtApproximation = sqrtApproximation;
+  worldDef.ground = GroundDef{0.0f, 0.5f};
+  worldDef.threads = threads;
+  World world(worldDef);
+  ClothDef def = test::makeCurtain(203, 4.0f, 4.2f, PinPattern::FirstRowEnds);
+  def.resolutionV = 187;
+  def.shear.compliance = 1e-6f;
+  const ClothId cloth = world.addCloth(def);
+  EXPECT_EQ(world.threadCount(), threads);
+  world.addSphere({{0.1f, 2.5f, 2.0f}, {0.0f, 0.0f, -12.0f}, 0.3f, 0.5f});
+  for (int step = 0; step < 12; ++step) world.step();
+  const ClothView view = world.cloth(cloth);
+  std::vector<float> state(view.x.begin(), view.x.end());
+  state.insert(state.end(), view.y.begin(), view.y.end());
+  state.insert(state.end(), view.z.begin(), view.z.end());
+  state.insert(state.end(), view.previousX.begin(), view.previousX.end());
+  return state;
+}
+
+TEST(World, EveryThreadCountGivesTheSameBytes) {
+  for (const bool sqrtApproximation : {false, true}) {
+    const std::vector<float> one = simulateThreadedCloth(1, sqrtApproximation);
+    for (const int threads : {2, 3}) {
+      const std::vector<float> many = simulateThreadedCloth(threads, sqrtApproximation);
+      ASSERT_EQ(many.size(), one.size());
+      EXPECT_EQ(std::memcmp(many.data(), one.data(), one.size() * sizeof(float)), 0)
+          << threads << " threads, sqrt approximation " << sqrtApproximation;
+    }
+  }
+}
+
+TEST(World, ThreadCountCanChangeBetweenSteps) {
+  World world(test::makeWorldDef());
+  EXPECT_EQ(world.threadCount(), 1);
+  world.setThreads(2);
+  EXPECT_EQ(world.threadCount(), 2);
+  world.addCloth(test::makeCurtain(10, 1.0f, 1.0f, PinPattern::FirstRow));
+  world.step();
+  world.setThreads(0);  // all hardware threads
+  EXPECT_GE(world.threadCount(), 1);
+  world.step();
+  world.setThreads(1);
+  EXPECT_EQ(world.threadCount(), 1);
+  EXPECT_EQ(world.stepCount(), 2);
+}
+
 TEST(World, NonFiniteStateIsReportedNotHidden) {
   World world(test::makeWorldDef());
   world.addCloth(test::makeCurtain(5, 1.0f, 1.0f, PinPattern::None));

@@ -131,6 +131,10 @@ class World {
   void setWind(Vec3 wind);
   /// Changes the damping rate, 1/s.
   void setDamping(float damping);
+  /// Changes how many threads step the world (as WorldDef::threads: 0 = all hardware threads).
+  void setThreads(int threads);
+  /// Threads that step the world now (WorldDef::threads with 0 resolved to the hardware's count).
+  int threadCount() const;
 
   /// Moves one cloth particle to a position and holds it there for the next step if pinned is true
   /// (for dragging with the mouse); its velocity is set to zero. Passing pinned = false releases it

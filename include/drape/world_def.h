@@ -43,7 +43,14 @@ struct WorldDef {
   int maxContacts = 1 << 16;     ///< cap on sphere contacts gathered per substep
   float restSpeed = 0.05f;       ///< a sphere on the ground slower than this (m/s) is resting
   float cullRestSeconds = 2.0f;  ///< a sphere resting this long on the ground is culled
+  /// Threads that step the world: 1 is the calling thread only, 0 all hardware threads, at most
+  /// kMaxThreads. Cloth integration, constraint batches and tethers are split between them; the
+  /// result is the same, to the bit, for every count.
+  int threads = 1;
 };
+
+/// Largest accepted WorldDef::threads.
+inline constexpr int kMaxThreads = 64;
 
 /// Empty string when def is usable, otherwise what is wrong with it.
 const char* checkWorldDef(const WorldDef& def);
