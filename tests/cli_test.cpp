@@ -175,6 +175,27 @@ TEST_F(Cli, DumpIsByteIdenticalAcrossRunsAndHasTheDocumentedStructure) {
   }
 }
 
+TEST_F(Cli, ThreadCountChangesNothingButTheTime) {
+  // 200 x 200 particles: large enough to be split between threads (a seed cloth is not).
+  const std::string scene = path("large.json");
+  writeFile(scene, R"({"ground": {}, "iterations": 4,
+      "cloths": [{"name": "c", "origin": [-2, 4, 0], "size": [4, 4], "resolution": [200, 200],
+                  "pinned": "first-row-ends"}],
+      "cannons": [{"name": "k", "position": [0, 2, 4], "direction": [0, 0.2, -1], "fire_at": [0]}]})");
+  const ProgramRun one = drape("run " + quoted(scene) + " --steps 20 --threads 1 --dump " + quoted(path("one.json")));
+  const ProgramRun two = drape("run " + quoted(scene) + " --steps 20 --threads 2 --dump " + quoted(path("two.json")));
+  ASSERT_EQ(one.status, 0) << one.error;
+  ASSERT_EQ(two.status, 0) << two.error;
+  EXPECT_NE(one.out.find("threads=1"), std::string::npos) << one.out;
+  EXPECT_NE(two.out.find("threads=2"), std::string::npos) << two.out;
+  EXPECT_EQ(readFile(path("one.json")), readFile(path("two.json")));
+  for (const char* bad : {"-1", "65", "two"}) {
+    const ProgramRun run = drape("run " + quoted(kHanging) + " --steps 1 --threads " + bad);
+    EXPECT_EQ(run.status, 2) << bad;
+    EXPECT_NE(run.error.find("--threads"), std::string::npos) << run.error;
+  }
+}
+
 TEST_F(Cli, NoDumpIsWrittenForAnInvalidScene) {
   const std::string scene = writeInvalidScene();
   const ProgramRun run = drape("run " + quoted(scene) + " --dump " + quoted(path("out.json")));

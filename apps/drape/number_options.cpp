@@ -9,9 +9,9 @@
 
 namespace drape_cli {
 
-CLI::Validator wholeNumberValidator(long long most, const char* name) {
+CLI::Validator wholeNumberValidator(long long most, const char* name, long long least) {
   return CLI::Validator(
-      [most](const std::string& text) -> std::string {
+      [most, least](const std::string& text) -> std::string {
         std::size_t end = 0;
         long long value = 0;
         try {
@@ -19,8 +19,9 @@ CLI::Validator wholeNumberValidator(long long most, const char* name) {
         } catch (const std::exception&) {
           end = 0;
         }
-        if (end == 0 || end != text.size() || value < 1 || value > most)
-          return "expected a whole number from 1 to " + std::to_string(most) + ", got '" + text + "'";
+        if (end == 0 || end != text.size() || value < least || value > most)
+          return "expected a whole number from " + std::to_string(least) + " to " + std::to_string(most) + ", got '" +
+                 text + "'";
         return "";
       },
       name);

@@ -7,8 +7,8 @@
 
 namespace drape_cli {
 
-/// Accepts a whole number from 1 to most; name is what --help shows (COUNT, N, ...).
-CLI::Validator wholeNumberValidator(long long most, const char* name);
+/// Accepts a whole number from least to most; name is what --help shows (COUNT, N, ...).
+CLI::Validator wholeNumberValidator(long long most, const char* name, long long least = 1);
 
 /// Accepts a finite number of seconds > 0.
 CLI::Validator secondsValidator();

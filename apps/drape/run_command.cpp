@@ -31,6 +31,7 @@ struct RunOptions {
   std::int64_t steps = 0;  // 0: not given
   double seconds = 0.0;    // 0: not given
   std::int64_t statsEvery = kDefaultStatsEvery;
+  int threads = 0;       // 0: all hardware threads
   std::string dumpPath;  // empty: no dump
   bool dumpGiven = false;
 };
@@ -93,8 +94,9 @@ void printStatistics(const drape::World& world, const Interval& interval) {
 
 void printSummary(const drape::World& world, double wallSeconds) {
   const double stepsPerSecond = wallSeconds > 0.0 ? double(world.stepCount()) / wallSeconds : 0.0;
-  std::printf("summary: steps=%lld simulated_s=%.3f wall_s=%.3f steps_per_s=%.1f\n",
-              static_cast<long long>(world.stepCount()), world.time(), wallSeconds, stepsPerSecond);
+  std::printf("summary: steps=%lld simulated_s=%.3f wall_s=%.3f steps_per_s=%.1f threads=%d\n",
+              static_cast<long long>(world.stepCount()), world.time(), wallSeconds, stepsPerSecond,
+              world.threadCount());
 }
 
 int writeDump(const RunOptions& options, const drape_scene::Scene& scene, const drape_scene::SceneWorld& sceneWorld,
@@ -110,6 +112,7 @@ int writeDump(const RunOptions& options, const drape_scene::Scene& scene, const 
 int simulate(const RunOptions& options, const drape_scene::Scene& scene) {
   using Clock = std::chrono::steady_clock;
   drape_scene::SceneWorld sceneWorld = drape_scene::buildWorld(scene);
+  sceneWorld.world.setThreads(options.threads);
   drape_scene::SphereHistory history(scene, sceneWorld);
   const std::int64_t steps = stepsToRun(options, scene);
   CapacityWarnings warnings;
@@ -174,6 +177,10 @@ Command addRunCommand(CLI::App& program) {
       parser->add_option("--seconds", options->seconds, "Seconds to simulate, rounded up to whole steps")
           ->check(secondsValidator());
   steps->excludes(seconds);
+  parser
+      ->add_option("--threads", options->threads,
+                   "Threads that step the world (default 0: all cores); results are identical for every count")
+      ->check(wholeNumberValidator(drape::kMaxThreads, "T", 0));
   parser->add_option("--stats-every", options->statsEvery, "Print a statistics line every K steps (default 60)")
       ->check(wholeNumberValidator(kMaxSteps, "COUNT"));
   CLI::Option* dump = parser->add_option("--dump", options->dumpPath, "Write the final state to FILE (JSON)");
