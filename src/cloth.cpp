@@ -29,7 +29,7 @@ Cloth makeCloth(const ClothDef& def) {
   for (const GridIndex& pin : def.pinned) p.inverseMass[cloth.topology->particleIndex(pin.i, pin.j)] = 0.0f;
   std::copy(p.inverseMass.data(), p.inverseMass.data() + count, p.baseInverseMass.data());
   cloth.params = {def.structural, def.shear, def.bend};
-  cloth.lambda = AlignedArray<float>(cloth.topology->constraintCount());
+  allocateMultipliersIfCompliant(cloth);
   cloth.shareFirst = AlignedArray<float>(cloth.topology->constraintCount());
   cloth.shareSecond = AlignedArray<float>(cloth.topology->constraintCount());
   updateConstraintShares(cloth);
@@ -113,6 +113,34 @@ void updateClothBounds(Cloth& cloth) {
     cloth.bounds.max = {std::max(cloth.bounds.max.x, box.max.x), std::max(cloth.bounds.max.y, box.max.y),
                         std::max(cloth.bounds.max.z, box.max.z)};
   }
+}
+
+namespace {
+
+template <class Array>
+std::size_t bytesOf(const Array& array) {
+  return array.size() * sizeof(array.data()[0]);
+}
+
+}  // namespace
+
+void allocateMultipliersIfCompliant(Cloth& cloth) {
+  if (cloth.isCompliant() && cloth.lambda.size() == 0)
+    cloth.lambda = AlignedArray<float>(cloth.topology->constraintCount());
+}
+
+std::size_t clothMemoryBytes(const Cloth& cloth) {
+  const ParticleArrays& p = cloth.particles;
+  const ClothTopology& t = *cloth.topology;
+  std::size_t bytes = 0;
+  for (const AlignedArray<float>* array : {&p.x, &p.y, &p.z, &p.previousX, &p.previousY, &p.previousZ, &p.inverseMass,
+                                           &p.baseInverseMass, &cloth.lambda, &cloth.shareFirst, &cloth.shareSecond,
+                                           &cloth.anchorX, &cloth.anchorY, &cloth.anchorZ, &t.rest, &t.tetherLength})
+    bytes += bytesOf(*array);
+  bytes += bytesOf(t.first) + bytesOf(t.second) + bytesOf(t.triangles) + bytesOf(t.tetherAnchor);
+  bytes +=
+      bytesOf(t.batches) + bytesOf(t.runs) + bytesOf(t.batchRuns) + bytesOf(t.patches) + bytesOf(cloth.patchBounds);
+  return bytes;
 }
 
 }  // namespace drape

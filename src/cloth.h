@@ -15,7 +15,9 @@ namespace drape {
 struct Cloth {
   std::shared_ptr<const ClothTopology> topology;
   ParticleArrays particles;
-  AlignedArray<float> lambda;  // XPBD Lagrange multipliers, one per constraint, zeroed every substep
+  // XPBD Lagrange multipliers, one per constraint, zeroed every substep; empty while no family is
+  // compliant (a rigid cloth does not pay 4 bytes per constraint for them).
+  AlignedArray<float> lambda;
   // Per constraint, each end's share of a rigid correction: w_end / (w_first + w_second), 0 when both
   // ends are pinned. Inverse masses change only when a particle is pinned or released, so these are
   // kept here rather than recomputed from two gathered masses in every projection.
@@ -43,6 +45,13 @@ void updateConstraintShares(Cloth& cloth);
 
 // Copies the anchor positions of the tethers from the particles (after a pinned particle moved).
 void updateTetherAnchors(Cloth& cloth);
+
+// Makes the XPBD multipliers once some family is compliant (at creation, or when its parameters
+// change between steps).
+void allocateMultipliersIfCompliant(Cloth& cloth);
+
+// Bytes held by the cloth and its topology (counted whole, even when shared).
+std::size_t clothMemoryBytes(const Cloth& cloth);
 
 // Refreshes bounds and patchBounds from the current and previous positions.
 void updateClothBounds(Cloth& cloth);

@@ -274,6 +274,7 @@ void World::setConstraintParams(ClothId cloth, ConstraintKind kind, const Constr
   const bool enabled = target.enabled;
   target = params;
   target.enabled = enabled;
+  allocateMultipliersIfCompliant(state_->cloths[cloth.index]);
 }
 
 void World::setGravity(Vec3 gravity) {
@@ -352,6 +353,7 @@ ClothCounts World::clothCounts(ClothId cloth) const {
   for (int kind = 0; kind < kConstraintKindCount; ++kind) {
     counts.constraints[kind] = static_cast<int>(c.topology->ranges[kind].size());
   }
+  counts.bytes = clothMemoryBytes(c);
   return counts;
 }
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include "test_support.h"
@@ -230,6 +231,42 @@ TEST(World, ThreadCountCanChangeBetweenSteps) {
   world.setThreads(1);
   EXPECT_EQ(world.threadCount(), 1);
   EXPECT_EQ(world.stepCount(), 2);
+}
+
+TEST(World, ClothCountsReportTheMemoryOfEveryArray) {
+  World world(test::makeWorldDef());
+  const ClothId id = world.addCloth(test::makeCurtain(64, 2.0f, 2.0f, PinPattern::FirstRowEnds));
+  const ClothCounts counts = world.clothCounts(id);
+  const std::size_t particles = static_cast<std::size_t>(counts.particles);
+  std::size_t constraints = 0;
+  for (const int c : counts.constraints) constraints += static_cast<std::size_t>(c);
+  // At least: 8 float arrays per particle plus 3 tether anchor components, tether length and anchor
+  // index; per constraint two indices, rest length and two shares; two triangles of 3 indices per cell.
+  const std::size_t floor = particles * (8 + 3 + 2) * 4 + constraints * 5 * 4 + 63 * 63 * 2 * 3 * 4;
+  EXPECT_GE(counts.bytes, floor);
+  EXPECT_LT(counts.bytes, floor + floor / 4) << "nothing large is left out of the floor";
+}
+
+// A rigid cloth has no XPBD multipliers; making a family compliant between steps must create them
+// (under AddressSanitizer a missing array is an out-of-bounds write) and change the motion.
+TEST(World, RigidClothMadeCompliantBetweenStepsGetsItsMultipliers) {
+  auto simulate = [](bool makeCompliant) {
+    World world(test::makeWorldDef(10, 1));
+    const ClothId cloth = world.addCloth(test::makeCurtain(12, 1.0f, 2.0f, PinPattern::FirstRow));
+    const std::size_t rigidBytes = world.clothCounts(cloth).bytes;
+    for (int step = 0; step < 30; ++step) world.step();
+    if (makeCompliant) {
+      world.setConstraintParams(cloth, ConstraintKind::Shear, {true, 1.0f, 1e-2f});
+      EXPECT_EQ(world.clothCounts(cloth).bytes,
+                rigidBytes + sizeof(float) * static_cast<std::size_t>(world.clothCounts(cloth).constraints[0] +
+                                                                      world.clothCounts(cloth).constraints[1] +
+                                                                      world.clothCounts(cloth).constraints[2]));
+    }
+    for (int step = 0; step < 60; ++step) EXPECT_EQ(world.step().flags & kStepNonFinite, 0u);
+    const ClothView view = world.cloth(cloth);
+    return std::vector<float>(view.x.begin(), view.x.end());
+  };
+  EXPECT_NE(simulate(true), simulate(false));
 }
 
 TEST(World, NonFiniteStateIsReportedNotHidden) {

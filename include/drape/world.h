@@ -12,6 +12,7 @@
 /// The order of work is fixed, so the same world stepped the same way gives identical bytes.
 /// step() allocates nothing: every buffer is sized when objects are added.
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -86,6 +87,9 @@ struct ClothView {
 struct ClothCounts {
   int particles = 0;                           ///< number of particles
   int constraints[kConstraintKindCount] = {};  ///< distance constraints per ConstraintKind
+  /// Memory the cloth holds, bytes: particle state, constraints (indices, rest lengths, shares, XPBD
+  /// multipliers, batches and runs), tethers, triangles and broad-phase patches.
+  std::size_t bytes = 0;
 };
 
 /// The scene manager: owns all objects and steps them.
