@@ -30,9 +30,6 @@ Cloth makeCloth(const ClothDef& def) {
   std::copy(p.inverseMass.data(), p.inverseMass.data() + count, p.baseInverseMass.data());
   cloth.params = {def.structural, def.shear, def.bend};
   allocateMultipliersIfCompliant(cloth);
-  cloth.shareFirst = AlignedArray<float>(cloth.topology->constraintCount());
-  cloth.shareSecond = AlignedArray<float>(cloth.topology->constraintCount());
-  updateConstraintShares(cloth);
   cloth.thickness = def.thickness;
   cloth.windPerPressure = def.sizeU * def.sizeV / def.mass;
   cloth.patchBounds.resize(cloth.topology->patches.size());
@@ -43,17 +40,6 @@ Cloth makeCloth(const ClothDef& def) {
   updateTetherAnchors(cloth);
   updateClothBounds(cloth);
   return cloth;
-}
-
-void updateConstraintShares(Cloth& cloth) {
-  const ClothTopology& topology = *cloth.topology;
-  const float* w = cloth.particles.inverseMass.data();
-  for (std::uint32_t c = 0; c < topology.constraintCount(); ++c) {
-    const float wa = w[topology.first[c]], wb = w[topology.second[c]];
-    const float sum = wa + wb;
-    cloth.shareFirst[c] = sum > 0.0f ? wa / sum : 0.0f;
-    cloth.shareSecond[c] = sum > 0.0f ? wb / sum : 0.0f;
-  }
 }
 
 void updateTetherAnchors(Cloth& cloth) {
@@ -133,9 +119,9 @@ std::size_t clothMemoryBytes(const Cloth& cloth) {
   const ParticleArrays& p = cloth.particles;
   const ClothTopology& t = *cloth.topology;
   std::size_t bytes = 0;
-  for (const AlignedArray<float>* array : {&p.x, &p.y, &p.z, &p.previousX, &p.previousY, &p.previousZ, &p.inverseMass,
-                                           &p.baseInverseMass, &cloth.lambda, &cloth.shareFirst, &cloth.shareSecond,
-                                           &cloth.anchorX, &cloth.anchorY, &cloth.anchorZ, &t.rest, &t.tetherLength})
+  for (const AlignedArray<float>* array :
+       {&p.x, &p.y, &p.z, &p.previousX, &p.previousY, &p.previousZ, &p.inverseMass, &p.baseInverseMass, &cloth.lambda,
+        &cloth.anchorX, &cloth.anchorY, &cloth.anchorZ, &t.rest, &t.tetherLength})
     bytes += bytesOf(*array);
   bytes += bytesOf(t.first) + bytesOf(t.second) + bytesOf(t.triangles) + bytesOf(t.tetherAnchor);
   bytes +=

@@ -18,10 +18,6 @@ struct Cloth {
   // XPBD Lagrange multipliers, one per constraint, zeroed every substep; empty while no family is
   // compliant (a rigid cloth does not pay 4 bytes per constraint for them).
   AlignedArray<float> lambda;
-  // Per constraint, each end's share of a rigid correction: w_end / (w_first + w_second), 0 when both
-  // ends are pinned. Inverse masses change only when a particle is pinned or released, so these are
-  // kept here rather than recomputed from two gathered masses in every projection.
-  AlignedArray<float> shareFirst, shareSecond;
   std::array<ConstraintParams, kConstraintKindCount> params;
   float thickness = 0.0f;         // metres
   float windPerPressure = 0.0f;   // acceleration per unit of wind pressure: area / mass (m^2/kg)
@@ -38,10 +34,6 @@ struct Cloth {
 
 // Builds a cloth from a definition that passed checkClothDef.
 Cloth makeCloth(const ClothDef& def);
-
-// Recomputes shareFirst and shareSecond from the inverse masses (after a particle was pinned or
-// released).
-void updateConstraintShares(Cloth& cloth);
 
 // Copies the anchor positions of the tethers from the particles (after a pinned particle moved).
 void updateTetherAnchors(Cloth& cloth);

@@ -95,22 +95,22 @@ struct EndLanes {
 // The rigid projection of up to 16 constraints whose ends are loaded in a and b: updates their
 // positions in place and raises `largest`. `lanes` masks the constraints present.
 __attribute__((target("avx512f"), always_inline)) inline void projectLanes(EndLanes& a, EndLanes& b, __m512 rest,
-                                                                           __m512 shareA, __m512 shareB,
-                                                                           __mmask16 lanes, __m512 stiffness,
-                                                                           __m512& largest) {
+                                                                           __m512 wa, __m512 wb, __mmask16 lanes,
+                                                                           __m512 stiffness, __m512& largest) {
   const __m512 dx = _mm512_sub_ps(b.x, a.x), dy = _mm512_sub_ps(b.y, a.y), dz = _mm512_sub_ps(b.z, a.z);
   const __m512 lengthSq =
       _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy)), _mm512_mul_ps(dz, dz));
   const __m512 len = _mm512_sqrt_ps(lengthSq);
-  const __mmask16 active = _mm512_mask_cmp_ps_mask(lanes, len, _mm512_setzero_ps(), _CMP_GT_OQ);
-  const __m512 reciprocal = _mm512_maskz_div_ps(active, _mm512_set1_ps(1.0f), len);
+  const __m512 wSum = _mm512_add_ps(wa, wb);
+  const __m512 denominator = _mm512_mul_ps(len, wSum);
+  const __mmask16 active = _mm512_mask_cmp_ps_mask(lanes, denominator, _mm512_setzero_ps(), _CMP_GT_OQ);
+  const __m512 reciprocal = _mm512_maskz_div_ps(active, _mm512_set1_ps(1.0f), denominator);
   const __m512 violation = _mm512_sub_ps(len, rest);
-  const __m512 measure =
-      _mm512_mul_ps(_mm512_mul_ps(_mm512_abs_ps(violation), reciprocal), _mm512_add_ps(shareA, shareB));
+  const __m512 measure = _mm512_mul_ps(_mm512_mul_ps(_mm512_abs_ps(violation), reciprocal), wSum);
   largest = _mm512_mask_max_ps(largest, active, largest, measure);
   // Lanes that are not active have reciprocal 0, so k = 0 and they keep what they read.
   const __m512 k = _mm512_maskz_mul_ps(active, _mm512_mul_ps(violation, stiffness), reciprocal);
-  const __m512 ka = _mm512_mul_ps(shareA, k), kb = _mm512_mul_ps(shareB, k);
+  const __m512 ka = _mm512_mul_ps(wa, k), kb = _mm512_mul_ps(wb, k);
   a.x = _mm512_add_ps(a.x, _mm512_mul_ps(ka, dx));
   a.y = _mm512_add_ps(a.y, _mm512_mul_ps(ka, dy));
   a.z = _mm512_add_ps(a.z, _mm512_mul_ps(ka, dz));
@@ -133,8 +133,8 @@ __attribute__((target("avx512f"))) void projectStridedAvx512(const RigidArrays& 
     EndLanes b{lanes.load(r.x + pb), lanes.load(r.y + pb), lanes.load(r.z + pb)};
     const std::uint32_t c = run.begin + k;
     const __mmask16 present = prefixMask(n);
-    projectLanes(a, b, _mm512_maskz_loadu_ps(present, r.rest + c), _mm512_maskz_loadu_ps(present, r.shareFirst + c),
-                 _mm512_maskz_loadu_ps(present, r.shareSecond + c), present, stiffness, largest);
+    projectLanes(a, b, _mm512_maskz_loadu_ps(present, r.rest + c), lanes.load(r.inverseMass + pa),
+                 lanes.load(r.inverseMass + pb), present, stiffness, largest);
     // The first end is stored before the second end: where the two interleave (a horizontal link's
     // ends are neighbours) the masked stores touch disjoint elements.
     lanes.store(r.x + pa, a.x);
@@ -157,8 +157,8 @@ __attribute__((target("avx512f"))) std::uint32_t projectGatheredAvx512(const Rig
     const __m512i ib = _mm512_loadu_si512(r.second + c);
     EndLanes a{_mm512_i32gather_ps(ia, r.x, 4), _mm512_i32gather_ps(ia, r.y, 4), _mm512_i32gather_ps(ia, r.z, 4)};
     EndLanes b{_mm512_i32gather_ps(ib, r.x, 4), _mm512_i32gather_ps(ib, r.y, 4), _mm512_i32gather_ps(ib, r.z, 4)};
-    projectLanes(a, b, _mm512_loadu_ps(r.rest + c), _mm512_loadu_ps(r.shareFirst + c),
-                 _mm512_loadu_ps(r.shareSecond + c), 0xFFFF, stiffness, largest);
+    projectLanes(a, b, _mm512_loadu_ps(r.rest + c), _mm512_i32gather_ps(ia, r.inverseMass, 4),
+                 _mm512_i32gather_ps(ib, r.inverseMass, 4), 0xFFFF, stiffness, largest);
     _mm512_i32scatter_ps(r.x, ia, a.x, 4);
     _mm512_i32scatter_ps(r.y, ia, a.y, 4);
     _mm512_i32scatter_ps(r.z, ia, a.z, 4);
@@ -296,22 +296,23 @@ struct EndLanes8 {
 // projectLanes): updates their positions in place and raises `largest`. `present` masks the
 // constraints present (all bits set per lane).
 __attribute__((target("avx2"), always_inline)) inline void projectLanes8(EndLanes8& a, EndLanes8& b, __m256 rest,
-                                                                         __m256 shareA, __m256 shareB, __m256 present,
+                                                                         __m256 wa, __m256 wb, __m256 present,
                                                                          __m256 stiffness, __m256& largest) {
   const __m256 signMask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
   const __m256 dx = _mm256_sub_ps(b.x, a.x), dy = _mm256_sub_ps(b.y, a.y), dz = _mm256_sub_ps(b.z, a.z);
   const __m256 lengthSq =
       _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy)), _mm256_mul_ps(dz, dz));
   const __m256 len = _mm256_sqrt_ps(lengthSq);
-  const __m256 active = _mm256_and_ps(present, _mm256_cmp_ps(len, _mm256_setzero_ps(), _CMP_GT_OQ));
-  const __m256 reciprocal = _mm256_and_ps(active, _mm256_div_ps(_mm256_set1_ps(1.0f), len));
+  const __m256 wSum = _mm256_add_ps(wa, wb);
+  const __m256 denominator = _mm256_mul_ps(len, wSum);
+  const __m256 active = _mm256_and_ps(present, _mm256_cmp_ps(denominator, _mm256_setzero_ps(), _CMP_GT_OQ));
+  const __m256 reciprocal = _mm256_and_ps(active, _mm256_div_ps(_mm256_set1_ps(1.0f), denominator));
   const __m256 violation = _mm256_sub_ps(len, rest);
-  const __m256 measure =
-      _mm256_mul_ps(_mm256_mul_ps(_mm256_and_ps(violation, signMask), reciprocal), _mm256_add_ps(shareA, shareB));
+  const __m256 measure = _mm256_mul_ps(_mm256_mul_ps(_mm256_and_ps(violation, signMask), reciprocal), wSum);
   largest = _mm256_max_ps(largest, _mm256_and_ps(active, measure));
   // Lanes that are not active have k = 0 and keep what they read.
   const __m256 k = _mm256_and_ps(active, _mm256_mul_ps(_mm256_mul_ps(violation, stiffness), reciprocal));
-  const __m256 ka = _mm256_mul_ps(shareA, k), kb = _mm256_mul_ps(shareB, k);
+  const __m256 ka = _mm256_mul_ps(wa, k), kb = _mm256_mul_ps(wb, k);
   a.x = _mm256_add_ps(a.x, _mm256_mul_ps(ka, dx));
   a.y = _mm256_add_ps(a.y, _mm256_mul_ps(ka, dy));
   a.z = _mm256_add_ps(a.z, _mm256_mul_ps(ka, dz));
@@ -338,8 +339,8 @@ __attribute__((target("avx2"))) void projectStridedAvx2(const RigidArrays& r, co
     const std::uint32_t pa = run.first + Stride * k, pb = run.second + Stride * k, c = run.begin + k;
     EndLanes8 a{lanes.load(r.x + pa), lanes.load(r.y + pa), lanes.load(r.z + pa)};
     EndLanes8 b{lanes.load(r.x + pb), lanes.load(r.y + pb), lanes.load(r.z + pb)};
-    projectLanes8(a, b, _mm256_maskload_ps(r.rest + c, present), _mm256_maskload_ps(r.shareFirst + c, present),
-                  _mm256_maskload_ps(r.shareSecond + c, present), _mm256_castsi256_ps(present), stiffness, largest);
+    projectLanes8(a, b, _mm256_maskload_ps(r.rest + c, present), lanes.load(r.inverseMass + pa),
+                  lanes.load(r.inverseMass + pb), _mm256_castsi256_ps(present), stiffness, largest);
     // The first end is stored before the second end, as in the AVX-512 kernel.
     lanes.store(r.x + pa, a.x);
     lanes.store(r.y + pa, a.y);
@@ -366,8 +367,8 @@ __attribute__((target("avx2"))) std::uint32_t projectGatheredAvx2(const RigidArr
     const __m256i ib = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(r.second + c));
     EndLanes8 a{_mm256_i32gather_ps(r.x, ia, 4), _mm256_i32gather_ps(r.y, ia, 4), _mm256_i32gather_ps(r.z, ia, 4)};
     EndLanes8 b{_mm256_i32gather_ps(r.x, ib, 4), _mm256_i32gather_ps(r.y, ib, 4), _mm256_i32gather_ps(r.z, ib, 4)};
-    projectLanes8(a, b, _mm256_loadu_ps(r.rest + c), _mm256_loadu_ps(r.shareFirst + c),
-                  _mm256_loadu_ps(r.shareSecond + c), all, stiffness, largest);
+    projectLanes8(a, b, _mm256_loadu_ps(r.rest + c), _mm256_i32gather_ps(r.inverseMass, ia, 4),
+                  _mm256_i32gather_ps(r.inverseMass, ib, 4), all, stiffness, largest);
     const __m256 results[6] = {a.x, a.y, a.z, b.x, b.y, b.z};
     for (int k = 0; k < 6; ++k) _mm256_store_ps(out[k], results[k]);
     _mm256_store_si256(reinterpret_cast<__m256i*>(index[0]), ia);

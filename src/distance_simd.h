@@ -10,15 +10,16 @@
 namespace drape {
 
 // What the rigid kernels read. Each projection computes
-//   l = |x_second - x_first|, k = (l - rest) * stiffness / l,
-//   x_first += shareFirst * k * d, x_second -= shareSecond * k * d   (d = x_second - x_first)
-// in this order of operations at every SIMD level.
+//   d = x_second - x_first, l = |d|, r = 1 / (l * (w_first + w_second)), k = (l - rest) * stiffness * r,
+//   x_first += w_first * k * d, x_second -= w_second * k * d
+// (w: inverse masses, read at the ends) in this order of operations at every SIMD level. One
+// division serves both the direction and the split by mass; nothing per constraint is kept but the
+// rest length, which is what keeps a cloth's memory small and its sweep light on memory traffic.
 struct RigidArrays {
   float* x;
   float* y;
   float* z;
-  const float* shareFirst;   // per constraint
-  const float* shareSecond;  // per constraint
+  const float* inverseMass;  // per particle
   const std::uint32_t* first;
   const std::uint32_t* second;
   const float* rest;

@@ -21,18 +21,20 @@ float projectRigidScalar(const RigidArrays& r, std::uint32_t begin, std::uint32_
     const float dy = r.y[b] - r.y[a];
     const float dz = r.z[b] - r.z[a];
     const float len = std::sqrt(dx * dx + dy * dy + dz * dz);
-    if (!(len > 0.0f)) continue;  // coincident ends: no direction
-    const float reciprocal = 1.0f / len;
+    const float wa = r.inverseMass[a], wb = r.inverseMass[b];
+    const float wSum = wa + wb;
+    const float denominator = len * wSum;
+    if (!(denominator > 0.0f)) continue;  // coincident ends (no direction) or both ends pinned
+    const float reciprocal = 1.0f / denominator;
     const float violation = len - r.rest[c];
-    const float sa = r.shareFirst[c], sb = r.shareSecond[c];
-    maxViolation = std::max(maxViolation, std::fabs(violation) * reciprocal * (sa + sb));
+    maxViolation = std::max(maxViolation, std::fabs(violation) * reciprocal * wSum);
     const float k = violation * r.stiffness * reciprocal;
-    r.x[a] += sa * k * dx;
-    r.y[a] += sa * k * dy;
-    r.z[a] += sa * k * dz;
-    r.x[b] -= sb * k * dx;
-    r.y[b] -= sb * k * dy;
-    r.z[b] -= sb * k * dz;
+    r.x[a] += wa * k * dx;
+    r.y[a] += wa * k * dy;
+    r.z[a] += wa * k * dz;
+    r.x[b] -= wb * k * dx;
+    r.y[b] -= wb * k * dy;
+    r.z[b] -= wb * k * dz;
   }
   return maxViolation;
 }
@@ -132,8 +134,7 @@ float solveDistanceConstraints(Cloth& cloth, float dt, bool sqrtApproximation, T
     const RigidArrays rigid{p.x.data(),
                             p.y.data(),
                             p.z.data(),
-                            cloth.shareFirst.data(),
-                            cloth.shareSecond.data(),
+                            p.inverseMass.data(),
                             topology.first.data(),
                             topology.second.data(),
                             topology.rest.data(),

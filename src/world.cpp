@@ -310,10 +310,7 @@ void World::setParticle(ClothId cloth, int index, Vec3 position, bool pinned) {
   p.y[k] = p.previousY[k] = position.y;
   p.z[k] = p.previousZ[k] = position.z;
   const float inverseMass = pinned ? 0.0f : p.baseInverseMass[k];
-  if (inverseMass != p.inverseMass[k]) {
-    p.inverseMass[k] = inverseMass;
-    updateConstraintShares(state_->cloths[cloth.index]);
-  }
+  p.inverseMass[k] = inverseMass;
   // A tether anchor (a pinned particle) that moved takes its tethers with it.
   if (p.baseInverseMass[k] == 0.0f) updateTetherAnchors(state_->cloths[cloth.index]);
 }
