@@ -13,3 +13,25 @@ if(DRAPE_BUILD_APPS)
   target_link_libraries(drape_render_bench PRIVATE drape_render drape_scene benchmark::benchmark drape_warnings)
   target_compile_definitions(drape_render_bench PRIVATE DRAPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# The curtain of issue 4 at N = 30 .. 1024 on 1 and 2 threads (curtain_bench.cpp) and, with the scene
+# loader, the net scene catching 500 projectiles (net_bench.cpp).
+add_executable(drape_curtain_bench curtain_bench.cpp $<$<BOOL:${DRAPE_BUILD_APPS}>:net_bench.cpp>)
+target_link_libraries(drape_curtain_bench PRIVATE drape benchmark::benchmark drape_warnings)
+if(DRAPE_BUILD_APPS)
+  target_link_libraries(drape_curtain_bench PRIVATE drape_scene)
+endif()
+target_compile_definitions(drape_curtain_bench PRIVATE DRAPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# drape and Bullet's btSoftBody on the same curtain, side by side: only where Bullet is installed
+# (Debian: libbullet-dev, from scripts/setup.sh). CMake's FindBullet module is asked for explicitly:
+# Debian's BulletConfig.cmake gives include and library paths relative to the prefix.
+find_package(Bullet MODULE QUIET)
+if(BULLET_FOUND)
+  add_executable(drape_bullet_peer bullet_peer.cpp)
+  # SYSTEM: Bullet's own headers are not clean under our warning flags.
+  target_include_directories(drape_bullet_peer SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
+  target_link_libraries(drape_bullet_peer PRIVATE drape ${BULLET_LIBRARIES} drape_warnings)
+else()
+  message(STATUS "Bullet not found: drape_bullet_peer is not built (scripts/setup.sh installs libbullet-dev)")
+endif()

@@ -218,6 +218,17 @@ TEST(World, EveryThreadCountGivesTheSameBytes) {
   }
 }
 
+TEST(World, WorldWithThreadsThatNeverSteppedShutsDown) {
+  // A worker that had not started when the world was made once missed the first wake-up and the
+  // destructor waited for it forever.
+  for (int k = 0; k < 20; ++k) {
+    WorldDef def = test::makeWorldDef();
+    def.threads = 2;
+    World world(def);
+    EXPECT_EQ(world.threadCount(), 2);
+  }
+}
+
 TEST(World, ThreadCountCanChangeBetweenSteps) {
   World world(test::makeWorldDef());
   EXPECT_EQ(world.threadCount(), 1);

@@ -1,0 +1,102 @@
+// drape_curtain_bench: the curtain of issue 4 ("Performance: measured side by side against Bullet")
+// at N = 30 .. 1024 on 1 and 2 threads, with and without bend links, and the net scene catching 500
+// projectiles (net_bench.cpp, when the scene loader is built). The curtain is defined in curtain.h;
+// the method is in bench/README.md.
+//
+// Each curtain benchmark settles its cloth for one second (60 steps, untimed), then times a fixed
+// number of steps (more for small N, so that every size runs for about half a second) in wall
+// time, since the step may use several threads. Counters: particles, constraints (distance
+// constraints, tethers not counted), threads (as the world reports them), ms_per_step, steps_per_s,
+// ns_per_constraint_iteration (step time / (constraints x 10 sweeps): it includes integration,
+// tethers and bounds), bytes_per_particle (the library's ClothCounts::bytes over the particles) and
+// heap_bytes_per_particle (heap bytes the cloth added, measured with glibc's mallinfo2, as a check).
+//
+// Run:  build/release/bench/drape_curtain_bench --benchmark_counters_tabular=true
+// CSV:  build/release/bench/drape_curtain_bench --benchmark_out=FILE.csv --benchmark_out_format=csv
+//       (the table still goes to the terminal); bench/run_benchmarks.sh DIR writes all the CSVs.
+// Also: --simd=scalar|avx2|avx512 forces a kernel, as in drape_bench; --benchmark_filter=REGEX picks
+// benchmarks by name (curtain/..., curtain_bend/..., net_500_projectiles/...).
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "curtain.h"
+#include "drape/drape.h"
+#include "step_counters.h"
+
+namespace {
+
+constexpr int kSizes[] = {30, 64, 128, 256, 512, 1024};
+constexpr int kThreadCounts[] = {1, 2};
+
+// About 8 million particle-steps per benchmark (about half a second at any N), at least 20 steps
+// so that the 1024 x 1024 cloth (4 million constraints, ~0.1 s a step) is timed over two seconds.
+std::int64_t timedSteps(int n) { return std::max<std::int64_t>(20, 8'000'000 / (std::int64_t{n} * n)); }
+
+void curtainBenchmark(benchmark::State& state, int n, int threads, bool bend) {
+  drape::World world(curtain::worldDef(threads));
+  const std::int64_t heapBefore = curtain::heapBytesInUse();
+  const drape::ClothId id = world.addCloth(curtain::clothDef(n, bend));
+  for (int step = 0; step < curtain::kSettleSteps; ++step) world.step();
+  const std::int64_t heapAfter = curtain::heapBytesInUse();
+
+  const double start = curtain::nowSeconds();
+  for (auto _ : state) benchmark::DoNotOptimize(world.step());
+  const double seconds = curtain::nowSeconds() - start;
+
+  const drape::ClothCounts counts = world.clothCounts(id);
+  StepFigures figures;
+  figures.particles = counts.particles;
+  figures.constraints = curtain::constraintCount(counts);
+  figures.threads = world.threadCount();
+  figures.seconds = seconds;
+  figures.sweepsPerStep = curtain::kIterations;
+  figures.bytesPerParticle = static_cast<double>(counts.bytes) / counts.particles;
+  if (heapBefore >= 0) figures.heapBytesPerParticle = static_cast<double>(heapAfter - heapBefore) / counts.particles;
+  setStepCounters(state, figures);
+}
+
+void registerCurtains() {
+  for (const bool bend : {false, true}) {
+    for (const int n : kSizes) {
+      for (const int threads : kThreadCounts) {
+        const std::string name = std::string(bend ? "curtain_bend" : "curtain") + "/n:" + std::to_string(n) +
+                                 "/threads:" + std::to_string(threads);
+        benchmark::RegisterBenchmark(name.c_str(), curtainBenchmark, n, threads, bend)
+            ->Iterations(timedSteps(n))
+            ->UseRealTime()
+            ->Unit(benchmark::kMillisecond);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+// Like BENCHMARK_MAIN, plus --simd=scalar|avx2|avx512 to measure a narrower kernel than the widest.
+int main(int argc, char** argv) {
+  std::vector<char*> rest;
+  for (int k = 0; k < argc; ++k) {
+    const std::string_view arg = argv[k];
+    if (arg.rfind("--simd=", 0) == 0) {
+      const std::string_view name = arg.substr(7);
+      drape::setSimdLevel(name == "scalar" ? drape::SimdLevel::Scalar
+                          : name == "avx2" ? drape::SimdLevel::Avx2
+                                           : drape::SimdLevel::Avx512);
+      continue;
+    }
+    rest.push_back(argv[k]);
+  }
+  registerCurtains();
+  int count = static_cast<int>(rest.size());
+  benchmark::Initialize(&count, rest.data());
+  benchmark::AddCustomContext("simd", drape::simdLevelName(drape::simdLevel()));
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
