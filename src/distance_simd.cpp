@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 
 #include "drape/simd.h"
 
@@ -12,6 +13,35 @@
 
 namespace drape {
 namespace {
+
+// The rigid kernel one constraint at a time: the portable level, and what the vector kernels leave
+// (RigidArrays has the formula). Returns the largest |l - r| / l of a constraint that can move.
+float projectRigidScalar(const RigidArrays& r, std::uint32_t begin, std::uint32_t end) {
+  float maxViolation = 0.0f;
+  for (std::uint32_t c = begin; c < end; ++c) {
+    const std::uint32_t a = r.first[c];
+    const std::uint32_t b = r.second[c];
+    const float dx = r.x[b] - r.x[a];
+    const float dy = r.y[b] - r.y[a];
+    const float dz = r.z[b] - r.z[a];
+    const float len = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const float wa = r.inverseMass[a], wb = r.inverseMass[b];
+    const float wSum = wa + wb;
+    const float denominator = len * wSum;
+    if (!(denominator > 0.0f)) continue;  // coincident ends (no direction) or both ends pinned
+    const float reciprocal = 1.0f / denominator;
+    const float violation = len - r.rest[c];
+    maxViolation = std::max(maxViolation, std::fabs(violation) * reciprocal * wSum);
+    const float k = violation * r.stiffness * reciprocal;
+    r.x[a] += wa * k * dx;
+    r.y[a] += wa * k * dy;
+    r.z[a] += wa * k * dz;
+    r.x[b] -= wb * k * dx;
+    r.y[b] -= wb * k * dy;
+    r.z[b] -= wb * k * dz;
+  }
+  return maxViolation;
+}
 
 #ifdef DRAPE_X86_64
 
@@ -482,20 +512,62 @@ std::uint32_t projectTethersSimd(const TetherArrays& arrays, std::uint32_t count
   return 0;
 }
 
-std::uint32_t projectRigidRunSimd(const RigidArrays& arrays, const ConstraintRun& run, float& maxViolation) {
+namespace {
+
+// The loop of projectRigidRuns for one level: projectRun(run, maxViolation) projects what it can in
+// vectors and returns the first constraint it left.
+template <class ProjectRun>
+inline float projectRunsWith(const RigidArrays& arrays, const ConstraintRun* runs, std::uint32_t count,
+                             std::uint32_t firstParticle, std::uint32_t endParticle, ProjectRun projectRun) {
+  float maxViolation = 0.0f;
+  for (std::uint32_t r = 0; r < count; ++r) {
+    const ConstraintRun& run = runs[r];
+    if (run.first < firstParticle || run.first >= endParticle) continue;
+    const std::uint32_t left = projectRun(run, maxViolation);
+    const std::uint32_t end = run.begin + run.count;
+    if (left < end) maxViolation = std::max(maxViolation, projectRigidScalar(arrays, left, end));
+  }
+  return maxViolation;
+}
+
+#ifdef DRAPE_X86_64
+__attribute__((target("avx512f"))) float projectRunsAvx512(const RigidArrays& arrays, const ConstraintRun* runs,
+                                                           std::uint32_t count, std::uint32_t firstParticle,
+                                                           std::uint32_t endParticle) {
+  return projectRunsWith(
+      arrays, runs, count, firstParticle,
+      endParticle, [&](const ConstraintRun& run, float& maxViolation) __attribute__((target("avx512f"))) {
+        return projectRunAvx512(arrays, run, maxViolation);
+      });
+}
+
+__attribute__((target("avx2"))) float projectRunsAvx2(const RigidArrays& arrays, const ConstraintRun* runs,
+                                                      std::uint32_t count, std::uint32_t firstParticle,
+                                                      std::uint32_t endParticle) {
+  return projectRunsWith(
+      arrays, runs, count, firstParticle,
+      endParticle, [&](const ConstraintRun& run, float& maxViolation) __attribute__((target("avx2"))) {
+        return projectRunAvx2(arrays, run, maxViolation);
+      });
+}
+#endif
+
+}  // namespace
+
+float projectRigidRuns(const RigidArrays& arrays, const ConstraintRun* runs, std::uint32_t count,
+                       std::uint32_t firstParticle, std::uint32_t endParticle) {
 #ifdef DRAPE_X86_64
   switch (simdLevel()) {
     case SimdLevel::Avx512:
-      return projectRunAvx512(arrays, run, maxViolation);
+      return projectRunsAvx512(arrays, runs, count, firstParticle, endParticle);
     case SimdLevel::Avx2:
-      return projectRunAvx2(arrays, run, maxViolation);
+      return projectRunsAvx2(arrays, runs, count, firstParticle, endParticle);
     case SimdLevel::Scalar:
       break;
   }
 #endif
-  (void)arrays;
-  (void)maxViolation;
-  return run.begin;
+  return projectRunsWith(arrays, runs, count, firstParticle, endParticle,
+                         [](const ConstraintRun& run, float&) { return run.begin; });
 }
 
 }  // namespace drape

@@ -26,10 +26,12 @@ struct RigidArrays {
   float stiffness;
 };
 
-// Projects as much of the run as the SIMD level can take in vectors: strided runs with contiguous
-// (masked) loads under AVX-512, irregular ones with gathers, whole vectors only. Returns the first
-// constraint left for the scalar kernel and raises maxViolation to the largest |l - r| / l seen.
-std::uint32_t projectRigidRunSimd(const RigidArrays& arrays, const ConstraintRun& run, float& maxViolation);
+// Projects the runs [runs, runs + count) whose first particle lies in [firstParticle, endParticle),
+// in order: as much of each run as the SIMD level takes in vectors (strided runs with contiguous
+// masked loads, irregular ones with gathers), the rest one by one with the scalar kernel, which
+// rounds the same way. Returns the largest |l - r| / l met.
+float projectRigidRuns(const RigidArrays& arrays, const ConstraintRun* runs, std::uint32_t count,
+                       std::uint32_t firstParticle, std::uint32_t endParticle);
 
 struct TetherArrays {
   float* x;

@@ -10,35 +10,6 @@ namespace {
 
 enum class Kernel { SqrtApproximation, Compliant };
 
-// The rigid kernel one constraint at a time, for what the vector kernels leave (RigidArrays has the
-// formula). Returns the largest |l - r| / l of a constraint that can move.
-float projectRigidScalar(const RigidArrays& r, std::uint32_t begin, std::uint32_t end) {
-  float maxViolation = 0.0f;
-  for (std::uint32_t c = begin; c < end; ++c) {
-    const std::uint32_t a = r.first[c];
-    const std::uint32_t b = r.second[c];
-    const float dx = r.x[b] - r.x[a];
-    const float dy = r.y[b] - r.y[a];
-    const float dz = r.z[b] - r.z[a];
-    const float len = std::sqrt(dx * dx + dy * dy + dz * dz);
-    const float wa = r.inverseMass[a], wb = r.inverseMass[b];
-    const float wSum = wa + wb;
-    const float denominator = len * wSum;
-    if (!(denominator > 0.0f)) continue;  // coincident ends (no direction) or both ends pinned
-    const float reciprocal = 1.0f / denominator;
-    const float violation = len - r.rest[c];
-    maxViolation = std::max(maxViolation, std::fabs(violation) * reciprocal * wSum);
-    const float k = violation * r.stiffness * reciprocal;
-    r.x[a] += wa * k * dx;
-    r.y[a] += wa * k * dy;
-    r.z[a] += wa * k * dz;
-    r.x[b] -= wb * k * dx;
-    r.y[b] -= wb * k * dy;
-    r.z[b] -= wb * k * dz;
-  }
-  return maxViolation;
-}
-
 // Projects constraints [range.begin, range.end). Each projection moves the two ends by
 //   dp_first = +w_first * k * d,  dp_second = -w_second * k * d,  d = x_second - x_first,
 // with k chosen by the kernel, so momentum is unchanged (w = inverse mass) and pinned ends stay put.
@@ -120,6 +91,19 @@ float projectBatch(const Cloth& cloth, std::uint32_t batch, ThreadPool& pool, Pr
   });
 }
 
+// One batch of rigid links: the SIMD level's loop over the batch's runs, split like projectBatch
+// (the loop is inside the kernel's own function, so the level is chosen once per batch, not per run).
+float projectRigidBatch(const Cloth& cloth, std::uint32_t batch, const RigidArrays& rigid, ThreadPool& pool) {
+  const ClothTopology& topology = *cloth.topology;
+  const ConstraintRun* runs = topology.runs.data() + topology.batchRuns[batch];
+  const std::uint32_t count = topology.batchRuns[batch + 1] - topology.batchRuns[batch];
+  const auto particles = static_cast<std::uint32_t>(cloth.particles.size());
+  return parallelMax(pool, worthSplitting(particles, pool), [&](int worker, int workers) {
+    const Share mine = workers > 1 ? shareOf(particles, worker, workers, kParticleAlign) : Share{0, particles};
+    return projectRigidRuns(rigid, runs, count, mine.begin, mine.end);
+  });
+}
+
 }  // namespace
 
 float solveDistanceConstraints(Cloth& cloth, float dt, bool sqrtApproximation, ThreadPool& pool) {
@@ -155,12 +139,7 @@ float solveDistanceConstraints(Cloth& cloth, float dt, bool sqrtApproximation, T
                                                          nullptr);
         });
       } else {
-        // As much of each run as the SIMD level takes in vectors, then the rest one by one.
-        violation = projectBatch(cloth, b, pool, [&](const ConstraintRun& run) {
-          float runViolation = 0.0f;
-          const std::uint32_t left = projectRigidRunSimd(rigid, run, runViolation);
-          return std::max(runViolation, projectRigidScalar(rigid, left, run.begin + run.count));
-        });
+        violation = projectRigidBatch(cloth, b, rigid, pool);
       }
       maxViolation = std::max(maxViolation, violation);
     }
