@@ -52,6 +52,10 @@ float projectRigidScalar(const RigidArrays& r, std::uint32_t begin, std::uint32_
 
 // Lane k of a strided access reads element stride * k; these tables pick or spread those elements.
 alignas(64) constexpr std::int32_t kEvenElements[16] = {0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30};
+alignas(64) constexpr std::int32_t kOddElements[16] = {1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31};
+// Lanes of two vectors a, b interleaved a0 b0 a1 b1 ...: the first 16 elements, then the next 16.
+alignas(64) constexpr std::int32_t kInterleaveLow[16] = {0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23};
+alignas(64) constexpr std::int32_t kInterleaveHigh[16] = {8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31};
 alignas(64) constexpr std::int32_t kEveryFourth[16] = {0, 4, 8, 12, 16, 20, 24, 28, 0, 0, 0, 0, 0, 0, 0, 0};
 alignas(64) constexpr std::int32_t kLowHalves[16] = {0, 1, 2, 3, 4, 5, 6, 7, 16, 17, 18, 19, 20, 21, 22, 23};
 alignas(64) constexpr std::int32_t kSpreadByTwo[2][16] = {{0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6, 7, 7},
@@ -176,6 +180,42 @@ __attribute__((target("avx512f"))) void projectStridedAvx512(const RigidArrays& 
   }
 }
 
+// A stride-2 run whose second end is the first end's neighbour (links along a row, every other one):
+// the two ends of 16 constraints are the same 32 floats. They are loaded once and split into even
+// (first end) and odd (second end) lanes, and interleaved back for the store: half the loads and
+// stores of the general stride-2 kernel, with the same arithmetic, so the same result.
+__attribute__((target("avx512f"))) void projectNeighbourPairsAvx512(const RigidArrays& r, const ConstraintRun& run,
+                                                                    __m512& largest) {
+  const __m512 stiffness = _mm512_set1_ps(r.stiffness);
+  const __m512i even = indexTable(kEvenElements), odd = indexTable(kOddElements);
+  const __m512i low = indexTable(kInterleaveLow), high = indexTable(kInterleaveHigh);
+  for (std::uint32_t k = 0; k < run.count; k += 16) {
+    const std::uint32_t n = std::min<std::uint32_t>(16, run.count - k);
+    const __mmask16 first16 = prefixMask(2 * std::int64_t{n}), next16 = prefixMask(2 * std::int64_t{n} - 16);
+    const std::uint32_t p = run.first + 2 * k;
+    auto split = [&](const float* base, __m512& a, __m512& b) __attribute__((target("avx512f"))) {
+      const __m512 v0 = _mm512_maskz_loadu_ps(first16, base + p), v1 = _mm512_maskz_loadu_ps(next16, base + p + 16);
+      a = _mm512_permutex2var_ps(v0, even, v1);
+      b = _mm512_permutex2var_ps(v0, odd, v1);
+    };
+    auto join = [&](float* base, __m512 a, __m512 b) __attribute__((target("avx512f"))) {
+      _mm512_mask_storeu_ps(base + p, first16, _mm512_permutex2var_ps(a, low, b));
+      _mm512_mask_storeu_ps(base + p + 16, next16, _mm512_permutex2var_ps(a, high, b));
+    };
+    EndLanes a, b;
+    __m512 wa, wb;
+    split(r.x, a.x, b.x);
+    split(r.y, a.y, b.y);
+    split(r.z, a.z, b.z);
+    split(r.inverseMass, wa, wb);
+    const __mmask16 present = prefixMask(n);
+    projectLanes(a, b, _mm512_maskz_loadu_ps(present, r.rest + run.begin + k), wa, wb, present, stiffness, largest);
+    join(r.x, a.x, b.x);
+    join(r.y, a.y, b.y);
+    join(r.z, a.z, b.z);
+  }
+}
+
 // Irregular constraints, 16 at a time with gathers and scatters; whole vectors only.
 __attribute__((target("avx512f"))) std::uint32_t projectGatheredAvx512(const RigidArrays& r, std::uint32_t begin,
                                                                        std::uint32_t end, float& maxViolation) {
@@ -205,7 +245,8 @@ __attribute__((target("avx512f"))) std::uint32_t projectRunAvx512(const RigidArr
   if (run.stride == 0) return projectGatheredAvx512(r, run.begin, run.begin + run.count, maxViolation);
   __m512 largest = _mm512_setzero_ps();
   if (run.stride == 1) projectStridedAvx512<1>(r, run, largest);
-  if (run.stride == 2) projectStridedAvx512<2>(r, run, largest);
+  if (run.stride == 2 && run.second == run.first + 1) projectNeighbourPairsAvx512(r, run, largest);
+  if (run.stride == 2 && run.second != run.first + 1) projectStridedAvx512<2>(r, run, largest);
   if (run.stride == 4) projectStridedAvx512<4>(r, run, largest);
   maxViolation = std::max(maxViolation, _mm512_reduce_max_ps(largest));
   return run.begin + run.count;
