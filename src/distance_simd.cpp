@@ -66,6 +66,16 @@ alignas(64) constexpr std::int32_t kSpreadByFour[4][16] = {
     {8, 8, 8, 8, 9, 9, 9, 9, 10, 10, 10, 10, 11, 11, 11, 11},
     {12, 12, 12, 12, 13, 13, 13, 13, 14, 14, 14, 14, 15, 15, 15, 15}};
 
+// Links that skip one particle along a row, taken every fourth: the ends of 16 of them are elements
+// 0, 4, 8, ... (first) and 2, 6, 10, ... (second) of 64 floats. kEveryFourthFrom2 picks the second
+// ends of a pair of memory vectors; kSkipPairs[q] builds memory vector q from the two lane vectors
+// (first ends at elements 0 mod 4, second ends at 2 mod 4; the odd elements are not stored).
+alignas(64) constexpr std::int32_t kEveryFourthFrom2[16] = {2, 6, 10, 14, 18, 22, 26, 30, 0, 0, 0, 0, 0, 0, 0, 0};
+alignas(64) constexpr std::int32_t kSkipPairs[4][16] = {{0, 0, 16, 0, 1, 0, 17, 0, 2, 0, 18, 0, 3, 0, 19, 0},
+                                                        {4, 0, 20, 0, 5, 0, 21, 0, 6, 0, 22, 0, 7, 0, 23, 0},
+                                                        {8, 0, 24, 0, 9, 0, 25, 0, 10, 0, 26, 0, 11, 0, 27, 0},
+                                                        {12, 0, 28, 0, 13, 0, 29, 0, 14, 0, 30, 0, 15, 0, 31, 0}};
+
 constexpr __mmask16 prefixMask(std::int64_t n) {
   return n >= 16 ? __mmask16{0xFFFF} : n <= 0 ? __mmask16{0} : static_cast<__mmask16>((1u << n) - 1u);
 }
@@ -216,6 +226,53 @@ __attribute__((target("avx512f"))) void projectNeighbourPairsAvx512(const RigidA
   }
 }
 
+// A stride-4 run whose second end is two particles after the first (bend links along a row): the
+// ends of 16 constraints are in the same 64 floats, loaded once and split, then merged back and
+// stored with one masked store per memory vector (elements 0 and 2 mod 4 only). Half the loads and
+// stores of the general stride-4 kernel, the same arithmetic, so the same result.
+__attribute__((target("avx512f"))) void projectSkipPairsAvx512(const RigidArrays& r, const ConstraintRun& run,
+                                                               __m512& largest) {
+  const __m512 stiffness = _mm512_set1_ps(r.stiffness);
+  const __m512i firstEnds = indexTable(kEveryFourth), secondEnds = indexTable(kEveryFourthFrom2);
+  const __m512i lowHalves = indexTable(kLowHalves);
+  __m512i merge[4];
+  for (int q = 0; q < 4; ++q) merge[q] = indexTable(kSkipPairs[q]);
+  for (std::uint32_t k = 0; k < run.count; k += 16) {
+    const std::uint32_t n = std::min<std::uint32_t>(16, run.count - k);
+    // Elements from the first end of the first constraint to the second end of the last.
+    const std::int64_t extent = 4 * std::int64_t{n - 1} + 3;
+    __mmask16 memory[4], ends[4];
+    for (int q = 0; q < 4; ++q) {
+      memory[q] = prefixMask(extent - 16 * q);
+      ends[q] = static_cast<__mmask16>(0x5555 & memory[q]);
+    }
+    const std::uint32_t p = run.first + 4 * k;
+    auto split = [&](const float* base, __m512& a, __m512& b) __attribute__((target("avx512f"))) {
+      __m512 v[4];
+      for (int q = 0; q < 4; ++q) v[q] = _mm512_maskz_loadu_ps(memory[q], base + p + 16 * q);
+      a = _mm512_permutex2var_ps(_mm512_permutex2var_ps(v[0], firstEnds, v[1]), lowHalves,
+                                 _mm512_permutex2var_ps(v[2], firstEnds, v[3]));
+      b = _mm512_permutex2var_ps(_mm512_permutex2var_ps(v[0], secondEnds, v[1]), lowHalves,
+                                 _mm512_permutex2var_ps(v[2], secondEnds, v[3]));
+    };
+    auto join = [&](float* base, __m512 a, __m512 b) __attribute__((target("avx512f"))) {
+      for (int q = 0; q < 4; ++q)
+        _mm512_mask_storeu_ps(base + p + 16 * q, ends[q], _mm512_permutex2var_ps(a, merge[q], b));
+    };
+    EndLanes a, b;
+    __m512 wa, wb;
+    split(r.x, a.x, b.x);
+    split(r.y, a.y, b.y);
+    split(r.z, a.z, b.z);
+    split(r.inverseMass, wa, wb);
+    const __mmask16 present = prefixMask(n);
+    projectLanes(a, b, _mm512_maskz_loadu_ps(present, r.rest + run.begin + k), wa, wb, present, stiffness, largest);
+    join(r.x, a.x, b.x);
+    join(r.y, a.y, b.y);
+    join(r.z, a.z, b.z);
+  }
+}
+
 // Irregular constraints, 16 at a time with gathers and scatters; whole vectors only.
 __attribute__((target("avx512f"))) std::uint32_t projectGatheredAvx512(const RigidArrays& r, std::uint32_t begin,
                                                                        std::uint32_t end, float& maxViolation) {
@@ -247,7 +304,8 @@ __attribute__((target("avx512f"))) std::uint32_t projectRunAvx512(const RigidArr
   if (run.stride == 1) projectStridedAvx512<1>(r, run, largest);
   if (run.stride == 2 && run.second == run.first + 1) projectNeighbourPairsAvx512(r, run, largest);
   if (run.stride == 2 && run.second != run.first + 1) projectStridedAvx512<2>(r, run, largest);
-  if (run.stride == 4) projectStridedAvx512<4>(r, run, largest);
+  if (run.stride == 4 && run.second == run.first + 2) projectSkipPairsAvx512(r, run, largest);
+  if (run.stride == 4 && run.second != run.first + 2) projectStridedAvx512<4>(r, run, largest);
   maxViolation = std::max(maxViolation, _mm512_reduce_max_ps(largest));
   return run.begin + run.count;
 }
