@@ -22,10 +22,10 @@
 #include <algorithm>
 #include <cstdint>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include "curtain.h"
+#include "benchmark_main.h"
 #include "drape/drape.h"
 #include "step_counters.h"
 
@@ -78,25 +78,4 @@ void registerCurtains() {
 
 }  // namespace
 
-// Like BENCHMARK_MAIN, plus --simd=scalar|avx2|avx512 to measure a narrower kernel than the widest.
-int main(int argc, char** argv) {
-  std::vector<char*> rest;
-  for (int k = 0; k < argc; ++k) {
-    const std::string_view arg = argv[k];
-    if (arg.rfind("--simd=", 0) == 0) {
-      const std::string_view name = arg.substr(7);
-      drape::setSimdLevel(name == "scalar" ? drape::SimdLevel::Scalar
-                          : name == "avx2" ? drape::SimdLevel::Avx2
-                                           : drape::SimdLevel::Avx512);
-      continue;
-    }
-    rest.push_back(argv[k]);
-  }
-  registerCurtains();
-  int count = static_cast<int>(rest.size());
-  benchmark::Initialize(&count, rest.data());
-  benchmark::AddCustomContext("simd", drape::simdLevelName(drape::simdLevel()));
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+int main(int argc, char** argv) { return runBenchmarks(argc, argv, registerCurtains); }

@@ -6,9 +6,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include <string_view>
-#include <vector>
 
+#include "benchmark_main.h"
 #include "drape/drape.h"
 
 namespace {
@@ -44,25 +43,4 @@ BENCHMARK(hangingCloth)->Arg(32)->Arg(64)->Arg(128)->Arg(256)->Unit(benchmark::k
 
 }  // namespace
 
-// Like BENCHMARK_MAIN, plus --simd=scalar|avx2|avx512 to measure a narrower kernel than the widest.
-int main(int argc, char** argv) {
-  std::vector<char*> rest;
-  for (int k = 0; k < argc; ++k) {
-    const std::string_view arg = argv[k];
-    if (arg.rfind("--simd=", 0) == 0) {
-      const std::string_view name = arg.substr(7);
-      const drape::SimdLevel wanted = name == "scalar" ? drape::SimdLevel::Scalar
-                                      : name == "avx2" ? drape::SimdLevel::Avx2
-                                                       : drape::SimdLevel::Avx512;
-      drape::setSimdLevel(wanted);
-      continue;
-    }
-    rest.push_back(argv[k]);
-  }
-  int count = static_cast<int>(rest.size());
-  benchmark::Initialize(&count, rest.data());
-  benchmark::AddCustomContext("simd", drape::simdLevelName(drape::simdLevel()));
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+int main(int argc, char** argv) { return runBenchmarks(argc, argv); }
