@@ -7,6 +7,7 @@ add_subdirectory(demo)
 
 add_executable(drape_cli
   main.cpp
+  command.cpp
   run_command.cpp
   validate_command.cpp
   render_command.cpp

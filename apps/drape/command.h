@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <iostream>
+#include <string>
 #include <string_view>
 
 namespace drape_cli {
@@ -36,6 +37,10 @@ Command addDemoCommand(CLI::App& program);
 
 /// Prints "drape: <message>" on stderr.
 inline void printError(std::string_view message) { std::cerr << "drape: " << message << '\n'; }
+
+/// Checks an output path given on the command line before any long work: false, after printing
+/// "drape: <option>: <why>", when no file can be written there (drape_scene::checkOutputPath).
+bool outputPathUsable(const char* option, const std::string& path);
 
 /// Prints "drape: warning: <message>" on stderr.
 inline void printWarning(std::string_view message) { std::cerr << "drape: warning: " << message << '\n'; }

@@ -14,7 +14,6 @@
 #include "command.h"
 #include "demo/demo_app.h"
 #include "demo/scene_list.h"
-#include "drape_scene/output_file.h"
 #include "drape_scene/scene_file.h"
 #include "image_size.h"
 #include "number_options.h"
@@ -87,14 +86,8 @@ int runDemoCommand(const DemoCommandOptions& options) {
     printError(loaded.error);
     return kExitBadInput;
   }
-  if (options.dumpGiven) {
-    // Checked before the window opens, so a typo in the path costs nothing.
-    const std::string problem = drape_scene::checkOutputPath(options.dumpPath);
-    if (!problem.empty()) {
-      printError("--dump: " + problem);
-      return kExitBadInput;
-    }
-  }
+  // Checked before the window opens, so a typo in the path costs nothing.
+  if (options.dumpGiven && !outputPathUsable("--dump", options.dumpPath)) return kExitBadInput;
 
   const drape_demo::DemoOutcome outcome = drape_demo::runDemo(demo, std::move(*loaded.scene));
   switch (outcome.end) {

@@ -150,14 +150,8 @@ int runScene(const RunOptions& options) {
     printError(loaded.error);
     return kExitBadInput;
   }
-  if (options.dumpGiven) {
-    // Checked before simulating, so a typo in the path costs nothing.
-    const std::string problem = drape_scene::checkOutputPath(options.dumpPath);
-    if (!problem.empty()) {
-      printError("--dump: " + problem);
-      return kExitBadInput;
-    }
-  }
+  // Checked before simulating, so a typo in the path costs nothing.
+  if (options.dumpGiven && !outputPathUsable("--dump", options.dumpPath)) return kExitBadInput;
   if (stepsToRun(options, *loaded.scene) > kMaxSteps) {
     printError("--seconds: more than " + std::to_string(kMaxSteps) + " steps");
     return kExitBadInput;
