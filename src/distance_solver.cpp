@@ -66,41 +66,38 @@ float projectRange(ParticleArrays& p, const ClothTopology& topology, ConstraintR
   return maxViolation;
 }
 
-// Projects one batch, run by run, with projectRun(run) returning the run's largest violation. Split
+// The runs [runs, runs + count) whose first particle lies in [firstParticle, endParticle), one
+// constraint after another with a scalar kernel; returns the largest violation.
+template <Kernel kernel>
+float projectRunsScalar(ParticleArrays& p, const ClothTopology& topology, const ConstraintRun* runs,
+                        std::uint32_t count, std::uint32_t firstParticle, std::uint32_t endParticle,
+                        const ConstraintParams& params, float alphaTilde, float* lambda) {
+  float maxViolation = 0.0f;
+  for (std::uint32_t r = 0; r < count; ++r) {
+    const ConstraintRun& run = runs[r];
+    if (run.first < firstParticle || run.first >= endParticle) continue;
+    maxViolation = std::max(maxViolation, projectRange<kernel>(p, topology, {run.begin, run.begin + run.count}, params,
+                                                               alphaTilde, lambda));
+  }
+  return maxViolation;
+}
+
+// Projects one batch with projectRuns(runs, count, firstParticle, endParticle), which projects the
+// batch's runs that start in that range of particles and returns the largest violation. Split
 // between threads by where a run starts: thread t takes the runs whose first particle lies in its
 // share of the particles. Every batch is split by the same shares, so each thread keeps working on the
 // same part of the cloth and its particles stay in that core's cache (splitting by constraint order
 // would move half the cloth between the cores at every batch). Any split gives the same result: a
 // batch's constraints share no particle, and a run is always projected whole by one thread.
-template <class ProjectRun>
-float projectBatch(const Cloth& cloth, std::uint32_t batch, ThreadPool& pool, ProjectRun&& projectRun) {
-  const ClothTopology& topology = *cloth.topology;
-  const ConstraintRun* runs = topology.runs.data();
-  const std::uint32_t firstRun = topology.batchRuns[batch], endRun = topology.batchRuns[batch + 1];
-  const auto particles = static_cast<std::uint32_t>(cloth.particles.size());
-  const bool split = worthSplitting(particles, pool);
-  return parallelMax(pool, split, [&](int worker, int workers) {
-    const Share mine = shareOf(particles, worker, workers, kParticleAlign);
-    float maxViolation = 0.0f;
-    for (std::uint32_t r = firstRun; r < endRun; ++r) {
-      const ConstraintRun& run = runs[r];
-      if (workers > 1 && (run.first < mine.begin || run.first >= mine.end)) continue;
-      maxViolation = std::max(maxViolation, projectRun(run));
-    }
-    return maxViolation;
-  });
-}
-
-// One batch of rigid links: the SIMD level's loop over the batch's runs, split like projectBatch
-// (the loop is inside the kernel's own function, so the level is chosen once per batch, not per run).
-float projectRigidBatch(const Cloth& cloth, std::uint32_t batch, const RigidArrays& rigid, ThreadPool& pool) {
+template <class ProjectRuns>
+float projectBatch(const Cloth& cloth, std::uint32_t batch, ThreadPool& pool, ProjectRuns&& projectRuns) {
   const ClothTopology& topology = *cloth.topology;
   const ConstraintRun* runs = topology.runs.data() + topology.batchRuns[batch];
   const std::uint32_t count = topology.batchRuns[batch + 1] - topology.batchRuns[batch];
   const auto particles = static_cast<std::uint32_t>(cloth.particles.size());
   return parallelMax(pool, worthSplitting(particles, pool), [&](int worker, int workers) {
     const Share mine = workers > 1 ? shareOf(particles, worker, workers, kParticleAlign) : Share{0, particles};
-    return projectRigidRuns(rigid, runs, count, mine.begin, mine.end);
+    return projectRuns(runs, count, mine.begin, mine.end);
   });
 }
 
@@ -129,17 +126,24 @@ float solveDistanceConstraints(Cloth& cloth, float dt, bool sqrtApproximation, T
       if (batch.begin < range.begin || batch.begin >= range.end) continue;
       float violation = 0.0f;
       if (params.compliance > 0.0f) {
-        violation = projectBatch(cloth, b, pool, [&](const ConstraintRun& run) {
-          return projectRange<Kernel::Compliant>(p, topology, {run.begin, run.begin + run.count}, params, alphaTilde,
-                                                 cloth.lambda.data());
-        });
+        violation =
+            projectBatch(cloth, b, pool,
+                         [&](const ConstraintRun* runs, std::uint32_t count, std::uint32_t first, std::uint32_t end) {
+                           return projectRunsScalar<Kernel::Compliant>(p, topology, runs, count, first, end, params,
+                                                                       alphaTilde, cloth.lambda.data());
+                         });
       } else if (sqrtApproximation) {
-        violation = projectBatch(cloth, b, pool, [&](const ConstraintRun& run) {
-          return projectRange<Kernel::SqrtApproximation>(p, topology, {run.begin, run.begin + run.count}, params, 0.0f,
-                                                         nullptr);
-        });
+        violation =
+            projectBatch(cloth, b, pool,
+                         [&](const ConstraintRun* runs, std::uint32_t count, std::uint32_t first, std::uint32_t end) {
+                           return projectRunsScalar<Kernel::SqrtApproximation>(p, topology, runs, count, first, end,
+                                                                               params, 0.0f, nullptr);
+                         });
       } else {
-        violation = projectRigidBatch(cloth, b, rigid, pool);
+        // The SIMD level's own loop over the runs: the level is chosen once per batch, not per run.
+        violation = projectBatch(cloth, b, pool,
+                                 [&](const ConstraintRun* runs, std::uint32_t count, std::uint32_t first,
+                                     std::uint32_t end) { return projectRigidRuns(rigid, runs, count, first, end); });
       }
       maxViolation = std::max(maxViolation, violation);
     }
