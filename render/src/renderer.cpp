@@ -688,9 +688,7 @@ void Renderer::State::drawLit(const Camera& camera, bool shadows, bool wireframe
   drawCasters(lit, wireframe);
 }
 
-Renderer::Renderer() : state_(std::make_unique<State>()) {
-  if (!state_->build()) return;
-}
+Renderer::Renderer() : state_(std::make_unique<State>()) { state_->build(); }  // failures land in error()
 
 Renderer::~Renderer() {
   if (epoxy_gl_version() >= 33) state_->destroy();
