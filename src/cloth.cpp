@@ -125,7 +125,7 @@ std::size_t clothMemoryBytes(const Cloth& cloth) {
     bytes += bytesOf(*array);
   bytes += bytesOf(t.first) + bytesOf(t.second) + bytesOf(t.triangles) + bytesOf(t.tetherAnchor);
   bytes +=
-      bytesOf(t.batches) + bytesOf(t.runs) + bytesOf(t.batchRuns) + bytesOf(t.patches) + bytesOf(cloth.patchBounds);
+      bytesOf(t.batches) + bytesOf(t.runs) + bytesOf(t.tileRuns) + bytesOf(t.batchKinds) + bytesOf(t.patches) + bytesOf(cloth.patchBounds);
   return bytes;
 }
 

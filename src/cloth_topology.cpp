@@ -34,90 +34,100 @@ void addBatch(ConstraintList& list, Batches& batches, Emit&& emit) {
   if (end > begin) batches.push_back({begin, end});
 }
 
-// The order in which a batch visits its rows: every kRowSpacing-th row first, then the ones after
-// them, and so on. Within a batch any order gives the same result; this one keeps consecutive vector
-// chunks away from the rows the previous chunks have just written, whose masked stores (rows are
-// not whole vectors long) a load of a neighbouring address would otherwise wait for.
+// The rows of one batch, in the order it visits them. Tile by tile: the wavefront sweep
+// (distance_solver.cpp) takes a batch one tile at a time, so each tile's constraints must be
+// consecutive. Within a tile, every kRowSpacing-th row first, then the ones after them, and so on:
+// within a batch any order gives the same result, and this one keeps consecutive vector chunks away
+// from the rows the previous chunks have just written, whose masked stores (rows are not whole
+// vectors long) a load of a neighbouring address would otherwise wait for.
 constexpr int kRowSpacing = 8;
 
-std::vector<int> spacedRows(const std::vector<int>& rows) {
-  std::vector<int> order;
-  for (int offset = 0; offset < kRowSpacing; ++offset) {
-    for (std::size_t k = offset; k < rows.size(); k += kRowSpacing) order.push_back(rows[k]);
+// Calls emitRows(rows) for each tile of rows 0 .. count - 1, with the rows of the tile whose
+// colourOf(j) is colour (every row when colourOf is null), spaced.
+template <typename EmitRows>
+void forEachTile(int count, int tileRows, int colour, int (*colourOf)(int), EmitRows&& emitRows) {
+  for (int tile = 0; tile < count; tile += tileRows) {
+    std::vector<int> rows;
+    for (int j = tile; j < std::min(count, tile + tileRows); ++j) {
+      if (colourOf == nullptr || colourOf(j) == colour) rows.push_back(j);
+    }
+    std::vector<int> order;
+    for (int offset = 0; offset < kRowSpacing; ++offset) {
+      for (std::size_t k = offset; k < rows.size(); k += kRowSpacing) order.push_back(rows[k]);
+    }
+    emitRows(order);
   }
-  return order;
-}
-
-// Rows 0 .. count - 1 whose colourOf(j) is colour (every row when colourOf is null), spaced.
-std::vector<int> batchRows(int count, int colour = 0, int (*colourOf)(int) = nullptr) {
-  std::vector<int> rows;
-  for (int j = 0; j < count; ++j) {
-    if (colourOf == nullptr || colourOf(j) == colour) rows.push_back(j);
-  }
-  return spacedRows(rows);
 }
 
 // Links (i, j)-(i + 1, j) of columns i of one parity, row by row: a stride-2 sequence.
-void addStructuralAlongU(ConstraintList& list, Batches& batches, const ClothDef& def, int colour) {
+void addStructuralAlongU(ConstraintList& list, Batches& batches, const ClothDef& def, int tileRows, int colour) {
   addBatch(list, batches, [&] {
-    for (int j : batchRows(def.resolutionV)) {
-      for (int i = colour; i + 1 < def.resolutionU; i += 2) addConstraint(list, def, i, j, i + 1, j);
-    }
+    forEachTile(def.resolutionV, tileRows, 0, nullptr, [&](const std::vector<int>& rows) {
+      for (int j : rows) {
+        for (int i = colour; i + 1 < def.resolutionU; i += 2) addConstraint(list, def, i, j, i + 1, j);
+      }
+    });
   });
 }
 
 // Links (i, j)-(i, j + step) of rows j with colourOf(j) == colour: whole rows, stride 1.
-void addAlongV(ConstraintList& list, Batches& batches, const ClothDef& def, int step, int colour,
+void addAlongV(ConstraintList& list, Batches& batches, const ClothDef& def, int tileRows, int step, int colour,
                int (*colourOf)(int)) {
   addBatch(list, batches, [&] {
-    for (int j : batchRows(def.resolutionV - step, colour, colourOf)) {
-      for (int i = 0; i < def.resolutionU; ++i) addConstraint(list, def, i, j, i, j + step);
-    }
+    forEachTile(def.resolutionV - step, tileRows, colour, colourOf, [&](const std::vector<int>& rows) {
+      for (int j : rows) {
+        for (int i = 0; i < def.resolutionU; ++i) addConstraint(list, def, i, j, i, j + step);
+      }
+    });
   });
 }
 
 int parity(int k) { return k & 1; }             // neighbours one apart differ
 int pairParity(int k) { return (k >> 1) & 1; }  // neighbours two apart differ
 
-void addStructural(ConstraintList& list, Batches& batches, const ClothDef& def) {
-  for (int colour = 0; colour < 2; ++colour) addStructuralAlongU(list, batches, def, colour);
-  for (int colour = 0; colour < 2; ++colour) addAlongV(list, batches, def, 1, colour, parity);
+void addStructural(ConstraintList& list, Batches& batches, const ClothDef& def, int tileRows) {
+  for (int colour = 0; colour < 2; ++colour) addStructuralAlongU(list, batches, def, tileRows, colour);
+  for (int colour = 0; colour < 2; ++colour) addAlongV(list, batches, def, tileRows, 1, colour, parity);
 }
 
-void addShear(ConstraintList& list, Batches& batches, const ClothDef& def) {
+void addShear(ConstraintList& list, Batches& batches, const ClothDef& def, int tileRows) {
   // A diagonal of cell (i, j) shares particles only with diagonals of cells (i +- 1, ...): colour by
-  // column parity, one batch per direction and colour.
+  // column parity, one batch per direction and colour. A diagonal's first end is on its top row j.
   for (int direction = 0; direction < 2; ++direction) {
     for (int colour = 0; colour < 2; ++colour) {
       addBatch(list, batches, [&] {
-        for (int j : batchRows(def.resolutionV - 1)) {
-          for (int i = colour; i + 1 < def.resolutionU; i += 2) {
-            if (direction == 0) {
-              addConstraint(list, def, i, j, i + 1, j + 1);
-            } else {
-              addConstraint(list, def, i + 1, j, i, j + 1);
+        forEachTile(def.resolutionV - 1, tileRows, 0, nullptr, [&](const std::vector<int>& rows) {
+          for (int j : rows) {
+            for (int i = colour; i + 1 < def.resolutionU; i += 2) {
+              if (direction == 0) {
+                addConstraint(list, def, i, j, i + 1, j + 1);
+              } else {
+                addConstraint(list, def, i + 1, j, i, j + 1);
+              }
             }
           }
-        }
+        });
       });
     }
   }
 }
 
-void addBend(ConstraintList& list, Batches& batches, const ClothDef& def) {
+void addBend(ConstraintList& list, Batches& batches, const ClothDef& def, int tileRows) {
   // Links (i, j)-(i + 2, j) chain through i, i + 2, i + 4: colour by (i / 2) % 2. Each colour is
-  // emitted as two stride-4 sequences (i = 4m + 2 colour and 4m + 2 colour + 1) so that vector
-  // kernels read them with strided loads.
+  // emitted, tile by tile, as two stride-4 sequences (i = 4m + 2 colour and 4m + 2 colour + 1) so
+  // that vector kernels read them with strided loads.
   for (int colour = 0; colour < 2; ++colour) {
     addBatch(list, batches, [&] {
-      for (int offset = 2 * colour; offset < 2 * colour + 2; ++offset) {
-        for (int j : batchRows(def.resolutionV)) {
-          for (int i = offset; i + 2 < def.resolutionU; i += 4) addConstraint(list, def, i, j, i + 2, j);
+      forEachTile(def.resolutionV, tileRows, 0, nullptr, [&](const std::vector<int>& rows) {
+        for (int offset = 2 * colour; offset < 2 * colour + 2; ++offset) {
+          for (int j : rows) {
+            for (int i = offset; i + 2 < def.resolutionU; i += 4) addConstraint(list, def, i, j, i + 2, j);
+          }
         }
-      }
+      });
     });
   }
-  for (int colour = 0; colour < 2; ++colour) addAlongV(list, batches, def, 2, colour, pairParity);
+  for (int colour = 0; colour < 2; ++colour) addAlongV(list, batches, def, tileRows, 2, colour, pairParity);
 }
 
 // Two triangles per cell; the diagonal alternates like a checkerboard so the cloth has no preferred
@@ -256,18 +266,47 @@ Vec3 gridPosition(const ClothDef& def, int i, int j) {
           static_cast<float>(def.origin.z + au.z * u + av.z * v)};
 }
 
-ClothTopology buildGridTopology(const ClothDef& def) {
+int defaultTileRows(int resolutionU, int resolutionV) {
+  const int rows = (static_cast<int>(kTileParticles) + resolutionU - 1) / resolutionU;
+  return std::clamp(rows, kMinTileRows, std::max(kMinTileRows, resolutionV));
+}
+
+namespace {
+
+// Cuts each batch into its tiles (by the row of each constraint's first end) and each tile into
+// runs.
+void buildTileRuns(ClothTopology& topology) {
+  const std::uint32_t tileParticles = static_cast<std::uint32_t>(topology.tileRows * topology.resolutionU);
+  topology.tileRuns.push_back(0);
+  for (const ConstraintRange& batch : topology.batches) {
+    std::uint32_t c = batch.begin;
+    for (std::uint32_t tile = 0; tile < topology.tileCount; ++tile) {
+      std::uint32_t end = c;
+      while (end < batch.end && topology.first[end] / tileParticles <= tile) ++end;
+      appendRuns(topology, {c, end}, topology.runs);
+      topology.tileRuns.push_back(static_cast<std::uint32_t>(topology.runs.size()));
+      c = end;
+    }
+  }
+}
+
+}  // namespace
+
+ClothTopology buildGridTopology(const ClothDef& def, int tileRows) {
   ConstraintList list;
   ClothTopology topology;
   topology.resolutionU = def.resolutionU;
   topology.resolutionV = def.resolutionV;
+  topology.tileRows = tileRows > 0 ? std::max(tileRows, kMinTileRows) : defaultTileRows(def.resolutionU, def.resolutionV);
+  topology.tileCount = static_cast<std::uint32_t>((def.resolutionV + topology.tileRows - 1) / topology.tileRows);
   const ConstraintParams* params[kConstraintKindCount] = {&def.structural, &def.shear, &def.bend};
-  void (*builders[kConstraintKindCount])(ConstraintList&, Batches&, const ClothDef&) = {addStructural, addShear,
-                                                                                        addBend};
+  void (*builders[kConstraintKindCount])(ConstraintList&, Batches&, const ClothDef&, int) = {addStructural, addShear,
+                                                                                             addBend};
   for (int kind = 0; kind < kConstraintKindCount; ++kind) {
     topology.ranges[kind].begin = static_cast<std::uint32_t>(list.rest.size());
-    if (params[kind]->enabled) builders[kind](list, topology.batches, def);
+    if (params[kind]->enabled) builders[kind](list, topology.batches, def, topology.tileRows);
     topology.ranges[kind].end = static_cast<std::uint32_t>(list.rest.size());
+    while (topology.batchKinds.size() < topology.batches.size()) topology.batchKinds.push_back(static_cast<std::uint8_t>(kind));
   }
   topology.first = AlignedArray<std::uint32_t>(list.first.size());
   topology.second = AlignedArray<std::uint32_t>(list.second.size());
@@ -275,11 +314,7 @@ ClothTopology buildGridTopology(const ClothDef& def) {
   std::copy(list.first.begin(), list.first.end(), topology.first.data());
   std::copy(list.second.begin(), list.second.end(), topology.second.data());
   std::copy(list.rest.begin(), list.rest.end(), topology.rest.data());
-  topology.batchRuns.push_back(0);
-  for (const ConstraintRange& batch : topology.batches) {
-    appendRuns(topology, batch, topology.runs);
-    topology.batchRuns.push_back(static_cast<std::uint32_t>(topology.runs.size()));
-  }
+  buildTileRuns(topology);
   topology.triangles = buildTriangles(def);
   topology.patches = buildPatches(def);
   buildTethers(def, topology);

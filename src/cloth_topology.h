@@ -48,8 +48,14 @@ struct ClothTopology {
   AlignedArray<float> rest;                                  // rest length, metres
   std::array<ConstraintRange, kConstraintKindCount> ranges;  // indexed by ConstraintKind
   std::vector<ConstraintRange> batches;                      // consecutive sets of constraints sharing no particle
-  std::vector<ConstraintRun> runs;                           // every batch cut into strided runs, in constraint order
-  std::vector<std::uint32_t> batchRuns;                      // batch b's runs are [batchRuns[b], batchRuns[b + 1])
+  std::vector<std::uint8_t> batchKinds;                      // the ConstraintKind of each batch
+  // Tiles: bands of tileRows particle rows, the unit of the wavefront sweep. A constraint belongs to
+  // the tile of its first end, which is on its top row; it reaches at most 2 rows down, so into the
+  // next tile at most (tileRows >= kMinTileRows).
+  int tileRows = 0;
+  std::uint32_t tileCount = 0;
+  std::vector<ConstraintRun> runs;     // every batch cut into strided runs, tile by tile, in constraint order
+  std::vector<std::uint32_t> tileRuns;  // batch b's runs in tile t: [tileRuns[b * tileCount + t], ... + 1)
   AlignedArray<std::uint32_t> triangles;                     // three particle indices per triangle, two per cell
   std::vector<ClothPatch> patches;
   // Long-range attachments, one per particle: particle k may be at most tetherLength[k] from the
@@ -69,7 +75,18 @@ Vec3 gridPosition(const ClothDef& def, int i, int j);
 // Cuts the constraints of one batch into maximal strided runs.
 void appendRuns(const ClothTopology& topology, ConstraintRange batch, std::vector<ConstraintRun>& runs);
 
+// Particles per tile the default tile height aims at: 9 tiles in flight (8 batches and the tethers
+// of a structural + shear cloth, each a tile behind the one before) stay within one core's 1 MiB L2.
+inline constexpr std::uint32_t kTileParticles = 4096;
+// Tiles are at least as tall as the longest reach of a constraint down the grid (bend links: 2 rows).
+inline constexpr int kMinTileRows = 2;
+
+// Rows per tile for a cloth of that resolution: about kTileParticles particles, at least
+// kMinTileRows rows, no more than the cloth has (a small cloth is one tile).
+int defaultTileRows(int resolutionU, int resolutionV);
+
 // Builds constraints (in grid order, which is cache friendly and fixed), triangles and patches.
-ClothTopology buildGridTopology(const ClothDef& def);
+// tileRows 0 takes defaultTileRows; any height gives the same simulation, only its speed changes.
+ClothTopology buildGridTopology(const ClothDef& def, int tileRows = 0);
 
 }  // namespace drape

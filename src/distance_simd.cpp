@@ -617,11 +617,10 @@ namespace {
 // vectors and returns the first constraint it left.
 template <class ProjectRun>
 inline float projectRunsWith(const RigidArrays& arrays, const ConstraintRun* runs, std::uint32_t count,
-                             std::uint32_t firstParticle, std::uint32_t endParticle, ProjectRun projectRun) {
+                             ProjectRun projectRun) {
   float maxViolation = 0.0f;
   for (std::uint32_t r = 0; r < count; ++r) {
     const ConstraintRun& run = runs[r];
-    if (run.first < firstParticle || run.first >= endParticle) continue;
     const std::uint32_t left = projectRun(run, maxViolation);
     const std::uint32_t end = run.begin + run.count;
     if (left < end) maxViolation = std::max(maxViolation, projectRigidScalar(arrays, left, end));
@@ -631,21 +630,17 @@ inline float projectRunsWith(const RigidArrays& arrays, const ConstraintRun* run
 
 #ifdef DRAPE_X86_64
 __attribute__((target("avx512f"))) float projectRunsAvx512(const RigidArrays& arrays, const ConstraintRun* runs,
-                                                           std::uint32_t count, std::uint32_t firstParticle,
-                                                           std::uint32_t endParticle) {
-  return projectRunsWith(
-      arrays, runs, count, firstParticle,
-      endParticle, [&](const ConstraintRun& run, float& maxViolation) __attribute__((target("avx512f"))) {
+                                                           std::uint32_t count) {
+  return projectRunsWith(arrays, runs, count,
+                         [&](const ConstraintRun& run, float& maxViolation) __attribute__((target("avx512f"))) {
         return projectRunAvx512(arrays, run, maxViolation);
       });
 }
 
 __attribute__((target("avx2"))) float projectRunsAvx2(const RigidArrays& arrays, const ConstraintRun* runs,
-                                                      std::uint32_t count, std::uint32_t firstParticle,
-                                                      std::uint32_t endParticle) {
-  return projectRunsWith(
-      arrays, runs, count, firstParticle,
-      endParticle, [&](const ConstraintRun& run, float& maxViolation) __attribute__((target("avx2"))) {
+                                                      std::uint32_t count) {
+  return projectRunsWith(arrays, runs, count,
+                         [&](const ConstraintRun& run, float& maxViolation) __attribute__((target("avx2"))) {
         return projectRunAvx2(arrays, run, maxViolation);
       });
 }
@@ -653,20 +648,18 @@ __attribute__((target("avx2"))) float projectRunsAvx2(const RigidArrays& arrays,
 
 }  // namespace
 
-float projectRigidRuns(const RigidArrays& arrays, const ConstraintRun* runs, std::uint32_t count,
-                       std::uint32_t firstParticle, std::uint32_t endParticle) {
+float projectRigidRuns(const RigidArrays& arrays, const ConstraintRun* runs, std::uint32_t count) {
 #ifdef DRAPE_X86_64
   switch (simdLevel()) {
     case SimdLevel::Avx512:
-      return projectRunsAvx512(arrays, runs, count, firstParticle, endParticle);
+      return projectRunsAvx512(arrays, runs, count);
     case SimdLevel::Avx2:
-      return projectRunsAvx2(arrays, runs, count, firstParticle, endParticle);
+      return projectRunsAvx2(arrays, runs, count);
     case SimdLevel::Scalar:
       break;
   }
 #endif
-  return projectRunsWith(arrays, runs, count, firstParticle, endParticle,
-                         [](const ConstraintRun& run, float&) { return run.begin; });
+  return projectRunsWith(arrays, runs, count, [](const ConstraintRun& run, float&) { return run.begin; });
 }
 
 }  // namespace drape

@@ -26,12 +26,10 @@ struct RigidArrays {
   float stiffness;
 };
 
-// Projects the runs [runs, runs + count) whose first particle lies in [firstParticle, endParticle),
-// in order: as much of each run as the SIMD level takes in vectors (strided runs with contiguous
+// Projects the runs [runs, runs + count), in order: as much of each run as the SIMD level takes in vectors (strided runs with contiguous
 // masked loads, irregular ones with gathers), the rest one by one with the scalar kernel, which
 // rounds the same way. Returns the largest |l - r| / l met.
-float projectRigidRuns(const RigidArrays& arrays, const ConstraintRun* runs, std::uint32_t count,
-                       std::uint32_t firstParticle, std::uint32_t endParticle);
+float projectRigidRuns(const RigidArrays& arrays, const ConstraintRun* runs, std::uint32_t count);
 
 struct TetherArrays {
   float* x;

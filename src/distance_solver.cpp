@@ -1,14 +1,16 @@
 #include "distance_solver.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "distance_simd.h"
+#include "wavefront.h"
 
 namespace drape {
 namespace {
 
-enum class Kernel { SqrtApproximation, Compliant };
+enum class Kernel { Rigid, SqrtApproximation, Compliant };
 
 // Projects constraints [range.begin, range.end). Each projection moves the two ends by
 //   dp_first = +w_first * k * d,  dp_second = -w_second * k * d,  d = x_second - x_first,
@@ -66,94 +68,21 @@ float projectRange(ParticleArrays& p, const ClothTopology& topology, ConstraintR
   return maxViolation;
 }
 
-// The runs [runs, runs + count) whose first particle lies in [firstParticle, endParticle), one
-// constraint after another with a scalar kernel; returns the largest violation.
+// The runs [runs, runs + count), one constraint after another with a scalar kernel; returns the
+// largest violation.
 template <Kernel kernel>
 float projectRunsScalar(ParticleArrays& p, const ClothTopology& topology, const ConstraintRun* runs,
-                        std::uint32_t count, std::uint32_t firstParticle, std::uint32_t endParticle,
-                        const ConstraintParams& params, float alphaTilde, float* lambda) {
+                        std::uint32_t count, const ConstraintParams& params, float alphaTilde, float* lambda) {
   float maxViolation = 0.0f;
   for (std::uint32_t r = 0; r < count; ++r) {
-    const ConstraintRun& run = runs[r];
-    if (run.first < firstParticle || run.first >= endParticle) continue;
-    maxViolation = std::max(maxViolation, projectRange<kernel>(p, topology, {run.begin, run.begin + run.count}, params,
-                                                               alphaTilde, lambda));
+    const ConstraintRange range{runs[r].begin, runs[r].begin + runs[r].count};
+    maxViolation = std::max(maxViolation, projectRange<kernel>(p, topology, range, params, alphaTilde, lambda));
   }
   return maxViolation;
 }
 
-// Projects one batch with projectRuns(runs, count, firstParticle, endParticle), which projects the
-// batch's runs that start in that range of particles and returns the largest violation. Split
-// between threads by where a run starts: thread t takes the runs whose first particle lies in its
-// share of the particles. Every batch is split by the same shares, so each thread keeps working on the
-// same part of the cloth and its particles stay in that core's cache (splitting by constraint order
-// would move half the cloth between the cores at every batch). Any split gives the same result: a
-// batch's constraints share no particle, and a run is always projected whole by one thread.
-template <class ProjectRuns>
-float projectBatch(const Cloth& cloth, std::uint32_t batch, ThreadPool& pool, ProjectRuns&& projectRuns) {
-  const ClothTopology& topology = *cloth.topology;
-  const ConstraintRun* runs = topology.runs.data() + topology.batchRuns[batch];
-  const std::uint32_t count = topology.batchRuns[batch + 1] - topology.batchRuns[batch];
-  const auto particles = static_cast<std::uint32_t>(cloth.particles.size());
-  return parallelMax(pool, worthSplitting(particles, pool), [&](int worker, int workers) {
-    const Share mine = workers > 1 ? shareOf(particles, worker, workers, kParticleAlign) : Share{0, particles};
-    return projectRuns(runs, count, mine.begin, mine.end);
-  });
-}
-
-}  // namespace
-
-float solveDistanceConstraints(Cloth& cloth, float dt, bool sqrtApproximation, ThreadPool& pool) {
-  const ClothTopology& topology = *cloth.topology;
-  ParticleArrays& p = cloth.particles;
-  float maxViolation = 0.0f;
-  for (int kind = 0; kind < kConstraintKindCount; ++kind) {
-    const ConstraintRange range = topology.ranges[kind];
-    if (range.size() == 0) continue;
-    const ConstraintParams& params = cloth.params[kind];
-    const float alphaTilde = params.compliance / (dt * dt);
-    const RigidArrays rigid{p.x.data(),
-                            p.y.data(),
-                            p.z.data(),
-                            p.inverseMass.data(),
-                            topology.first.data(),
-                            topology.second.data(),
-                            topology.rest.data(),
-                            params.stiffness};
-    // A kind's constraints are its batches, one after another.
-    for (std::uint32_t b = 0; b < topology.batches.size(); ++b) {
-      const ConstraintRange batch = topology.batches[b];
-      if (batch.begin < range.begin || batch.begin >= range.end) continue;
-      float violation = 0.0f;
-      if (params.compliance > 0.0f) {
-        violation =
-            projectBatch(cloth, b, pool,
-                         [&](const ConstraintRun* runs, std::uint32_t count, std::uint32_t first, std::uint32_t end) {
-                           return projectRunsScalar<Kernel::Compliant>(p, topology, runs, count, first, end, params,
-                                                                       alphaTilde, cloth.lambda.data());
-                         });
-      } else if (sqrtApproximation) {
-        violation =
-            projectBatch(cloth, b, pool,
-                         [&](const ConstraintRun* runs, std::uint32_t count, std::uint32_t first, std::uint32_t end) {
-                           return projectRunsScalar<Kernel::SqrtApproximation>(p, topology, runs, count, first, end,
-                                                                               params, 0.0f, nullptr);
-                         });
-      } else {
-        // The SIMD level's own loop over the runs: the level is chosen once per batch, not per run.
-        violation = projectBatch(cloth, b, pool,
-                                 [&](const ConstraintRun* runs, std::uint32_t count, std::uint32_t first,
-                                     std::uint32_t end) { return projectRigidRuns(rigid, runs, count, first, end); });
-      }
-      maxViolation = std::max(maxViolation, violation);
-    }
-  }
-  return maxViolation;
-}
-
-namespace {
-
-// Tethers [begin, end), one per particle. An anchor is pinned, so only the particle moves.
+// Tethers of particles [begin, end), one per particle. An anchor is pinned, so only the particle
+// moves.
 float projectTethers(const TetherArrays& t, std::uint32_t begin, std::uint32_t end) {
   float overshoot = 0.0f;
   for (std::uint32_t k = begin; k < end; ++k) {
@@ -172,24 +101,86 @@ float projectTethers(const TetherArrays& t, std::uint32_t begin, std::uint32_t e
   return overshoot;
 }
 
+// The tethers of particles [begin, end): as many as fit in vectors, then the rest one by one (the
+// two round identically, so where the vectors end does not change the result).
+void projectTetherRange(Cloth& cloth, std::uint32_t begin, std::uint32_t end) {
+  ParticleArrays& p = cloth.particles;
+  const TetherArrays arrays{p.x.data() + begin,           p.y.data() + begin,
+                            p.z.data() + begin,           p.inverseMass.data() + begin,
+                            cloth.anchorX.data() + begin, cloth.anchorY.data() + begin,
+                            cloth.anchorZ.data() + begin, cloth.topology->tetherLength.data() + begin};
+  float overshoot = 0.0f;
+  const std::uint32_t left = projectTethersSimd(arrays, end - begin, overshoot);
+  projectTethers(arrays, left, end - begin);
+}
+
+// How each constraint family is projected this sweep.
+struct FamilySetup {
+  Kernel kernel = Kernel::Rigid;
+  RigidArrays rigid{};
+  float alphaTilde = 0.0f;  // compliance / dt^2
+};
+
 }  // namespace
 
-float solveTethers(Cloth& cloth, ThreadPool& pool) {
+float solveClothConstraints(Cloth& cloth, float dt, bool sqrtApproximation, ThreadPool& pool) {
   const ClothTopology& topology = *cloth.topology;
-  const auto count = static_cast<std::uint32_t>(topology.tetherAnchor.size());
-  if (count == 0) return 0.0f;
   ParticleArrays& p = cloth.particles;
-  // Shares start at multiples of 16 particles, so each share's vectors are aligned as the whole
-  // array's are. The vector and scalar kernels round identically, so where a share's vectors end
-  // does not change the result.
-  return parallelMaxOverRange(pool, worthSplitting(count, pool), count, [&](std::uint32_t begin, std::uint32_t end) {
-    const TetherArrays arrays{p.x.data() + begin,           p.y.data() + begin,
-                              p.z.data() + begin,           p.inverseMass.data() + begin,
-                              cloth.anchorX.data() + begin, cloth.anchorY.data() + begin,
-                              cloth.anchorZ.data() + begin, topology.tetherLength.data() + begin};
-    float overshoot = 0.0f;
-    const std::uint32_t left = projectTethersSimd(arrays, end - begin, overshoot);
-    return std::max(overshoot, projectTethers(arrays, left, end - begin));
+  const auto batches = static_cast<std::uint32_t>(topology.batches.size());
+  const bool tethered = topology.tetherAnchor.size() > 0;
+  const std::uint32_t stages = batches + (tethered ? 1 : 0);
+  if (stages == 0) return 0.0f;
+
+  std::array<FamilySetup, kConstraintKindCount> families;
+  for (int kind = 0; kind < kConstraintKindCount; ++kind) {
+    const ConstraintParams& params = cloth.params[kind];
+    FamilySetup& family = families[kind];
+    family.kernel = params.compliance > 0.0f ? Kernel::Compliant
+                    : sqrtApproximation      ? Kernel::SqrtApproximation
+                                             : Kernel::Rigid;
+    family.alphaTilde = params.compliance / (dt * dt);
+    family.rigid = {p.x.data(),           p.y.data(),          p.z.data(),           p.inverseMass.data(),
+                    topology.first.data(), topology.second.data(), topology.rest.data(), params.stiffness};
+  }
+
+  const auto particles = static_cast<std::uint32_t>(p.size());
+  const auto tileParticles = static_cast<std::uint32_t>(topology.tileRows * topology.resolutionU);
+  // Stage k < batches is batch k; the last stage is the tethers. Returns the largest relative
+  // violation of a distance constraint met (a tether's overshoot is not a violation: it is only ever
+  // pulled back, never pushed out).
+  auto stage = [&](std::uint32_t k, std::uint32_t tile) -> float {
+    if (k == batches) {
+      const std::uint32_t begin = tile * tileParticles;
+      projectTetherRange(cloth, begin, std::min(particles, begin + tileParticles));
+      return 0.0f;
+    }
+    const std::uint32_t* tileRuns = topology.tileRuns.data() + k * topology.tileCount + tile;
+    const ConstraintRun* runs = topology.runs.data() + tileRuns[0];
+    const std::uint32_t count = tileRuns[1] - tileRuns[0];
+    if (count == 0) return 0.0f;
+    const int kind = topology.batchKinds[k];
+    const FamilySetup& family = families[kind];
+    switch (family.kernel) {
+      case Kernel::Compliant:
+        return projectRunsScalar<Kernel::Compliant>(p, topology, runs, count, cloth.params[kind], family.alphaTilde,
+                                                    cloth.lambda.data());
+      case Kernel::SqrtApproximation:
+        return projectRunsScalar<Kernel::SqrtApproximation>(p, topology, runs, count, cloth.params[kind], 0.0f,
+                                                            nullptr);
+      case Kernel::Rigid:
+        break;
+    }
+    return projectRigidRuns(family.rigid, runs, count);  // the SIMD level's own loop over the runs
+  };
+
+  const int workers = worthSplitting(particles, pool)
+                          ? std::min(pool.size(), static_cast<int>(std::min<std::uint32_t>(topology.tileCount, kMaxThreads)))
+                          : 1;
+  if (workers == 1) return sweepRegion(tileRegionOf(topology.tileCount, 0, 1), 0, stages, nullptr, stage);
+  SweepProgress progress;
+  return parallelMax(pool, true, [&](int worker, int) {
+    if (worker >= workers) return 0.0f;
+    return sweepRegion(tileRegionOf(topology.tileCount, worker, workers), worker, stages, &progress, stage);
   });
 }
 

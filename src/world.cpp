@@ -106,8 +106,7 @@ void World::State::integrate(float dt) {
 float World::State::relaxationSweep(float dt, float& maxViolation) {
   maxViolation = 0.0f;
   for (Cloth& cloth : cloths) {
-    maxViolation = std::max(maxViolation, solveDistanceConstraints(cloth, dt, def.solver.sqrtApproximation, pool));
-    solveTethers(cloth, pool);
+    maxViolation = std::max(maxViolation, solveClothConstraints(cloth, dt, def.solver.sqrtApproximation, pool));
   }
   if (def.ground) {
     for (Cloth& cloth : cloths) {

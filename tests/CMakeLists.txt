@@ -21,6 +21,10 @@ drape_add_test(drape_library_tests SOURCES
   allocation_test.cpp
 )
 
+# White-box tests of internal parts (src/ headers).
+drape_add_test(drape_internal_tests SOURCES wavefront_test.cpp)
+target_include_directories(drape_internal_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
 # --- scene loader and CLI tests (scene/, apps/) ---
 if(DRAPE_BUILD_APPS)
   include(${CMAKE_CURRENT_SOURCE_DIR}/apps_tests.cmake)
