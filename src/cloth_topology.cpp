@@ -6,18 +6,29 @@
 #include <limits>
 #include <queue>
 
+#include "drape/assert.h"
+
 namespace drape {
 namespace {
 
 struct ConstraintList {
   std::vector<std::uint32_t> first, second;
-  std::vector<float> rest;
+  std::uint32_t size() const { return static_cast<std::uint32_t>(first.size()); }
 };
 
 void addConstraint(ConstraintList& list, const ClothDef& def, int i0, int j0, int i1, int j1) {
   list.first.push_back(static_cast<std::uint32_t>(j0 * def.resolutionU + i0));
   list.second.push_back(static_cast<std::uint32_t>(j1 * def.resolutionU + i1));
-  list.rest.push_back(length(gridPosition(def, i1, j1) - gridPosition(def, i0, j0)));
+}
+
+// The rest length of a link from particle (i, j) to (i + di, j + dj): the distance of the two in
+// the flat grid, in double and rounded once, so that it is the same for every such link.
+float restLength(const ClothDef& def, int di, int dj) {
+  const Vec3 au = normalize(def.axisU), av = normalize(def.axisV);
+  const double u = def.sizeU * static_cast<double>(di) / (def.resolutionU - 1);
+  const double v = def.sizeV * static_cast<double>(dj) / (def.resolutionV - 1);
+  const double x = au.x * u + av.x * v, y = au.y * u + av.y * v, z = au.z * u + av.z * v;
+  return static_cast<float>(std::sqrt(x * x + y * y + z * z));
 }
 
 // Each family is emitted as batches of constraints that share no particle (a colouring of the
@@ -28,9 +39,9 @@ using Batches = std::vector<ConstraintRange>;
 
 template <typename Emit>
 void addBatch(ConstraintList& list, Batches& batches, Emit&& emit) {
-  const auto begin = static_cast<std::uint32_t>(list.rest.size());
+  const std::uint32_t begin = list.size();
   emit();
-  const auto end = static_cast<std::uint32_t>(list.rest.size());
+  const std::uint32_t end = list.size();
   if (end > begin) batches.push_back({begin, end});
 }
 
@@ -273,6 +284,19 @@ int defaultTileRows(int resolutionU, int resolutionV) {
 
 namespace {
 
+// The rest length shared by every constraint of a batch: each batch links particles one fixed grid
+// offset apart (one family, one direction).
+float batchRestLength(const ClothDef& def, const ConstraintList& list, ConstraintRange batch) {
+  const auto nu = static_cast<std::uint32_t>(def.resolutionU);
+  const std::uint32_t a = list.first[batch.begin], b = list.second[batch.begin];
+  for (std::uint32_t c = batch.begin; c < batch.end; ++c) {
+    DRAPE_ASSERT(list.second[c] - list.first[c] == b - a, "a batch links particles one grid offset apart");
+  }
+  const int di = static_cast<int>(b % nu) - static_cast<int>(a % nu);
+  const int dj = static_cast<int>(b / nu) - static_cast<int>(a / nu);
+  return restLength(def, di, dj);
+}
+
 // Cuts each batch into its tiles (by the row of each constraint's first end) and each tile into
 // runs.
 void buildTileRuns(ClothTopology& topology) {
@@ -303,17 +327,16 @@ ClothTopology buildGridTopology(const ClothDef& def, int tileRows) {
   void (*builders[kConstraintKindCount])(ConstraintList&, Batches&, const ClothDef&, int) = {addStructural, addShear,
                                                                                              addBend};
   for (int kind = 0; kind < kConstraintKindCount; ++kind) {
-    topology.ranges[kind].begin = static_cast<std::uint32_t>(list.rest.size());
+    topology.ranges[kind].begin = list.size();
     if (params[kind]->enabled) builders[kind](list, topology.batches, def, topology.tileRows);
-    topology.ranges[kind].end = static_cast<std::uint32_t>(list.rest.size());
+    topology.ranges[kind].end = list.size();
     while (topology.batchKinds.size() < topology.batches.size()) topology.batchKinds.push_back(static_cast<std::uint8_t>(kind));
   }
   topology.first = AlignedArray<std::uint32_t>(list.first.size());
   topology.second = AlignedArray<std::uint32_t>(list.second.size());
-  topology.rest = AlignedArray<float>(list.rest.size());
   std::copy(list.first.begin(), list.first.end(), topology.first.data());
   std::copy(list.second.begin(), list.second.end(), topology.second.data());
-  std::copy(list.rest.begin(), list.rest.end(), topology.rest.data());
+  for (const ConstraintRange& batch : topology.batches) topology.batchRest.push_back(batchRestLength(def, list, batch));
   buildTileRuns(topology);
   topology.triangles = buildTriangles(def);
   topology.patches = buildPatches(def);

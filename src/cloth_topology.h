@@ -1,6 +1,6 @@
 #pragma once
 // What a grid cloth's shape is, built once from its definition and never changed by the step: the
-// distance constraints (index pairs and rest lengths, grouped by kind), the triangles used for
+// distance constraints (index pairs, grouped by kind into batches, with a rest length per batch), the triangles used for
 // sphere collisions, and the patches that the broad phase bounds. Shared (const) between instances,
 // the way Jolt separates soft-body shared settings from per-instance motion state.
 
@@ -45,10 +45,10 @@ struct ClothTopology {
   int resolutionV = 0;
   AlignedArray<std::uint32_t> first;                         // particle index of each constraint's first end
   AlignedArray<std::uint32_t> second;                        // particle index of each constraint's second end
-  AlignedArray<float> rest;                                  // rest length, metres
   std::array<ConstraintRange, kConstraintKindCount> ranges;  // indexed by ConstraintKind
   std::vector<ConstraintRange> batches;                      // consecutive sets of constraints sharing no particle
   std::vector<std::uint8_t> batchKinds;                      // the ConstraintKind of each batch
+  std::vector<float> batchRest;                              // rest length of each batch's constraints, metres
   // Tiles: bands of tileRows particle rows, the unit of the wavefront sweep. A constraint belongs to
   // the tile of its first end, which is on its top row; it reaches at most 2 rows down, so into the
   // next tile at most (tileRows >= kMinTileRows).
@@ -64,7 +64,7 @@ struct ClothTopology {
   AlignedArray<std::uint32_t> tetherAnchor;
   AlignedArray<float> tetherLength;
 
-  std::uint32_t constraintCount() const { return static_cast<std::uint32_t>(rest.size()); }
+  std::uint32_t constraintCount() const { return static_cast<std::uint32_t>(first.size()); }
   std::uint32_t triangleCount() const { return static_cast<std::uint32_t>(triangles.size() / 3); }
   std::uint32_t particleIndex(int i, int j) const { return static_cast<std::uint32_t>(j * resolutionU + i); }
 };

@@ -30,7 +30,7 @@ float projectRigidScalar(const RigidArrays& r, std::uint32_t begin, std::uint32_
     const float denominator = len * wSum;
     if (!(denominator > 0.0f)) continue;  // coincident ends (no direction) or both ends pinned
     const float reciprocal = 1.0f / denominator;
-    const float violation = len - r.rest[c];
+    const float violation = len - r.rest;
     maxViolation = std::max(maxViolation, std::fabs(violation) * reciprocal * wSum);
     const float k = violation * r.stiffness * reciprocal;
     r.x[a] += wa * k * dx;
@@ -175,9 +175,8 @@ __attribute__((target("avx512f"))) void projectStridedAvx512(const RigidArrays& 
     const std::uint32_t pb = run.second + Stride * k;
     EndLanes a{lanes.load(r.x + pa), lanes.load(r.y + pa), lanes.load(r.z + pa)};
     EndLanes b{lanes.load(r.x + pb), lanes.load(r.y + pb), lanes.load(r.z + pb)};
-    const std::uint32_t c = run.begin + k;
     const __mmask16 present = prefixMask(n);
-    projectLanes(a, b, _mm512_maskz_loadu_ps(present, r.rest + c), lanes.load(r.inverseMass + pa),
+    projectLanes(a, b, _mm512_set1_ps(r.rest), lanes.load(r.inverseMass + pa),
                  lanes.load(r.inverseMass + pb), present, stiffness, largest);
     // The first end is stored before the second end: where the two interleave (a horizontal link's
     // ends are neighbours) the masked stores touch disjoint elements.
@@ -219,7 +218,7 @@ __attribute__((target("avx512f"))) void projectNeighbourPairsAvx512(const RigidA
     split(r.z, a.z, b.z);
     split(r.inverseMass, wa, wb);
     const __mmask16 present = prefixMask(n);
-    projectLanes(a, b, _mm512_maskz_loadu_ps(present, r.rest + run.begin + k), wa, wb, present, stiffness, largest);
+    projectLanes(a, b, _mm512_set1_ps(r.rest), wa, wb, present, stiffness, largest);
     join(r.x, a.x, b.x);
     join(r.y, a.y, b.y);
     join(r.z, a.z, b.z);
@@ -266,7 +265,7 @@ __attribute__((target("avx512f"))) void projectSkipPairsAvx512(const RigidArrays
     split(r.z, a.z, b.z);
     split(r.inverseMass, wa, wb);
     const __mmask16 present = prefixMask(n);
-    projectLanes(a, b, _mm512_maskz_loadu_ps(present, r.rest + run.begin + k), wa, wb, present, stiffness, largest);
+    projectLanes(a, b, _mm512_set1_ps(r.rest), wa, wb, present, stiffness, largest);
     join(r.x, a.x, b.x);
     join(r.y, a.y, b.y);
     join(r.z, a.z, b.z);
@@ -284,7 +283,7 @@ __attribute__((target("avx512f"))) std::uint32_t projectGatheredAvx512(const Rig
     const __m512i ib = _mm512_loadu_si512(r.second + c);
     EndLanes a{_mm512_i32gather_ps(ia, r.x, 4), _mm512_i32gather_ps(ia, r.y, 4), _mm512_i32gather_ps(ia, r.z, 4)};
     EndLanes b{_mm512_i32gather_ps(ib, r.x, 4), _mm512_i32gather_ps(ib, r.y, 4), _mm512_i32gather_ps(ib, r.z, 4)};
-    projectLanes(a, b, _mm512_loadu_ps(r.rest + c), _mm512_i32gather_ps(ia, r.inverseMass, 4),
+    projectLanes(a, b, _mm512_set1_ps(r.rest), _mm512_i32gather_ps(ia, r.inverseMass, 4),
                  _mm512_i32gather_ps(ib, r.inverseMass, 4), 0xFFFF, stiffness, largest);
     _mm512_i32scatter_ps(r.x, ia, a.x, 4);
     _mm512_i32scatter_ps(r.y, ia, a.y, 4);
@@ -465,10 +464,10 @@ __attribute__((target("avx2"))) void projectStridedAvx2(const RigidArrays& r, co
     const std::uint32_t n = std::min<std::uint32_t>(8, run.count - k);
     const StridedLanes8<Stride> lanes(n);
     const __m256i present = prefixLanes(n);
-    const std::uint32_t pa = run.first + Stride * k, pb = run.second + Stride * k, c = run.begin + k;
+    const std::uint32_t pa = run.first + Stride * k, pb = run.second + Stride * k;
     EndLanes8 a{lanes.load(r.x + pa), lanes.load(r.y + pa), lanes.load(r.z + pa)};
     EndLanes8 b{lanes.load(r.x + pb), lanes.load(r.y + pb), lanes.load(r.z + pb)};
-    projectLanes8(a, b, _mm256_maskload_ps(r.rest + c, present), lanes.load(r.inverseMass + pa),
+    projectLanes8(a, b, _mm256_set1_ps(r.rest), lanes.load(r.inverseMass + pa),
                   lanes.load(r.inverseMass + pb), _mm256_castsi256_ps(present), stiffness, largest);
     // The first end is stored before the second end, as in the AVX-512 kernel.
     lanes.store(r.x + pa, a.x);
@@ -496,7 +495,7 @@ __attribute__((target("avx2"))) std::uint32_t projectGatheredAvx2(const RigidArr
     const __m256i ib = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(r.second + c));
     EndLanes8 a{_mm256_i32gather_ps(r.x, ia, 4), _mm256_i32gather_ps(r.y, ia, 4), _mm256_i32gather_ps(r.z, ia, 4)};
     EndLanes8 b{_mm256_i32gather_ps(r.x, ib, 4), _mm256_i32gather_ps(r.y, ib, 4), _mm256_i32gather_ps(r.z, ib, 4)};
-    projectLanes8(a, b, _mm256_loadu_ps(r.rest + c), _mm256_i32gather_ps(r.inverseMass, ia, 4),
+    projectLanes8(a, b, _mm256_set1_ps(r.rest), _mm256_i32gather_ps(r.inverseMass, ia, 4),
                   _mm256_i32gather_ps(r.inverseMass, ib, 4), all, stiffness, largest);
     const __m256 results[6] = {a.x, a.y, a.z, b.x, b.y, b.z};
     for (int k = 0; k < 6; ++k) _mm256_store_ps(out[k], results[k]);

@@ -13,8 +13,9 @@ namespace drape {
 //   d = x_second - x_first, l = |d|, r = 1 / (l * (w_first + w_second)), k = (l - rest) * stiffness * r,
 //   x_first += w_first * k * d, x_second -= w_second * k * d
 // (w: inverse masses, read at the ends) in this order of operations at every SIMD level. One
-// division serves both the direction and the split by mass; nothing per constraint is kept but the
-// rest length, which is what keeps a cloth's memory small and its sweep light on memory traffic.
+// division serves both the direction and the split by mass; nothing per constraint is kept (a batch
+// has one rest length), which is what keeps a cloth's memory small and its sweep light on memory
+// traffic.
 struct RigidArrays {
   float* x;
   float* y;
@@ -22,7 +23,7 @@ struct RigidArrays {
   const float* inverseMass;  // per particle
   const std::uint32_t* first;
   const std::uint32_t* second;
-  const float* rest;
+  float rest;  // of every constraint of the batch (a grid's batch links particles the same distance apart)
   float stiffness;
 };
 

@@ -16,7 +16,7 @@ enum class Kernel { Rigid, SqrtApproximation, Compliant };
 //   dp_first = +w_first * k * d,  dp_second = -w_second * k * d,  d = x_second - x_first,
 // with k chosen by the kernel, so momentum is unchanged (w = inverse mass) and pinned ends stay put.
 template <Kernel kernel>
-float projectRange(ParticleArrays& p, const ClothTopology& topology, ConstraintRange range,
+float projectRange(ParticleArrays& p, const ClothTopology& topology, ConstraintRange range, float r,
                    const ConstraintParams& params, float alphaTilde, float* __restrict lambda) {
   float* __restrict x = p.x.data();
   float* __restrict y = p.y.data();
@@ -24,7 +24,6 @@ float projectRange(ParticleArrays& p, const ClothTopology& topology, ConstraintR
   const float* __restrict w = p.inverseMass.data();
   const std::uint32_t* __restrict first = topology.first.data();
   const std::uint32_t* __restrict second = topology.second.data();
-  const float* __restrict rest = topology.rest.data();
   const float stiffness = params.stiffness;
   float maxViolation = 0.0f;
 
@@ -37,7 +36,6 @@ float projectRange(ParticleArrays& p, const ClothTopology& topology, ConstraintR
     const float wa = w[a];
     const float wb = w[b];
     const float wSum = wa + wb;
-    const float r = rest[c];
     const float lengthSq = dx * dx + dy * dy + dz * dz;
     float k = 0.0f;
 
@@ -72,11 +70,12 @@ float projectRange(ParticleArrays& p, const ClothTopology& topology, ConstraintR
 // largest violation.
 template <Kernel kernel>
 float projectRunsScalar(ParticleArrays& p, const ClothTopology& topology, const ConstraintRun* runs,
-                        std::uint32_t count, const ConstraintParams& params, float alphaTilde, float* lambda) {
+                        std::uint32_t count, float rest, const ConstraintParams& params, float alphaTilde,
+                        float* lambda) {
   float maxViolation = 0.0f;
   for (std::uint32_t r = 0; r < count; ++r) {
     const ConstraintRange range{runs[r].begin, runs[r].begin + runs[r].count};
-    maxViolation = std::max(maxViolation, projectRange<kernel>(p, topology, range, params, alphaTilde, lambda));
+    maxViolation = std::max(maxViolation, projectRange<kernel>(p, topology, range, rest, params, alphaTilde, lambda));
   }
   return maxViolation;
 }
@@ -140,7 +139,7 @@ float solveClothConstraints(Cloth& cloth, float dt, bool sqrtApproximation, Thre
                                              : Kernel::Rigid;
     family.alphaTilde = params.compliance / (dt * dt);
     family.rigid = {p.x.data(),           p.y.data(),          p.z.data(),           p.inverseMass.data(),
-                    topology.first.data(), topology.second.data(), topology.rest.data(), params.stiffness};
+                    topology.first.data(), topology.second.data(), 0.0f, params.stiffness};
   }
 
   const auto particles = static_cast<std::uint32_t>(p.size());
@@ -160,17 +159,20 @@ float solveClothConstraints(Cloth& cloth, float dt, bool sqrtApproximation, Thre
     if (count == 0) return 0.0f;
     const int kind = topology.batchKinds[k];
     const FamilySetup& family = families[kind];
+    const float rest = topology.batchRest[k];
     switch (family.kernel) {
       case Kernel::Compliant:
-        return projectRunsScalar<Kernel::Compliant>(p, topology, runs, count, cloth.params[kind], family.alphaTilde,
-                                                    cloth.lambda.data());
+        return projectRunsScalar<Kernel::Compliant>(p, topology, runs, count, rest, cloth.params[kind],
+                                                    family.alphaTilde, cloth.lambda.data());
       case Kernel::SqrtApproximation:
-        return projectRunsScalar<Kernel::SqrtApproximation>(p, topology, runs, count, cloth.params[kind], 0.0f,
+        return projectRunsScalar<Kernel::SqrtApproximation>(p, topology, runs, count, rest, cloth.params[kind], 0.0f,
                                                             nullptr);
       case Kernel::Rigid:
         break;
     }
-    return projectRigidRuns(family.rigid, runs, count);  // the SIMD level's own loop over the runs
+    RigidArrays rigid = family.rigid;
+    rigid.rest = rest;
+    return projectRigidRuns(rigid, runs, count);  // the SIMD level's own loop over the runs
   };
 
   const int workers = worthSplitting(particles, pool)

@@ -252,8 +252,9 @@ TEST(World, ClothCountsReportTheMemoryOfEveryArray) {
   std::size_t constraints = 0;
   for (const int c : counts.constraints) constraints += static_cast<std::size_t>(c);
   // At least: 8 float arrays per particle plus 3 tether anchor components, tether length and anchor
-  // index; per constraint two indices and the rest length; two triangles of 3 indices per cell.
-  const std::size_t floor = particles * (8 + 3 + 2) * 4 + constraints * 3 * 4 + 63 * 63 * 2 * 3 * 4;
+  // index; per constraint two indices (a batch has one rest length); two triangles of 3 indices per
+  // cell.
+  const std::size_t floor = particles * (8 + 3 + 2) * 4 + constraints * 2 * 4 + 63 * 63 * 2 * 3 * 4;
   EXPECT_GE(counts.bytes, floor);
   EXPECT_LT(counts.bytes, floor + floor / 4) << "nothing large is left out of the floor";
 }
