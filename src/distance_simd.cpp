@@ -274,9 +274,8 @@ __attribute__((target("avx512f"))) void projectSkipPairsAvx512(const RigidArrays
 
 // Irregular constraints, 16 at a time with gathers and scatters; whole vectors only.
 __attribute__((target("avx512f"))) std::uint32_t projectGatheredAvx512(const RigidArrays& r, std::uint32_t begin,
-                                                                       std::uint32_t end, float& maxViolation) {
+                                                                       std::uint32_t end, __m512& largest) {
   const __m512 stiffness = _mm512_set1_ps(r.stiffness);
-  __m512 largest = _mm512_setzero_ps();
   std::uint32_t c = begin;
   for (; c + 16 <= end; c += 16) {
     const __m512i ia = _mm512_loadu_si512(r.first + c);
@@ -292,20 +291,18 @@ __attribute__((target("avx512f"))) std::uint32_t projectGatheredAvx512(const Rig
     _mm512_i32scatter_ps(r.y, ib, b.y, 4);
     _mm512_i32scatter_ps(r.z, ib, b.z, 4);
   }
-  maxViolation = std::max(maxViolation, _mm512_reduce_max_ps(largest));
   return c;
 }
 
+// Projects what it can of a run in vectors, raising `largest`; returns the first constraint left.
 __attribute__((target("avx512f"))) std::uint32_t projectRunAvx512(const RigidArrays& r, const ConstraintRun& run,
-                                                                  float& maxViolation) {
-  if (run.stride == 0) return projectGatheredAvx512(r, run.begin, run.begin + run.count, maxViolation);
-  __m512 largest = _mm512_setzero_ps();
+                                                                  __m512& largest) {
+  if (run.stride == 0) return projectGatheredAvx512(r, run.begin, run.begin + run.count, largest);
   if (run.stride == 1) projectStridedAvx512<1>(r, run, largest);
   if (run.stride == 2 && run.second == run.first + 1) projectNeighbourPairsAvx512(r, run, largest);
   if (run.stride == 2 && run.second != run.first + 1) projectStridedAvx512<2>(r, run, largest);
   if (run.stride == 4 && run.second == run.first + 2) projectSkipPairsAvx512(r, run, largest);
   if (run.stride == 4 && run.second != run.first + 2) projectStridedAvx512<4>(r, run, largest);
-  maxViolation = std::max(maxViolation, _mm512_reduce_max_ps(largest));
   return run.begin + run.count;
 }
 
@@ -482,10 +479,9 @@ __attribute__((target("avx2"))) void projectStridedAvx2(const RigidArrays& r, co
 // Irregular runs, 8 constraints at a time with gathers (AVX2 has no scatter: results are written
 // lane by lane); whole vectors only.
 __attribute__((target("avx2"))) std::uint32_t projectGatheredAvx2(const RigidArrays& r, const ConstraintRun& run,
-                                                                  float& maxViolation) {
+                                                                  __m256& largest) {
   const __m256 stiffness = _mm256_set1_ps(r.stiffness);
   const __m256 all = _mm256_castsi256_ps(_mm256_set1_epi32(-1));
-  __m256 largest = _mm256_setzero_ps();
   alignas(32) float out[6][8];
   alignas(32) std::uint32_t index[2][8];
   std::uint32_t c = run.begin;
@@ -511,7 +507,6 @@ __attribute__((target("avx2"))) std::uint32_t projectGatheredAvx2(const RigidArr
       r.z[pb] = out[5][lane];
     }
   }
-  maxViolation = std::max(maxViolation, reduceMax8(largest));
   return c;
 }
 
@@ -544,13 +539,11 @@ __attribute__((target("avx2"))) std::uint32_t projectTethersAvx2(const TetherArr
 }
 
 __attribute__((target("avx2"))) std::uint32_t projectRunAvx2(const RigidArrays& r, const ConstraintRun& run,
-                                                             float& maxViolation) {
-  if (run.stride == 0) return projectGatheredAvx2(r, run, maxViolation);
-  __m256 largest = _mm256_setzero_ps();
+                                                             __m256& largest) {
+  if (run.stride == 0) return projectGatheredAvx2(r, run, largest);
   if (run.stride == 1) projectStridedAvx2<1>(r, run, largest);
   if (run.stride == 2) projectStridedAvx2<2>(r, run, largest);
   if (run.stride == 4) projectStridedAvx2<4>(r, run, largest);
-  maxViolation = std::max(maxViolation, reduceMax8(largest));
   return run.begin + run.count;
 }
 
@@ -612,36 +605,39 @@ std::uint32_t projectTethersSimd(const TetherArrays& arrays, std::uint32_t count
 
 namespace {
 
-// The loop of projectRigidRuns for one level: projectRun(run, maxViolation) projects what it can in
-// vectors and returns the first constraint it left.
-template <class ProjectRun>
+// The loop of projectRigidRuns for one level: projectRun(run, largest) projects what it can in
+// vectors, raising the vector of largest violations, and returns the first constraint it left; the
+// vector is reduced once at the end (a reduction per run costs as much as a short run).
+template <class Largest, class ProjectRun, class Reduce>
 inline float projectRunsWith(const RigidArrays& arrays, const ConstraintRun* runs, std::uint32_t count,
-                             ProjectRun projectRun) {
+                             Largest largest, ProjectRun projectRun, Reduce reduce) {
   float maxViolation = 0.0f;
   for (std::uint32_t r = 0; r < count; ++r) {
     const ConstraintRun& run = runs[r];
-    const std::uint32_t left = projectRun(run, maxViolation);
+    const std::uint32_t left = projectRun(run, largest);
     const std::uint32_t end = run.begin + run.count;
     if (left < end) maxViolation = std::max(maxViolation, projectRigidScalar(arrays, left, end));
   }
-  return maxViolation;
+  return std::max(maxViolation, reduce(largest));
 }
 
 #ifdef DRAPE_X86_64
 __attribute__((target("avx512f"))) float projectRunsAvx512(const RigidArrays& arrays, const ConstraintRun* runs,
                                                            std::uint32_t count) {
-  return projectRunsWith(arrays, runs, count,
-                         [&](const ConstraintRun& run, float& maxViolation) __attribute__((target("avx512f"))) {
-        return projectRunAvx512(arrays, run, maxViolation);
-      });
+  return projectRunsWith(
+      arrays, runs, count, _mm512_setzero_ps(),
+      [&](const ConstraintRun& run, __m512& largest)
+          __attribute__((target("avx512f"))) { return projectRunAvx512(arrays, run, largest); },
+      [](__m512 largest) __attribute__((target("avx512f"))) { return _mm512_reduce_max_ps(largest); });
 }
 
 __attribute__((target("avx2"))) float projectRunsAvx2(const RigidArrays& arrays, const ConstraintRun* runs,
                                                       std::uint32_t count) {
-  return projectRunsWith(arrays, runs, count,
-                         [&](const ConstraintRun& run, float& maxViolation) __attribute__((target("avx2"))) {
-        return projectRunAvx2(arrays, run, maxViolation);
-      });
+  return projectRunsWith(
+      arrays, runs, count, _mm256_setzero_ps(),
+      [&](const ConstraintRun& run, __m256& largest)
+          __attribute__((target("avx2"))) { return projectRunAvx2(arrays, run, largest); },
+      [](__m256 largest) __attribute__((target("avx2"))) { return reduceMax8(largest); });
 }
 #endif
 
@@ -658,7 +654,9 @@ float projectRigidRuns(const RigidArrays& arrays, const ConstraintRun* runs, std
       break;
   }
 #endif
-  return projectRunsWith(arrays, runs, count, [](const ConstraintRun& run, float&) { return run.begin; });
+  return projectRunsWith(
+      arrays, runs, count, 0.0f, [](const ConstraintRun& run, float&) { return run.begin; },
+      [](float largest) { return largest; });
 }
 
 }  // namespace drape
