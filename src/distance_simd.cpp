@@ -14,9 +14,12 @@
 namespace drape {
 namespace {
 
-// The rigid kernel one constraint at a time: the portable level, and what the vector kernels leave
-// (RigidArrays has the formula). Returns the largest |l - r| / l of a constraint that can move.
-float projectRigidScalar(const RigidArrays& r, std::uint32_t begin, std::uint32_t end) {
+// One link law, one constraint at a time: the portable level, and what the vector kernels leave
+// (LinkArrays has the formula, which every vector kernel follows operation by operation). Returns
+// the largest relative violation of a constraint that can move.
+template <LinkLaw law>
+float projectLinksScalar(const LinkArrays& r, std::uint32_t begin, std::uint32_t end) {
+  const float restSq = r.rest * r.rest;
   float maxViolation = 0.0f;
   for (std::uint32_t c = begin; c < end; ++c) {
     const std::uint32_t a = r.first[c];
@@ -24,15 +27,26 @@ float projectRigidScalar(const RigidArrays& r, std::uint32_t begin, std::uint32_
     const float dx = r.x[b] - r.x[a];
     const float dy = r.y[b] - r.y[a];
     const float dz = r.z[b] - r.z[a];
-    const float len = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const float lengthSq = dx * dx + dy * dy + dz * dz;
+    float scale = 0.0f, violation = 0.0f;
+    if constexpr (law == LinkLaw::SqrtApproximation) {
+      scale = lengthSq + restSq;
+      violation = lengthSq - restSq;
+    } else {
+      scale = std::sqrt(lengthSq);
+      violation = scale - r.rest;
+    }
     const float wa = r.inverseMass[a], wb = r.inverseMass[b];
-    const float wSum = wa + wb;
-    const float denominator = len * wSum;
+    float weight = wa + wb;
+    if constexpr (law == LinkLaw::Compliant) weight = weight + r.alphaTilde;
+    const float denominator = scale * weight;
     if (!(denominator > 0.0f)) continue;  // coincident ends (no direction) or both ends pinned
     const float reciprocal = 1.0f / denominator;
-    const float violation = len - r.rest;
-    maxViolation = std::max(maxViolation, std::fabs(violation) * reciprocal * wSum);
-    const float k = violation * r.stiffness * reciprocal;
+    maxViolation = std::max(maxViolation, std::fabs(violation) * reciprocal * weight);
+    float numerator = violation;
+    if constexpr (law == LinkLaw::Compliant) numerator = violation + r.alphaTilde * r.lambda[c];
+    const float k = numerator * r.stiffness * reciprocal;
+    if constexpr (law == LinkLaw::Compliant) r.lambda[c] = r.lambda[c] - k * scale;
     r.x[a] += wa * k * dx;
     r.y[a] += wa * k * dy;
     r.z[a] += wa * k * dz;
@@ -136,38 +150,67 @@ struct EndLanes {
   __m512 x, y, z;
 };
 
-// The rigid projection of up to 16 constraints whose ends are loaded in a and b: updates their
-// positions in place and raises `largest`. `lanes` masks the constraints present.
-__attribute__((target("avx512f"), always_inline)) inline void projectLanes(EndLanes& a, EndLanes& b, __m512 rest,
-                                                                           __m512 wa, __m512 wb, __mmask16 lanes,
-                                                                           __m512 stiffness, __m512& largest) {
-  const __m512 dx = _mm512_sub_ps(b.x, a.x), dy = _mm512_sub_ps(b.y, a.y), dz = _mm512_sub_ps(b.z, a.z);
-  const __m512 lengthSq =
-      _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy)), _mm512_mul_ps(dz, dz));
-  const __m512 len = _mm512_sqrt_ps(lengthSq);
-  const __m512 wSum = _mm512_add_ps(wa, wb);
-  const __m512 denominator = _mm512_mul_ps(len, wSum);
-  const __mmask16 active = _mm512_mask_cmp_ps_mask(lanes, denominator, _mm512_setzero_ps(), _CMP_GT_OQ);
-  const __m512 reciprocal = _mm512_maskz_div_ps(active, _mm512_set1_ps(1.0f), denominator);
-  const __m512 violation = _mm512_sub_ps(len, rest);
-  const __m512 measure = _mm512_mul_ps(_mm512_mul_ps(_mm512_abs_ps(violation), reciprocal), wSum);
-  largest = _mm512_mask_max_ps(largest, active, largest, measure);
-  // Lanes that are not active have reciprocal 0, so k = 0 and they keep what they read.
-  const __m512 k = _mm512_maskz_mul_ps(active, _mm512_mul_ps(violation, stiffness), reciprocal);
-  const __m512 ka = _mm512_mul_ps(wa, k), kb = _mm512_mul_ps(wb, k);
-  a.x = _mm512_add_ps(a.x, _mm512_mul_ps(ka, dx));
-  a.y = _mm512_add_ps(a.y, _mm512_mul_ps(ka, dy));
-  a.z = _mm512_add_ps(a.z, _mm512_mul_ps(ka, dz));
-  b.x = _mm512_sub_ps(b.x, _mm512_mul_ps(kb, dx));
-  b.y = _mm512_sub_ps(b.y, _mm512_mul_ps(kb, dy));
-  b.z = _mm512_sub_ps(b.z, _mm512_mul_ps(kb, dz));
-}
+// A batch's constants for one link law, broadcast once per run, and the projection of up to 16
+// constraints whose ends are loaded in a and b: updates their positions (and multipliers) in place
+// and raises `largest`. `lanes` masks the constraints present; c is the constraint of lane 0.
+template <LinkLaw law>
+struct LawLanes {
+  __m512 rest, restSq, stiffness, alphaTilde;
+  float* lambda;
+
+  __attribute__((target("avx512f"), always_inline)) inline explicit LawLanes(const LinkArrays& r)
+      : rest(_mm512_set1_ps(r.rest)),
+        restSq(_mm512_set1_ps(r.rest * r.rest)),
+        stiffness(_mm512_set1_ps(r.stiffness)),
+        alphaTilde(_mm512_set1_ps(r.alphaTilde)),
+        lambda(r.lambda) {}
+
+  __attribute__((target("avx512f"), always_inline)) inline void project(EndLanes& a, EndLanes& b, __m512 wa,
+                                                                        __m512 wb, __mmask16 lanes, std::uint32_t c,
+                                                                        __m512& largest) const {
+    const __m512 dx = _mm512_sub_ps(b.x, a.x), dy = _mm512_sub_ps(b.y, a.y), dz = _mm512_sub_ps(b.z, a.z);
+    const __m512 lengthSq =
+        _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy)), _mm512_mul_ps(dz, dz));
+    __m512 scale, violation;
+    if constexpr (law == LinkLaw::SqrtApproximation) {
+      scale = _mm512_add_ps(lengthSq, restSq);
+      violation = _mm512_sub_ps(lengthSq, restSq);
+    } else {
+      scale = _mm512_sqrt_ps(lengthSq);
+      violation = _mm512_sub_ps(scale, rest);
+    }
+    __m512 weight = _mm512_add_ps(wa, wb);
+    if constexpr (law == LinkLaw::Compliant) weight = _mm512_add_ps(weight, alphaTilde);
+    const __m512 denominator = _mm512_mul_ps(scale, weight);
+    const __mmask16 active = _mm512_mask_cmp_ps_mask(lanes, denominator, _mm512_setzero_ps(), _CMP_GT_OQ);
+    const __m512 reciprocal = _mm512_maskz_div_ps(active, _mm512_set1_ps(1.0f), denominator);
+    const __m512 measure = _mm512_mul_ps(_mm512_mul_ps(_mm512_abs_ps(violation), reciprocal), weight);
+    largest = _mm512_mask_max_ps(largest, active, largest, measure);
+    __m512 numerator = violation, multiplier = _mm512_setzero_ps();
+    if constexpr (law == LinkLaw::Compliant) {
+      multiplier = _mm512_maskz_loadu_ps(lanes, lambda + c);
+      numerator = _mm512_add_ps(violation, _mm512_mul_ps(alphaTilde, multiplier));
+    }
+    // Lanes that are not active have reciprocal 0, so k = 0 and they keep what they read.
+    const __m512 k = _mm512_maskz_mul_ps(active, _mm512_mul_ps(numerator, stiffness), reciprocal);
+    if constexpr (law == LinkLaw::Compliant) {
+      _mm512_mask_storeu_ps(lambda + c, lanes, _mm512_sub_ps(multiplier, _mm512_mul_ps(k, scale)));
+    }
+    const __m512 ka = _mm512_mul_ps(wa, k), kb = _mm512_mul_ps(wb, k);
+    a.x = _mm512_add_ps(a.x, _mm512_mul_ps(ka, dx));
+    a.y = _mm512_add_ps(a.y, _mm512_mul_ps(ka, dy));
+    a.z = _mm512_add_ps(a.z, _mm512_mul_ps(ka, dz));
+    b.x = _mm512_sub_ps(b.x, _mm512_mul_ps(kb, dx));
+    b.y = _mm512_sub_ps(b.y, _mm512_mul_ps(kb, dy));
+    b.z = _mm512_sub_ps(b.z, _mm512_mul_ps(kb, dz));
+  }
+};
 
 // A strided run, 16 constraints at a time, the last chunk masked: no scalar tail is left.
-template <int Stride>
-__attribute__((target("avx512f"))) void projectStridedAvx512(const RigidArrays& r, const ConstraintRun& run,
+template <LinkLaw law, int Stride>
+__attribute__((target("avx512f"))) void projectStridedAvx512(const LinkArrays& r, const ConstraintRun& run,
                                                              __m512& largest) {
-  const __m512 stiffness = _mm512_set1_ps(r.stiffness);
+  const LawLanes<law> links(r);
   for (std::uint32_t k = 0; k < run.count; k += 16) {
     const std::uint32_t n = std::min<std::uint32_t>(16, run.count - k);
     const StridedLanes<Stride> lanes(n);
@@ -175,9 +218,8 @@ __attribute__((target("avx512f"))) void projectStridedAvx512(const RigidArrays& 
     const std::uint32_t pb = run.second + Stride * k;
     EndLanes a{lanes.load(r.x + pa), lanes.load(r.y + pa), lanes.load(r.z + pa)};
     EndLanes b{lanes.load(r.x + pb), lanes.load(r.y + pb), lanes.load(r.z + pb)};
-    const __mmask16 present = prefixMask(n);
-    projectLanes(a, b, _mm512_set1_ps(r.rest), lanes.load(r.inverseMass + pa),
-                 lanes.load(r.inverseMass + pb), present, stiffness, largest);
+    links.project(a, b, lanes.load(r.inverseMass + pa), lanes.load(r.inverseMass + pb), prefixMask(n),
+                  run.begin + k, largest);
     // The first end is stored before the second end: where the two interleave (a horizontal link's
     // ends are neighbours) the masked stores touch disjoint elements.
     lanes.store(r.x + pa, a.x);
@@ -193,9 +235,10 @@ __attribute__((target("avx512f"))) void projectStridedAvx512(const RigidArrays& 
 // the two ends of 16 constraints are the same 32 floats. They are loaded once and split into even
 // (first end) and odd (second end) lanes, and interleaved back for the store: half the loads and
 // stores of the general stride-2 kernel, with the same arithmetic, so the same result.
-__attribute__((target("avx512f"))) void projectNeighbourPairsAvx512(const RigidArrays& r, const ConstraintRun& run,
+template <LinkLaw law>
+__attribute__((target("avx512f"))) void projectNeighbourPairsAvx512(const LinkArrays& r, const ConstraintRun& run,
                                                                     __m512& largest) {
-  const __m512 stiffness = _mm512_set1_ps(r.stiffness);
+  const LawLanes<law> links(r);
   const __m512i even = indexTable(kEvenElements), odd = indexTable(kOddElements);
   const __m512i low = indexTable(kInterleaveLow), high = indexTable(kInterleaveHigh);
   for (std::uint32_t k = 0; k < run.count; k += 16) {
@@ -217,8 +260,7 @@ __attribute__((target("avx512f"))) void projectNeighbourPairsAvx512(const RigidA
     split(r.y, a.y, b.y);
     split(r.z, a.z, b.z);
     split(r.inverseMass, wa, wb);
-    const __mmask16 present = prefixMask(n);
-    projectLanes(a, b, _mm512_set1_ps(r.rest), wa, wb, present, stiffness, largest);
+    links.project(a, b, wa, wb, prefixMask(n), run.begin + k, largest);
     join(r.x, a.x, b.x);
     join(r.y, a.y, b.y);
     join(r.z, a.z, b.z);
@@ -229,9 +271,10 @@ __attribute__((target("avx512f"))) void projectNeighbourPairsAvx512(const RigidA
 // ends of 16 constraints are in the same 64 floats, loaded once and split, then merged back and
 // stored with one masked store per memory vector (elements 0 and 2 mod 4 only). Half the loads and
 // stores of the general stride-4 kernel, the same arithmetic, so the same result.
-__attribute__((target("avx512f"))) void projectSkipPairsAvx512(const RigidArrays& r, const ConstraintRun& run,
+template <LinkLaw law>
+__attribute__((target("avx512f"))) void projectSkipPairsAvx512(const LinkArrays& r, const ConstraintRun& run,
                                                                __m512& largest) {
-  const __m512 stiffness = _mm512_set1_ps(r.stiffness);
+  const LawLanes<law> links(r);
   const __m512i firstEnds = indexTable(kEveryFourth), secondEnds = indexTable(kEveryFourthFrom2);
   const __m512i lowHalves = indexTable(kLowHalves);
   __m512i merge[4];
@@ -264,8 +307,7 @@ __attribute__((target("avx512f"))) void projectSkipPairsAvx512(const RigidArrays
     split(r.y, a.y, b.y);
     split(r.z, a.z, b.z);
     split(r.inverseMass, wa, wb);
-    const __mmask16 present = prefixMask(n);
-    projectLanes(a, b, _mm512_set1_ps(r.rest), wa, wb, present, stiffness, largest);
+    links.project(a, b, wa, wb, prefixMask(n), run.begin + k, largest);
     join(r.x, a.x, b.x);
     join(r.y, a.y, b.y);
     join(r.z, a.z, b.z);
@@ -273,17 +315,18 @@ __attribute__((target("avx512f"))) void projectSkipPairsAvx512(const RigidArrays
 }
 
 // Irregular constraints, 16 at a time with gathers and scatters; whole vectors only.
-__attribute__((target("avx512f"))) std::uint32_t projectGatheredAvx512(const RigidArrays& r, std::uint32_t begin,
+template <LinkLaw law>
+__attribute__((target("avx512f"))) std::uint32_t projectGatheredAvx512(const LinkArrays& r, std::uint32_t begin,
                                                                        std::uint32_t end, __m512& largest) {
-  const __m512 stiffness = _mm512_set1_ps(r.stiffness);
+  const LawLanes<law> links(r);
   std::uint32_t c = begin;
   for (; c + 16 <= end; c += 16) {
     const __m512i ia = _mm512_loadu_si512(r.first + c);
     const __m512i ib = _mm512_loadu_si512(r.second + c);
     EndLanes a{_mm512_i32gather_ps(ia, r.x, 4), _mm512_i32gather_ps(ia, r.y, 4), _mm512_i32gather_ps(ia, r.z, 4)};
     EndLanes b{_mm512_i32gather_ps(ib, r.x, 4), _mm512_i32gather_ps(ib, r.y, 4), _mm512_i32gather_ps(ib, r.z, 4)};
-    projectLanes(a, b, _mm512_set1_ps(r.rest), _mm512_i32gather_ps(ia, r.inverseMass, 4),
-                 _mm512_i32gather_ps(ib, r.inverseMass, 4), 0xFFFF, stiffness, largest);
+    links.project(a, b, _mm512_i32gather_ps(ia, r.inverseMass, 4), _mm512_i32gather_ps(ib, r.inverseMass, 4), 0xFFFF,
+                  c, largest);
     _mm512_i32scatter_ps(r.x, ia, a.x, 4);
     _mm512_i32scatter_ps(r.y, ia, a.y, 4);
     _mm512_i32scatter_ps(r.z, ia, a.z, 4);
@@ -295,14 +338,15 @@ __attribute__((target("avx512f"))) std::uint32_t projectGatheredAvx512(const Rig
 }
 
 // Projects what it can of a run in vectors, raising `largest`; returns the first constraint left.
-__attribute__((target("avx512f"))) std::uint32_t projectRunAvx512(const RigidArrays& r, const ConstraintRun& run,
+template <LinkLaw law>
+__attribute__((target("avx512f"))) std::uint32_t projectRunAvx512(const LinkArrays& r, const ConstraintRun& run,
                                                                   __m512& largest) {
-  if (run.stride == 0) return projectGatheredAvx512(r, run.begin, run.begin + run.count, largest);
-  if (run.stride == 1) projectStridedAvx512<1>(r, run, largest);
-  if (run.stride == 2 && run.second == run.first + 1) projectNeighbourPairsAvx512(r, run, largest);
-  if (run.stride == 2 && run.second != run.first + 1) projectStridedAvx512<2>(r, run, largest);
-  if (run.stride == 4 && run.second == run.first + 2) projectSkipPairsAvx512(r, run, largest);
-  if (run.stride == 4 && run.second != run.first + 2) projectStridedAvx512<4>(r, run, largest);
+  if (run.stride == 0) return projectGatheredAvx512<law>(r, run.begin, run.begin + run.count, largest);
+  if (run.stride == 1) projectStridedAvx512<law, 1>(r, run, largest);
+  if (run.stride == 2 && run.second == run.first + 1) projectNeighbourPairsAvx512<law>(r, run, largest);
+  if (run.stride == 2 && run.second != run.first + 1) projectStridedAvx512<law, 2>(r, run, largest);
+  if (run.stride == 4 && run.second == run.first + 2) projectSkipPairsAvx512<law>(r, run, largest);
+  if (run.stride == 4 && run.second != run.first + 2) projectStridedAvx512<law, 4>(r, run, largest);
   return run.begin + run.count;
 }
 
@@ -417,34 +461,62 @@ struct EndLanes8 {
   __m256 x, y, z;
 };
 
-// The rigid projection of up to 8 constraints whose ends are loaded in a and b (the AVX2 form of
-// projectLanes): updates their positions in place and raises `largest`. `present` masks the
-// constraints present (all bits set per lane).
-__attribute__((target("avx2"), always_inline)) inline void projectLanes8(EndLanes8& a, EndLanes8& b, __m256 rest,
-                                                                         __m256 wa, __m256 wb, __m256 present,
-                                                                         __m256 stiffness, __m256& largest) {
-  const __m256 signMask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
-  const __m256 dx = _mm256_sub_ps(b.x, a.x), dy = _mm256_sub_ps(b.y, a.y), dz = _mm256_sub_ps(b.z, a.z);
-  const __m256 lengthSq =
-      _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy)), _mm256_mul_ps(dz, dz));
-  const __m256 len = _mm256_sqrt_ps(lengthSq);
-  const __m256 wSum = _mm256_add_ps(wa, wb);
-  const __m256 denominator = _mm256_mul_ps(len, wSum);
-  const __m256 active = _mm256_and_ps(present, _mm256_cmp_ps(denominator, _mm256_setzero_ps(), _CMP_GT_OQ));
-  const __m256 reciprocal = _mm256_and_ps(active, _mm256_div_ps(_mm256_set1_ps(1.0f), denominator));
-  const __m256 violation = _mm256_sub_ps(len, rest);
-  const __m256 measure = _mm256_mul_ps(_mm256_mul_ps(_mm256_and_ps(violation, signMask), reciprocal), wSum);
-  largest = _mm256_max_ps(largest, _mm256_and_ps(active, measure));
-  // Lanes that are not active have k = 0 and keep what they read.
-  const __m256 k = _mm256_and_ps(active, _mm256_mul_ps(_mm256_mul_ps(violation, stiffness), reciprocal));
-  const __m256 ka = _mm256_mul_ps(wa, k), kb = _mm256_mul_ps(wb, k);
-  a.x = _mm256_add_ps(a.x, _mm256_mul_ps(ka, dx));
-  a.y = _mm256_add_ps(a.y, _mm256_mul_ps(ka, dy));
-  a.z = _mm256_add_ps(a.z, _mm256_mul_ps(ka, dz));
-  b.x = _mm256_sub_ps(b.x, _mm256_mul_ps(kb, dx));
-  b.y = _mm256_sub_ps(b.y, _mm256_mul_ps(kb, dy));
-  b.z = _mm256_sub_ps(b.z, _mm256_mul_ps(kb, dz));
-}
+// The AVX2 form of LawLanes: up to 8 constraints. `present` masks the constraints present (all
+// bits set per lane); c is the constraint of lane 0.
+template <LinkLaw law>
+struct LawLanes8 {
+  __m256 rest, restSq, stiffness, alphaTilde;
+  float* lambda;
+
+  __attribute__((target("avx2"), always_inline)) inline explicit LawLanes8(const LinkArrays& r)
+      : rest(_mm256_set1_ps(r.rest)),
+        restSq(_mm256_set1_ps(r.rest * r.rest)),
+        stiffness(_mm256_set1_ps(r.stiffness)),
+        alphaTilde(_mm256_set1_ps(r.alphaTilde)),
+        lambda(r.lambda) {}
+
+  __attribute__((target("avx2"), always_inline)) inline void project(EndLanes8& a, EndLanes8& b, __m256 wa, __m256 wb,
+                                                                     __m256i present, std::uint32_t c,
+                                                                     __m256& largest) const {
+    const __m256 signMask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
+    const __m256 dx = _mm256_sub_ps(b.x, a.x), dy = _mm256_sub_ps(b.y, a.y), dz = _mm256_sub_ps(b.z, a.z);
+    const __m256 lengthSq =
+        _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy)), _mm256_mul_ps(dz, dz));
+    __m256 scale, violation;
+    if constexpr (law == LinkLaw::SqrtApproximation) {
+      scale = _mm256_add_ps(lengthSq, restSq);
+      violation = _mm256_sub_ps(lengthSq, restSq);
+    } else {
+      scale = _mm256_sqrt_ps(lengthSq);
+      violation = _mm256_sub_ps(scale, rest);
+    }
+    __m256 weight = _mm256_add_ps(wa, wb);
+    if constexpr (law == LinkLaw::Compliant) weight = _mm256_add_ps(weight, alphaTilde);
+    const __m256 denominator = _mm256_mul_ps(scale, weight);
+    const __m256 active =
+        _mm256_and_ps(_mm256_castsi256_ps(present), _mm256_cmp_ps(denominator, _mm256_setzero_ps(), _CMP_GT_OQ));
+    const __m256 reciprocal = _mm256_and_ps(active, _mm256_div_ps(_mm256_set1_ps(1.0f), denominator));
+    const __m256 measure = _mm256_mul_ps(_mm256_mul_ps(_mm256_and_ps(violation, signMask), reciprocal), weight);
+    largest = _mm256_max_ps(largest, _mm256_and_ps(active, measure));
+    __m256 numerator = violation, multiplier = _mm256_setzero_ps();
+    if constexpr (law == LinkLaw::Compliant) {
+      multiplier = _mm256_maskload_ps(lambda + c, present);
+      numerator = _mm256_add_ps(violation, _mm256_mul_ps(alphaTilde, multiplier));
+    }
+    // Lanes that are not active have k = 0 and keep what they read.
+    const __m256 k = _mm256_and_ps(active, _mm256_mul_ps(_mm256_mul_ps(numerator, stiffness), reciprocal));
+    if constexpr (law == LinkLaw::Compliant) {
+      _mm256_maskstore_ps(lambda + c, present, _mm256_sub_ps(multiplier, _mm256_mul_ps(k, scale)));
+    }
+    const __m256 ka = _mm256_mul_ps(wa, k), kb = _mm256_mul_ps(wb, k);
+    a.x = _mm256_add_ps(a.x, _mm256_mul_ps(ka, dx));
+    a.y = _mm256_add_ps(a.y, _mm256_mul_ps(ka, dy));
+    a.z = _mm256_add_ps(a.z, _mm256_mul_ps(ka, dz));
+    b.x = _mm256_sub_ps(b.x, _mm256_mul_ps(kb, dx));
+    b.y = _mm256_sub_ps(b.y, _mm256_mul_ps(kb, dy));
+    b.z = _mm256_sub_ps(b.z, _mm256_mul_ps(kb, dz));
+  }
+};
 
 __attribute__((target("avx2"), always_inline)) inline float reduceMax8(__m256 v) {
   alignas(32) float lanes[8];
@@ -453,10 +525,10 @@ __attribute__((target("avx2"), always_inline)) inline float reduceMax8(__m256 v)
 }
 
 // A strided run, 8 constraints at a time, the last chunk masked.
-template <int Stride>
-__attribute__((target("avx2"))) void projectStridedAvx2(const RigidArrays& r, const ConstraintRun& run,
+template <LinkLaw law, int Stride>
+__attribute__((target("avx2"))) void projectStridedAvx2(const LinkArrays& r, const ConstraintRun& run,
                                                         __m256& largest) {
-  const __m256 stiffness = _mm256_set1_ps(r.stiffness);
+  const LawLanes8<law> links(r);
   for (std::uint32_t k = 0; k < run.count; k += 8) {
     const std::uint32_t n = std::min<std::uint32_t>(8, run.count - k);
     const StridedLanes8<Stride> lanes(n);
@@ -464,8 +536,8 @@ __attribute__((target("avx2"))) void projectStridedAvx2(const RigidArrays& r, co
     const std::uint32_t pa = run.first + Stride * k, pb = run.second + Stride * k;
     EndLanes8 a{lanes.load(r.x + pa), lanes.load(r.y + pa), lanes.load(r.z + pa)};
     EndLanes8 b{lanes.load(r.x + pb), lanes.load(r.y + pb), lanes.load(r.z + pb)};
-    projectLanes8(a, b, _mm256_set1_ps(r.rest), lanes.load(r.inverseMass + pa),
-                  lanes.load(r.inverseMass + pb), _mm256_castsi256_ps(present), stiffness, largest);
+    links.project(a, b, lanes.load(r.inverseMass + pa), lanes.load(r.inverseMass + pb), present, run.begin + k,
+                  largest);
     // The first end is stored before the second end, as in the AVX-512 kernel.
     lanes.store(r.x + pa, a.x);
     lanes.store(r.y + pa, a.y);
@@ -478,10 +550,11 @@ __attribute__((target("avx2"))) void projectStridedAvx2(const RigidArrays& r, co
 
 // Irregular runs, 8 constraints at a time with gathers (AVX2 has no scatter: results are written
 // lane by lane); whole vectors only.
-__attribute__((target("avx2"))) std::uint32_t projectGatheredAvx2(const RigidArrays& r, const ConstraintRun& run,
+template <LinkLaw law>
+__attribute__((target("avx2"))) std::uint32_t projectGatheredAvx2(const LinkArrays& r, const ConstraintRun& run,
                                                                   __m256& largest) {
-  const __m256 stiffness = _mm256_set1_ps(r.stiffness);
-  const __m256 all = _mm256_castsi256_ps(_mm256_set1_epi32(-1));
+  const LawLanes8<law> links(r);
+  const __m256i all = _mm256_set1_epi32(-1);
   alignas(32) float out[6][8];
   alignas(32) std::uint32_t index[2][8];
   std::uint32_t c = run.begin;
@@ -491,8 +564,8 @@ __attribute__((target("avx2"))) std::uint32_t projectGatheredAvx2(const RigidArr
     const __m256i ib = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(r.second + c));
     EndLanes8 a{_mm256_i32gather_ps(r.x, ia, 4), _mm256_i32gather_ps(r.y, ia, 4), _mm256_i32gather_ps(r.z, ia, 4)};
     EndLanes8 b{_mm256_i32gather_ps(r.x, ib, 4), _mm256_i32gather_ps(r.y, ib, 4), _mm256_i32gather_ps(r.z, ib, 4)};
-    projectLanes8(a, b, _mm256_set1_ps(r.rest), _mm256_i32gather_ps(r.inverseMass, ia, 4),
-                  _mm256_i32gather_ps(r.inverseMass, ib, 4), all, stiffness, largest);
+    links.project(a, b, _mm256_i32gather_ps(r.inverseMass, ia, 4), _mm256_i32gather_ps(r.inverseMass, ib, 4), all, c,
+                  largest);
     const __m256 results[6] = {a.x, a.y, a.z, b.x, b.y, b.z};
     for (int k = 0; k < 6; ++k) _mm256_store_ps(out[k], results[k]);
     _mm256_store_si256(reinterpret_cast<__m256i*>(index[0]), ia);
@@ -538,12 +611,13 @@ __attribute__((target("avx2"))) std::uint32_t projectTethersAvx2(const TetherArr
   return k;
 }
 
-__attribute__((target("avx2"))) std::uint32_t projectRunAvx2(const RigidArrays& r, const ConstraintRun& run,
+template <LinkLaw law>
+__attribute__((target("avx2"))) std::uint32_t projectRunAvx2(const LinkArrays& r, const ConstraintRun& run,
                                                              __m256& largest) {
-  if (run.stride == 0) return projectGatheredAvx2(r, run, largest);
-  if (run.stride == 1) projectStridedAvx2<1>(r, run, largest);
-  if (run.stride == 2) projectStridedAvx2<2>(r, run, largest);
-  if (run.stride == 4) projectStridedAvx2<4>(r, run, largest);
+  if (run.stride == 0) return projectGatheredAvx2<law>(r, run, largest);
+  if (run.stride == 1) projectStridedAvx2<law, 1>(r, run, largest);
+  if (run.stride == 2) projectStridedAvx2<law, 2>(r, run, largest);
+  if (run.stride == 4) projectStridedAvx2<law, 4>(r, run, largest);
   return run.begin + run.count;
 }
 
@@ -605,58 +679,73 @@ std::uint32_t projectTethersSimd(const TetherArrays& arrays, std::uint32_t count
 
 namespace {
 
-// The loop of projectRigidRuns for one level: projectRun(run, largest) projects what it can in
+// The loop of projectLinkRuns for one level: projectRun(run, largest) projects what it can in
 // vectors, raising the vector of largest violations, and returns the first constraint it left; the
 // vector is reduced once at the end (a reduction per run costs as much as a short run).
-template <class Largest, class ProjectRun, class Reduce>
-inline float projectRunsWith(const RigidArrays& arrays, const ConstraintRun* runs, std::uint32_t count,
+template <LinkLaw law, class Largest, class ProjectRun, class Reduce>
+inline float projectRunsWith(const LinkArrays& arrays, const ConstraintRun* runs, std::uint32_t count,
                              Largest largest, ProjectRun projectRun, Reduce reduce) {
   float maxViolation = 0.0f;
   for (std::uint32_t r = 0; r < count; ++r) {
     const ConstraintRun& run = runs[r];
     const std::uint32_t left = projectRun(run, largest);
     const std::uint32_t end = run.begin + run.count;
-    if (left < end) maxViolation = std::max(maxViolation, projectRigidScalar(arrays, left, end));
+    if (left < end) maxViolation = std::max(maxViolation, projectLinksScalar<law>(arrays, left, end));
   }
   return std::max(maxViolation, reduce(largest));
 }
 
 #ifdef DRAPE_X86_64
-__attribute__((target("avx512f"))) float projectRunsAvx512(const RigidArrays& arrays, const ConstraintRun* runs,
+template <LinkLaw law>
+__attribute__((target("avx512f"))) float projectRunsAvx512(const LinkArrays& arrays, const ConstraintRun* runs,
                                                            std::uint32_t count) {
-  return projectRunsWith(
+  return projectRunsWith<law>(
       arrays, runs, count, _mm512_setzero_ps(),
       [&](const ConstraintRun& run, __m512& largest)
-          __attribute__((target("avx512f"))) { return projectRunAvx512(arrays, run, largest); },
+          __attribute__((target("avx512f"))) { return projectRunAvx512<law>(arrays, run, largest); },
       [](__m512 largest) __attribute__((target("avx512f"))) { return _mm512_reduce_max_ps(largest); });
 }
 
-__attribute__((target("avx2"))) float projectRunsAvx2(const RigidArrays& arrays, const ConstraintRun* runs,
+template <LinkLaw law>
+__attribute__((target("avx2"))) float projectRunsAvx2(const LinkArrays& arrays, const ConstraintRun* runs,
                                                       std::uint32_t count) {
-  return projectRunsWith(
+  return projectRunsWith<law>(
       arrays, runs, count, _mm256_setzero_ps(),
       [&](const ConstraintRun& run, __m256& largest)
-          __attribute__((target("avx2"))) { return projectRunAvx2(arrays, run, largest); },
+          __attribute__((target("avx2"))) { return projectRunAvx2<law>(arrays, run, largest); },
       [](__m256 largest) __attribute__((target("avx2"))) { return reduceMax8(largest); });
 }
 #endif
 
-}  // namespace
-
-float projectRigidRuns(const RigidArrays& arrays, const ConstraintRun* runs, std::uint32_t count) {
+template <LinkLaw law>
+float projectRunsAtLevel(const LinkArrays& arrays, const ConstraintRun* runs, std::uint32_t count) {
 #ifdef DRAPE_X86_64
   switch (simdLevel()) {
     case SimdLevel::Avx512:
-      return projectRunsAvx512(arrays, runs, count);
+      return projectRunsAvx512<law>(arrays, runs, count);
     case SimdLevel::Avx2:
-      return projectRunsAvx2(arrays, runs, count);
+      return projectRunsAvx2<law>(arrays, runs, count);
     case SimdLevel::Scalar:
       break;
   }
 #endif
-  return projectRunsWith(
+  return projectRunsWith<law>(
       arrays, runs, count, 0.0f, [](const ConstraintRun& run, float&) { return run.begin; },
       [](float largest) { return largest; });
+}
+
+}  // namespace
+
+float projectLinkRuns(const LinkArrays& arrays, LinkLaw law, const ConstraintRun* runs, std::uint32_t count) {
+  switch (law) {
+    case LinkLaw::Rigid:
+      return projectRunsAtLevel<LinkLaw::Rigid>(arrays, runs, count);
+    case LinkLaw::SqrtApproximation:
+      return projectRunsAtLevel<LinkLaw::SqrtApproximation>(arrays, runs, count);
+    case LinkLaw::Compliant:
+      return projectRunsAtLevel<LinkLaw::Compliant>(arrays, runs, count);
+  }
+  return 0.0f;
 }
 
 }  // namespace drape

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <functional>
 
 #include "test_support.h"
 
@@ -150,12 +151,21 @@ TEST(World, SameSceneSteppedTheSameWayGivesIdenticalBytes) {
   EXPECT_EQ(std::memcmp(first.data(), second.data(), first.size() * sizeof(float)), 0);
 }
 
+enum class LinkLawCase { Rigid, SqrtApproximation, Compliant };
+
 // A large cloth of awkward size (rows not whole vectors, every run kind long enough for the vector
-// kernels) hit by a ball.
-std::vector<float> simulateLargeCloth() {
-  World world(test::makeWorldDef(10, 1));
+// kernels) hit by a ball, its links projected by one law: rigid, the square-root approximation, or
+// compliant (XPBD, with multipliers) shear and bend links beside rigid structural ones.
+std::vector<float> simulateLargeCloth(LinkLawCase law) {
+  WorldDef worldDef = test::makeWorldDef(10, 1);
+  worldDef.solver.sqrtApproximation = law == LinkLawCase::SqrtApproximation;
+  World world(worldDef);
   ClothDef def = test::makeCurtain(61, 3.0f, 3.0f, PinPattern::FirstRowEnds);
   def.resolutionV = 47;
+  if (law == LinkLawCase::Compliant) {
+    def.shear.compliance = 1e-5f;
+    def.bend.compliance = 1e-3f;
+  }
   const ClothId cloth = world.addCloth(def);
   world.addSphere({{0.1f, 1.5f, 2.0f}, {0.0f, 0.0f, -10.0f}, 0.2f, 0.3f});
   for (int step = 0; step < 40; ++step) world.step();
@@ -168,7 +178,11 @@ std::vector<float> simulateLargeCloth() {
 
 TEST(World, EverySimdLevelGivesTheSameBytes) {
   const SimdLevel detected = detectedSimdLevel();
-  for (auto simulate : {simulateBusyScene, simulateLargeCloth}) {
+  const auto large = [](LinkLawCase law) { return [law] { return simulateLargeCloth(law); }; };
+  const std::function<std::vector<float>()> simulations[] = {simulateBusyScene, large(LinkLawCase::Rigid),
+                                                             large(LinkLawCase::SqrtApproximation),
+                                                             large(LinkLawCase::Compliant)};
+  for (const auto& simulate : simulations) {
     setSimdLevel(SimdLevel::Scalar);
     const std::vector<float> scalar = simulate();
     for (SimdLevel level : {SimdLevel::Avx2, SimdLevel::Avx512}) {
