@@ -81,19 +81,34 @@ constexpr Aabb kEmptyBox{{kHuge, kHuge, kHuge}, {-kHuge, -kHuge, -kHuge}};
 
 }  // namespace
 
-void updateClothBounds(Cloth& cloth) {
+void updateClothBounds(Cloth& cloth, ThreadPool* pool) {
   const ClothTopology& topology = *cloth.topology;
   const auto nu = static_cast<std::size_t>(topology.resolutionU);
-  cloth.bounds = kEmptyBox;
-  for (std::size_t k = 0; k < topology.patches.size(); ++k) {
-    const ClothPatch& patch = topology.patches[k];
-    Aabb box = kEmptyBox;
-    // A patch of cells [u0, u1) touches particle columns u0 .. u1 inclusive, rows likewise.
-    for (int j = patch.cellV0; j <= patch.cellV1; ++j) {
-      const std::size_t row = static_cast<std::size_t>(j) * nu;
-      growBounds(cloth.particles, row + patch.cellU0, row + patch.cellU1 + 1, box);
+  const auto patches = static_cast<std::uint32_t>(topology.patches.size());
+  auto boundPatches = [&](std::uint32_t begin, std::uint32_t end) {
+    for (std::uint32_t k = begin; k < end; ++k) {
+      const ClothPatch& patch = topology.patches[k];
+      Aabb box = kEmptyBox;
+      // A patch of cells [u0, u1) touches particle columns u0 .. u1 inclusive, rows likewise.
+      for (int j = patch.cellV0; j <= patch.cellV1; ++j) {
+        const std::size_t row = static_cast<std::size_t>(j) * nu;
+        growBounds(cloth.particles, row + patch.cellU0, row + patch.cellU1 + 1, box);
+      }
+      cloth.patchBounds[k] = box;
     }
-    cloth.patchBounds[k] = box;
+    return 0.0f;
+  };
+  // Each patch's box is its own, so any split of the patches gives the same boxes.
+  if (pool != nullptr) {
+    parallelMax(*pool, worthSplitting(cloth.particles.size(), *pool), [&](int worker, int workers) {
+      const Share share = shareOf(patches, worker, workers, 1);
+      return boundPatches(share.begin, share.end);
+    });
+  } else {
+    boundPatches(0, patches);
+  }
+  cloth.bounds = kEmptyBox;
+  for (const Aabb& box : cloth.patchBounds) {
     cloth.bounds.min = {std::min(cloth.bounds.min.x, box.min.x), std::min(cloth.bounds.min.y, box.min.y),
                         std::min(cloth.bounds.min.z, box.min.z)};
     cloth.bounds.max = {std::max(cloth.bounds.max.x, box.max.x), std::max(cloth.bounds.max.y, box.max.y),

@@ -9,6 +9,7 @@
 #include "drape/cloth_def.h"
 #include "drape/math.h"
 #include "particles.h"
+#include "thread_pool.h"
 
 namespace drape {
 
@@ -45,7 +46,8 @@ void allocateMultipliersIfCompliant(Cloth& cloth);
 // Bytes held by the cloth and its topology (counted whole, even when shared).
 std::size_t clothMemoryBytes(const Cloth& cloth);
 
-// Refreshes bounds and patchBounds from the current and previous positions.
-void updateClothBounds(Cloth& cloth);
+// Refreshes bounds and patchBounds from the current and previous positions; a large cloth's patches
+// are split between the pool's threads when there is one.
+void updateClothBounds(Cloth& cloth, ThreadPool* pool = nullptr);
 
 }  // namespace drape

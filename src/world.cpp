@@ -1,6 +1,7 @@
 #include "drape/world.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <vector>
 
@@ -95,7 +96,7 @@ void World::State::integrate(float dt) {
   const float keep = std::max(0.0f, 1.0f - def.damping * dt);
   for (Cloth& cloth : cloths) {
     integrateCloth(cloth, def.gravity + def.wind * cloth.windPerPressure, dt, keep, pool);
-    updateClothBounds(cloth);
+    updateClothBounds(cloth, &pool);
     if (cloth.isCompliant()) resetMultipliers(cloth);
   }
   integrateSpheres(spheres, def.gravity, dt, keep);
@@ -131,15 +132,32 @@ void World::State::relax(float dt, StepResult& result) {
   result.maxViolation = maxViolation;
 }
 
+namespace {
+
+// Whether some value of a[0, count) is infinite or NaN: its exponent bits are all ones. Integer tests
+// OR-ed together, which vectorise and do not depend on order (a float sum would do neither).
+bool anyNonFinite(const float* a, std::size_t count) {
+  constexpr std::uint32_t kExponent = 0x7f800000u;
+  std::uint32_t found = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::uint32_t bits = std::bit_cast<std::uint32_t>(a[k]);
+    found |= static_cast<std::uint32_t>((bits & kExponent) == kExponent);
+  }
+  return found != 0;
+}
+
+}  // namespace
+
 bool World::State::isStateFinite() const {
-  // A sum is NaN or infinite exactly when some term is (or it overflows, which is just as bad).
-  float sum = 0.0f;
   for (const Cloth& cloth : cloths) {
     const ParticleArrays& p = cloth.particles;
-    for (std::size_t k = 0; k < p.size(); ++k) sum += p.x[k] + p.y[k] + p.z[k];
+    if (anyNonFinite(p.x.data(), p.size()) || anyNonFinite(p.y.data(), p.size()) || anyNonFinite(p.z.data(), p.size()))
+      return false;
   }
-  for (std::uint32_t k : broadPhase.live()) sum += spheres.x[k] + spheres.y[k] + spheres.z[k];
-  return std::isfinite(sum);
+  for (std::uint32_t k : broadPhase.live()) {
+    if (!isFinite(spheres.position(k))) return false;
+  }
+  return true;
 }
 
 void World::State::cullSpheres() {
