@@ -73,7 +73,7 @@ void netProjectiles(benchmark::State& state) {
   const drape::CannonDef cannonDef = world.cannon(cannon);
 
   int step = 0, fired = 0, liveMost = 0;
-  double liveSum = 0.0;
+  double liveSum = 0.0, contactSum = 0.0;
   const double start = curtain::nowSeconds();
   for (auto _ : state) {
     if (step % kShotEvery == 0 && fired < kShots) {
@@ -83,6 +83,7 @@ void netProjectiles(benchmark::State& state) {
     const drape::StepResult result = world.step();
     liveMost = std::max(liveMost, result.liveSpheres);
     liveSum += result.liveSpheres;
+    contactSum += result.contacts;
     ++step;
   }
   const double seconds = curtain::nowSeconds() - start;
@@ -102,6 +103,7 @@ void netProjectiles(benchmark::State& state) {
   figures.spheresLiveMax = liveMost;
   figures.spheresLiveMean = liveSum / static_cast<double>(state.iterations());
   figures.spheresLiveEnd = world.liveSphereCount();
+  figures.contactsMean = contactSum / static_cast<double>(state.iterations());
   setStepCounters(state, figures);
 }
 

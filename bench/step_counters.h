@@ -1,8 +1,8 @@
 #pragma once
 /// \file step_counters.h
 /// The counters every benchmark of drape_curtain_bench reports. Google Benchmark's CSV writer needs
-/// the same counters in every run, so the curtain reports the sphere counters (as 0) and the net
-/// reports the memory counters too.
+/// the same counters in every run, so the curtain reports the sphere and contact counters (as 0) and
+/// the nets report the memory counters too.
 
 #include <benchmark/benchmark.h>
 
@@ -21,6 +21,7 @@ struct StepFigures {
   int spheresLiveMax = 0;              ///< most live spheres after a step
   double spheresLiveMean = 0.0;        ///< mean live spheres after a step
   int spheresLiveEnd = 0;              ///< live spheres after the last step
+  double contactsMean = 0.0;           ///< mean candidate contacts (sphere pairs and sphere-triangle) per step
 };
 
 /// Sets the counters from figures of a loop of state.iterations() steps timed by hand (wall time:
@@ -40,4 +41,5 @@ inline void setStepCounters(benchmark::State& state, const StepFigures& figures)
   state.counters["spheres_live_max"] = figures.spheresLiveMax;
   state.counters["spheres_live_mean"] = figures.spheresLiveMean;
   state.counters["spheres_live_end"] = figures.spheresLiveEnd;
+  state.counters["contacts"] = figures.contactsMean;
 }
