@@ -233,9 +233,12 @@ std::vector<ClothPatch> buildPatches(const ClothDef& def) {
 }  // namespace
 
 // Strided runs shorter than this go to the gathering kernel instead (merged with their neighbours in
-// the batch): a vector mostly empty costs more than gathering full ones (measured with drape_bench:
-// 8 to 12 is best for the 30 x 30 seed cloths, whose skip-one links come in runs of 7).
-constexpr std::uint32_t kShortestStridedRun = 8;
+// the batch): a vector mostly empty costs more than gathering full ones. Since the skip-one links
+// load both ends from the same memory (projectSkipPairsAvx512), their runs of 7 on the 30 x 30 seed
+// cloths are faster strided than gathered: with 4 instead of 8, the hanging scene went from 163 to
+// 153 us per step and the 30 x 30 curtain with bending from 87 to 79 us (drape_bench and
+// drape_curtain_bench, best of 5, side by side).
+constexpr std::uint32_t kShortestStridedRun = 4;
 
 void appendRuns(const ClothTopology& topology, ConstraintRange batch, std::vector<ConstraintRun>& runs) {
   const std::uint32_t* first = topology.first.data();
