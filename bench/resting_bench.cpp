@@ -1,11 +1,12 @@
 // "Resting balls" (issue 4: collision detection that scales), part of drape_curtain_bench: K balls
 // lying on a horizontal N x N net, to show that contacts cost time in proportion to their number and
 // not to the size of the cloth. The net is 4 m x 4 m, its border pinned, at y = 1.5 m; the balls
-// (radius 0.06 m, 10 g; the net weighs 8 kg, so that even at N = 256 a particle is an eightieth of a
-// ball: a much lighter one lets a ball push through the relaxation's 10 sweeps) start in a square grid just above it and are dropped. One substep, 10
-// sweeps, dt = 1/60, as the curtain. After kSettleSteps (the balls land and come to rest in the
-// sagging net) kTimedSteps are timed; the `contacts` counter is the mean number of candidate contacts
-// (sphere-triangle and sphere-sphere) per step. The marginal cost of a contact is
+// (radius 0.06 m, 10 g; the net weighs 8 kg, so that even at N = 256 a particle is an eightieth of
+// a ball: a much lighter one lets a ball push through the relaxation's 10 sweeps) start in a square
+// grid just above it and are dropped. One substep, 10 sweeps, dt = 1/60, as the curtain. After
+// kSettleSteps (the balls land and come to rest in the sagging net) kTimedSteps are timed; the
+// `contacts` counter is the mean number of candidate contacts (sphere-triangle and sphere-sphere)
+// per step. The marginal cost of a contact is
 //     (ms_per_step(K balls) - ms_per_step(0 balls)) / contacts,
 // which should be about the same for every N if the broad phase only visits patches near balls.
 
@@ -21,12 +22,12 @@
 
 namespace {
 
-constexpr float kNetSize = 4.0f;        // metres
-constexpr float kNetHeight = 1.5f;      // metres
-constexpr float kBallRadius = 0.06f;    // metres
-constexpr float kBallMass = 0.01f;      // kilograms
-constexpr float kNetMass = 8.0f;        // kilograms
-constexpr int kSettleSteps = 120;       // 2 s: the balls land and settle
+constexpr float kNetSize = 4.0f;      // metres
+constexpr float kNetHeight = 1.5f;    // metres
+constexpr float kBallRadius = 0.06f;  // metres
+constexpr float kBallMass = 0.01f;    // kilograms
+constexpr float kNetMass = 8.0f;      // kilograms
+constexpr int kSettleSteps = 120;     // 2 s: the balls land and settle
 constexpr int kTimedSteps = 60;
 
 drape::ClothDef netDef(int n) {

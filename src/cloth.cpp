@@ -139,8 +139,8 @@ std::size_t clothMemoryBytes(const Cloth& cloth) {
         &cloth.anchorX, &cloth.anchorY, &cloth.anchorZ, &t.tetherLength})
     bytes += bytesOf(*array);
   bytes += bytesOf(t.first) + bytesOf(t.second) + bytesOf(t.triangles) + bytesOf(t.tetherAnchor);
-  bytes +=
-      bytesOf(t.batches) + bytesOf(t.runs) + bytesOf(t.tileRuns) + bytesOf(t.batchKinds) + bytesOf(t.batchRest) + bytesOf(t.patches) + bytesOf(cloth.patchBounds);
+  bytes += bytesOf(t.batches) + bytesOf(t.runs) + bytesOf(t.tileRuns) + bytesOf(t.batchKinds) + bytesOf(t.batchRest) +
+           bytesOf(t.patches) + bytesOf(cloth.patchBounds);
   return bytes;
 }
 

@@ -124,15 +124,15 @@ void addShear(ConstraintList& list, Batches& batches, const ClothDef& def, int t
 }
 
 void addBend(ConstraintList& list, Batches& batches, const ClothDef& def, int tileRows) {
-  // Links (i, j)-(i + 2, j) chain through i, i + 2, i + 4: colour by (i / 2) % 2. Each colour is
-  // emitted, tile by tile, as two stride-4 sequences (i = 4m + 2 colour and 4m + 2 colour + 1) so
-  // that vector kernels read them with strided loads.
+  // Links (i, j)-(i + 2, j) chain through i, i + 2, i + 4: colour by (i / 2) % 2. Each colour's row
+  // is emitted in pairs of neighbours, i = 4m + 2 colour and 4m + 2 colour + 1 (kPairedSkips), whose
+  // ends a vector kernel loads with two contiguous loads per 16 links.
   for (int colour = 0; colour < 2; ++colour) {
     addBatch(list, batches, [&] {
       forEachTile(def.resolutionV, tileRows, 0, nullptr, [&](const std::vector<int>& rows) {
-        for (int offset = 2 * colour; offset < 2 * colour + 2; ++offset) {
-          for (int j : rows) {
-            for (int i = offset; i + 2 < def.resolutionU; i += 4) addConstraint(list, def, i, j, i + 2, j);
+        for (int j : rows) {
+          for (int i = 2 * colour; i + 2 < def.resolutionU; i += (i - 2 * colour) % 4 == 0 ? 1 : 3) {
+            addConstraint(list, def, i, j, i + 2, j);
           }
         }
       });
@@ -232,12 +232,12 @@ std::vector<ClothPatch> buildPatches(const ClothDef& def) {
 
 }  // namespace
 
-// Strided runs shorter than this go to the gathering kernel instead (merged with their neighbours in
-// the batch): a vector mostly empty costs more than gathering full ones. Since the skip-one links
-// load both ends from the same memory (projectSkipPairsAvx512), their runs of 7 on the 30 x 30 seed
-// cloths are faster strided than gathered: with 4 instead of 8, the hanging scene went from 163 to
-// 153 us per step and the 30 x 30 curtain with bending from 87 to 79 us (drape_bench and
-// drape_curtain_bench, best of 5, side by side).
+// Strided runs shorter than this go to the gathering kernel instead (merged with their neighbours
+// in the batch): a vector mostly empty costs more than gathering full ones. Since the skip-one
+// links loaded both ends from the same memory (a stride-4 kernel, since replaced by paired skips),
+// their runs of 7 on the 30 x 30 seed cloths are faster strided than gathered: with 4 instead of 8,
+// the hanging scene went from 163 to 153 us per step and the 30 x 30 curtain with bending from 87
+// to 79 us (drape_bench and drape_curtain_bench, best of 5, side by side).
 constexpr std::uint32_t kShortestStridedRun = 4;
 
 void appendRuns(const ClothTopology& topology, ConstraintRange batch, std::vector<ConstraintRun>& runs) {
@@ -246,7 +246,14 @@ void appendRuns(const ClothTopology& topology, ConstraintRange batch, std::vecto
   std::uint32_t c = batch.begin;
   while (c < batch.end) {
     ConstraintRun run{c, 1, first[c], second[c], 0};
-    if (c + 1 < batch.end) {
+    auto pairedSkip = [&](std::uint32_t k) {
+      const std::uint32_t a = run.first + 4 * (k / 2) + k % 2;
+      return first[c + k] == a && second[c + k] == a + 2;
+    };
+    if (c + 2 < batch.end && pairedSkip(1) && pairedSkip(2) && second[c] == first[c] + 2) {
+      run.stride = kPairedSkips;
+      while (c + run.count < batch.end && pairedSkip(run.count)) ++run.count;
+    } else if (c + 1 < batch.end) {
       const std::uint32_t stride = first[c + 1] - first[c];
       const bool regular = (stride == 1 || stride == 2 || stride == 4) && second[c + 1] - second[c] == stride;
       if (regular) {
@@ -324,7 +331,8 @@ ClothTopology buildGridTopology(const ClothDef& def, int tileRows) {
   ClothTopology topology;
   topology.resolutionU = def.resolutionU;
   topology.resolutionV = def.resolutionV;
-  topology.tileRows = tileRows > 0 ? std::max(tileRows, kMinTileRows) : defaultTileRows(def.resolutionU, def.resolutionV);
+  topology.tileRows =
+      tileRows > 0 ? std::max(tileRows, kMinTileRows) : defaultTileRows(def.resolutionU, def.resolutionV);
   topology.tileCount = static_cast<std::uint32_t>((def.resolutionV + topology.tileRows - 1) / topology.tileRows);
   const ConstraintParams* params[kConstraintKindCount] = {&def.structural, &def.shear, &def.bend};
   void (*builders[kConstraintKindCount])(ConstraintList&, Batches&, const ClothDef&, int) = {addStructural, addShear,
@@ -333,7 +341,8 @@ ClothTopology buildGridTopology(const ClothDef& def, int tileRows) {
     topology.ranges[kind].begin = list.size();
     if (params[kind]->enabled) builders[kind](list, topology.batches, def, topology.tileRows);
     topology.ranges[kind].end = list.size();
-    while (topology.batchKinds.size() < topology.batches.size()) topology.batchKinds.push_back(static_cast<std::uint8_t>(kind));
+    while (topology.batchKinds.size() < topology.batches.size())
+      topology.batchKinds.push_back(static_cast<std::uint8_t>(kind));
   }
   topology.first = AlignedArray<std::uint32_t>(list.first.size());
   topology.second = AlignedArray<std::uint32_t>(list.second.size());

@@ -1,8 +1,9 @@
 #pragma once
 // What a grid cloth's shape is, built once from its definition and never changed by the step: the
-// distance constraints (index pairs, grouped by kind into batches, with a rest length per batch), the triangles used for
-// sphere collisions, and the patches that the broad phase bounds. Shared (const) between instances,
-// the way Jolt separates soft-body shared settings from per-instance motion state.
+// distance constraints (index pairs, grouped by kind into batches, with a rest length per batch),
+// the triangles used for sphere collisions, and the patches that the broad phase bounds. Shared
+// (const) between instances, the way Jolt separates soft-body shared settings from per-instance
+// motion state.
 
 #include <array>
 #include <cstdint>
@@ -22,14 +23,19 @@ struct ConstraintRange {
 
 // A stretch of one batch whose two ends both advance by a fixed stride: constraint begin + k links
 // particles first + stride * k and second + stride * k. Vector kernels load such a stretch with
-// contiguous loads instead of gathers. stride 0 marks constraints with no such pattern.
+// contiguous loads instead of gathers. stride 0 marks constraints with no such pattern, and
+// kPairedSkips the pattern of bend links along a row, in pairs of neighbours four apart: constraint
+// begin + k links first + 4 (k / 2) + k % 2 and that particle + 2.
 struct ConstraintRun {
   std::uint32_t begin = 0;   // first constraint of the run
   std::uint32_t count = 0;   // constraints in the run
   std::uint32_t first = 0;   // particle at the first end of constraint `begin`
   std::uint32_t second = 0;  // particle at the second end of constraint `begin`
-  std::uint32_t stride = 0;  // 1, 2 or 4 particles; 0 = irregular
+  std::uint32_t stride = 0;  // 1, 2 or 4 particles; 0 = irregular; kPairedSkips
 };
+
+// The stride code of paired skips (see ConstraintRun).
+inline constexpr std::uint32_t kPairedSkips = 3;
 
 // A rectangle of grid cells [cellU0, cellU1) x [cellV0, cellV1): the unit of the broad phase.
 struct ClothPatch {
@@ -54,9 +60,9 @@ struct ClothTopology {
   // next tile at most (tileRows >= kMinTileRows).
   int tileRows = 0;
   std::uint32_t tileCount = 0;
-  std::vector<ConstraintRun> runs;     // every batch cut into strided runs, tile by tile, in constraint order
-  std::vector<std::uint32_t> tileRuns;  // batch b's runs in tile t: [tileRuns[b * tileCount + t], ... + 1)
-  AlignedArray<std::uint32_t> triangles;                     // three particle indices per triangle, two per cell
+  std::vector<ConstraintRun> runs;        // every batch cut into strided runs, tile by tile, in constraint order
+  std::vector<std::uint32_t> tileRuns;    // batch b's runs in tile t: [tileRuns[b * tileCount + t], ... + 1)
+  AlignedArray<std::uint32_t> triangles;  // three particle indices per triangle, two per cell
   std::vector<ClothPatch> patches;
   // Long-range attachments, one per particle: particle k may be at most tetherLength[k] from the
   // pinned particle tetherAnchor[k]. Untethered particles are their own anchor, with an infinite

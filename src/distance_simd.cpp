@@ -80,15 +80,14 @@ alignas(64) constexpr std::int32_t kSpreadByFour[4][16] = {
     {8, 8, 8, 8, 9, 9, 9, 9, 10, 10, 10, 10, 11, 11, 11, 11},
     {12, 12, 12, 12, 13, 13, 13, 13, 14, 14, 14, 14, 15, 15, 15, 15}};
 
-// Links that skip one particle along a row, taken every fourth: the ends of 16 of them are elements
-// 0, 4, 8, ... (first) and 2, 6, 10, ... (second) of 64 floats. kEveryFourthFrom2 picks the second
-// ends of a pair of memory vectors; kSkipPairs[q] builds memory vector q from the two lane vectors
-// (first ends at elements 0 mod 4, second ends at 2 mod 4; the odd elements are not stored).
-alignas(64) constexpr std::int32_t kEveryFourthFrom2[16] = {2, 6, 10, 14, 18, 22, 26, 30, 0, 0, 0, 0, 0, 0, 0, 0};
-alignas(64) constexpr std::int32_t kSkipPairs[4][16] = {{0, 0, 16, 0, 1, 0, 17, 0, 2, 0, 18, 0, 3, 0, 19, 0},
-                                                        {4, 0, 20, 0, 5, 0, 21, 0, 6, 0, 22, 0, 7, 0, 23, 0},
-                                                        {8, 0, 24, 0, 9, 0, 25, 0, 10, 0, 26, 0, 11, 0, 27, 0},
-                                                        {12, 0, 28, 0, 13, 0, 29, 0, 14, 0, 30, 0, 15, 0, 31, 0}};
+// Paired skips (kPairedSkips, bend links along a row): 16 constraints whose first ends are
+// particles 0, 1, 4, 5, 8, 9, ... and whose second ends are 2, 3, 6, 7, ... of 32 consecutive floats.
+// kPairFirsts and kPairSeconds pick the two ends from the two memory vectors; kPairJoin builds the
+// memory vectors back from the two lane vectors (a0 a1 b0 b1 a2 a3 b2 b3 ...).
+alignas(64) constexpr std::int32_t kPairFirsts[16] = {0, 1, 4, 5, 8, 9, 12, 13, 16, 17, 20, 21, 24, 25, 28, 29};
+alignas(64) constexpr std::int32_t kPairSeconds[16] = {2, 3, 6, 7, 10, 11, 14, 15, 18, 19, 22, 23, 26, 27, 30, 31};
+alignas(64) constexpr std::int32_t kPairJoin[2][16] = {{0, 1, 16, 17, 2, 3, 18, 19, 4, 5, 20, 21, 6, 7, 22, 23},
+                                                       {8, 9, 24, 25, 10, 11, 26, 27, 12, 13, 28, 29, 14, 15, 30, 31}};
 
 constexpr __mmask16 prefixMask(std::int64_t n) {
   return n >= 16 ? __mmask16{0xFFFF} : n <= 0 ? __mmask16{0} : static_cast<__mmask16>((1u << n) - 1u);
@@ -165,8 +164,8 @@ struct LawLanes {
         alphaTilde(_mm512_set1_ps(r.alphaTilde)),
         lambda(r.lambda) {}
 
-  __attribute__((target("avx512f"), always_inline)) inline void project(EndLanes& a, EndLanes& b, __m512 wa,
-                                                                        __m512 wb, __mmask16 lanes, std::uint32_t c,
+  __attribute__((target("avx512f"), always_inline)) inline void project(EndLanes& a, EndLanes& b, __m512 wa, __m512 wb,
+                                                                        __mmask16 lanes, std::uint32_t c,
                                                                         __m512& largest) const {
     const __m512 dx = _mm512_sub_ps(b.x, a.x), dy = _mm512_sub_ps(b.y, a.y), dz = _mm512_sub_ps(b.z, a.z);
     const __m512 lengthSq =
@@ -218,8 +217,8 @@ __attribute__((target("avx512f"))) void projectStridedAvx512(const LinkArrays& r
     const std::uint32_t pb = run.second + Stride * k;
     EndLanes a{lanes.load(r.x + pa), lanes.load(r.y + pa), lanes.load(r.z + pa)};
     EndLanes b{lanes.load(r.x + pb), lanes.load(r.y + pb), lanes.load(r.z + pb)};
-    links.project(a, b, lanes.load(r.inverseMass + pa), lanes.load(r.inverseMass + pb), prefixMask(n),
-                  run.begin + k, largest);
+    links.project(a, b, lanes.load(r.inverseMass + pa), lanes.load(r.inverseMass + pb), prefixMask(n), run.begin + k,
+                  largest);
     // The first end is stored before the second end: where the two interleave (a horizontal link's
     // ends are neighbours) the masked stores touch disjoint elements.
     lanes.store(r.x + pa, a.x);
@@ -267,39 +266,31 @@ __attribute__((target("avx512f"))) void projectNeighbourPairsAvx512(const LinkAr
   }
 }
 
-// A stride-4 run whose second end is two particles after the first (bend links along a row): the
-// ends of 16 constraints are in the same 64 floats, loaded once and split, then merged back and
-// stored with one masked store per memory vector (elements 0 and 2 mod 4 only). Half the loads and
-// stores of the general stride-4 kernel, the same arithmetic, so the same result.
+// A run of paired skips (bend links along a row, kPairedSkips): the ends of 16 constraints are the
+// same 32 floats, loaded once and split into first and second ends, and joined back for the store.
+// The masks cover exactly the particles used (a lone last constraint uses 2 of its 4), so nothing
+// another stage may be writing is stored back. The same arithmetic as one by one, so the same result.
 template <LinkLaw law>
-__attribute__((target("avx512f"))) void projectSkipPairsAvx512(const LinkArrays& r, const ConstraintRun& run,
-                                                               __m512& largest) {
+__attribute__((target("avx512f"))) void projectPairedSkipsAvx512(const LinkArrays& r, const ConstraintRun& run,
+                                                                 __m512& largest) {
   const LawLanes<law> links(r);
-  const __m512i firstEnds = indexTable(kEveryFourth), secondEnds = indexTable(kEveryFourthFrom2);
-  const __m512i lowHalves = indexTable(kLowHalves);
-  __m512i merge[4];
-  for (int q = 0; q < 4; ++q) merge[q] = indexTable(kSkipPairs[q]);
+  const __m512i firsts = indexTable(kPairFirsts), seconds = indexTable(kPairSeconds);
+  const __m512i low = indexTable(kPairJoin[0]), high = indexTable(kPairJoin[1]);
   for (std::uint32_t k = 0; k < run.count; k += 16) {
     const std::uint32_t n = std::min<std::uint32_t>(16, run.count - k);
-    // Elements from the first end of the first constraint to the second end of the last.
-    const std::int64_t extent = 4 * std::int64_t{n - 1} + 3;
-    __mmask16 memory[4], ends[4];
-    for (int q = 0; q < 4; ++q) {
-      memory[q] = prefixMask(extent - 16 * q);
-      ends[q] = static_cast<__mmask16>(0x5555 & memory[q]);
-    }
-    const std::uint32_t p = run.first + 4 * k;
+    // Whole pairs use 4 particles each (2 first ends, then 2 second ends); a lone last one uses 2.
+    std::uint32_t used = n == 16 ? 0xFFFFFFFFu : (1u << (4 * (n / 2))) - 1u;
+    if (n % 2 == 1) used |= 0x5u << (4 * (n / 2));
+    const auto lowMask = static_cast<__mmask16>(used & 0xFFFFu), highMask = static_cast<__mmask16>(used >> 16);
+    const std::uint32_t p = run.first + 2 * k;
     auto split = [&](const float* base, __m512& a, __m512& b) __attribute__((target("avx512f"))) {
-      __m512 v[4];
-      for (int q = 0; q < 4; ++q) v[q] = _mm512_maskz_loadu_ps(memory[q], base + p + 16 * q);
-      a = _mm512_permutex2var_ps(_mm512_permutex2var_ps(v[0], firstEnds, v[1]), lowHalves,
-                                 _mm512_permutex2var_ps(v[2], firstEnds, v[3]));
-      b = _mm512_permutex2var_ps(_mm512_permutex2var_ps(v[0], secondEnds, v[1]), lowHalves,
-                                 _mm512_permutex2var_ps(v[2], secondEnds, v[3]));
+      const __m512 v0 = _mm512_maskz_loadu_ps(lowMask, base + p), v1 = _mm512_maskz_loadu_ps(highMask, base + p + 16);
+      a = _mm512_permutex2var_ps(v0, firsts, v1);
+      b = _mm512_permutex2var_ps(v0, seconds, v1);
     };
     auto join = [&](float* base, __m512 a, __m512 b) __attribute__((target("avx512f"))) {
-      for (int q = 0; q < 4; ++q)
-        _mm512_mask_storeu_ps(base + p + 16 * q, ends[q], _mm512_permutex2var_ps(a, merge[q], b));
+      _mm512_mask_storeu_ps(base + p, lowMask, _mm512_permutex2var_ps(a, low, b));
+      _mm512_mask_storeu_ps(base + p + 16, highMask, _mm512_permutex2var_ps(a, high, b));
     };
     EndLanes a, b;
     __m512 wa, wb;
@@ -325,8 +316,8 @@ __attribute__((target("avx512f"))) std::uint32_t projectGatheredAvx512(const Lin
     const __m512i ib = _mm512_loadu_si512(r.second + c);
     EndLanes a{_mm512_i32gather_ps(ia, r.x, 4), _mm512_i32gather_ps(ia, r.y, 4), _mm512_i32gather_ps(ia, r.z, 4)};
     EndLanes b{_mm512_i32gather_ps(ib, r.x, 4), _mm512_i32gather_ps(ib, r.y, 4), _mm512_i32gather_ps(ib, r.z, 4)};
-    links.project(a, b, _mm512_i32gather_ps(ia, r.inverseMass, 4), _mm512_i32gather_ps(ib, r.inverseMass, 4), 0xFFFF,
-                  c, largest);
+    links.project(a, b, _mm512_i32gather_ps(ia, r.inverseMass, 4), _mm512_i32gather_ps(ib, r.inverseMass, 4), 0xFFFF, c,
+                  largest);
     _mm512_i32scatter_ps(r.x, ia, a.x, 4);
     _mm512_i32scatter_ps(r.y, ia, a.y, 4);
     _mm512_i32scatter_ps(r.z, ia, a.z, 4);
@@ -345,8 +336,8 @@ __attribute__((target("avx512f"))) std::uint32_t projectRunAvx512(const LinkArra
   if (run.stride == 1) projectStridedAvx512<law, 1>(r, run, largest);
   if (run.stride == 2 && run.second == run.first + 1) projectNeighbourPairsAvx512<law>(r, run, largest);
   if (run.stride == 2 && run.second != run.first + 1) projectStridedAvx512<law, 2>(r, run, largest);
-  if (run.stride == 4 && run.second == run.first + 2) projectSkipPairsAvx512<law>(r, run, largest);
-  if (run.stride == 4 && run.second != run.first + 2) projectStridedAvx512<law, 4>(r, run, largest);
+  if (run.stride == 4) projectStridedAvx512<law, 4>(r, run, largest);
+  if (run.stride == kPairedSkips) projectPairedSkipsAvx512<law>(r, run, largest);
   return run.begin + run.count;
 }
 
@@ -614,7 +605,8 @@ __attribute__((target("avx2"))) std::uint32_t projectTethersAvx2(const TetherArr
 template <LinkLaw law>
 __attribute__((target("avx2"))) std::uint32_t projectRunAvx2(const LinkArrays& r, const ConstraintRun& run,
                                                              __m256& largest) {
-  if (run.stride == 0) return projectGatheredAvx2<law>(r, run, largest);
+  // Paired skips have no AVX2 loader of their own: their index arrays are exact, so they are gathered.
+  if (run.stride == 0 || run.stride == kPairedSkips) return projectGatheredAvx2<law>(r, run, largest);
   if (run.stride == 1) projectStridedAvx2<law, 1>(r, run, largest);
   if (run.stride == 2) projectStridedAvx2<law, 2>(r, run, largest);
   if (run.stride == 4) projectStridedAvx2<law, 4>(r, run, largest);
@@ -683,8 +675,8 @@ namespace {
 // vectors, raising the vector of largest violations, and returns the first constraint it left; the
 // vector is reduced once at the end (a reduction per run costs as much as a short run).
 template <LinkLaw law, class Largest, class ProjectRun, class Reduce>
-inline float projectRunsWith(const LinkArrays& arrays, const ConstraintRun* runs, std::uint32_t count,
-                             Largest largest, ProjectRun projectRun, Reduce reduce) {
+inline float projectRunsWith(const LinkArrays& arrays, const ConstraintRun* runs, std::uint32_t count, Largest largest,
+                             ProjectRun projectRun, Reduce reduce) {
   float maxViolation = 0.0f;
   for (std::uint32_t r = 0; r < count; ++r) {
     const ConstraintRun& run = runs[r];

@@ -43,7 +43,6 @@ void projectTetherRange(Cloth& cloth, std::uint32_t begin, std::uint32_t end) {
   projectTethers(arrays, left, end - begin);
 }
 
-
 }  // namespace
 
 float solveClothConstraints(Cloth& cloth, float dt, bool sqrtApproximation, ThreadPool& pool) {
@@ -95,9 +94,10 @@ float solveClothConstraints(Cloth& cloth, float dt, bool sqrtApproximation, Thre
     return projectLinkRuns(batch, laws[kind], runs, count);
   };
 
-  const int workers = worthSplitting(particles, pool)
-                          ? std::min(pool.size(), static_cast<int>(std::min<std::uint32_t>(topology.tileCount, kMaxThreads)))
-                          : 1;
+  const int workers =
+      worthSplitting(particles, pool)
+          ? std::min(pool.size(), static_cast<int>(std::min<std::uint32_t>(topology.tileCount, kMaxThreads)))
+          : 1;
   if (workers == 1) return sweepRegion(tileRegionOf(topology.tileCount, 0, 1), 0, stages, nullptr, stage);
   SweepProgress progress;
   return parallelMax(pool, true, [&](int worker, int) {

@@ -36,9 +36,9 @@ namespace drape {
 struct TileRegion {
   std::uint32_t begin = 0;
   std::uint32_t end = 0;
-  bool upward = false;      // from end - 1 towards begin
-  bool hasAbove = false;    // tile begin - 1 belongs to worker - 1
-  bool hasBelow = false;    // tile end belongs to worker + 1
+  bool upward = false;    // from end - 1 towards begin
+  bool hasAbove = false;  // tile begin - 1 belongs to worker - 1
+  bool hasBelow = false;  // tile end belongs to worker + 1
 
   std::uint32_t size() const { return end - begin; }
   // The tile a worker reaches d tiles into its sweep.
@@ -96,8 +96,7 @@ class SweepProgress {
 // Sweeps one worker's region: stage(stage, tile) for every stage of every tile, in wavefront order,
 // waiting on neighbours at seam tiles. Returns the largest value stage returned.
 template <class Stage>
-float sweepRegion(const TileRegion& region, int worker, std::uint32_t stages, SweepProgress* progress,
-                  Stage&& stage) {
+float sweepRegion(const TileRegion& region, int worker, std::uint32_t stages, SweepProgress* progress, Stage&& stage) {
   float largest = 0.0f;
   const std::uint32_t depth = region.size();
   std::uint32_t slot = 0;  // step * stages + k

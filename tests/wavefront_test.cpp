@@ -3,6 +3,8 @@
 // whole cloth. A white-box test: it builds cloths with chosen tile heights, which the library
 // otherwise picks from the resolution.
 
+#include "wavefront.h"
+
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -14,7 +16,6 @@
 #include "distance_solver.h"
 #include "test_support.h"
 #include "thread_pool.h"
-#include "wavefront.h"
 
 namespace drape {
 namespace {
@@ -68,8 +69,7 @@ TEST(Wavefront, EveryTileHeightAndThreadCountGivesTheBytesOfTheLiteralOrder) {
     for (const int tileRows : {2, 3, 7, 0}) {
       for (const int threads : {1, 2, 3}) {
         EXPECT_TRUE(sameBytes(sweptPositions(def, tileRows, threads, sqrtApproximation), literal))
-            << "tiles of " << tileRows << " rows, " << threads << " threads, sqrt approximation "
-            << sqrtApproximation;
+            << "tiles of " << tileRows << " rows, " << threads << " threads, sqrt approximation " << sqrtApproximation;
       }
     }
   }
