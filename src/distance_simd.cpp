@@ -673,9 +673,11 @@ namespace {
 
 // The loop of projectLinkRuns for one level: projectRun(run, largest) projects what it can in
 // vectors, raising the vector of largest violations, and returns the first constraint it left; the
-// vector is reduced once at the end (a reduction per run costs as much as a short run).
+// vector is reduced once at the end (a reduction per run costs as much as a short run). Always
+// inlined, also without optimisation: the vector must not cross a call into code built without its
+// instruction set (which passes it differently).
 template <LinkLaw law, class Largest, class ProjectRun, class Reduce>
-inline float projectRunsWith(const LinkArrays& arrays, const ConstraintRun* runs, std::uint32_t count, Largest largest,
+__attribute__((always_inline)) inline float projectRunsWith(const LinkArrays& arrays, const ConstraintRun* runs, std::uint32_t count, Largest largest,
                              ProjectRun projectRun, Reduce reduce) {
   float maxViolation = 0.0f;
   for (std::uint32_t r = 0; r < count; ++r) {
