@@ -68,12 +68,13 @@ class SweepProgress {
     for (int w = 0; w < workers; ++w) done_[w].value.store(0, std::memory_order_relaxed);
   }
   void publish(int worker, std::uint32_t slots) { done_[worker].value.store(slots, std::memory_order_release); }
-  // Returns once worker has finished `slots` slots. Spins first (a neighbour is usually a few
-  // microseconds behind), then yields, for when there are more workers than cores.
+  // Returns once worker has finished `slots` slots. Spins briefly (a neighbour is usually a few
+  // microseconds behind), then yields, for when there are more workers than cores: 3 threads on 2
+  // cores ran a large scene at 28 steps/s with 4,096 spins, 61 with 256 (2 threads: 125 either way).
   void waitFor(int worker, std::uint32_t slots) const {
     const std::atomic<std::uint32_t>& done = done_[worker].value;
     for (int spin = 0; done.load(std::memory_order_acquire) < slots; ++spin) {
-      if (spin < 4096) {
+      if (spin < 256) {
         pause();
       } else {
         std::this_thread::yield();
