@@ -26,6 +26,11 @@
 //     Bullet's links then join every pair of nodes two links apart (16 neighbours per node against
 //     drape's 4), and it builds an N^2 x N^2 distance table, so it runs only for N <= 128.
 //   --bending=skip-one: Bullet gets drape's bend links exactly ((i,j)-(i+2,j) and (i,j)-(i,j+2)).
+//   --seed-cloth: the cloth of the hanging seed scene instead of the curtain: pinned along its whole
+//     top row, 4 substeps of 2 sweeps per 1/60 s step, bend links (drape's, given to Bullet as with
+//     --bending=skip-one unless --bending says otherwise); default size 30. Bullet takes 4 steps of
+//     1/240 s with 2 position sweeps each. Projectiles, the ground and damping are left out on both
+//     sides (Bullet's soft bodies meet rigid spheres through another solver altogether).
 //   --csv FILE: also writes one row per engine and N.
 // Bullet is skipped for a size at which its step is predicted (from the previous size, by the
 // number of particles) to take more than a second; the N = 512 step takes about 0.6 s.
@@ -57,6 +62,10 @@ enum class Bending { None, Bullet, SkipOne };
 struct Options {
   std::vector<int> sizes{30, 64, 128, 256, 512};
   Bending bending = Bending::None;
+  bool seedCloth = false;   // the hanging seed scene's cloth settings instead of the curtain's
+  int substeps = 1;         // per 1/60 s step
+  int iterations = curtain::kIterations;  // sweeps per substep
+  int sweeps() const { return substeps * iterations; }
   bool tethers = true;      // drape's default: tethers on
   bool sqrtApprox = false;  // drape's default: exact lengths
   std::string csv;          // empty: no CSV
@@ -106,9 +115,12 @@ float restSpacing(int n) { return curtain::kSize / static_cast<float>(n - 1); }
 Run runDrape(int n, int threads, const Options& options) {
   drape::WorldDef def = curtain::worldDef(threads);
   def.solver.sqrtApproximation = options.sqrtApprox;
+  def.solver.substeps = options.substeps;
+  def.solver.iterations = options.iterations;
   drape::World world(def);
   drape::ClothDef clothDef = curtain::clothDef(n, options.bending != Bending::None);
   clothDef.tethers = options.tethers;
+  if (options.seedCloth) clothDef.pinned = drape::pinnedParticles(drape::PinPattern::FirstRow, n, n);
 
   const std::int64_t heapBefore = curtain::heapBytesInUse();
   const drape::ClothId id = world.addCloth(clothDef);
@@ -171,9 +183,9 @@ void appendSkipOneLinks(btSoftBody& body, int n) {
 
 // Bullet's configuration for the curtain. Defaults that already match are set anyway, so that the
 // comparison does not depend on a Bullet version's defaults.
-void configureBullet(btSoftBody& body) {
+void configureBullet(btSoftBody& body, const Options& options) {
   btSoftBody::Config& cfg = body.m_cfg;
-  cfg.piterations = curtain::kIterations;  // position sweeps over the links: drape's 10 sweeps
+  cfg.piterations = options.iterations;  // position sweeps over the links per substep, as drape's
   cfg.viterations = 0;                     // no velocity sweeps: drape has none
   cfg.diterations = 0;                     // no drift correction: drape has none
   cfg.citerations = 0;                     // no clusters
@@ -238,23 +250,29 @@ std::optional<Run> runBullet(int n, const Options& options, LinkKinds& kinds) {
   appendOtherDiagonals(*body, n);
   if (options.bending == Bending::SkipOne) appendSkipOneLinks(*body, n);
   if (options.bending == Bending::Bullet) body->generateBendingConstraints(2, body->m_materials[0]);
-  configureBullet(*body);
+  configureBullet(*body, options);
   // drape shares its mass between all N * N particles and gives the pinned ones infinite mass.
   const btScalar particleMass = curtain::kMass / static_cast<btScalar>(n * n);
   for (int k = 0; k < body->m_nodes.size(); ++k) {
-    if (body->m_nodes[k].m_im > 0) body->setMass(k, particleMass);
+    const bool pinned = body->m_nodes[k].m_im == 0 || (options.seedCloth && k < n);  // the seed cloth: row 0
+    body->setMass(k, pinned ? 0 : particleMass);
   }
   bullet.world.addSoftBody(body);
-  bullet.world.stepSimulation(curtain::kTimestep, 0);  // first settling step, as for drape
+  // maxSubSteps = 0: one internal step of exactly the given time (no fixed-step accumulator, no
+  // interpolation); drape's substeps are that many such steps.
+  const btScalar substep = curtain::kTimestep / static_cast<btScalar>(options.substeps);
+  auto step = [&] {
+    for (int k = 0; k < options.substeps; ++k) bullet.world.stepSimulation(substep, 0);
+  };
+  step();  // first settling step, as for drape
   const std::int64_t heapAfter = curtain::heapBytesInUse();
-  for (int step = 1; step < curtain::kSettleSteps; ++step) bullet.world.stepSimulation(curtain::kTimestep, 0);
+  for (int settle = 1; settle < curtain::kSettleSteps; ++settle) step();
 
   Run run;
   run.engine = "bullet";
   run.threads = 1;
   run.timedSteps = timedSteps(n);
-  // maxSubSteps = 0: one internal step of exactly dt (no fixed-step accumulator, no interpolation).
-  run.msPerStep = timeSteps(run.timedSteps, [&] { bullet.world.stepSimulation(curtain::kTimestep, 0); });
+  run.msPerStep = timeSteps(run.timedSteps, step);
   run.particles = body->m_nodes.size();
   run.links = body->m_links.size();
   if (heapBefore >= 0) run.bytesPerParticle = static_cast<double>(heapAfter - heapBefore) / run.particles;
@@ -284,7 +302,9 @@ bool sameResult(const Run& a, const Run& b) {
   return a.maxStretch == b.maxStretch;
 }
 
-double nsPerLinkIteration(const Run& run) { return 1e6 * run.msPerStep / (run.links * curtain::kIterations); }
+double nsPerLinkIteration(const Run& run, const Options& options) {
+  return 1e6 * run.msPerStep / (run.links * options.sweeps());
+}
 
 std::string boxText(const curtain::Box& box) {
   char text[128];
@@ -307,18 +327,18 @@ void writeCsvHeader(std::ofstream& csv) {
 void writeCsvRow(std::ofstream& csv, int n, const Run& run, const Options& options) {
   const double simulated = simulatedSeconds(run);
   csv << n << ',' << run.engine << ',' << run.threads << ',' << run.particles << ',' << run.links << ','
-      << curtain::kIterations << ',' << bendingName(options.bending) << ','
+      << options.sweeps() << ',' << bendingName(options.bending) << ','
       << (run.engine == "drape" && options.tethers) << ',' << (run.engine == "drape" && options.sqrtApprox) << ','
       << curtain::kSettleSteps << ',' << run.timedSteps << ',' << simulated << ',' << run.msPerStep << ','
-      << 1e3 / run.msPerStep << ',' << nsPerLinkIteration(run) << ',' << run.bytesPerParticle << ','
+      << 1e3 / run.msPerStep << ',' << nsPerLinkIteration(run, options) << ',' << run.bytesPerParticle << ','
       << run.libraryBytesPerParticle;
   for (int axis = 0; axis < 3; ++axis) csv << ',' << run.box.min[axis] << ',' << run.box.max[axis];
   csv << ',' << run.maxStretch << '\n';
 }
 
-void printRun(int n, const Run& run) {
+void printRun(int n, const Run& run, const Options& options) {
   std::printf("%5d  %-6s %2d  %9d  %9d  %10.3f  %8.2f  %7.0f  %-48s %9.2e\n", n, run.engine.c_str(), run.threads,
-              run.particles, run.links, run.msPerStep, nsPerLinkIteration(run), run.bytesPerParticle,
+              run.particles, run.links, run.msPerStep, nsPerLinkIteration(run, options), run.bytesPerParticle,
               boxText(run.box).c_str(), static_cast<double>(run.maxStretch));
 }
 
@@ -326,7 +346,7 @@ void printRun(int n, const Run& run) {
 [[noreturn]] void usage(std::string_view bad) {
   std::fprintf(stderr,
                "drape_bullet_peer: bad argument '%.*s'\nusage: drape_bullet_peer [--sizes=30,64,...] "
-               "[--bending[=bullet|skip-one]] [--no-tethers] [--sqrt-approx] [--csv FILE]\n",
+               "[--bending[=bullet|skip-one]] [--no-tethers] [--sqrt-approx] [--seed-cloth] [--csv FILE]\n",
                static_cast<int>(bad.size()), bad.data());
   std::exit(2);
 }
@@ -348,10 +368,15 @@ std::vector<int> parseSizes(std::string_view list) {
 
 Options parseOptions(int argc, char** argv) {
   Options options;
+  bool sizesGiven = false, bendingGiven = false;
   for (int k = 1; k < argc; ++k) {
     const std::string_view arg = argv[k];
+    if (arg.rfind("--bending", 0) == 0) bendingGiven = true;
     if (arg.rfind("--sizes=", 0) == 0) {
       options.sizes = parseSizes(arg.substr(8));
+      sizesGiven = true;
+    } else if (arg == "--seed-cloth") {
+      options.seedCloth = true;
     } else if (arg == "--bending" || arg == "--bending=bullet") {
       options.bending = Bending::Bullet;
     } else if (arg == "--bending=skip-one") {
@@ -367,6 +392,12 @@ Options parseOptions(int argc, char** argv) {
     } else {
       usage(arg);
     }
+  }
+  if (options.seedCloth) {
+    options.substeps = 4;
+    options.iterations = 2;
+    if (!bendingGiven) options.bending = Bending::SkipOne;
+    if (!sizesGiven) options.sizes = {30};
   }
   return options;
 }
@@ -385,9 +416,11 @@ int main(int argc, char** argv) {
     writeCsvHeader(csv);
   }
   std::printf(
-      "curtain: N x N, %.0f m x %.0f m, pinned at the two top corners, %d sweeps, dt = 1/60, 1 substep, "
+      "%s: N x N, %.0f m x %.0f m, pinned %s, %d sweeps per substep, dt = 1/60, %d substeps, "
       "bending %s, drape tethers %s, drape %s lengths, simd %s\n",
-      double{curtain::kSize}, double{curtain::kSize}, curtain::kIterations, bendingName(options.bending),
+      options.seedCloth ? "seed cloth" : "curtain", double{curtain::kSize}, double{curtain::kSize},
+      options.seedCloth ? "along the top row" : "at the two top corners", options.iterations, options.substeps,
+      bendingName(options.bending),
       options.tethers ? "on" : "off", options.sqrtApprox ? "approximate (as Bullet)" : "exact",
       drape::simdLevelName(drape::simdLevel()));
   std::printf("settle %d steps, then time T steps in %d blocks (median); box and stretch after %d + T steps\n\n",
@@ -400,8 +433,8 @@ int main(int argc, char** argv) {
   for (const int n : options.sizes) {
     const Run one = runDrape(n, 1, options);
     const Run two = runDrape(n, 2, options);
-    printRun(n, one);
-    printRun(n, two);
+    printRun(n, one, options);
+    printRun(n, two, options);
     if (csv) writeCsvRow(csv, n, one, options);
     if (csv) writeCsvRow(csv, n, two, options);
     // Bullet's step grows with the number of particles (links and nodes per particle are fixed).
@@ -413,7 +446,7 @@ int main(int argc, char** argv) {
       std::printf("%5d  bullet skipped (%s)\n", n,
                   predictedMs > kBulletStepLimitMs ? "predicted > 1 s per step" : "N^2 x N^2 bending table");
     } else {
-      printRun(n, *bullet);
+      printRun(n, *bullet, options);
       if (csv) writeCsvRow(csv, n, *bullet, options);
       std::printf(
           "%5s  bullet/drape: %.2fx (1 thread), %.2fx (2 threads); bullet links: %d structural, %d "

@@ -33,6 +33,7 @@ if [ -x "$build/bench/drape_bullet_peer" ]; then
   "$build/bench/drape_bullet_peer" --csv "$out/drape_bullet_peer.csv"
   "$build/bench/drape_bullet_peer" --no-tethers --csv "$out/drape_bullet_peer_no_tethers.csv"
   "$build/bench/drape_bullet_peer" --bending=skip-one --csv "$out/drape_bullet_peer_bending.csv"
+  "$build/bench/drape_bullet_peer" --seed-cloth --csv "$out/drape_bullet_peer_seed_cloth.csv"
   load "after drape_bullet_peer"
 else
   echo "run_benchmarks: drape_bullet_peer not built (Bullet not found at configure time); skipped"
