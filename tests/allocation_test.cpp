@@ -29,5 +29,24 @@ TEST(Allocation, SteppingABusyWorldAllocatesNothing) {
   EXPECT_GT(world.stepCount(), 300);
 }
 
+// A cloth large enough to be split between two threads and swept as a wavefront over many tiles,
+// with compliant (XPBD) shear links, bend links and a ball: the pool, the seam waits and the
+// multipliers allocate nothing per step either.
+TEST(Allocation, SteppingALargeClothOnTwoThreadsAllocatesNothing) {
+  WorldDef def = test::makeWorldDef(4, 2);
+  def.threads = 2;
+  World world(def);
+  ClothDef cloth = test::makeCurtain(200, 4.0f, 4.2f, PinPattern::FirstRowEnds);
+  cloth.resolutionV = 190;
+  cloth.shear.compliance = 1e-6f;
+  world.addCloth(cloth);
+  world.addSphere({{0.1f, 2.5f, 2.0f}, {0.0f, 0.0f, -12.0f}, 0.3f, 0.5f});
+  ASSERT_EQ(world.threadCount(), 2);
+  world.step();
+  const long before = test::allocationCount.load();
+  for (int step = 0; step < 20; ++step) world.step();
+  EXPECT_EQ(test::allocationCount.load() - before, 0);
+}
+
 }  // namespace
 }  // namespace drape
