@@ -62,8 +62,8 @@ enum class Bending { None, Bullet, SkipOne };
 struct Options {
   std::vector<int> sizes{30, 64, 128, 256, 512};
   Bending bending = Bending::None;
-  bool seedCloth = false;   // the hanging seed scene's cloth settings instead of the curtain's
-  int substeps = 1;         // per 1/60 s step
+  bool seedCloth = false;                 // the hanging seed scene's cloth settings instead of the curtain's
+  int substeps = 1;                       // per 1/60 s step
   int iterations = curtain::kIterations;  // sweeps per substep
   int sweeps() const { return substeps * iterations; }
   bool tethers = true;      // drape's default: tethers on
@@ -186,15 +186,15 @@ void appendSkipOneLinks(btSoftBody& body, int n) {
 void configureBullet(btSoftBody& body, const Options& options) {
   btSoftBody::Config& cfg = body.m_cfg;
   cfg.piterations = options.iterations;  // position sweeps over the links per substep, as drape's
-  cfg.viterations = 0;                     // no velocity sweeps: drape has none
-  cfg.diterations = 0;                     // no drift correction: drape has none
-  cfg.citerations = 0;                     // no clusters
-  cfg.kDP = 0;                             // no damping (drape's damping is 0)
-  cfg.kDG = 0;                             // no drag ...
-  cfg.kLF = 0;                             // ... nor lift: drape has no wind here
-  cfg.kPR = 0;                             // no pressure ...
-  cfg.kVC = 0;                             // ... nor volume conservation: a cloth is open
-  cfg.kMT = 0;                             // no pose matching
+  cfg.viterations = 0;                   // no velocity sweeps: drape has none
+  cfg.diterations = 0;                   // no drift correction: drape has none
+  cfg.citerations = 0;                   // no clusters
+  cfg.kDP = 0;                           // no damping (drape's damping is 0)
+  cfg.kDG = 0;                           // no drag ...
+  cfg.kLF = 0;                           // ... nor lift: drape has no wind here
+  cfg.kPR = 0;                           // no pressure ...
+  cfg.kVC = 0;                           // ... nor volume conservation: a cloth is open
+  cfg.kMT = 0;                           // no pose matching
   cfg.timescale = 1;
   cfg.collisions = 0;  // nothing to collide with (drape's curtain has no ground either)
   btSoftBody::Material& material = *body.m_materials[0];
@@ -327,11 +327,10 @@ void writeCsvHeader(std::ofstream& csv) {
 void writeCsvRow(std::ofstream& csv, int n, const Run& run, const Options& options) {
   const double simulated = simulatedSeconds(run);
   csv << n << ',' << run.engine << ',' << run.threads << ',' << run.particles << ',' << run.links << ','
-      << options.sweeps() << ',' << bendingName(options.bending) << ','
-      << (run.engine == "drape" && options.tethers) << ',' << (run.engine == "drape" && options.sqrtApprox) << ','
-      << curtain::kSettleSteps << ',' << run.timedSteps << ',' << simulated << ',' << run.msPerStep << ','
-      << 1e3 / run.msPerStep << ',' << nsPerLinkIteration(run, options) << ',' << run.bytesPerParticle << ','
-      << run.libraryBytesPerParticle;
+      << options.sweeps() << ',' << bendingName(options.bending) << ',' << (run.engine == "drape" && options.tethers)
+      << ',' << (run.engine == "drape" && options.sqrtApprox) << ',' << curtain::kSettleSteps << ',' << run.timedSteps
+      << ',' << simulated << ',' << run.msPerStep << ',' << 1e3 / run.msPerStep << ','
+      << nsPerLinkIteration(run, options) << ',' << run.bytesPerParticle << ',' << run.libraryBytesPerParticle;
   for (int axis = 0; axis < 3; ++axis) csv << ',' << run.box.min[axis] << ',' << run.box.max[axis];
   csv << ',' << run.maxStretch << '\n';
 }
@@ -420,9 +419,8 @@ int main(int argc, char** argv) {
       "bending %s, drape tethers %s, drape %s lengths, simd %s\n",
       options.seedCloth ? "seed cloth" : "curtain", double{curtain::kSize}, double{curtain::kSize},
       options.seedCloth ? "along the top row" : "at the two top corners", options.iterations, options.substeps,
-      bendingName(options.bending),
-      options.tethers ? "on" : "off", options.sqrtApprox ? "approximate (as Bullet)" : "exact",
-      drape::simdLevelName(drape::simdLevel()));
+      bendingName(options.bending), options.tethers ? "on" : "off",
+      options.sqrtApprox ? "approximate (as Bullet)" : "exact", drape::simdLevelName(drape::simdLevel()));
   std::printf("settle %d steps, then time T steps in %d blocks (median); box and stretch after %d + T steps\n\n",
               curtain::kSettleSteps, kBlocks, curtain::kSettleSteps);
   std::printf("%5s  %-6s %2s  %9s  %9s  %10s  %8s  %7s  %-48s %9s\n", "N", "engine", "th", "particles", "links",

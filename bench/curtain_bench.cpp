@@ -24,8 +24,8 @@
 #include <string>
 #include <vector>
 
-#include "curtain.h"
 #include "benchmark_main.h"
+#include "curtain.h"
 #include "drape/drape.h"
 #include "step_counters.h"
 

@@ -6,7 +6,6 @@
 
 #include <benchmark/benchmark.h>
 
-
 #include "benchmark_main.h"
 #include "drape/drape.h"
 

@@ -230,59 +230,47 @@ __attribute__((target("avx512f"))) void projectStridedAvx512(const LinkArrays& r
   }
 }
 
-// A stride-2 run whose second end is the first end's neighbour (links along a row, every other one):
-// the two ends of 16 constraints are the same 32 floats. They are loaded once and split into even
-// (first end) and odd (second end) lanes, and interleaved back for the store: half the loads and
-// stores of the general stride-2 kernel, with the same arithmetic, so the same result.
-template <LinkLaw law>
-__attribute__((target("avx512f"))) void projectNeighbourPairsAvx512(const LinkArrays& r, const ConstraintRun& run,
-                                                                    __m512& largest) {
-  const LawLanes<law> links(r);
-  const __m512i even = indexTable(kEvenElements), odd = indexTable(kOddElements);
-  const __m512i low = indexTable(kInterleaveLow), high = indexTable(kInterleaveHigh);
-  for (std::uint32_t k = 0; k < run.count; k += 16) {
-    const std::uint32_t n = std::min<std::uint32_t>(16, run.count - k);
-    const __mmask16 first16 = prefixMask(2 * std::int64_t{n}), next16 = prefixMask(2 * std::int64_t{n} - 16);
-    const std::uint32_t p = run.first + 2 * k;
-    auto split = [&](const float* base, __m512& a, __m512& b) __attribute__((target("avx512f"))) {
-      const __m512 v0 = _mm512_maskz_loadu_ps(first16, base + p), v1 = _mm512_maskz_loadu_ps(next16, base + p + 16);
-      a = _mm512_permutex2var_ps(v0, even, v1);
-      b = _mm512_permutex2var_ps(v0, odd, v1);
-    };
-    auto join = [&](float* base, __m512 a, __m512 b) __attribute__((target("avx512f"))) {
-      _mm512_mask_storeu_ps(base + p, first16, _mm512_permutex2var_ps(a, low, b));
-      _mm512_mask_storeu_ps(base + p + 16, next16, _mm512_permutex2var_ps(a, high, b));
-    };
-    EndLanes a, b;
-    __m512 wa, wb;
-    split(r.x, a.x, b.x);
-    split(r.y, a.y, b.y);
-    split(r.z, a.z, b.z);
-    split(r.inverseMass, wa, wb);
-    links.project(a, b, wa, wb, prefixMask(n), run.begin + k, largest);
-    join(r.x, a.x, b.x);
-    join(r.y, a.y, b.y);
-    join(r.z, a.z, b.z);
-  }
-}
+// Two layouts in which the ends of 16 links lie in the same 32 consecutive floats, so that each
+// array is loaded once (two vectors), split into first and second ends, and joined back for the
+// store: half the loads and stores of the general strided kernel, with the same arithmetic, so the
+// same result. `used(n)` is the mask of the 32 floats that the first n links touch: loads and stores
+// cover exactly those, so nothing another stage may be writing is stored back.
+//
+// Neighbour pairs: stride-2 links whose second end is the first end's neighbour (links along a row,
+// every other one): first ends at the even elements, second ends at the odd ones.
+struct NeighbourPairs {
+  static constexpr const std::int32_t* firsts = kEvenElements;
+  static constexpr const std::int32_t* seconds = kOddElements;
+  static constexpr const std::int32_t* joinLow = kInterleaveLow;
+  static constexpr const std::int32_t* joinHigh = kInterleaveHigh;
+  static constexpr std::uint32_t used(std::uint32_t n) { return n == 16 ? 0xFFFFFFFFu : (1u << (2 * n)) - 1u; }
+};
 
-// A run of paired skips (bend links along a row, kPairedSkips): the ends of 16 constraints are the
-// same 32 floats, loaded once and split into first and second ends, and joined back for the store.
-// The masks cover exactly the particles used (a lone last constraint uses 2 of its 4), so nothing
-// another stage may be writing is stored back. The same arithmetic as one by one, so the same result.
-template <LinkLaw law>
-__attribute__((target("avx512f"))) void projectPairedSkipsAvx512(const LinkArrays& r, const ConstraintRun& run,
+// Paired skips (kPairedSkips, bend links along a row): first ends at elements 0, 1, 4, 5, ...,
+// second ends two further on. Whole pairs use 4 elements each; a lone last link uses 2 of its 4.
+struct PairedSkips {
+  static constexpr const std::int32_t* firsts = kPairFirsts;
+  static constexpr const std::int32_t* seconds = kPairSeconds;
+  static constexpr const std::int32_t* joinLow = kPairJoin[0];
+  static constexpr const std::int32_t* joinHigh = kPairJoin[1];
+  static constexpr std::uint32_t used(std::uint32_t n) {
+    const std::uint32_t pairs = n == 16 ? 0xFFFFFFFFu : (1u << (4 * (n / 2))) - 1u;
+    return n % 2 == 1 ? pairs | (0x5u << (4 * (n / 2))) : pairs;
+  }
+};
+
+// A run of one of those layouts, 16 links at a time.
+template <LinkLaw law, class Layout>
+__attribute__((target("avx512f"))) void projectInterleavedAvx512(const LinkArrays& r, const ConstraintRun& run,
                                                                  __m512& largest) {
   const LawLanes<law> links(r);
-  const __m512i firsts = indexTable(kPairFirsts), seconds = indexTable(kPairSeconds);
-  const __m512i low = indexTable(kPairJoin[0]), high = indexTable(kPairJoin[1]);
+  const __m512i firsts = indexTable(Layout::firsts), seconds = indexTable(Layout::seconds);
+  const __m512i low = indexTable(Layout::joinLow), high = indexTable(Layout::joinHigh);
   for (std::uint32_t k = 0; k < run.count; k += 16) {
     const std::uint32_t n = std::min<std::uint32_t>(16, run.count - k);
-    // Whole pairs use 4 particles each (2 first ends, then 2 second ends); a lone last one uses 2.
-    std::uint32_t used = n == 16 ? 0xFFFFFFFFu : (1u << (4 * (n / 2))) - 1u;
-    if (n % 2 == 1) used |= 0x5u << (4 * (n / 2));
+    const std::uint32_t used = Layout::used(n);
     const auto lowMask = static_cast<__mmask16>(used & 0xFFFFu), highMask = static_cast<__mmask16>(used >> 16);
-    const std::uint32_t p = run.first + 2 * k;
+    const std::uint32_t p = run.first + 2 * k;  // 16 links span 32 floats in both layouts
     auto split = [&](const float* base, __m512& a, __m512& b) __attribute__((target("avx512f"))) {
       const __m512 v0 = _mm512_maskz_loadu_ps(lowMask, base + p), v1 = _mm512_maskz_loadu_ps(highMask, base + p + 16);
       a = _mm512_permutex2var_ps(v0, firsts, v1);
@@ -334,10 +322,10 @@ __attribute__((target("avx512f"))) std::uint32_t projectRunAvx512(const LinkArra
                                                                   __m512& largest) {
   if (run.stride == 0) return projectGatheredAvx512<law>(r, run.begin, run.begin + run.count, largest);
   if (run.stride == 1) projectStridedAvx512<law, 1>(r, run, largest);
-  if (run.stride == 2 && run.second == run.first + 1) projectNeighbourPairsAvx512<law>(r, run, largest);
+  if (run.stride == 2 && run.second == run.first + 1) projectInterleavedAvx512<law, NeighbourPairs>(r, run, largest);
   if (run.stride == 2 && run.second != run.first + 1) projectStridedAvx512<law, 2>(r, run, largest);
   if (run.stride == 4) projectStridedAvx512<law, 4>(r, run, largest);
-  if (run.stride == kPairedSkips) projectPairedSkipsAvx512<law>(r, run, largest);
+  if (run.stride == kPairedSkips) projectInterleavedAvx512<law, PairedSkips>(r, run, largest);
   return run.begin + run.count;
 }
 
@@ -677,8 +665,9 @@ namespace {
 // inlined, also without optimisation: the vector must not cross a call into code built without its
 // instruction set (which passes it differently).
 template <LinkLaw law, class Largest, class ProjectRun, class Reduce>
-__attribute__((always_inline)) inline float projectRunsWith(const LinkArrays& arrays, const ConstraintRun* runs, std::uint32_t count, Largest largest,
-                             ProjectRun projectRun, Reduce reduce) {
+__attribute__((always_inline)) inline float projectRunsWith(const LinkArrays& arrays, const ConstraintRun* runs,
+                                                            std::uint32_t count, Largest largest, ProjectRun projectRun,
+                                                            Reduce reduce) {
   float maxViolation = 0.0f;
   for (std::uint32_t r = 0; r < count; ++r) {
     const ConstraintRun& run = runs[r];
