@@ -49,15 +49,8 @@ void curtainBenchmark(benchmark::State& state, int n, int threads, bool bend) {
   for (auto _ : state) benchmark::DoNotOptimize(world.step());
   const double seconds = curtain::nowSeconds() - start;
 
-  const drape::ClothCounts counts = world.clothCounts(id);
-  StepFigures figures;
-  figures.particles = counts.particles;
-  figures.constraints = curtain::constraintCount(counts);
-  figures.threads = world.threadCount();
-  figures.seconds = seconds;
-  figures.sweepsPerStep = curtain::kIterations;
-  figures.bytesPerParticle = static_cast<double>(counts.bytes) / counts.particles;
-  if (heapBefore >= 0) figures.heapBytesPerParticle = static_cast<double>(heapAfter - heapBefore) / counts.particles;
+  StepFigures figures = clothStepFigures(world, id, seconds, curtain::kIterations);
+  if (heapBefore >= 0) figures.heapBytesPerParticle = static_cast<double>(heapAfter - heapBefore) / figures.particles;
   setStepCounters(state, figures);
 }
 

@@ -88,16 +88,10 @@ void netProjectiles(benchmark::State& state) {
   }
   const double seconds = curtain::nowSeconds() - start;
 
-  const drape::ClothCounts counts = world.clothCounts(built.cloths[0]);
-  StepFigures figures;
-  figures.particles = counts.particles;
-  figures.constraints = curtain::constraintCount(counts);
-  figures.threads = world.threadCount();
-  figures.seconds = seconds;
   // Per sweep of the links; the contacts, which dominate once hundreds of balls lie on the net, are in
-  // the step time too, so this figure is not comparable with the curtain's.
-  figures.sweepsPerStep = scene.world.solver.substeps * scene.world.solver.iterations;
-  figures.bytesPerParticle = static_cast<double>(counts.bytes) / counts.particles;
+  // the step time too, so ns_per_constraint_iteration is not comparable with the curtain's.
+  StepFigures figures =
+      clothStepFigures(world, built.cloths[0], seconds, scene.world.solver.substeps * scene.world.solver.iterations);
   figures.heapBytesPerParticle = heapBytesPerParticle;
   figures.spheresFired = fired;
   figures.spheresLiveMax = liveMost;

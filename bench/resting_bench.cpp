@@ -74,14 +74,7 @@ void restingBalls(benchmark::State& state) {
   }
   const double seconds = curtain::nowSeconds() - start;
 
-  const drape::ClothCounts counts = world.clothCounts(net);
-  StepFigures figures;
-  figures.particles = counts.particles;
-  figures.constraints = curtain::constraintCount(counts);
-  figures.threads = world.threadCount();
-  figures.seconds = seconds;
-  figures.sweepsPerStep = curtain::kIterations;
-  figures.bytesPerParticle = static_cast<double>(counts.bytes) / counts.particles;
+  StepFigures figures = clothStepFigures(world, net, seconds, curtain::kIterations);
   figures.spheresLiveEnd = world.liveSphereCount();
   figures.spheresLiveMax = figures.spheresLiveEnd;
   figures.spheresLiveMean = figures.spheresLiveEnd;

@@ -8,6 +8,9 @@
 
 #include <cstdint>
 
+#include "curtain.h"
+#include "drape/drape.h"
+
 /// What a benchmark measured, before it becomes counters.
 struct StepFigures {
   int particles = 0;                   ///< cloth particles
@@ -23,6 +26,22 @@ struct StepFigures {
   int spheresLiveEnd = 0;              ///< live spheres after the last step
   double contactsMean = 0.0;           ///< mean candidate contacts (sphere pairs and sphere-triangle) per step
 };
+
+/// The figures of one cloth of a world that took `seconds` for the timed steps of `sweepsPerStep`
+/// relaxation sweeps each: counts, threads, time and the library's bytes per particle (the rest,
+/// heap and spheres, stay unknown or 0 for the caller to fill in).
+inline StepFigures clothStepFigures(const drape::World& world, drape::ClothId cloth, double seconds,
+                                    double sweepsPerStep) {
+  const drape::ClothCounts counts = world.clothCounts(cloth);
+  StepFigures figures;
+  figures.particles = counts.particles;
+  figures.constraints = curtain::constraintCount(counts);
+  figures.threads = world.threadCount();
+  figures.seconds = seconds;
+  figures.sweepsPerStep = sweepsPerStep;
+  figures.bytesPerParticle = static_cast<double>(counts.bytes) / counts.particles;
+  return figures;
+}
 
 /// Sets the counters from figures of a loop of state.iterations() steps timed by hand (wall time:
 /// the step may use several threads). ns_per_constraint_iteration is the whole step divided by
