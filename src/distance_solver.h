@@ -1,11 +1,11 @@
 #pragma once
-// The distance constraints and tethers of a cloth, projected one after another (non-linear Gauss-Seidel,
-// Jakobsen 2001) in the topology's fixed order: structural, shear, bend. Three kernels:
+// The distance constraints and tethers of a cloth, projected one after another (non-linear
+// Gauss-Seidel, Jakobsen 2001) in the topology's fixed order: structural, shear, bend, tethers. Each
+// family is projected by one of three laws (LinkLaw in distance_simd.h, which has the formulas):
 //  - rigid: remove stiffness * (l - r) along the link, shared by inverse mass;
-//  - square-root approximation: Jakobsen's l ~ (l^2 + r^2) / 2r, no square root or exact division
-//    by l;
+//  - square-root approximation: Jakobsen's l ~ (l^2 + r^2) / 2r, no square root;
 //  - compliant (XPBD, Macklin et al. 2016): compliance / dt^2 softens the link so stiffness does
-//    not depend on iteration count or time step.
+//    not depend on iteration count or time step (any family with compliance > 0).
 
 #include "cloth.h"
 #include "thread_pool.h"
