@@ -1,9 +1,10 @@
 #pragma once
-// A small pool of worker threads for the data-parallel stages of a step (cloth integration, one
-// constraint batch, tethers). The calling thread is worker 0 and takes its share too, so a pool of
-// one thread has no workers and runs everything inline. Work is split by index into fixed shares, and
-// the stages it runs have no order-dependent results (a batch's constraints share no particle), so
-// the step gives the same bytes for every thread count.
+// A small pool of worker threads for the data-parallel stages of a step (cloth integration, patch
+// bounds, a cloth's relaxation sweep). The calling thread is worker 0 and takes its share too, so a
+// pool of one thread has no workers and runs everything inline. Work is split by index into fixed
+// shares whose results do not depend on the split (per particle, per patch, or the wavefront sweep
+// of wavefront.h, which keeps the literal order of every pair of projections that share a
+// particle), so the step gives the same bytes for every thread count.
 //
 // Waiting workers spin briefly (a batch is often microseconds away) and then sleep on the atomic,
 // so an idle world costs no CPU (the demo's renderer needs the other core).
