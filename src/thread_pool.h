@@ -6,7 +6,7 @@
 // of wavefront.h, which keeps the literal order of every pair of projections that share a
 // particle), so the step gives the same bytes for every thread count.
 //
-// Waiting workers spin briefly (a batch is often microseconds away) and then sleep on the atomic,
+// Waiting workers spin briefly (the next stage is often microseconds away) and then sleep on the atomic,
 // so an idle world costs no CPU (the demo's renderer needs the other core).
 
 #include <atomic>
