@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "thread_pool.h"
+
 namespace drape {
 
 bool Cloth::isCompliant() const {

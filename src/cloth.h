@@ -9,9 +9,10 @@
 #include "drape/cloth_def.h"
 #include "drape/math.h"
 #include "particles.h"
-#include "thread_pool.h"
 
 namespace drape {
+
+class ThreadPool;
 
 struct Cloth {
   std::shared_ptr<const ClothTopology> topology;

@@ -31,6 +31,14 @@ inline ClothDef makeCurtain(int resolution, float size, float top, PinPattern pi
   return def;
 }
 
+// Appends a cloth's positions to state, all x, then all y, then all z: what the same-bytes tests
+// compare.
+inline void appendPositions(const ClothView& view, std::vector<float>& state) {
+  state.insert(state.end(), view.x.begin(), view.x.end());
+  state.insert(state.end(), view.y.begin(), view.y.end());
+  state.insert(state.end(), view.z.begin(), view.z.end());
+}
+
 // Every particle on the border of the grid.
 inline std::vector<GridIndex> borderParticles(int resolution) {
   std::vector<GridIndex> border;

@@ -131,9 +131,7 @@ std::vector<float> simulateBusyScene() {
   std::vector<float> state;
   for (ClothId cloth : {left, right}) {
     const ClothView view = world.cloth(cloth);
-    state.insert(state.end(), view.x.begin(), view.x.end());
-    state.insert(state.end(), view.y.begin(), view.y.end());
-    state.insert(state.end(), view.z.begin(), view.z.end());
+    test::appendPositions(view, state);
   }
   std::vector<SphereId> live(64);
   live.resize(static_cast<std::size_t>(world.liveSpheres(live)));
@@ -170,9 +168,8 @@ std::vector<float> simulateLargeCloth(LinkLawCase law) {
   world.addSphere({{0.1f, 1.5f, 2.0f}, {0.0f, 0.0f, -10.0f}, 0.2f, 0.3f});
   for (int step = 0; step < 40; ++step) world.step();
   const ClothView view = world.cloth(cloth);
-  std::vector<float> state(view.x.begin(), view.x.end());
-  state.insert(state.end(), view.y.begin(), view.y.end());
-  state.insert(state.end(), view.z.begin(), view.z.end());
+  std::vector<float> state;
+  test::appendPositions(view, state);
   return state;
 }
 
@@ -196,9 +193,10 @@ TEST(World, EverySimdLevelGivesTheSameBytes) {
   setSimdLevel(detected);
 }
 
-// A cloth large enough that its batches, integration and tethers are split between threads
-// (at least 8192 constraints or particles per thread), ragged so that shares end
-// inside vectors and runs, with rigid structural links, compliant shear links, a ball and the ground.
+// A cloth large enough that its sweep, integration and bounds are split between 2 and 3 threads (at
+// least kMinParticlesPerThread particles each; 9 tiles, so 3 regions meet at a diverging and a
+// converging seam), ragged so that shares end inside vectors and runs, with rigid structural links,
+// compliant shear links, a ball and the ground.
 std::vector<float> simulateThreadedCloth(int threads, bool sqrtApproximation) {
   WorldDef worldDef = test::makeWorldDef(4, 2);
   worldDef.solver.sqrtApproximation = sqrtApproximation;
@@ -213,9 +211,8 @@ std::vector<float> simulateThreadedCloth(int threads, bool sqrtApproximation) {
   world.addSphere({{0.1f, 2.5f, 2.0f}, {0.0f, 0.0f, -12.0f}, 0.3f, 0.5f});
   for (int step = 0; step < 12; ++step) world.step();
   const ClothView view = world.cloth(cloth);
-  std::vector<float> state(view.x.begin(), view.x.end());
-  state.insert(state.end(), view.y.begin(), view.y.end());
-  state.insert(state.end(), view.z.begin(), view.z.end());
+  std::vector<float> state;
+  test::appendPositions(view, state);
   state.insert(state.end(), view.previousX.begin(), view.previousX.end());
   return state;
 }
