@@ -35,3 +35,8 @@ if(BULLET_FOUND)
 else()
   message(STATUS "Bullet not found: drape_bullet_peer is not built (scripts/setup.sh installs libbullet-dev)")
 endif()
+
+# Issue 9, "cloth that holds": the curtain's stretch, a ball shot into it, heavy balls dropped on the
+# net and very fast shots, with physical figures (stretch, went through, ball height) as counters.
+add_executable(drape_holding_bench holding_bench.cpp)
+target_link_libraries(drape_holding_bench PRIVATE drape benchmark::benchmark drape_warnings)

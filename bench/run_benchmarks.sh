@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Runs the simulation benchmarks (drape_bench, drape_curtain_bench and, where Bullet was found at
-# configure time, drape_bullet_peer) and writes their results as CSV files into a directory: $1, by
-# default build/release/bench-results. Build first:
-#   cmake --preset release && cmake --build build/release --target drape_bench drape_curtain_bench drape_bullet_peer
+# Runs the simulation benchmarks (drape_bench, drape_curtain_bench, drape_holding_bench and, where
+# Bullet was found at configure time, drape_bullet_peer) and writes their results as CSV files into a
+# directory: $1, by default build/release/bench-results. Build first:
+#   cmake --preset release && cmake --build build/release --target drape_bench drape_curtain_bench drape_holding_bench drape_bullet_peer
 # The host's load (uptime) is recorded before and after every program in uptime.txt: timings taken
 # under load are slower, so rerun when it is high. The method is in bench/README.md.
 # DRAPE_BUILD_DIR overrides build/release. Extra arguments after $1 go to the Google Benchmark programs.
@@ -17,7 +17,7 @@ mkdir -p "$out"
 
 load() { echo "$1: $(uptime)" | tee -a "$out/uptime.txt"; }
 
-for program in drape_bench drape_curtain_bench; do
+for program in drape_bench drape_curtain_bench drape_holding_bench; do
   if [ ! -x "$build/bench/$program" ]; then
     echo "run_benchmarks: $build/bench/$program is not built" >&2
     exit 1

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <numeric>
 #include <queue>
 
 #include "drape/assert.h"
@@ -161,17 +162,51 @@ AlignedArray<std::uint32_t> buildTriangles(const ClothDef& def) {
   return triangles;
 }
 
-// For every particle, the pinned particle nearest to it along the cloth: a multi-source Dijkstra over
-// the grid's 8-neighbourhood from every pin. UINT32_MAX where no pin is reachable (none pinned).
-std::vector<std::uint32_t> nearestPins(const ClothDef& def, const ClothTopology& topology) {
+// The pinned particles in connected groups (neighbours along the grid's 8-neighbourhood), each
+// group in ascending order, the groups in the order of their first pin.
+std::vector<std::vector<std::uint32_t>> pinGroups(const ClothDef& def, const ClothTopology& topology) {
+  const int nu = def.resolutionU, nv = def.resolutionV;
+  std::vector<std::uint8_t> pinned(static_cast<std::size_t>(nu) * nv, 0);
+  for (const GridIndex& pin : def.pinned) pinned[topology.particleIndex(pin.i, pin.j)] = 1;
+  std::vector<std::vector<std::uint32_t>> groups;
+  std::vector<std::uint32_t> frontier;
+  for (std::uint32_t start = 0; start < pinned.size(); ++start) {
+    if (pinned[start] != 1) continue;
+    std::vector<std::uint32_t>& group = groups.emplace_back();
+    pinned[start] = 2;  // 2: already in a group
+    frontier.assign(1, start);
+    while (!frontier.empty()) {
+      const std::uint32_t k = frontier.back();
+      frontier.pop_back();
+      group.push_back(k);
+      const int i = static_cast<int>(k % static_cast<std::uint32_t>(nu)), j = static_cast<int>(k / static_cast<std::uint32_t>(nu));
+      for (int dj = -1; dj <= 1; ++dj) {
+        for (int di = -1; di <= 1; ++di) {
+          const int ni = i + di, nj = j + dj;
+          if (ni < 0 || nj < 0 || ni >= nu || nj >= nv) continue;
+          const std::uint32_t n = topology.particleIndex(ni, nj);
+          if (pinned[n] != 1) continue;
+          pinned[n] = 2;
+          frontier.push_back(n);
+        }
+      }
+    }
+    std::sort(group.begin(), group.end());
+  }
+  return groups;
+}
+
+// For every particle, the pin of `sources` nearest to it along the cloth: a multi-source Dijkstra
+// over the grid's 8-neighbourhood. Ties go to the smaller pin index.
+std::vector<std::uint32_t> nearestPinsAlongGrid(const ClothDef& def, const ClothTopology& topology,
+                                                const std::vector<std::uint32_t>& sources) {
   const int nu = def.resolutionU, nv = def.resolutionV;
   const std::size_t count = static_cast<std::size_t>(nu) * nv;
   std::vector<float> distance(count, std::numeric_limits<float>::infinity());
   std::vector<std::uint32_t> anchor(count, UINT32_MAX);
   using Entry = std::pair<float, std::uint32_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> frontier;
-  for (const GridIndex& pin : def.pinned) {
-    const std::uint32_t k = topology.particleIndex(pin.i, pin.j);
+  for (std::uint32_t k : sources) {
     distance[k] = 0.0f;
     anchor[k] = k;
     frontier.push({0.0f, k});
@@ -181,14 +216,13 @@ std::vector<std::uint32_t> nearestPins(const ClothDef& def, const ClothTopology&
     const auto [d, k] = frontier.top();
     frontier.pop();
     if (d > distance[k]) continue;
-    const int i = static_cast<int>(k % nu), j = static_cast<int>(k / nu);
+    const int i = static_cast<int>(k % static_cast<std::uint32_t>(nu)), j = static_cast<int>(k / static_cast<std::uint32_t>(nu));
     for (int dj = -1; dj <= 1; ++dj) {
       for (int di = -1; di <= 1; ++di) {
         const int ni = i + di, nj = j + dj;
         if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= nu || nj >= nv) continue;
         const std::uint32_t n = topology.particleIndex(ni, nj);
         const auto step = static_cast<float>(std::hypot(di * du, dj * dv));
-        // Ties go to the smaller anchor index, so the result does not depend on the queue's order.
         if (d + step < distance[n] || (d + step == distance[n] && anchor[k] < anchor[n])) {
           distance[n] = d + step;
           anchor[n] = anchor[k];
@@ -200,21 +234,65 @@ std::vector<std::uint32_t> nearestPins(const ClothDef& def, const ClothTopology&
   return anchor;
 }
 
-// Tethers each free particle to its nearest pin. The tether's length is the straight distance at
-// rest (the cloth is flat at rest, so no path along it is shorter).
+// For every particle, the pin of `group` nearest to it at rest. The cloth is flat at rest, so the
+// straight distance is the distance along the cloth: a small group is searched exhaustively, a
+// large one (a pinned row of a big cloth) by Dijkstra along the grid.
+std::vector<std::uint32_t> nearestPinsOf(const ClothDef& def, const ClothTopology& topology,
+                                         const std::vector<std::uint32_t>& group, const std::vector<Vec3>& rest) {
+  constexpr std::size_t kExhaustiveBudget = std::size_t{1} << 26;  // particle-pin distances
+  if (group.size() * rest.size() > kExhaustiveBudget) return nearestPinsAlongGrid(def, topology, group);
+  std::vector<std::uint32_t> anchor(rest.size());
+  for (std::size_t k = 0; k < rest.size(); ++k) {
+    float best = std::numeric_limits<float>::infinity();
+    for (std::uint32_t pin : group) {
+      const float d = lengthSquared(rest[k] - rest[pin]);
+      if (d < best) {
+        best = d;
+        anchor[k] = pin;
+      }
+    }
+  }
+  return anchor;
+}
+
+// Tethers each free particle to the nearest pin of each of its kMaxTetherLayers nearest groups of
+// pins, nearest group in layer 0 (Kim et al. 2012 attach a particle to every attachment; one per
+// group keeps that for corners and rows at a bounded cost). A tether's length is the straight
+// distance at rest (the cloth is flat at rest, so no path along it is shorter). With more than
+// kMaxPinGroups groups (scattered pins) all pins count as one group: one tether, to the nearest.
 void buildTethers(const ClothDef& def, ClothTopology& topology) {
   if (!def.tethers || def.pinned.empty()) return;  // no arrays: the solver skips the cloth
-  const std::vector<std::uint32_t> anchor = nearestPins(def, topology);
+  std::vector<std::vector<std::uint32_t>> groups = pinGroups(def, topology);
+  if (groups.size() > kMaxPinGroups) {
+    std::vector<std::uint32_t> all;
+    for (const auto& group : groups) all.insert(all.end(), group.begin(), group.end());
+    std::sort(all.begin(), all.end());
+    groups.assign(1, all);
+  }
   const auto nu = static_cast<std::uint32_t>(def.resolutionU);
-  const auto restPosition = [&](std::uint32_t k) {
-    return gridPosition(def, static_cast<int>(k % nu), static_cast<int>(k / nu));
-  };
-  topology.tetherAnchor = AlignedArray<std::uint32_t>(anchor.size());
-  topology.tetherLength = AlignedArray<float>(anchor.size(), std::numeric_limits<float>::infinity());
-  for (std::uint32_t k = 0; k < anchor.size(); ++k) {
-    const std::uint32_t a = anchor[k] == UINT32_MAX ? k : anchor[k];
-    topology.tetherAnchor[k] = a;
-    if (a != k) topology.tetherLength[k] = length(restPosition(k) - restPosition(a));
+  const std::size_t count = static_cast<std::size_t>(def.resolutionU) * def.resolutionV;
+  std::vector<Vec3> rest(count);
+  for (std::uint32_t k = 0; k < count; ++k) rest[k] = gridPosition(def, static_cast<int>(k % nu), static_cast<int>(k / nu));
+  std::vector<std::vector<std::uint32_t>> nearest;
+  for (const auto& group : groups) nearest.push_back(nearestPinsOf(def, topology, group, rest));
+
+  const int layers = std::min(static_cast<int>(groups.size()), kMaxTetherLayers);
+  topology.tetherLayers = layers;
+  topology.tetherAnchor = AlignedArray<std::uint32_t>(count * static_cast<std::size_t>(layers));
+  topology.tetherLength = AlignedArray<float>(count * static_cast<std::size_t>(layers), std::numeric_limits<float>::infinity());
+  std::vector<std::uint32_t> order(groups.size());
+  for (std::uint32_t k = 0; k < count; ++k) {
+    // The groups by the distance of their nearest pin, ties to the earlier group.
+    std::iota(order.begin(), order.end(), 0u);
+    const auto distanceTo = [&](std::uint32_t g) { return lengthSquared(rest[k] - rest[nearest[g][k]]); };
+    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return distanceTo(a) < distanceTo(b); });
+    const bool isPin = nearest[order[0]][k] == k;
+    for (int layer = 0; layer < layers; ++layer) {
+      const std::size_t entry = static_cast<std::size_t>(layer) * count + k;
+      const std::uint32_t anchor = nearest[order[static_cast<std::size_t>(layer)]][k];
+      topology.tetherAnchor[entry] = isPin ? k : anchor;
+      if (!isPin) topology.tetherLength[entry] = length(rest[k] - rest[anchor]);
+    }
   }
 }
 

@@ -42,6 +42,14 @@ struct ClothPatch {
   int cellU0 = 0, cellV0 = 0, cellU1 = 0, cellV1 = 0;
 };
 
+// Most tether layers a cloth gets: a particle is tethered to at most this many groups of pins. Two
+// hold a curtain hung by its corners at its length (the lowest point both tethers allow is the
+// particle's rest position). Tethers to all four corners of a net would hold it flat and taut, as
+// an inextensible sheet pinned at its corners is, and the seed net's balls would roll off it.
+inline constexpr int kMaxTetherLayers = 2;
+// Most groups of pins a cloth's tethers tell apart; beyond that all pins are one group.
+inline constexpr std::size_t kMaxPinGroups = 16;
+
 // Cells per patch side. 8 x 8 cells = 128 triangles: large enough that bounding patches costs little
 // next to the constraints, small enough that a sphere tests few triangles it cannot touch.
 inline constexpr int kPatchCells = 8;
@@ -64,9 +72,13 @@ struct ClothTopology {
   std::vector<std::uint32_t> tileRuns;    // batch b's runs in tile t: [tileRuns[b * tileCount + t], ... + 1)
   AlignedArray<std::uint32_t> triangles;  // three particle indices per triangle, two per cell
   std::vector<ClothPatch> patches;
-  // Long-range attachments, one per particle: particle k may be at most tetherLength[k] from the
-  // pinned particle tetherAnchor[k]. Untethered particles are their own anchor, with an infinite
-  // length. One entry per particle keeps the sweep over positions contiguous (vector loads).
+  // Long-range attachments in layers of one entry per particle: entry l * particles + k says that
+  // particle k may be at most tetherLength[...] from the pinned particle tetherAnchor[...]. Layer l
+  // holds each particle's tether to the l-th nearest group of pins (a group is a connected set of
+  // pins: a pinned row is one, each pinned corner another), so a curtain hung by two corners is
+  // held by both, and a net pinned at four by its two nearest. An entry without a tether names the particle itself, with
+  // an infinite length. One entry per particle and layer keeps the sweep contiguous (vector loads).
+  int tetherLayers = 0;
   AlignedArray<std::uint32_t> tetherAnchor;
   AlignedArray<float> tetherLength;
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace drape {
 namespace {
@@ -194,11 +195,14 @@ float solveSpherePairs(SpherePool& spheres, const ContactSet& contacts) {
   return deepest;
 }
 
-float solveSphereCloth(std::span<Cloth> cloths, SpherePool& spheres, const ContactSet& contacts) {
+float solveSphereCloth(std::span<Cloth> cloths, SpherePool& spheres, const ContactSet& contacts,
+                       const GroundDef* ground) {
   float deepest = 0.0f;
   for (std::uint32_t k = 0; k < contacts.clothContactCount; ++k) {
     const SphereClothContact& contact = contacts.clothContacts[k];
-    deepest = std::max(deepest, projectSphereClothContact(cloths[contact.cloth], spheres, contact));
+    Cloth& cloth = cloths[contact.cloth];
+    const float floor = ground != nullptr ? ground->height + cloth.thickness : -std::numeric_limits<float>::infinity();
+    deepest = std::max(deepest, projectSphereClothContact(cloth, spheres, contact, floor));
   }
   return deepest;
 }

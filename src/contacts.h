@@ -62,8 +62,9 @@ void solveGroundForSpheres(SpherePool& spheres, std::span<const std::uint32_t> l
 // Separates overlapping spheres, sharing the correction by inverse mass. Returns the deepest overlap
 // met, relative to the sum of radii.
 float solveSpherePairs(SpherePool& spheres, const ContactSet& contacts);
-// Keeps spheres in front of their contact planes with the cloth. Returns the deepest penetration
-// met, relative to radius plus thickness.
-float solveSphereCloth(std::span<Cloth> cloths, SpherePool& spheres, const ContactSet& contacts);
+// Keeps spheres in front of their contact planes with the cloth; corners the ground holds do not
+// move (ground may be null). Returns the deepest penetration met, relative to radius plus thickness.
+float solveSphereCloth(std::span<Cloth> cloths, SpherePool& spheres, const ContactSet& contacts,
+                       const GroundDef* ground);
 
 }  // namespace drape

@@ -30,17 +30,24 @@ float projectTethers(const TetherArrays& t, std::uint32_t begin, std::uint32_t e
   return overshoot;
 }
 
-// The tethers of particles [begin, end): as many as fit in vectors, then the rest one by one (the
-// two round identically, so where the vectors end does not change the result).
+// The tethers of particles [begin, end), layer after layer (nearest group of pins first; the other
+// order stretched a 256 x 256 curtain hung by its corners 21 % instead of 2.5 %): as many as fit in
+// vectors, then the rest one by one (the two round identically, so where the vectors end does not
+// change the result).
 void projectTetherRange(Cloth& cloth, std::uint32_t begin, std::uint32_t end) {
   ParticleArrays& p = cloth.particles;
-  const TetherArrays arrays{p.x.data() + begin,           p.y.data() + begin,
-                            p.z.data() + begin,           p.inverseMass.data() + begin,
-                            cloth.anchorX.data() + begin, cloth.anchorY.data() + begin,
-                            cloth.anchorZ.data() + begin, cloth.topology->tetherLength.data() + begin};
-  float overshoot = 0.0f;
-  const std::uint32_t left = projectTethersSimd(arrays, end - begin, overshoot);
-  projectTethers(arrays, left, end - begin);
+  const ClothTopology& topology = *cloth.topology;
+  const auto particles = static_cast<std::uint32_t>(p.size());
+  for (int layer = 0; layer < topology.tetherLayers; ++layer) {
+    const std::uint32_t entry = static_cast<std::uint32_t>(layer) * particles + begin;
+    const TetherArrays arrays{p.x.data() + begin,           p.y.data() + begin,
+                              p.z.data() + begin,           p.inverseMass.data() + begin,
+                              cloth.anchorX.data() + entry, cloth.anchorY.data() + entry,
+                              cloth.anchorZ.data() + entry, topology.tetherLength.data() + entry};
+    float overshoot = 0.0f;
+    const std::uint32_t left = projectTethersSimd(arrays, end - begin, overshoot);
+    projectTethers(arrays, left, end - begin);
+  }
 }
 
 }  // namespace

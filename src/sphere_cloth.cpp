@@ -73,35 +73,60 @@ SphereClothContact makeSphereClothContact(const Cloth& cloth, std::uint32_t clot
   return contact;
 }
 
-float projectSphereClothContact(Cloth& cloth, SpherePool& spheres, const SphereClothContact& contact) {
+float sphereClothDepth(const Cloth& cloth, const SpherePool& spheres, const SphereClothContact& contact) {
+  const ParticleArrays& p = cloth.particles;
+  const std::uint32_t* corners = &cloth.topology->triangles[3 * static_cast<std::size_t>(contact.triangle)];
+  const float* w = contact.weights;
+  const Vec3 point = Vec3{p.x[corners[0]], p.y[corners[0]], p.z[corners[0]]} * w[0] +
+                     Vec3{p.x[corners[1]], p.y[corners[1]], p.z[corners[1]]} * w[1] +
+                     Vec3{p.x[corners[2]], p.y[corners[2]], p.z[corners[2]]} * w[2];
+  const float reach = spheres.radius[contact.sphere] + cloth.thickness;
+  return reach - dot(spheres.position(contact.sphere) - point, contact.normal);
+}
+
+float projectSphereClothContact(Cloth& cloth, SpherePool& spheres, const SphereClothContact& contact, float floor) {
   ParticleArrays& p = cloth.particles;
   const std::uint32_t* corners = &cloth.topology->triangles[3 * static_cast<std::size_t>(contact.triangle)];
   const std::uint32_t s = contact.sphere;
   const Vec3 n = contact.normal;
   const float* w = contact.weights;
-  const Vec3 point = Vec3{p.x[corners[0]], p.y[corners[0]], p.z[corners[0]]} * w[0] +
-                     Vec3{p.x[corners[1]], p.y[corners[1]], p.z[corners[1]]} * w[1] +
-                     Vec3{p.x[corners[2]], p.y[corners[2]], p.z[corners[2]]} * w[2];
-  const float reach = spheres.radius[s] + cloth.thickness;
-  const float depth = reach - dot(spheres.position(s) - point, n);
+  const float depth = sphereClothDepth(cloth, spheres, contact);
   if (depth <= 0.0f) return 0.0f;
 
+  // Each corner's inverse mass in this projection: its own, or 0 where the ground holds it. A corner
+  // the push would sink below the floor rests on the ground, which pushes back (Guendelman et al.
+  // 2003 freeze what supports a stack in the same way): without that a heavy sphere drives the
+  // light particles under it into the ground every sweep.
   const float ws = spheres.inverseMass[s];
-  float generalisedInverseMass = ws;
-  for (int k = 0; k < 3; ++k) generalisedInverseMass += w[k] * w[k] * p.inverseMass[corners[k]];
-  if (generalisedInverseMass <= 0.0f) return 0.0f;
-  const float lambda = depth / generalisedInverseMass;
+  float cornerInverseMass[3];
+  for (int k = 0; k < 3; ++k) cornerInverseMass[k] = p.inverseMass[corners[k]];
+  float lambda = 0.0f;
+  for (int pass = 0; pass < 4; ++pass) {  // each pass grounds a corner more, or is the last
+    float generalisedInverseMass = ws;
+    for (int k = 0; k < 3; ++k) generalisedInverseMass += w[k] * w[k] * cornerInverseMass[k];
+    if (generalisedInverseMass <= 0.0f) return 0.0f;
+    lambda = depth / generalisedInverseMass;
+    bool grounded = false;
+    for (int k = 0; k < 3; ++k) {
+      const float sink = w[k] * cornerInverseMass[k] * lambda * n.y;
+      if (sink > 0.0f && p.y[corners[k]] - sink < floor) {
+        cornerInverseMass[k] = 0.0f;
+        grounded = true;
+      }
+    }
+    if (!grounded) break;
+  }
   spheres.x[s] += ws * lambda * n.x;
   spheres.y[s] += ws * lambda * n.y;
   spheres.z[s] += ws * lambda * n.z;
   for (int k = 0; k < 3; ++k) {
     const std::uint32_t v = corners[k];
-    const float move = w[k] * p.inverseMass[v] * lambda;
+    const float move = w[k] * cornerInverseMass[k] * lambda;
     p.x[v] -= move * n.x;
     p.y[v] -= move * n.y;
     p.z[v] -= move * n.z;
   }
-  return depth / reach;
+  return depth / (spheres.radius[s] + cloth.thickness);
 }
 
 }  // namespace drape

@@ -109,14 +109,15 @@ float World::State::relaxationSweep(float dt, float& maxViolation) {
   for (Cloth& cloth : cloths) {
     maxViolation = std::max(maxViolation, solveClothConstraints(cloth, dt, def.solver.sqrtApproximation, pool));
   }
-  if (def.ground) {
+  const GroundDef* ground = def.ground ? &*def.ground : nullptr;
+  if (ground != nullptr) {
     for (Cloth& cloth : cloths) {
-      if (isNearGround(cloth, *def.ground, broadPhase.maxSphereTravel)) solveGroundForCloth(cloth, *def.ground);
+      if (isNearGround(cloth, *ground, broadPhase.maxSphereTravel)) solveGroundForCloth(cloth, *ground);
     }
-    solveGroundForSpheres(spheres, broadPhase.live(), *def.ground);
+    solveGroundForSpheres(spheres, broadPhase.live(), *ground);
   }
   const float pairDepth = solveSpherePairs(spheres, contacts);
-  return std::max(pairDepth, solveSphereCloth(cloths, spheres, contacts));
+  return std::max(pairDepth, solveSphereCloth(cloths, spheres, contacts, ground));
 }
 
 void World::State::relax(float dt, StepResult& result) {

@@ -17,6 +17,7 @@ drape_add_test(drape_library_tests SOURCES
   ground_test.cpp
   sphere_collision_test.cpp
   sphere_cloth_test.cpp
+  holding_test.cpp
   world_test.cpp
   allocation_test.cpp
 )

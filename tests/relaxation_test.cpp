@@ -71,8 +71,9 @@ TEST(Relaxation, PinnedParticlesNeverMoveAndTheClothComesToRest) {
     fastest = std::max(fastest, length(test::particleVelocity(world, view, k)));
   }
   EXPECT_LT(fastest, 0.01f);  // at rest: below 1 cm/s after 10 s with damping
-  // Hanging from two corners, the cloth folds down below its pins.
-  EXPECT_LT(test::lowestParticle(view), 2.0f - 1.0f);
+  // Hanging from two corners, the cloth folds down to its full length below its pins and no further:
+  // tethers to both corners keep it from stretching (the bottom edge is 1 m below the pins at rest).
+  EXPECT_NEAR(test::lowestParticle(view), 2.0f - 1.0f, 0.01f);
 }
 
 // Two pinned particles, two hanging from them by vertical compliant links; no shear or bend. At rest

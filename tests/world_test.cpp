@@ -318,8 +318,10 @@ TEST(World, MovingAPinnedParticleTakesItsTetheredClothAlong) {
   const ClothDef def = test::makeCurtain(10, 1.0f, 2.0f, PinPattern::FirstRowEnds);
   const ClothId cloth = world.addCloth(def);
   for (int step = 0; step < 60; ++step) world.step();
-  // Drag both pins 3 m to the left: after one step every particle is again within its rest distance
-  // of its nearer pin (its tether), however far that is from where it was.
+  // Drag both pins 3 m to the left: after one step every particle is again near its rest distance of
+  // both pins (it is tethered to each), however far that is from where it was. Each sweep projects
+  // the nearer pin's tether first and the farther one's last, so the nearer may be left over by a
+  // few centimetres while the cloth swings after the pins; 10 cm is a thirtieth of the drag.
   const Vec3 shift{-3.0f, 0.0f, 0.0f};
   const Vec3 pins[2] = {test::particle(world.cloth(cloth), 0) + shift, test::particle(world.cloth(cloth), 9) + shift};
   world.setParticle(cloth, 0, pins[0], true);
@@ -330,11 +332,12 @@ TEST(World, MovingAPinnedParticleTakesItsTetheredClothAlong) {
     for (int i = 0; i < 10; ++i) {
       const Vec3 rest{def.origin.x + static_cast<float>(i) / 9.0f, def.origin.y - 2.0f * static_cast<float>(j) / 9.0f,
                       0.0f};
-      const float toLeft = length(rest - def.origin), toRight = length(rest - (def.origin + Vec3{1.0f, 0, 0}));
-      const int nearer = toLeft <= toRight ? 0 : 1;
-      const float allowed = std::min(toLeft, toRight) + 1e-3f;
-      EXPECT_LE(length(test::particle(view, static_cast<std::size_t>(j * 10 + i)) - pins[nearer]), allowed)
-          << "particle (" << i << ", " << j << ")";
+      const Vec3 restPins[2] = {def.origin, def.origin + Vec3{1.0f, 0, 0}};
+      for (int pin = 0; pin < 2; ++pin) {
+        const float allowed = length(rest - restPins[pin]) + 0.1f;
+        EXPECT_LE(length(test::particle(view, static_cast<std::size_t>(j * 10 + i)) - pins[pin]), allowed)
+            << "particle (" << i << ", " << j << "), pin " << pin;
+      }
     }
   }
 }
