@@ -150,7 +150,7 @@ void drawCannonControls(Controls& controls, const Readout& readout, PanelResult&
   const float maxPitchDegrees = kMaxAimPitch * 180.0f / std::numbers::pi_v<float>;
   aimed |= ImGui::SliderAngle("pitch", &controls.aim.pitch, -maxPitchDegrees, maxPitchDegrees);
   note(result, aimed, kChangedAim);
-  bool launch = ImGui::SliderFloat("speed m/s", &controls.launch.speed, 0.0f, 60.0f, "%.1f");
+  bool launch = ImGui::SliderFloat("speed m/s", &controls.launch.speed, 0.0f, 300.0f, "%.1f");
   launch |= ImGui::SliderFloat("radius m", &controls.launch.radius, 0.02f, 1.0f, "%.3f", ImGuiSliderFlags_Logarithmic);
   launch |= ImGui::SliderFloat("mass kg", &controls.launch.mass, 0.01f, 50.0f, "%.3f", ImGuiSliderFlags_Logarithmic);
   // The world asserts speed >= 0 and radius, mass > 0; typed values may be anything.
