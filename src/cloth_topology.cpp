@@ -179,7 +179,8 @@ std::vector<std::vector<std::uint32_t>> pinGroups(const ClothDef& def, const Clo
       const std::uint32_t k = frontier.back();
       frontier.pop_back();
       group.push_back(k);
-      const int i = static_cast<int>(k % static_cast<std::uint32_t>(nu)), j = static_cast<int>(k / static_cast<std::uint32_t>(nu));
+      const int i = static_cast<int>(k % static_cast<std::uint32_t>(nu)),
+                j = static_cast<int>(k / static_cast<std::uint32_t>(nu));
       for (int dj = -1; dj <= 1; ++dj) {
         for (int di = -1; di <= 1; ++di) {
           const int ni = i + di, nj = j + dj;
@@ -216,13 +217,15 @@ std::vector<std::uint32_t> nearestPinsAlongGrid(const ClothDef& def, const Cloth
     const auto [d, k] = frontier.top();
     frontier.pop();
     if (d > distance[k]) continue;
-    const int i = static_cast<int>(k % static_cast<std::uint32_t>(nu)), j = static_cast<int>(k / static_cast<std::uint32_t>(nu));
+    const int i = static_cast<int>(k % static_cast<std::uint32_t>(nu)),
+              j = static_cast<int>(k / static_cast<std::uint32_t>(nu));
     for (int dj = -1; dj <= 1; ++dj) {
       for (int di = -1; di <= 1; ++di) {
         const int ni = i + di, nj = j + dj;
         if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= nu || nj >= nv) continue;
         const std::uint32_t n = topology.particleIndex(ni, nj);
         const auto step = static_cast<float>(std::hypot(di * du, dj * dv));
+        // Ties go to the smaller anchor index, so the result does not depend on the queue's order.
         if (d + step < distance[n] || (d + step == distance[n] && anchor[k] < anchor[n])) {
           distance[n] = d + step;
           anchor[n] = anchor[k];
@@ -272,20 +275,23 @@ void buildTethers(const ClothDef& def, ClothTopology& topology) {
   const auto nu = static_cast<std::uint32_t>(def.resolutionU);
   const std::size_t count = static_cast<std::size_t>(def.resolutionU) * def.resolutionV;
   std::vector<Vec3> rest(count);
-  for (std::uint32_t k = 0; k < count; ++k) rest[k] = gridPosition(def, static_cast<int>(k % nu), static_cast<int>(k / nu));
+  for (std::uint32_t k = 0; k < count; ++k)
+    rest[k] = gridPosition(def, static_cast<int>(k % nu), static_cast<int>(k / nu));
   std::vector<std::vector<std::uint32_t>> nearest;
   for (const auto& group : groups) nearest.push_back(nearestPinsOf(def, topology, group, rest));
 
   const int layers = std::min(static_cast<int>(groups.size()), kMaxTetherLayers);
   topology.tetherLayers = layers;
   topology.tetherAnchor = AlignedArray<std::uint32_t>(count * static_cast<std::size_t>(layers));
-  topology.tetherLength = AlignedArray<float>(count * static_cast<std::size_t>(layers), std::numeric_limits<float>::infinity());
+  topology.tetherLength =
+      AlignedArray<float>(count * static_cast<std::size_t>(layers), std::numeric_limits<float>::infinity());
   std::vector<std::uint32_t> order(groups.size());
   for (std::uint32_t k = 0; k < count; ++k) {
     // The groups by the distance of their nearest pin, ties to the earlier group.
     std::iota(order.begin(), order.end(), 0u);
     const auto distanceTo = [&](std::uint32_t g) { return lengthSquared(rest[k] - rest[nearest[g][k]]); };
-    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return distanceTo(a) < distanceTo(b); });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::uint32_t a, std::uint32_t b) { return distanceTo(a) < distanceTo(b); });
     const bool isPin = nearest[order[0]][k] == k;
     for (int layer = 0; layer < layers; ++layer) {
       const std::size_t entry = static_cast<std::size_t>(layer) * count + k;

@@ -76,8 +76,8 @@ struct ClothTopology {
   // particle k may be at most tetherLength[...] from the pinned particle tetherAnchor[...]. Layer l
   // holds each particle's tether to the l-th nearest group of pins (a group is a connected set of
   // pins: a pinned row is one, each pinned corner another), so a curtain hung by two corners is
-  // held by both, and a net pinned at four by its two nearest. An entry without a tether names the particle itself, with
-  // an infinite length. One entry per particle and layer keeps the sweep contiguous (vector loads).
+  // held by both, and a net pinned at four by its two nearest. An entry without a tether names the particle itself,
+  // with an infinite length. One entry per particle and layer keeps the sweep contiguous (vector loads).
   int tetherLayers = 0;
   AlignedArray<std::uint32_t> tetherAnchor;
   AlignedArray<float> tetherLength;

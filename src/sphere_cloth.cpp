@@ -73,24 +73,17 @@ SphereClothContact makeSphereClothContact(const Cloth& cloth, std::uint32_t clot
   return contact;
 }
 
-float sphereClothDepth(const Cloth& cloth, const SpherePool& spheres, const SphereClothContact& contact) {
-  const ParticleArrays& p = cloth.particles;
-  const std::uint32_t* corners = &cloth.topology->triangles[3 * static_cast<std::size_t>(contact.triangle)];
-  const float* w = contact.weights;
-  const Vec3 point = Vec3{p.x[corners[0]], p.y[corners[0]], p.z[corners[0]]} * w[0] +
-                     Vec3{p.x[corners[1]], p.y[corners[1]], p.z[corners[1]]} * w[1] +
-                     Vec3{p.x[corners[2]], p.y[corners[2]], p.z[corners[2]]} * w[2];
-  const float reach = spheres.radius[contact.sphere] + cloth.thickness;
-  return reach - dot(spheres.position(contact.sphere) - point, contact.normal);
-}
-
 float projectSphereClothContact(Cloth& cloth, SpherePool& spheres, const SphereClothContact& contact, float floor) {
   ParticleArrays& p = cloth.particles;
   const std::uint32_t* corners = &cloth.topology->triangles[3 * static_cast<std::size_t>(contact.triangle)];
   const std::uint32_t s = contact.sphere;
   const Vec3 n = contact.normal;
   const float* w = contact.weights;
-  const float depth = sphereClothDepth(cloth, spheres, contact);
+  const Vec3 point = Vec3{p.x[corners[0]], p.y[corners[0]], p.z[corners[0]]} * w[0] +
+                     Vec3{p.x[corners[1]], p.y[corners[1]], p.z[corners[1]]} * w[1] +
+                     Vec3{p.x[corners[2]], p.y[corners[2]], p.z[corners[2]]} * w[2];
+  const float reach = spheres.radius[s] + cloth.thickness;
+  const float depth = reach - dot(spheres.position(s) - point, n);
   if (depth <= 0.0f) return 0.0f;
 
   // Each corner's inverse mass in this projection: its own, or 0 where the ground holds it. A corner
@@ -126,7 +119,7 @@ float projectSphereClothContact(Cloth& cloth, SpherePool& spheres, const SphereC
     p.y[v] -= move * n.y;
     p.z[v] -= move * n.z;
   }
-  return depth / (spheres.radius[s] + cloth.thickness);
+  return depth / reach;
 }
 
 }  // namespace drape

@@ -36,10 +36,6 @@ struct SphereClothContact {
 SphereClothContact makeSphereClothContact(const Cloth& cloth, std::uint32_t clothIndex, std::uint32_t triangle,
                                           const SpherePool& spheres, std::uint32_t sphere);
 
-// How far the sphere is inside its contact plane (radius + thickness minus its distance in front of
-// the moving contact point); <= 0 when clear.
-float sphereClothDepth(const Cloth& cloth, const SpherePool& spheres, const SphereClothContact& contact);
-
 // Projects one contact. A corner that the push would take below `floor` (the ground plus the
 // cloth's thickness; -infinity without ground) is held by the ground: it does not move and the
 // sphere takes its share. Returns the depth removed relative to radius + thickness (0 if none).

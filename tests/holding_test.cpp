@@ -74,19 +74,19 @@ TEST(GroundHolds, AHeavyBallOnClothOnTheGroundPushesNoParticleUnder) {
     WorldDef def = test::makeWorldDef(iterations, substeps, 1e-3f);
     def.ground = GroundDef{0.0f, 0.5f};
     World world(def);
-    ClothDef sheet = test::makeCurtain(20, 1.0f, 0.0f, PinPattern::None);
-    sheet.origin = {-0.5f, 0.02f, -0.5f};
-    sheet.axisV = {0, 0, 1};
+    ClothDef sheet = test::makeSheet(20, 1.0f, 0.02f, PinPattern::None);
     sheet.mass = 0.5f;
     const ClothId cloth = world.addCloth(sheet);
     const SphereId ball = world.addSphere({{0.0f, 0.5f, 0.0f}, {0, 0, 0}, 0.1f, 50.0f});
     for (int step = 0; step < 60; ++step) {
       world.step();
       const ClothView view = world.cloth(cloth);
-      ASSERT_GE(test::lowestParticle(view), sheet.thickness - 1e-6f) << substeps << " x " << iterations << " step " << step;
+      ASSERT_GE(test::lowestParticle(view), sheet.thickness - 1e-6f)
+          << substeps << " x " << iterations << " step " << step;
       const SphereState s = world.sphere(ball);
       // On top of the sheet: the bottom of the ball clears the floor by the sheet's thickness too.
-      ASSERT_GE(s.position.y - s.radius, 2.0f * sheet.thickness - 1e-4f) << substeps << " x " << iterations << " step " << step;
+      ASSERT_GE(s.position.y - s.radius, 2.0f * sheet.thickness - 1e-4f)
+          << substeps << " x " << iterations << " step " << step;
     }
   }
 }

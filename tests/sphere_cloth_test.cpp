@@ -110,9 +110,7 @@ TEST(SphereCloth, PinnedNetHoldsASphereAboveTheGround) {
   def.ground = GroundDef{0.0f, 0.5f};
   def.damping = 1.0f;  // a little air drag, so the bouncing net settles within the test
   World world(def);
-  ClothDef net = test::makeCurtain(30, 3.0f, 0.0f, PinPattern::Corners);
-  net.origin = {-1.5f, 1.5f, -1.5f};
-  net.axisV = {0, 0, 1};
+  ClothDef net = test::makeSheet(30, 3.0f, 1.5f, PinPattern::Corners);
   net.mass = 2.0f;
   const ClothId cloth = world.addCloth(net);
   const SphereId sphere = world.addSphere({{0.2f, 3.0f, 0.1f}, {0, 0, 0}, 0.2f, 1.0f});

@@ -31,6 +31,14 @@ inline ClothDef makeCurtain(int resolution, float size, float top, PinPattern pi
   return def;
 }
 
+// A horizontal square cloth at y = height, centred on x = z = 0, 1 kg.
+inline ClothDef makeSheet(int resolution, float size, float height, PinPattern pins) {
+  ClothDef def = makeCurtain(resolution, size, height, pins);
+  def.origin = {-size / 2, height, -size / 2};
+  def.axisV = {0, 0, 1};
+  return def;
+}
+
 // Appends a cloth's positions to state, all x, then all y, then all z: what the same-bytes tests
 // compare.
 inline void appendPositions(const ClothView& view, std::vector<float>& state) {
