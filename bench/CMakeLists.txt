@@ -40,3 +40,5 @@ endif()
 # net and very fast shots, with physical figures (stretch, went through, ball height) as counters.
 add_executable(drape_holding_bench holding_bench.cpp)
 target_link_libraries(drape_holding_bench PRIVATE drape benchmark::benchmark drape_warnings)
+# Decides "through" the way the tests do (tests/cloth_side.h).
+target_include_directories(drape_holding_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)

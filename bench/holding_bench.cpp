@@ -28,6 +28,7 @@
 #include <string>
 
 #include "benchmark_main.h"
+#include "cloth_side.h"
 #include "curtain.h"
 #include "drape/drape.h"
 #include "step_counters.h"
@@ -43,7 +44,6 @@ constexpr int kShotSteps = 30;            // 0.5 s between shots: the ball has h
 constexpr int kShots = 4;                 // shots per shooting benchmark
 constexpr int kNetDropSteps = 240;        // 4 s: the ball has landed and come to rest, or fallen through
 constexpr int kNetDrops = 2;              // drops per net benchmark (deterministic: both end the same)
-constexpr float kFarFront = 50.0f;        // metres in front of a shot's start: a point surely in front of the cloth
 
 // --- What the cloth did -------------------------------------------------------------------------
 
@@ -75,35 +75,6 @@ Stretch structuralStretch(const drape::ClothView& view, float rest) {
 
 // Spacing of an n x n cloth of side `size`: the rest length of its structural links.
 float restSpacing(float size, int n) { return size / static_cast<float>(n - 1); }
-
-// Whether the segment a-b meets the triangle p0 p1 p2 (Moeller and Trumbore's test).
-bool segmentMeetsTriangle(Vec3 a, Vec3 b, Vec3 p0, Vec3 p1, Vec3 p2) {
-  const Vec3 d = b - a, e1 = p1 - p0, e2 = p2 - p0;
-  const Vec3 h = drape::cross(d, e2);
-  const float det = drape::dot(e1, h);
-  if (det == 0.0f) return false;  // parallel to the triangle's plane
-  const Vec3 s = a - p0;
-  const float u = drape::dot(s, h) / det;
-  if (u < 0.0f || u > 1.0f) return false;
-  const Vec3 q = drape::cross(s, e1);
-  const float v = drape::dot(d, q) / det;
-  if (v < 0.0f || u + v > 1.0f) return false;
-  const float t = drape::dot(e2, q) / det;
-  return t >= 0.0f && t <= 1.0f;
-}
-
-// Whether the segment from a point in front of the cloth to `point` crosses the cloth an odd number
-// of times, i.e. `point` is behind it. A ball caught in a pocket is not: the segment enters the
-// pocket by its mouth without crossing the cloth.
-bool crossesCloth(const drape::ClothView& view, Vec3 front, Vec3 point) {
-  auto particle = [&](std::uint32_t k) { return Vec3{view.x[k], view.y[k], view.z[k]}; };
-  int crossings = 0;
-  for (std::size_t t = 0; t + 2 < view.triangles.size(); t += 3) {
-    crossings += segmentMeetsTriangle(front, point, particle(view.triangles[t]), particle(view.triangles[t + 1]),
-                                      particle(view.triangles[t + 2]));
-  }
-  return crossings % 2 == 1;
-}
 
 // --- Counters -----------------------------------------------------------------------------------
 
@@ -219,10 +190,11 @@ void curtainStretch(benchmark::State& state, int n) {
 // cloth's worst stretch and whether the ball is behind the cloth.
 void shootRepeatedly(benchmark::State& state, drape::World& world, drape::ClothId cloth, float rest,
                      const drape::SphereDef& shot, int sweepsPerStep) {
-  const Vec3 front = shot.position - drape::normalize(shot.velocity) * kFarFront;
   StepTally tally;
   HoldingFigures holding;
   drape::SphereId ball = world.addSphere(shot);
+  drape::test::SideWatch watch;
+  watch.observe(drape::test::clothSide(world.cloth(cloth), shot.position));
   tally.fired = 1;
   int step = 0;
   for (auto _ : state) {
@@ -230,10 +202,13 @@ void shootRepeatedly(benchmark::State& state, drape::World& world, drape::ClothI
     state.PauseTiming();
     const drape::ClothView view = world.cloth(cloth);
     holding.worstStretchDuringImpact = std::max(holding.worstStretchDuringImpact, structuralStretch(view, rest).worst);
-    if (world.isActive(ball) && crossesCloth(view, front, world.sphere(ball).position)) holding.through = true;
+    if (world.isActive(ball)) watch.observe(drape::test::clothSide(view, world.sphere(ball).position));
+    holding.through = holding.through || watch.through;
     if (++step % kShotSteps == 0 && step < state.max_iterations) {
       if (world.isActive(ball)) world.removeSphere(ball);
       ball = world.addSphere(shot);
+      watch = {};
+      watch.observe(drape::test::clothSide(world.cloth(cloth), shot.position));
       ++tally.fired;
     }
     state.ResumeTiming();

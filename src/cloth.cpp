@@ -30,9 +30,11 @@ Cloth makeCloth(const ClothDef& def) {
   }
   for (const GridIndex& pin : def.pinned) p.inverseMass[cloth.topology->particleIndex(pin.i, pin.j)] = 0.0f;
   std::copy(p.inverseMass.data(), p.inverseMass.data() + count, p.baseInverseMass.data());
+  countPinned(cloth);
   cloth.params = {def.structural, def.shear, def.bend};
   allocateMultipliersIfCompliant(cloth);
   cloth.thickness = def.thickness;
+  cloth.friction = def.friction;
   cloth.windPerPressure = def.sizeU * def.sizeV / def.mass;
   cloth.patchBounds.resize(cloth.topology->patches.size());
   const std::size_t tethers = cloth.topology->tetherAnchor.size();
@@ -42,6 +44,11 @@ Cloth makeCloth(const ClothDef& def) {
   updateTetherAnchors(cloth);
   updateClothBounds(cloth);
   return cloth;
+}
+
+void countPinned(Cloth& cloth) {
+  const ParticleArrays& p = cloth.particles;
+  cloth.pinnedCount = static_cast<std::size_t>(std::count(p.inverseMass.data(), p.inverseMass.data() + p.size(), 0.0f));
 }
 
 void updateTetherAnchors(Cloth& cloth) {

@@ -22,6 +22,7 @@ struct Cloth {
   AlignedArray<float> lambda;
   std::array<ConstraintParams, kConstraintKindCount> params;
   float thickness = 0.0f;         // metres
+  float friction = 0.0f;          // Coulomb coefficient against spheres
   float windPerPressure = 0.0f;   // acceleration per unit of wind pressure: area / mass (m^2/kg)
   Aabb bounds;                    // of current and previous positions, refreshed per substep
   std::vector<Aabb> patchBounds;  // same, per patch of the topology
@@ -31,8 +32,16 @@ struct Cloth {
   // tether sweep read them with contiguous loads instead of gathers.
   AlignedArray<float> anchorX, anchorY, anchorZ;
 
+  // Particles with inverse mass 0 (pinned or drag-pinned), counted by makeCloth and World::setParticle.
+  std::size_t pinnedCount = 0;
+
   bool isCompliant() const;  // some family has compliance > 0, so XPBD multipliers are needed
+  // Pins hold it: what rests on it is carried by the pins, through the links and tethers.
+  bool isHeld() const { return pinnedCount > 0; }
 };
+
+// Counts the particles of inverse mass 0 into pinnedCount.
+void countPinned(Cloth& cloth);
 
 // Builds a cloth from a definition that passed checkClothDef.
 Cloth makeCloth(const ClothDef& def);

@@ -83,6 +83,20 @@ void gatherPatchContacts(const Cloth& cloth, std::uint32_t clothIndex, std::size
   });
 }
 
+// A stable counting sort of the cloth contacts' indices by sphere slot.
+void groupClothContactsBySphere(std::uint32_t slots, ContactSet& contacts) {
+  std::uint32_t* first = contacts.sphereFirst.data();
+  std::fill(first, first + slots + 1, 0u);
+  for (std::uint32_t k = 0; k < contacts.clothContactCount; ++k) ++first[contacts.clothContacts[k].sphere + 1];
+  for (std::uint32_t s = 0; s < slots; ++s) first[s + 1] += first[s];
+  // Place each index at its sphere's next free position, then shift the starts back.
+  for (std::uint32_t k = 0; k < contacts.clothContactCount; ++k) {
+    contacts.bySphere[first[contacts.clothContacts[k].sphere]++] = k;
+  }
+  for (std::uint32_t s = slots; s > 0; --s) first[s] = first[s - 1];
+  first[0] = 0;
+}
+
 bool touchesAnySphere(const Cloth& cloth, const BroadPhase& broadPhase) {
   for (std::uint32_t sphere : broadPhase.live()) {
     if (overlaps(cloth.bounds, broadPhase.sphereBoxes[sphere])) return true;
@@ -124,7 +138,10 @@ void gatherContacts(std::span<Cloth> cloths, const SpherePool& spheres, BroadPha
         std::max(broadPhase.maxSphereTravel, length(spheres.position(k) - spheres.previousPosition(k)));
     cellSize = std::max(cellSize, largestSide(broadPhase.sphereBoxes[k]));
   }
-  if (broadPhase.liveCount == 0) return;
+  if (broadPhase.liveCount == 0) {
+    groupClothContactsBySphere(spheres.slotsInUse, contacts);
+    return;
+  }
 
   for (Cloth& cloth : cloths) {
     cloth.nearSpheres = touchesAnySphere(cloth, broadPhase);
@@ -141,6 +158,7 @@ void gatherContacts(std::span<Cloth> cloths, const SpherePool& spheres, BroadPha
       gatherPatchContacts(cloths[c], c, patch, spheres, broadPhase, contacts);
     }
   }
+  groupClothContactsBySphere(spheres.slotsInUse, contacts);
 }
 
 bool isNearGround(const Cloth& cloth, const GroundDef& ground, float maxSphereTravel) {
@@ -195,14 +213,76 @@ float solveSpherePairs(SpherePool& spheres, const ContactSet& contacts) {
   return deepest;
 }
 
-float solveSphereCloth(std::span<Cloth> cloths, SpherePool& spheres, const ContactSet& contacts,
-                       const GroundDef* ground) {
+namespace {
+
+// The floor under a cloth's particles: the ground plus the cloth's thickness, or none.
+float floorFor(const Cloth& cloth, const GroundDef* ground) {
+  return ground != nullptr ? ground->height + cloth.thickness : -std::numeric_limits<float>::infinity();
+}
+
+void moveSphere(SpherePool& spheres, std::uint32_t sphere, Vec3 move) {
+  spheres.x[sphere] += move.x;
+  spheres.y[sphere] += move.y;
+  spheres.z[sphere] += move.z;
+}
+
+// Projects the sphere's contacts with every cloth, two-way. The sphere's mass is split between the
+// contacts that touch it now, each is projected against the sphere where the sweep found it, and the
+// sphere moves by the average of their corrections (mass splitting, Tonge et al. 2012). Unlike moving
+// it after each contact, the result does not depend on the order of the contacts, so a deep hit does
+// not throw the sphere along whichever tilted contact plane came first.
+float projectWithSplitMass(std::span<Cloth> cloths, SpherePool& spheres, const ContactSet& contacts,
+                           std::uint32_t sphere, const GroundDef* ground) {
+  const std::span<const std::uint32_t> own = contacts.clothContactsOf(sphere);
+  int touching = 0;
+  for (std::uint32_t k : own) {
+    const SphereClothContact& contact = contacts.clothContacts[k];
+    if (sphereClothDepth(cloths[contact.cloth], spheres, contact) > 0.0f) ++touching;
+  }
+  if (touching == 0) return 0.0f;
+  const float splitInverseMass = spheres.inverseMass[sphere] * static_cast<float>(touching);
   float deepest = 0.0f;
-  for (std::uint32_t k = 0; k < contacts.clothContactCount; ++k) {
+  Vec3 sphereMove{};
+  for (std::uint32_t k : own) {
     const SphereClothContact& contact = contacts.clothContacts[k];
     Cloth& cloth = cloths[contact.cloth];
-    const float floor = ground != nullptr ? ground->height + cloth.thickness : -std::numeric_limits<float>::infinity();
-    deepest = std::max(deepest, projectSphereClothContact(cloth, spheres, contact, floor));
+    deepest = std::max(deepest, projectSphereClothContact(cloth, spheres, contact, floorFor(cloth, ground),
+                                                          splitInverseMass, sphereMove));
+  }
+  moveSphere(spheres, sphere, sphereMove / static_cast<float>(touching));
+  return deepest;
+}
+
+// The closing sweep: contacts with free cloth are projected one after the other, two-way (so each
+// ends resolved), then the sphere is pushed out of the cloth that pins hold, which does not move.
+float projectInTurn(std::span<Cloth> cloths, SpherePool& spheres, ContactSet& contacts, std::uint32_t sphere,
+                    const GroundDef* ground) {
+  const std::span<const std::uint32_t> own = contacts.clothContactsOf(sphere);
+  float deepest = 0.0f;
+  for (std::uint32_t k : own) {
+    const SphereClothContact& contact = contacts.clothContacts[k];
+    Cloth& cloth = cloths[contact.cloth];
+    if (cloth.isHeld()) continue;
+    Vec3 sphereMove{};
+    deepest = std::max(deepest, projectSphereClothContact(cloth, spheres, contact, floorFor(cloth, ground),
+                                                          spheres.inverseMass[sphere], sphereMove));
+    moveSphere(spheres, sphere, sphereMove);
+  }
+  return std::max(deepest, pushSphereOutOfHeldCloth(cloths, spheres, sphere, contacts.clothContacts.data(), own,
+                                                    contacts.scratch.data()));
+}
+
+}  // namespace
+
+float solveSphereCloth(std::span<Cloth> cloths, SpherePool& spheres, ContactSet& contacts, const GroundDef* ground,
+                       bool closing) {
+  float deepest = 0.0f;
+  for (std::uint32_t sphere = 0; sphere < spheres.slotsInUse; ++sphere) {
+    const std::span<const std::uint32_t> own = contacts.clothContactsOf(sphere);
+    if (own.empty()) continue;
+    const float depth = closing ? projectInTurn(cloths, spheres, contacts, sphere, ground)
+                                : projectWithSplitMass(cloths, spheres, contacts, sphere, ground);
+    deepest = std::max(deepest, depth);
   }
   return deepest;
 }

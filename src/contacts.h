@@ -25,13 +25,26 @@ struct SpherePairContact {
 // Contacts of one substep, in fixed-capacity arrays.
 struct ContactSet {
   ContactSet() = default;
-  explicit ContactSet(int capacity) : pairs(capacity), clothContacts(capacity) {}
+  ContactSet(int capacity, int sphereCapacity)
+      : pairs(capacity),
+        clothContacts(capacity),
+        bySphere(capacity),
+        sphereFirst(static_cast<std::size_t>(sphereCapacity) + 1),
+        scratch(2 * static_cast<std::size_t>(capacity)) {}
 
   AlignedArray<SpherePairContact> pairs;
   AlignedArray<SphereClothContact> clothContacts;
   std::uint32_t pairCount = 0;
   std::uint32_t clothContactCount = 0;
   bool overflowed = false;  // some candidates did not fit and were dropped
+  // The cloth contacts grouped by sphere (a stable counting sort of their indices): sphere k's are
+  // bySphere[sphereFirst[k] .. sphereFirst[k + 1]).
+  AlignedArray<std::uint32_t> bySphere;
+  AlignedArray<std::uint32_t> sphereFirst;
+  AlignedArray<float> scratch;  // two floats per contact, for pushSphereOutOfHeldCloth
+  std::span<const std::uint32_t> clothContactsOf(std::uint32_t sphere) const {
+    return {bySphere.data() + sphereFirst[sphere], sphereFirst[sphere + 1] - sphereFirst[sphere]};
+  }
 };
 
 // Scratch of the broad phase, sized for the sphere capacity.
@@ -64,7 +77,9 @@ void solveGroundForSpheres(SpherePool& spheres, std::span<const std::uint32_t> l
 float solveSpherePairs(SpherePool& spheres, const ContactSet& contacts);
 // Keeps spheres in front of their contact planes with the cloth; corners the ground holds do not
 // move (ground may be null). Returns the deepest penetration met, relative to radius plus thickness.
-float solveSphereCloth(std::span<Cloth> cloths, SpherePool& spheres, const ContactSet& contacts,
-                       const GroundDef* ground);
+// In the closing sweep (`closing`), a cloth that pins hold takes no share: each sphere is pushed out
+// of all its contacts with such cloth at once, by the shortest move that clears them all.
+float solveSphereCloth(std::span<Cloth> cloths, SpherePool& spheres, ContactSet& contacts, const GroundDef* ground,
+                       bool closing);
 
 }  // namespace drape

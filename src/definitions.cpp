@@ -47,6 +47,7 @@ const char* checkClothDef(const ClothDef& def) {
   if (std::int64_t{def.resolutionU} * def.resolutionV > kMaxClothParticles) return "too many particles";
   if (!isPositiveFinite(def.mass)) return "mass must be positive";
   if (!(std::isfinite(def.thickness) && def.thickness >= 0.0f)) return "thickness must be >= 0";
+  if (!(std::isfinite(def.friction) && def.friction >= 0.0f)) return "friction must be >= 0";
   for (const GridIndex& pin : def.pinned) {
     if (pin.i < 0 || pin.i >= def.resolutionU || pin.j < 0 || pin.j >= def.resolutionV)
       return "pinned particle out of range";

@@ -73,29 +73,75 @@ SphereClothContact makeSphereClothContact(const Cloth& cloth, std::uint32_t clot
   return contact;
 }
 
-float projectSphereClothContact(Cloth& cloth, SpherePool& spheres, const SphereClothContact& contact, float floor) {
+namespace {
+
+// The point that the contact's weights pick on the triangle, as it is now.
+Vec3 contactPoint(const Cloth& cloth, const SphereClothContact& contact) {
+  const ParticleArrays& p = cloth.particles;
+  const std::uint32_t* corners = &cloth.topology->triangles[3 * static_cast<std::size_t>(contact.triangle)];
+  const float* w = contact.weights;
+  return Vec3{p.x[corners[0]], p.y[corners[0]], p.z[corners[0]]} * w[0] +
+         Vec3{p.x[corners[1]], p.y[corners[1]], p.z[corners[1]]} * w[1] +
+         Vec3{p.x[corners[2]], p.y[corners[2]], p.z[corners[2]]} * w[2];
+}
+
+// How far that point moved since the start of the substep.
+Vec3 contactPointMotion(const Cloth& cloth, const SphereClothContact& contact) {
+  const ParticleArrays& p = cloth.particles;
+  const std::uint32_t* corners = &cloth.topology->triangles[3 * static_cast<std::size_t>(contact.triangle)];
+  Vec3 motion{};
+  for (int k = 0; k < 3; ++k) {
+    const std::uint32_t v = corners[k];
+    motion += Vec3{p.x[v] - p.previousX[v], p.y[v] - p.previousY[v], p.z[v] - p.previousZ[v]} * contact.weights[k];
+  }
+  return motion;
+}
+
+// How far the sphere is inside reach (radius + thickness) of its contact plane, measured from the
+// contact point. Negative when clear.
+float contactDepth(const Cloth& cloth, const SpherePool& spheres, const SphereClothContact& contact) {
+  const float reach = spheres.radius[contact.sphere] + cloth.thickness;
+  return reach - dot(spheres.position(contact.sphere) - contactPoint(cloth, contact), contact.normal);
+}
+
+// Position-based Coulomb friction (Mueller et al. 2014): of the sphere's slide over the substep
+// relative to the cloth under it, removes at most friction x the normal push.
+Vec3 frictionMove(Vec3 sphereMotion, Vec3 clothMotion, Vec3 push, float friction) {
+  const float pushed = length(push);
+  if (pushed <= 0.0f || friction <= 0.0f) return {};
+  const Vec3 n = push / pushed;
+  const Vec3 relative = sphereMotion - clothMotion;
+  const Vec3 slide = relative - n * dot(relative, n);
+  const float sliding = length(slide);
+  if (sliding <= 0.0f) return {};
+  return slide * -std::min(1.0f, friction * pushed / sliding);
+}
+
+}  // namespace
+
+float sphereClothDepth(const Cloth& cloth, const SpherePool& spheres, const SphereClothContact& contact) {
+  return contactDepth(cloth, spheres, contact);
+}
+
+float projectSphereClothContact(Cloth& cloth, const SpherePool& spheres, const SphereClothContact& contact, float floor,
+                                float sphereInverseMass, Vec3& sphereMove) {
   ParticleArrays& p = cloth.particles;
   const std::uint32_t* corners = &cloth.topology->triangles[3 * static_cast<std::size_t>(contact.triangle)];
-  const std::uint32_t s = contact.sphere;
   const Vec3 n = contact.normal;
   const float* w = contact.weights;
-  const Vec3 point = Vec3{p.x[corners[0]], p.y[corners[0]], p.z[corners[0]]} * w[0] +
-                     Vec3{p.x[corners[1]], p.y[corners[1]], p.z[corners[1]]} * w[1] +
-                     Vec3{p.x[corners[2]], p.y[corners[2]], p.z[corners[2]]} * w[2];
-  const float reach = spheres.radius[s] + cloth.thickness;
-  const float depth = reach - dot(spheres.position(s) - point, n);
+  const float reach = spheres.radius[contact.sphere] + cloth.thickness;
+  const float depth = contactDepth(cloth, spheres, contact);
   if (depth <= 0.0f) return 0.0f;
 
   // Each corner's inverse mass in this projection: its own, or 0 where the ground holds it. A corner
   // the push would sink below the floor rests on the ground, which pushes back (Guendelman et al.
   // 2003 freeze what supports a stack in the same way): without that a heavy sphere drives the
   // light particles under it into the ground every sweep.
-  const float ws = spheres.inverseMass[s];
   float cornerInverseMass[3];
   for (int k = 0; k < 3; ++k) cornerInverseMass[k] = p.inverseMass[corners[k]];
   float lambda = 0.0f;
   for (int pass = 0; pass < 4; ++pass) {  // each pass grounds a corner more, or is the last
-    float generalisedInverseMass = ws;
+    float generalisedInverseMass = sphereInverseMass;
     for (int k = 0; k < 3; ++k) generalisedInverseMass += w[k] * w[k] * cornerInverseMass[k];
     if (generalisedInverseMass <= 0.0f) return 0.0f;
     lambda = depth / generalisedInverseMass;
@@ -109,9 +155,7 @@ float projectSphereClothContact(Cloth& cloth, SpherePool& spheres, const SphereC
     }
     if (!grounded) break;
   }
-  spheres.x[s] += ws * lambda * n.x;
-  spheres.y[s] += ws * lambda * n.y;
-  spheres.z[s] += ws * lambda * n.z;
+  sphereMove += n * (sphereInverseMass * lambda);
   for (int k = 0; k < 3; ++k) {
     const std::uint32_t v = corners[k];
     const float move = w[k] * cornerInverseMass[k] * lambda;
@@ -120,6 +164,60 @@ float projectSphereClothContact(Cloth& cloth, SpherePool& spheres, const SphereC
     p.z[v] -= move * n.z;
   }
   return depth / reach;
+}
+
+float pushSphereOutOfHeldCloth(std::span<const Cloth> cloths, SpherePool& spheres, std::uint32_t sphere,
+                               const SphereClothContact* all, std::span<const std::uint32_t> contacts,
+                               float* multipliers) {
+  // Each contact asks n_i . d >= depth_i of the sphere's move d. The shortest such d is found by
+  // Hildreth's dual coordinate ascent: d = sum lambda_i n_i with lambda_i >= 0, raising or lowering
+  // one multiplier at a time. Unlike pushing out of one contact after another, its limit does not
+  // depend on their order, so a sphere in a dimple of tilted triangles is pushed straight out of it
+  // and not along whichever triangle came first.
+  constexpr int kMaxPasses = 32;
+  float deepest = 0.0f;
+  float* depth = multipliers + contacts.size();  // the second half of the scratch
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const SphereClothContact& contact = all[contacts[i]];
+    const Cloth& cloth = cloths[contact.cloth];
+    multipliers[i] = 0.0f;
+    depth[i] = cloth.isHeld() ? contactDepth(cloth, spheres, contact) : -1.0f;  // others: two-way
+    deepest = std::max(deepest, depth[i] / (spheres.radius[sphere] + cloth.thickness));
+  }
+  if (deepest <= 0.0f) return 0.0f;
+  Vec3 move{};
+  const float settled = 1e-6f * spheres.radius[sphere];
+  for (int pass = 0; pass < kMaxPasses; ++pass) {
+    float largestChange = 0.0f;
+    for (std::size_t i = 0; i < contacts.size(); ++i) {
+      const Vec3 n = all[contacts[i]].normal;
+      const float raised = std::max(0.0f, multipliers[i] + depth[i] - dot(n, move));
+      const float change = raised - multipliers[i];
+      multipliers[i] = raised;
+      move += n * change;
+      largestChange = std::max(largestChange, std::abs(change));
+    }
+    if (largestChange <= settled) break;
+  }
+  // The cloth under the sphere: its motion and friction, averaged with the weights of the pushes.
+  Vec3 clothMotion{};
+  float friction = 0.0f, total = 0.0f;
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    if (multipliers[i] <= 0.0f) continue;
+    const SphereClothContact& contact = all[contacts[i]];
+    const Cloth& cloth = cloths[contact.cloth];
+    clothMotion += contactPointMotion(cloth, contact) * multipliers[i];
+    friction += cloth.friction * multipliers[i];
+    total += multipliers[i];
+  }
+  if (total > 0.0f) {
+    const Vec3 sphereMotion = spheres.position(sphere) + move - spheres.previousPosition(sphere);
+    move += frictionMove(sphereMotion, clothMotion / total, move, friction / total);
+  }
+  spheres.x[sphere] += move.x;
+  spheres.y[sphere] += move.y;
+  spheres.z[sphere] += move.z;
+  return deepest;
 }
 
 }  // namespace drape

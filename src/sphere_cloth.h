@@ -36,9 +36,24 @@ struct SphereClothContact {
 SphereClothContact makeSphereClothContact(const Cloth& cloth, std::uint32_t clothIndex, std::uint32_t triangle,
                                           const SpherePool& spheres, std::uint32_t sphere);
 
-// Projects one contact. A corner that the push would take below `floor` (the ground plus the
-// cloth's thickness; -infinity without ground) is held by the ground: it does not move and the
-// sphere takes its share. Returns the depth removed relative to radius + thickness (0 if none).
-float projectSphereClothContact(Cloth& cloth, SpherePool& spheres, const SphereClothContact& contact, float floor);
+// How far the sphere is inside radius + thickness of the contact's plane now (negative: clear).
+float sphereClothDepth(const Cloth& cloth, const SpherePool& spheres, const SphereClothContact& contact);
+
+// Projects one contact, moving the cloth's corners and adding the sphere's share of the correction
+// to sphereMove (the caller moves the sphere): sphereInverseMass is the sphere's inverse mass times
+// the number of its contacts that share it (mass splitting, Tonge et al. 2012). A corner that the
+// push would take below `floor` (the ground plus the cloth's thickness; -infinity without ground) is
+// held by the ground: it does not move and the sphere takes its share. Returns the depth removed
+// relative to radius + thickness (0 if none).
+float projectSphereClothContact(Cloth& cloth, const SpherePool& spheres, const SphereClothContact& contact, float floor,
+                                float sphereInverseMass, Vec3& sphereMove);
+
+// Moves the sphere, and nothing else, by the shortest displacement that clears its contacts
+// all[contacts[i]] with cloth that pins hold (Cloth::isHeld; the others are left to the two-way
+// projection): such cloth is treated as immovable, as shock propagation treats what supports a stack
+// (Guendelman et al. 2003). `scratch` holds 2 x contacts.size() floats. Returns the deepest
+// penetration met, relative to radius + thickness.
+float pushSphereOutOfHeldCloth(std::span<const Cloth> cloths, SpherePool& spheres, std::uint32_t sphere,
+                               const SphereClothContact* all, std::span<const std::uint32_t> contacts, float* scratch);
 
 }  // namespace drape

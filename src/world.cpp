@@ -45,7 +45,7 @@ struct World::State {
   std::uint32_t fireScheduledCannons();
   void integrate(float dt);
   void relax(float dt, StepResult& result);
-  float relaxationSweep(float dt, float& maxViolation);
+  float relaxationSweep(float dt, float& maxViolation, bool closing);
   bool isStateFinite() const;
   void cullSpheres();
 };
@@ -104,7 +104,7 @@ void World::State::integrate(float dt) {
 
 // One Gauss-Seidel sweep over every constraint. Returns the deepest relative contact penetration;
 // maxViolation receives the largest relative stretch of a distance constraint.
-float World::State::relaxationSweep(float dt, float& maxViolation) {
+float World::State::relaxationSweep(float dt, float& maxViolation, bool closing) {
   maxViolation = 0.0f;
   for (Cloth& cloth : cloths) {
     maxViolation = std::max(maxViolation, solveClothConstraints(cloth, dt, def.solver.sqrtApproximation, pool));
@@ -117,14 +117,15 @@ float World::State::relaxationSweep(float dt, float& maxViolation) {
     solveGroundForSpheres(spheres, broadPhase.live(), *ground);
   }
   const float pairDepth = solveSpherePairs(spheres, contacts);
-  return std::max(pairDepth, solveSphereCloth(cloths, spheres, contacts, ground));
+  return std::max(pairDepth, solveSphereCloth(cloths, spheres, contacts, ground, closing));
 }
 
 void World::State::relax(float dt, StepResult& result) {
   int iteration = 0;
   float maxViolation = 0.0f;
   while (iteration < def.solver.iterations) {
-    const float contactDepth = relaxationSweep(dt, maxViolation);
+    const bool closing = iteration + 1 == def.solver.iterations;
+    const float contactDepth = relaxationSweep(dt, maxViolation, closing);
     ++iteration;
     // Converged when links and contacts are both within the tolerance.
     if (maxViolation <= def.solver.tolerance && contactDepth <= def.solver.tolerance) break;
@@ -183,7 +184,7 @@ World::World(const WorldDef& def) : state_(std::make_unique<State>()) {
   state_->def = def;
   state_->spheres = SpherePool(def.maxSpheres);
   state_->broadPhase = BroadPhase(def.maxSpheres);
-  state_->contacts = ContactSet(def.maxContacts);
+  state_->contacts = ContactSet(def.maxContacts, def.maxSpheres);
   state_->events.reserve(2 * static_cast<std::size_t>(def.maxSpheres) + 16);
   setThreads(def.threads);
 }
@@ -329,6 +330,7 @@ void World::setParticle(ClothId cloth, int index, Vec3 position, bool pinned) {
   p.z[k] = p.previousZ[k] = position.z;
   const float inverseMass = pinned ? 0.0f : p.baseInverseMass[k];
   p.inverseMass[k] = inverseMass;
+  countPinned(state_->cloths[cloth.index]);
   // A tether anchor (a pinned particle) that moved takes its tethers with it.
   if (p.baseInverseMass[k] == 0.0f) updateTetherAnchors(state_->cloths[cloth.index]);
 }

@@ -93,3 +93,96 @@ TEST(GroundHolds, AHeavyBallOnClothOnTheGroundPushesNoParticleUnder) {
 
 }  // namespace
 }  // namespace drape
+
+namespace drape {
+namespace {
+
+// Relaxation settings of a case: the library's default (1 x 10) and the seed scenes' (4 x 2).
+struct Settings {
+  int iterations;
+  int substeps;
+};
+constexpr Settings kSettings[] = {{10, 1}, {2, 4}};
+
+// The seed net (3 m square, 2 kg, corners pinned at 1.5 m, ground at 0) at N x N, with a ball of
+// radius 0.2 m and the given mass dropped on it from 1.5 m above, 0.2 m off centre.
+class NetsCarryAnyLoad : public testing::TestWithParam<std::tuple<int, float, int>> {};
+
+// Pins hold the net, so in the closing sweep the ball is pushed out of the net and the net is not
+// moved (shock propagation): the support of the pins reaches the ball through the links however
+// heavy it is. It used to fall through at 2 kg.
+TEST_P(NetsCarryAnyLoad, TheBallComesToRestOnTheNetWellAboveTheGround) {
+  const auto [n, kg, setting] = GetParam();
+  WorldDef def = test::makeWorldDef(kSettings[setting].iterations, kSettings[setting].substeps, 1e-3f);
+  def.damping = 0.5f;
+  def.ground = GroundDef{0.0f, 0.5f};
+  World world(def);
+  ClothDef net = test::makeSheet(n, 3.0f, 1.5f, PinPattern::Corners);
+  net.mass = 2.0f;
+  const ClothId cloth = world.addCloth(net);
+  const Vec3 drop{0.2f, 3.0f, 0.1f};
+  const SphereId ball = world.addSphere({drop, {0, 0, 0}, 0.2f, kg});
+  test::SideWatch watch;
+  watch.observe(test::clothSide(world.cloth(cloth), drop));
+  Vec3 secondLeft;
+  const int steps = 240;  // 4 s
+  for (int step = 0; step < steps; ++step) {
+    world.step();
+    ASSERT_TRUE(world.isActive(ball)) << "step " << step;
+    const SphereState s = world.sphere(ball);
+    if (n <= 64 || step % 4 == 0) watch.observe(test::clothSide(world.cloth(cloth), s.position));
+    ASSERT_FALSE(watch.through) << "the ball went through the net at step " << step;
+    if (step == steps - 61) secondLeft = s.position;
+  }
+  const SphereState s = world.sphere(ball);
+  // Rigid links let the net sag only a little: the ball's bottom stays above 1 m (the pins are at
+  // 1.5 m; it is 1.2 to 1.35 m in every case).
+  EXPECT_GE(s.position.y - s.radius, 1.0f);
+  // At rest where it landed: it stays within 1 cm in the plane over the last second. The net still
+  // breathes up and down with it, the swing dying at the world's damping rate (< 0.15 m/s at 4 s).
+  EXPECT_LT(std::hypot(s.position.x - secondLeft.x, s.position.z - secondLeft.z), 0.01f);
+  EXPECT_LT(length(s.velocity), 0.2f);
+}
+
+INSTANTIATE_TEST_SUITE_P(SeedNetAndFiner, NetsCarryAnyLoad,
+                         testing::Combine(testing::Values(30, 64, 128), testing::Values(2.0f, 10.0f, 50.0f),
+                                          testing::Values(0, 1)));
+
+// A 4 cm sphere shot square at a 30 x 30, 2 m, 1 kg curtain pinned along its top, 0.3 m in front
+// of a vertex, an edge's midpoint or a cell's centre near the middle (mass, speed, hit, settings).
+class NoPassThrough : public testing::TestWithParam<std::tuple<float, float, int, int>> {};
+
+// Contact planes are fixed at the start of the substep from where the sphere was, so a sphere whose
+// whole path in one step crosses the cloth is still pushed back to the side it came from; the
+// closing sweep does that against the cloth as it is, which the pins hold. The sphere must never end
+// a step on the far side, whatever it then does (it may be thrown around the edge by the swinging
+// curtain: that is not through).
+TEST_P(NoPassThrough, TheSphereNeverEndsAStepBehindTheCurtain) {
+  const auto [kg, speed, hit, setting] = GetParam();
+  World world(test::makeWorldDef(kSettings[setting].iterations, kSettings[setting].substeps));
+  const int n = 30;
+  const float size = 2.0f;
+  const ClothId cloth = world.addCloth(test::makeCurtain(n, size, 2.0f, PinPattern::FirstRow));
+  const float spacing = size / static_cast<float>(n - 1);
+  const float du = hit == 0 ? 0.0f : 0.5f;  // vertex, edge, cell centre
+  const float dv = hit == 2 ? 0.5f : 0.0f;
+  const Vec3 target{-size / 2 + (15.0f + du) * spacing, 2.0f - (15.0f + dv) * spacing, 0.0f};
+  const Vec3 start = target + Vec3{0.0f, 0.0f, 0.3f};
+  const SphereId ball = world.addSphere({start, {0.0f, 0.0f, -speed}, 0.04f, kg});
+  test::SideWatch watch;
+  watch.observe(test::clothSide(world.cloth(cloth), start));
+  for (int step = 0; step < 60; ++step) {
+    world.step();
+    ASSERT_TRUE(world.isActive(ball));
+    watch.observe(test::clothSide(world.cloth(cloth), world.sphere(ball).position));
+    ASSERT_FALSE(watch.through) << "behind the curtain at step " << step;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AnyMassAnySpeed, NoPassThrough,
+                         testing::Combine(testing::Values(0.001f, 0.01f, 0.1f, 1.0f, 10.0f),
+                                          testing::Values(1.0f, 14.0f, 50.0f, 100.0f, 300.0f), testing::Values(0, 1, 2),
+                                          testing::Values(0, 1)));
+
+}  // namespace
+}  // namespace drape

@@ -148,6 +148,7 @@ TEST(SceneFile, AbsentFieldsTakeTheLibraryDefaults) {
   EXPECT_EQ(parsed.resolutionV, cloth.resolutionV);
   EXPECT_EQ(parsed.mass, cloth.mass);
   EXPECT_EQ(parsed.thickness, cloth.thickness);
+  EXPECT_EQ(parsed.friction, cloth.friction);
   EXPECT_TRUE(parsed.pinned.empty());
   EXPECT_EQ(parsed.bend.enabled, cloth.bend.enabled);
   EXPECT_EQ(parsed.shear.stiffness, cloth.shear.stiffness);
@@ -171,6 +172,7 @@ TEST(SceneFile, OptionalWorldAndClothFieldsAreRead) {
   scene["rest_speed"] = 0.1;
   scene["cull_rest_seconds"] = 3;
   scene["cloths"][0]["thickness"] = 0.02;
+  scene["cloths"][0]["friction"] = 0.3;
   scene["cloths"][0]["structural"] = {{"stiffness", 0.9}};
   scene["cloths"][0]["shear"] = {{"enabled", false}};
   scene["cloths"][0]["bend"] = {{"compliance", 0.001}, {"stiffness", 0.5}};
@@ -187,6 +189,7 @@ TEST(SceneFile, OptionalWorldAndClothFieldsAreRead) {
   EXPECT_FLOAT_EQ(world.cullRestSeconds, 3.0f);
   const drape::ClothDef& cloth = result.scene->cloths[0].cloth;
   EXPECT_FLOAT_EQ(cloth.thickness, 0.02f);
+  EXPECT_FLOAT_EQ(cloth.friction, 0.3f);
   EXPECT_FLOAT_EQ(cloth.structural.stiffness, 0.9f);
   EXPECT_TRUE(cloth.structural.enabled);
   EXPECT_FALSE(cloth.shear.enabled);
@@ -499,6 +502,9 @@ TEST(SceneFileErrors, ThicknessAndConstraintParametersAreChecked) {
   json scene = validScene();
   scene["cloths"][0]["thickness"] = -0.01;
   EXPECT_TRUE(failsAt(scene, "cloths[0].thickness", "expected a number >= 0"));
+  scene = validScene();
+  scene["cloths"][0]["friction"] = -0.5;
+  EXPECT_TRUE(failsAt(scene, "cloths[0].friction", "expected a number >= 0"));
   for (const double bad : {0.0, 1.5}) {
     scene = validScene();
     scene["cloths"][0]["shear"] = {{"stiffness", bad}};

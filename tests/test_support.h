@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "cloth_side.h"
 #include "drape/drape.h"
 
 namespace drape::test {

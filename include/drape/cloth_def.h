@@ -54,15 +54,18 @@ enum class PinPattern : std::uint8_t {
 /// Particle (i,j) starts at origin + axisU*sizeU*i/(resolutionU-1) + axisV*sizeV*j/(resolutionV-1),
 /// and is stored at index j*resolutionU + i.
 struct ClothDef {
-  Vec3 origin;                              ///< position of particle (0,0), metres
-  Vec3 axisU{1.0f, 0.0f, 0.0f};             ///< direction of increasing i; normalised on use
-  Vec3 axisV{0.0f, -1.0f, 0.0f};            ///< direction of increasing j; normalised on use
-  float sizeU = 1.0f;                       ///< extent along axisU, metres (> 0)
-  float sizeV = 1.0f;                       ///< extent along axisV, metres (> 0)
-  int resolutionU = 30;                     ///< particles along axisU (>= 2)
-  int resolutionV = 30;                     ///< particles along axisV (>= 2)
-  float mass = 1.0f;                        ///< total mass, kilograms (> 0), shared equally by the particles
-  float thickness = 0.01f;                  ///< collision thickness against spheres and the ground, metres (>= 0)
+  Vec3 origin;                    ///< position of particle (0,0), metres
+  Vec3 axisU{1.0f, 0.0f, 0.0f};   ///< direction of increasing i; normalised on use
+  Vec3 axisV{0.0f, -1.0f, 0.0f};  ///< direction of increasing j; normalised on use
+  float sizeU = 1.0f;             ///< extent along axisU, metres (> 0)
+  float sizeV = 1.0f;             ///< extent along axisV, metres (> 0)
+  int resolutionU = 30;           ///< particles along axisU (>= 2)
+  int resolutionV = 30;           ///< particles along axisV (>= 2)
+  float mass = 1.0f;              ///< total mass, kilograms (> 0), shared equally by the particles
+  float thickness = 0.01f;        ///< collision thickness against spheres and the ground, metres (>= 0)
+  /// Coulomb friction coefficient (>= 0) between the cloth and the spheres that rest on it while pins
+  /// hold the cloth: a ball caught in a net stops sliding where tan(slope) < friction.
+  float friction = 0.5f;
   std::vector<GridIndex> pinned;            ///< particles with infinite mass (they never move)
   ConstraintParams structural;              ///< stretch constraints
   ConstraintParams shear;                   ///< diagonal constraints

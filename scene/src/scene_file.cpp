@@ -355,8 +355,8 @@ void checkAxesNotParallel(const ObjectReader& reader, const drape::ClothDef& clo
 
 NamedCloth readCloth(const Json& value, const std::string& path, NameRegistry& names) {
   const ObjectReader reader(value, path,
-                            {"name", "origin", "axis_u", "axis_v", "size", "resolution", "mass", "thickness", "pinned",
-                             "structural", "shear", "bend", "tethers"});
+                            {"name", "origin", "axis_u", "axis_v", "size", "resolution", "mass", "thickness",
+                             "friction", "pinned", "structural", "shear", "bend", "tethers"});
   NamedCloth named;
   named.name = names.claim(reader);
   drape::ClothDef& cloth = named.cloth;
@@ -368,6 +368,7 @@ NamedCloth readCloth(const Json& value, const std::string& path, NameRegistry& n
   if (const Json* resolution = reader.find("resolution")) readResolution(*resolution, reader.path("resolution"), cloth);
   reader.number("mass", cloth.mass, kPositive);
   reader.number("thickness", cloth.thickness, kNonNegative);
+  reader.number("friction", cloth.friction, kNonNegative);
   if (const Json* pinned = reader.find("pinned")) cloth.pinned = readPinned(*pinned, reader.path("pinned"), cloth);
   readConstraintParams(reader, "structural", cloth.structural);
   readConstraintParams(reader, "shear", cloth.shear);
