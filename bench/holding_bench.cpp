@@ -194,7 +194,7 @@ void shootRepeatedly(benchmark::State& state, drape::World& world, drape::ClothI
   HoldingFigures holding;
   drape::SphereId ball = world.addSphere(shot);
   drape::test::SideWatch watch;
-  watch.observe(drape::test::clothSide(world.cloth(cloth), shot.position));
+  watch.start(world.cloth(cloth), shot.position);
   tally.fired = 1;
   int step = 0;
   for (auto _ : state) {
@@ -202,13 +202,12 @@ void shootRepeatedly(benchmark::State& state, drape::World& world, drape::ClothI
     state.PauseTiming();
     const drape::ClothView view = world.cloth(cloth);
     holding.worstStretchDuringImpact = std::max(holding.worstStretchDuringImpact, structuralStretch(view, rest).worst);
-    if (world.isActive(ball)) watch.observe(drape::test::clothSide(view, world.sphere(ball).position));
+    if (world.isActive(ball)) watch.observe(view, world.sphere(ball).position);
     holding.through = holding.through || watch.through;
     if (++step % kShotSteps == 0 && step < state.max_iterations) {
       if (world.isActive(ball)) world.removeSphere(ball);
       ball = world.addSphere(shot);
-      watch = {};
-      watch.observe(drape::test::clothSide(world.cloth(cloth), shot.position));
+      watch.start(world.cloth(cloth), shot.position);
       ++tally.fired;
     }
     state.ResumeTiming();

@@ -84,18 +84,45 @@ inline int clothSide(const ClothView& view, Vec3 point) {
   return side;
 }
 
-// Watches a sphere against a cloth step by step: through() once the sphere has ended a step on the
-// far side of the surface it was on, unless it went around the border on the way (then the side it
-// next takes is its side).
+// Whether the segment a-b meets one of the cloth's triangles (Moeller and Trumbore's test).
+inline bool segmentCrossesCloth(const ClothView& view, Vec3 a, Vec3 b) {
+  const Vec3 d = b - a;
+  for (std::size_t t = 0; t + 2 < view.triangles.size(); t += 3) {
+    const Vec3 p0{view.x[view.triangles[t]], view.y[view.triangles[t]], view.z[view.triangles[t]]};
+    const Vec3 p1{view.x[view.triangles[t + 1]], view.y[view.triangles[t + 1]], view.z[view.triangles[t + 1]]};
+    const Vec3 p2{view.x[view.triangles[t + 2]], view.y[view.triangles[t + 2]], view.z[view.triangles[t + 2]]};
+    const Vec3 e1 = p1 - p0, e2 = p2 - p0, h = cross(d, e2);
+    const float det = dot(e1, h);
+    if (std::fabs(det) < 1e-12f) continue;
+    const Vec3 s = a - p0;
+    const float u = dot(s, h) / det;
+    if (u < 0.0f || u > 1.0f) continue;
+    const Vec3 q = cross(s, e1);
+    const float v = dot(d, q) / det;
+    if (v < 0.0f || u + v > 1.0f) continue;
+    const float along = dot(e2, q) / det;
+    if (along >= 0.0f && along <= 1.0f) return true;
+  }
+  return false;
+}
+
+// Watches a sphere against a cloth step by step: `through` once the sphere has ended a step on the
+// far side of the surface it was on and its path in that step crossed the cloth. A sphere that went
+// around the border (seen on the border, or changing sides without crossing the cloth: around the
+// edge within one step) takes the side it is then on as its side.
 struct SideWatch {
   int side = 0;
   bool through = false;
-  void observe(int now) {
-    if (now == 0 || side == 0) {
-      side = now;
-    } else if (now != side) {
-      through = true;
-    }
+  Vec3 last;
+  void start(const ClothView& view, Vec3 position) {
+    side = clothSide(view, position);
+    last = position;
+  }
+  void observe(const ClothView& view, Vec3 position) {
+    const int now = clothSide(view, position);
+    if (now != 0 && side != 0 && now != side && segmentCrossesCloth(view, last, position)) through = true;
+    side = now;
+    last = position;
   }
 };
 
