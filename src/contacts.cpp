@@ -220,12 +220,6 @@ float floorFor(const Cloth& cloth, const GroundDef* ground) {
   return ground != nullptr ? ground->height + cloth.thickness : -std::numeric_limits<float>::infinity();
 }
 
-void moveSphere(SpherePool& spheres, std::uint32_t sphere, Vec3 move) {
-  spheres.x[sphere] += move.x;
-  spheres.y[sphere] += move.y;
-  spheres.z[sphere] += move.z;
-}
-
 // Projects the sphere's contacts with every cloth, two-way. The sphere's mass is split between the
 // contacts that touch it now, each is projected against the sphere where the sweep found it, and the
 // sphere moves by the average of their corrections (mass splitting, Tonge et al. 2012). Unlike moving
@@ -249,27 +243,21 @@ float projectWithSplitMass(std::span<Cloth> cloths, SpherePool& spheres, const C
     deepest = std::max(deepest, projectSphereClothContact(cloth, spheres, contact, floorFor(cloth, ground),
                                                           splitInverseMass, sphereMove));
   }
-  moveSphere(spheres, sphere, sphereMove / static_cast<float>(touching));
+  spheres.moveBy(sphere, sphereMove / static_cast<float>(touching));
   return deepest;
 }
 
-// The closing sweep: contacts with free cloth are projected one after the other, two-way (so each
-// ends resolved), then the sphere is pushed out of the cloth that pins hold, which does not move.
-float projectInTurn(std::span<Cloth> cloths, SpherePool& spheres, ContactSet& contacts, std::uint32_t sphere,
+// The closing sweep: the sphere and the free cloth under it are pushed apart, then the sphere is
+// pushed out of the cloth that pins hold, which does not move.
+float closeContacts(std::span<Cloth> cloths, SpherePool& spheres, ContactSet& contacts, std::uint32_t sphere,
                     const GroundDef* ground) {
   const std::span<const std::uint32_t> own = contacts.clothContactsOf(sphere);
-  float deepest = 0.0f;
-  for (std::uint32_t k : own) {
-    const SphereClothContact& contact = contacts.clothContacts[k];
-    Cloth& cloth = cloths[contact.cloth];
-    if (cloth.isHeld()) continue;
-    Vec3 sphereMove{};
-    deepest = std::max(deepest, projectSphereClothContact(cloth, spheres, contact, floorFor(cloth, ground),
-                                                          spheres.inverseMass[sphere], sphereMove));
-    moveSphere(spheres, sphere, sphereMove);
-  }
-  return std::max(deepest, pushSphereOutOfHeldCloth(cloths, spheres, sphere, contacts.clothContacts.data(), own,
-                                                    contacts.scratch.data()));
+  const PushScratch scratch{contacts.scratch.data(), contacts.corners.data()};
+  const float groundHeight = ground != nullptr ? ground->height : -std::numeric_limits<float>::infinity();
+  const float free =
+      pushSphereAndFreeClothApart(cloths, spheres, sphere, contacts.clothContacts.data(), own, scratch, groundHeight);
+  const float held = pushSphereOutOfHeldCloth(cloths, spheres, sphere, contacts.clothContacts.data(), own, scratch);
+  return std::max(free, held);
 }
 
 }  // namespace
@@ -280,7 +268,7 @@ float solveSphereCloth(std::span<Cloth> cloths, SpherePool& spheres, ContactSet&
   for (std::uint32_t sphere = 0; sphere < spheres.slotsInUse; ++sphere) {
     const std::span<const std::uint32_t> own = contacts.clothContactsOf(sphere);
     if (own.empty()) continue;
-    const float depth = closing ? projectInTurn(cloths, spheres, contacts, sphere, ground)
+    const float depth = closing ? closeContacts(cloths, spheres, contacts, sphere, ground)
                                 : projectWithSplitMass(cloths, spheres, contacts, sphere, ground);
     deepest = std::max(deepest, depth);
   }

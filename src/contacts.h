@@ -30,7 +30,8 @@ struct ContactSet {
         clothContacts(capacity),
         bySphere(capacity),
         sphereFirst(static_cast<std::size_t>(sphereCapacity) + 1),
-        scratch(2 * static_cast<std::size_t>(capacity)) {}
+        scratch(2 * static_cast<std::size_t>(capacity)),
+        corners(3 * static_cast<std::size_t>(capacity)) {}
 
   AlignedArray<SpherePairContact> pairs;
   AlignedArray<SphereClothContact> clothContacts;
@@ -41,7 +42,9 @@ struct ContactSet {
   // bySphere[sphereFirst[k] .. sphereFirst[k + 1]).
   AlignedArray<std::uint32_t> bySphere;
   AlignedArray<std::uint32_t> sphereFirst;
-  AlignedArray<float> scratch;  // two floats per contact, for pushSphereOutOfHeldCloth
+  // Scratch of the closing pushes (PushScratch): two floats and three corner keys per contact.
+  AlignedArray<float> scratch;
+  AlignedArray<std::uint64_t> corners;
   std::span<const std::uint32_t> clothContactsOf(std::uint32_t sphere) const {
     return {bySphere.data() + sphereFirst[sphere], sphereFirst[sphere + 1] - sphereFirst[sphere]};
   }
@@ -77,8 +80,9 @@ void solveGroundForSpheres(SpherePool& spheres, std::span<const std::uint32_t> l
 float solveSpherePairs(SpherePool& spheres, const ContactSet& contacts);
 // Keeps spheres in front of their contact planes with the cloth; corners the ground holds do not
 // move (ground may be null). Returns the deepest penetration met, relative to radius plus thickness.
-// In the closing sweep (`closing`), a cloth that pins hold takes no share: each sphere is pushed out
-// of all its contacts with such cloth at once, by the shortest move that clears them all.
+// In the closing sweep (`closing`), each sphere is pushed out of all its contacts at once, by the
+// shortest move that clears them: against cloth that pins hold, which does not move, and apart from
+// the patch of free cloth under it (sphere_cloth.h).
 float solveSphereCloth(std::span<Cloth> cloths, SpherePool& spheres, ContactSet& contacts, const GroundDef* ground,
                        bool closing);
 

@@ -166,27 +166,19 @@ float projectSphereClothContact(Cloth& cloth, const SpherePool& spheres, const S
   return depth / reach;
 }
 
-float pushSphereOutOfHeldCloth(std::span<const Cloth> cloths, SpherePool& spheres, std::uint32_t sphere,
-                               const SphereClothContact* all, std::span<const std::uint32_t> contacts,
-                               float* multipliers) {
-  // Each contact asks n_i . d >= depth_i of the sphere's move d. The shortest such d is found by
-  // Hildreth's dual coordinate ascent: d = sum lambda_i n_i with lambda_i >= 0, raising or lowering
-  // one multiplier at a time. Unlike pushing out of one contact after another, its limit does not
-  // depend on their order, so a sphere in a dimple of tilted triangles is pushed straight out of it
-  // and not along whichever triangle came first.
+namespace {
+
+// The shortest move d of the sphere with n_i . d >= depth_i for every contact i of `contacts`
+// (depth[i] < 0: a contact that asks nothing). Hildreth's dual coordinate ascent: d = sum lambda_i
+// n_i with lambda_i >= 0, raising or lowering one multiplier at a time. Unlike pushing out of one
+// contact after another, its limit does not depend on their order, so a sphere in a dimple of tilted
+// triangles is pushed straight out of it and not along whichever triangle came first.
+Vec3 shortestPushOut(const SphereClothContact* all, std::span<const std::uint32_t> contacts, const float* depth,
+                     float* multipliers, float radius) {
   constexpr int kMaxPasses = 32;
-  float deepest = 0.0f;
-  float* depth = multipliers + contacts.size();  // the second half of the scratch
-  for (std::size_t i = 0; i < contacts.size(); ++i) {
-    const SphereClothContact& contact = all[contacts[i]];
-    const Cloth& cloth = cloths[contact.cloth];
-    multipliers[i] = 0.0f;
-    depth[i] = cloth.isHeld() ? contactDepth(cloth, spheres, contact) : -1.0f;  // others: two-way
-    deepest = std::max(deepest, depth[i] / (spheres.radius[sphere] + cloth.thickness));
-  }
-  if (deepest <= 0.0f) return 0.0f;
+  std::fill(multipliers, multipliers + contacts.size(), 0.0f);
   Vec3 move{};
-  const float settled = 1e-6f * spheres.radius[sphere];
+  const float settled = 1e-6f * radius;
   for (int pass = 0; pass < kMaxPasses; ++pass) {
     float largestChange = 0.0f;
     for (std::size_t i = 0; i < contacts.size(); ++i) {
@@ -199,6 +191,33 @@ float pushSphereOutOfHeldCloth(std::span<const Cloth> cloths, SpherePool& sphere
     }
     if (largestChange <= settled) break;
   }
+  return move;
+}
+
+// The depth of each contact with a cloth that is (held = true) or is not held by pins, -1 for the
+// others; returns the deepest, relative to radius + thickness.
+float depthsOf(std::span<const Cloth> cloths, const SpherePool& spheres, const SphereClothContact* all,
+               std::span<const std::uint32_t> contacts, bool held, float* depth) {
+  float deepest = 0.0f;
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const SphereClothContact& contact = all[contacts[i]];
+    const Cloth& cloth = cloths[contact.cloth];
+    depth[i] = cloth.isHeld() == held ? contactDepth(cloth, spheres, contact) : -1.0f;
+    deepest = std::max(deepest, depth[i] / (spheres.radius[contact.sphere] + cloth.thickness));
+  }
+  return deepest;
+}
+
+}  // namespace
+
+float pushSphereOutOfHeldCloth(std::span<const Cloth> cloths, SpherePool& spheres, std::uint32_t sphere,
+                               const SphereClothContact* all, std::span<const std::uint32_t> contacts,
+                               PushScratch scratch) {
+  float* depth = scratch.floats + contacts.size();
+  const float deepest = depthsOf(cloths, spheres, all, contacts, true, depth);
+  if (deepest <= 0.0f) return 0.0f;
+  float* multipliers = scratch.floats;
+  Vec3 move = shortestPushOut(all, contacts, depth, multipliers, spheres.radius[sphere]);
   // The cloth under the sphere: its motion and friction, averaged with the weights of the pushes.
   Vec3 clothMotion{};
   float friction = 0.0f, total = 0.0f;
@@ -214,9 +233,51 @@ float pushSphereOutOfHeldCloth(std::span<const Cloth> cloths, SpherePool& sphere
     const Vec3 sphereMotion = spheres.position(sphere) + move - spheres.previousPosition(sphere);
     move += frictionMove(sphereMotion, clothMotion / total, move, friction / total);
   }
-  spheres.x[sphere] += move.x;
-  spheres.y[sphere] += move.y;
-  spheres.z[sphere] += move.z;
+  spheres.moveBy(sphere, move);
+  return deepest;
+}
+
+float pushSphereAndFreeClothApart(std::span<Cloth> cloths, SpherePool& spheres, std::uint32_t sphere,
+                                  const SphereClothContact* all, std::span<const std::uint32_t> contacts,
+                                  PushScratch scratch, float groundHeight) {
+  float* depth = scratch.floats + contacts.size();
+  const float deepest = depthsOf(cloths, spheres, all, contacts, false, depth);
+  if (deepest <= 0.0f) return 0.0f;
+  const Vec3 move = shortestPushOut(all, contacts, depth, scratch.floats, spheres.radius[sphere]);
+
+  // The patch: every corner of the triangles the sphere meets, once (sorted keys cloth << 32 | particle).
+  std::uint64_t* patch = scratch.corners;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    if (depth[i] == -1.0f) continue;
+    const SphereClothContact& contact = all[contacts[i]];
+    const std::uint32_t* corners = &cloths[contact.cloth].topology->triangles[3 * std::size_t{contact.triangle}];
+    for (int k = 0; k < 3; ++k) patch[count++] = (std::uint64_t{contact.cloth} << 32) | corners[k];
+  }
+  std::sort(patch, patch + count);
+  count = static_cast<std::size_t>(std::unique(patch, patch + count) - patch);
+  const auto clothOf = [&](std::uint64_t key) -> Cloth& { return cloths[key >> 32]; };
+  const auto particlesOf = [&](std::uint64_t key) -> ParticleArrays& { return clothOf(key).particles; };
+  const auto indexOf = [](std::uint64_t key) { return static_cast<std::uint32_t>(key); };
+
+  // Sphere and patch move apart by `move` in inverse proportion to their masses: momentum is kept.
+  float patchMass = 0.0f;
+  for (std::size_t c = 0; c < count; ++c) patchMass += 1.0f / particlesOf(patch[c]).inverseMass[indexOf(patch[c])];
+  const float sphereInverseMass = spheres.inverseMass[sphere];
+  float patchShare = 1.0f / patchMass / (sphereInverseMass + 1.0f / patchMass);
+  // A patch that the push would sink below the floor rests on the ground: it stays, the sphere moves.
+  for (std::size_t c = 0; c < count && move.y > 0.0f; ++c) {
+    const float floor = groundHeight + clothOf(patch[c]).thickness;
+    if (particlesOf(patch[c]).y[indexOf(patch[c])] - patchShare * move.y < floor) patchShare = 0.0f;
+  }
+  spheres.moveBy(sphere, move * (1.0f - patchShare));
+  for (std::size_t c = 0; c < count && patchShare > 0.0f; ++c) {
+    ParticleArrays& p = particlesOf(patch[c]);
+    const std::uint32_t v = indexOf(patch[c]);
+    p.x[v] -= move.x * patchShare;
+    p.y[v] -= move.y * patchShare;
+    p.z[v] -= move.z * patchShare;
+  }
   return deepest;
 }
 

@@ -48,12 +48,27 @@ float sphereClothDepth(const Cloth& cloth, const SpherePool& spheres, const Sphe
 float projectSphereClothContact(Cloth& cloth, const SpherePool& spheres, const SphereClothContact& contact, float floor,
                                 float sphereInverseMass, Vec3& sphereMove);
 
+// Scratch of the closing pushes: 2 floats and 3 corner keys per contact of the sphere.
+struct PushScratch {
+  float* floats = nullptr;
+  std::uint64_t* corners = nullptr;
+};
+
 // Moves the sphere, and nothing else, by the shortest displacement that clears its contacts
-// all[contacts[i]] with cloth that pins hold (Cloth::isHeld; the others are left to the two-way
-// projection): such cloth is treated as immovable, as shock propagation treats what supports a stack
-// (Guendelman et al. 2003). `scratch` holds 2 x contacts.size() floats. Returns the deepest
-// penetration met, relative to radius + thickness.
+// all[contacts[i]] with cloth that pins hold (Cloth::isHeld): such cloth is treated as immovable, as
+// shock propagation treats what supports a stack (Guendelman et al. 2003); then Coulomb friction with
+// the cloth's coefficient. Returns the deepest penetration met, relative to radius + thickness.
 float pushSphereOutOfHeldCloth(std::span<const Cloth> cloths, SpherePool& spheres, std::uint32_t sphere,
-                               const SphereClothContact* all, std::span<const std::uint32_t> contacts, float* scratch);
+                               const SphereClothContact* all, std::span<const std::uint32_t> contacts,
+                               PushScratch scratch);
+
+// Separates the sphere from free cloth (no pins): the shortest displacement that clears its contacts
+// with such cloth is shared between the sphere and the patch of particles under it (every corner of
+// those contacts, moved as one) in inverse proportion to their masses, so momentum is kept and the
+// patch, wider than the point the sphere hit, stays in front of it. A patch that would sink below
+// the ground (groundHeight plus the cloth's thickness; -infinity without ground) does not move.
+float pushSphereAndFreeClothApart(std::span<Cloth> cloths, SpherePool& spheres, std::uint32_t sphere,
+                                  const SphereClothContact* all, std::span<const std::uint32_t> contacts,
+                                  PushScratch scratch, float groundHeight);
 
 }  // namespace drape

@@ -21,6 +21,11 @@ struct SpherePool {
   }
   Vec3 position(std::uint32_t k) const { return {x[k], y[k], z[k]}; }
   Vec3 previousPosition(std::uint32_t k) const { return {previousX[k], previousY[k], previousZ[k]}; }
+  void moveBy(std::uint32_t k, Vec3 d) {
+    x[k] += d.x;
+    y[k] += d.y;
+    z[k] += d.z;
+  }
 
   // Takes a free slot (the most recently freed first); returns an invalid id when all are live.
   SphereId spawn(Vec3 position, Vec3 previousPosition, float radius, float mass, CannonId cannon, int shot);

@@ -192,3 +192,56 @@ INSTANTIATE_TEST_SUITE_P(FourSubstepsOfTen, NoPassThrough,
 
 }  // namespace
 }  // namespace drape
+
+namespace drape {
+namespace {
+
+// The same shots at the same curtain with nothing pinned and no gravity (mass, speed, hit, settings):
+// a free cloth can only slow a sphere by taking its momentum.
+class FreeClothNoPassThrough : public testing::TestWithParam<std::tuple<float, float, int, int>> {};
+
+// In the closing sweep sphere and patch of cloth under it are pushed apart by their masses, so the
+// patch, wider than the vertex or edge the sphere struck, stays in front of it; momentum is kept.
+// Heavier and faster shots still go through (docs/physics.md).
+TEST_P(FreeClothNoPassThrough, TheSphereStaysInFrontAndMomentumIsKept) {
+  const auto [kg, speed, hit, setting] = GetParam();
+  WorldDef def = test::makeWorldDef(kSettings[setting].iterations, kSettings[setting].substeps);
+  def.gravity = {};
+  World world(def);
+  const int n = 30;
+  const float size = 2.0f;
+  const ClothDef curtain = test::makeCurtain(n, size, 2.0f, PinPattern::None);
+  const ClothId cloth = world.addCloth(curtain);
+  const float spacing = size / static_cast<float>(n - 1);
+  const float du = hit == 0 ? 0.0f : 0.5f;
+  const float dv = hit == 2 ? 0.5f : 0.0f;
+  const Vec3 target{-size / 2 + (15.0f + du) * spacing, 2.0f - (15.0f + dv) * spacing, 0.0f};
+  const Vec3 start = target + Vec3{0.0f, 0.0f, 0.3f};
+  const Vec3 velocity{0.0f, 0.0f, -speed};
+  const SphereId ball = world.addSphere({start, velocity, 0.04f, kg});
+  const Vec3 momentum = velocity * kg;
+  test::SideWatch watch;
+  watch.start(world.cloth(cloth), start);
+  for (int step = 0; step < 60; ++step) {
+    world.step();
+    ASSERT_TRUE(world.isActive(ball));
+    const SphereState s = world.sphere(ball);
+    watch.observe(world.cloth(cloth), s.position);
+    ASSERT_FALSE(watch.through) << "behind the cloth at step " << step;
+    const Vec3 total = s.velocity * kg + test::clothMomentum(world, cloth, curtain.mass);
+    // 2 %, plus what measuring can resolve: velocities come from positions near 2 m, whose floats are
+    // 2.4e-7 m apart, so the cloth's momentum is known to its mass x 2.4e-7 m / substep.
+    const float resolution = curtain.mass * 2.4e-7f / world.substepSeconds();
+    ASSERT_LE(length(total - momentum), 0.02f * length(momentum) + resolution) << "step " << step;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(LightShots, FreeClothNoPassThrough,
+                         testing::Combine(testing::Values(0.001f, 0.01f), testing::Values(1.0f, 14.0f, 50.0f, 100.0f),
+                                          testing::Values(0, 1, 2), testing::Values(0, 1, 2)));
+INSTANTIATE_TEST_SUITE_P(TenthOfTheCloth, FreeClothNoPassThrough,
+                         testing::Combine(testing::Values(0.1f), testing::Values(1.0f, 14.0f), testing::Values(0, 1, 2),
+                                          testing::Values(0, 1, 2)));
+
+}  // namespace
+}  // namespace drape
