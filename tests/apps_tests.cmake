@@ -6,6 +6,7 @@ drape_add_test(drape_scene_tests SOURCES
   scene_file_test.cpp
   output_file_test.cpp
   scene_mutation_test.cpp
+  seed_shots_test.cpp
   LIBS drape_scene nlohmann_json::nlohmann_json
 )
 
