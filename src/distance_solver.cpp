@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "distance_simd.h"
+#include "tether_lens.h"
 #include "wavefront.h"
 
 namespace drape {
@@ -30,14 +31,26 @@ float projectTethers(const TetherArrays& t, std::uint32_t begin, std::uint32_t e
   return overshoot;
 }
 
-// The tethers of particles [begin, end), layer after layer (nearest group of pins first; the other
-// order stretched a 256 x 256 curtain hung by its corners 21 % instead of 2.5 %): as many as fit in
-// vectors, then the rest one by one (the two round identically, so where the vectors end does not
-// change the result).
+// The tethers of particles [begin, end). Two layers (a particle tethered to two groups of pins) are
+// projected together, onto the lens where both allow the particle to be (tether_lens.h); one layer
+// as many as fit in vectors, then the rest one by one (the two round identically, so where the
+// vectors end does not change the result).
 void projectTetherRange(Cloth& cloth, std::uint32_t begin, std::uint32_t end) {
   ParticleArrays& p = cloth.particles;
   const ClothTopology& topology = *cloth.topology;
   const auto particles = static_cast<std::uint32_t>(p.size());
+  if (topology.tetherLayers == 2) {
+    const std::uint32_t b = particles + begin;  // the second layer's entry of particle begin
+    const LensArrays lens{p.x.data() + begin,           p.y.data() + begin,
+                          p.z.data() + begin,           p.inverseMass.data() + begin,
+                          cloth.anchorX.data() + begin, cloth.anchorY.data() + begin,
+                          cloth.anchorZ.data() + begin, topology.tetherLength.data() + begin,
+                          cloth.anchorX.data() + b,     cloth.anchorY.data() + b,
+                          cloth.anchorZ.data() + b,     topology.tetherLength.data() + b};
+    const std::uint32_t left = projectLensesSimd(lens, end - begin);
+    projectLensesScalar(lens, left, end - begin);
+    return;
+  }
   for (int layer = 0; layer < topology.tetherLayers; ++layer) {
     const std::uint32_t entry = static_cast<std::uint32_t>(layer) * particles + begin;
     const TetherArrays arrays{p.x.data() + begin,           p.y.data() + begin,

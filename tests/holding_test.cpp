@@ -64,7 +64,7 @@ TEST_P(InextensibleCurtain, HangsFromTwoCornersWithoutStretching) {
   EXPECT_LE(stretch.mean, 0.01f);
 }
 
-INSTANTIATE_TEST_SUITE_P(AnyResolution, InextensibleCurtain, testing::Values(30, 64, 128, 256));
+INSTANTIATE_TEST_SUITE_P(AnyResolution, InextensibleCurtain, testing::Values(30, 64, 128, 256, 1024));
 
 // A ball 100 times the cloth's mass dropped on a sheet lying on the ground: the ground holds the
 // particles under it, so none ends a step below the floor (ground plus thickness) and the ball
