@@ -11,8 +11,10 @@
 //   fast_shot/kg:M/speed:300     a 30 x 30 curtain pinned along its top row, a 4 cm ball shot at it at
 //                                300 m/s (5 m a step) every 0.5 s: whether it went through.
 //
-// The figures are reported, not checked: several cases fail physically today (the ball goes through,
-// the net drops it), and the benchmark is there to measure how far. The method is in bench/README.md.
+// The figures are reported, not checked (tests/holding_test.cpp checks what is guaranteed): some cases
+// still fail physically (the stretch during an impact into the 256 curtain, a shot into a curtain
+// still swinging from the one before), and the benchmark is there to measure how far. The method is
+// in bench/README.md.
 //
 // Run:  build/release/bench/drape_holding_bench --benchmark_counters_tabular=true
 // CSV:  build/release/bench/drape_holding_bench --benchmark_out=FILE.csv --benchmark_out_format=csv
@@ -281,7 +283,7 @@ void registerCase(const std::string& name, int steps, Function function, Args...
 }
 
 void registerHolding() {
-  for (const int n : {30, 64, 128, 256})
+  for (const int n : {30, 64, 128, 256, 1024})
     registerCase("curtain_stretch/n:" + std::to_string(n), kStretchSteps, curtainStretch, n);
   registerCase("curtain_impact/n:256", kShots * kShotSteps, curtainImpact, 256);
   for (const int n : {30, 64, 128}) {
