@@ -15,6 +15,11 @@
 // from (continuous collision without substeps), a cloth sweeping past a sphere is caught the same
 // way, and the normal cannot flip or tilt as corrections bend the triangles within a sweep, which
 // would fling the light particles away from a heavy sphere.
+//
+// The closing sweep of a substep treats a sphere's contacts together instead of one by one: pushed
+// out of cloth that pins hold, which does not move (shock propagation: the pins' support reaches a
+// ball of any weight), or apart from the patch of free cloth under it, by mass (momentum kept). Both
+// use the shortest move that clears every contact at once, which does not depend on their order.
 
 #include <cstdint>
 #include <span>
