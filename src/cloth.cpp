@@ -30,7 +30,7 @@ Cloth makeCloth(const ClothDef& def) {
   }
   for (const GridIndex& pin : def.pinned) p.inverseMass[cloth.topology->particleIndex(pin.i, pin.j)] = 0.0f;
   std::copy(p.inverseMass.data(), p.inverseMass.data() + count, p.baseInverseMass.data());
-  countPinned(cloth);
+  cloth.pinnedCount = static_cast<std::size_t>(std::count(p.inverseMass.data(), p.inverseMass.data() + count, 0.0f));
   cloth.params = {def.structural, def.shear, def.bend};
   allocateMultipliersIfCompliant(cloth);
   cloth.thickness = def.thickness;
@@ -44,11 +44,6 @@ Cloth makeCloth(const ClothDef& def) {
   updateTetherAnchors(cloth);
   updateClothBounds(cloth);
   return cloth;
-}
-
-void countPinned(Cloth& cloth) {
-  const ParticleArrays& p = cloth.particles;
-  cloth.pinnedCount = static_cast<std::size_t>(std::count(p.inverseMass.data(), p.inverseMass.data() + p.size(), 0.0f));
 }
 
 void updateTetherAnchors(Cloth& cloth) {

@@ -32,16 +32,13 @@ struct Cloth {
   // tether sweep read them with contiguous loads instead of gathers.
   AlignedArray<float> anchorX, anchorY, anchorZ;
 
-  // Particles with inverse mass 0 (pinned or drag-pinned), counted by makeCloth and World::setParticle.
+  // Particles with inverse mass 0 (pinned or drag-pinned): counted by makeCloth, kept by World::setParticle.
   std::size_t pinnedCount = 0;
 
   bool isCompliant() const;  // some family has compliance > 0, so XPBD multipliers are needed
   // Pins hold it: what rests on it is carried by the pins, through the links and tethers.
   bool isHeld() const { return pinnedCount > 0; }
 };
-
-// Counts the particles of inverse mass 0 into pinnedCount.
-void countPinned(Cloth& cloth);
 
 // Builds a cloth from a definition that passed checkClothDef.
 Cloth makeCloth(const ClothDef& def);

@@ -97,13 +97,6 @@ Vec3 contactPointMotion(const Cloth& cloth, const SphereClothContact& contact) {
   return motion;
 }
 
-// How far the sphere is inside reach (radius + thickness) of its contact plane, measured from the
-// contact point. Negative when clear.
-float contactDepth(const Cloth& cloth, const SpherePool& spheres, const SphereClothContact& contact) {
-  const float reach = spheres.radius[contact.sphere] + cloth.thickness;
-  return reach - dot(spheres.position(contact.sphere) - contactPoint(cloth, contact), contact.normal);
-}
-
 // Position-based Coulomb friction (Mueller et al. 2014): of the sphere's slide over the substep
 // relative to the cloth under it, removes at most friction x the normal push.
 Vec3 frictionMove(Vec3 sphereMotion, Vec3 clothMotion, Vec3 push, float friction) {
@@ -120,7 +113,8 @@ Vec3 frictionMove(Vec3 sphereMotion, Vec3 clothMotion, Vec3 push, float friction
 }  // namespace
 
 float sphereClothDepth(const Cloth& cloth, const SpherePool& spheres, const SphereClothContact& contact) {
-  return contactDepth(cloth, spheres, contact);
+  const float reach = spheres.radius[contact.sphere] + cloth.thickness;
+  return reach - dot(spheres.position(contact.sphere) - contactPoint(cloth, contact), contact.normal);
 }
 
 float projectSphereClothContact(Cloth& cloth, const SpherePool& spheres, const SphereClothContact& contact, float floor,
@@ -130,7 +124,7 @@ float projectSphereClothContact(Cloth& cloth, const SpherePool& spheres, const S
   const Vec3 n = contact.normal;
   const float* w = contact.weights;
   const float reach = spheres.radius[contact.sphere] + cloth.thickness;
-  const float depth = contactDepth(cloth, spheres, contact);
+  const float depth = sphereClothDepth(cloth, spheres, contact);
   if (depth <= 0.0f) return 0.0f;
 
   // Each corner's inverse mass in this projection: its own, or 0 where the ground holds it. A corner
@@ -202,7 +196,7 @@ float depthsOf(std::span<const Cloth> cloths, const SpherePool& spheres, const S
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     const SphereClothContact& contact = all[contacts[i]];
     const Cloth& cloth = cloths[contact.cloth];
-    depth[i] = cloth.isHeld() == held ? contactDepth(cloth, spheres, contact) : -1.0f;
+    depth[i] = cloth.isHeld() == held ? sphereClothDepth(cloth, spheres, contact) : -1.0f;
     deepest = std::max(deepest, depth[i] / (spheres.radius[contact.sphere] + cloth.thickness));
   }
   return deepest;
@@ -249,8 +243,8 @@ float pushSphereAndFreeClothApart(std::span<Cloth> cloths, SpherePool& spheres, 
   std::uint64_t* patch = scratch.corners;
   std::size_t count = 0;
   for (std::size_t i = 0; i < contacts.size(); ++i) {
-    if (depth[i] == -1.0f) continue;
     const SphereClothContact& contact = all[contacts[i]];
+    if (cloths[contact.cloth].isHeld()) continue;  // pushed out by pushSphereOutOfHeldCloth
     const std::uint32_t* corners = &cloths[contact.cloth].topology->triangles[3 * std::size_t{contact.triangle}];
     for (int k = 0; k < 3; ++k) patch[count++] = (std::uint64_t{contact.cloth} << 32) | corners[k];
   }
@@ -264,7 +258,7 @@ float pushSphereAndFreeClothApart(std::span<Cloth> cloths, SpherePool& spheres, 
   float patchMass = 0.0f;
   for (std::size_t c = 0; c < count; ++c) patchMass += 1.0f / particlesOf(patch[c]).inverseMass[indexOf(patch[c])];
   const float sphereInverseMass = spheres.inverseMass[sphere];
-  float patchShare = 1.0f / patchMass / (sphereInverseMass + 1.0f / patchMass);
+  float patchShare = 1.0f / (1.0f + sphereInverseMass * patchMass);  // w_patch / (w_sphere + w_patch)
   // A patch that the push would sink below the floor rests on the ground: it stays, the sphere moves.
   for (std::size_t c = 0; c < count && move.y > 0.0f; ++c) {
     const float floor = groundHeight + clothOf(patch[c]).thickness;

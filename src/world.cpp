@@ -329,10 +329,12 @@ void World::setParticle(ClothId cloth, int index, Vec3 position, bool pinned) {
   p.y[k] = p.previousY[k] = position.y;
   p.z[k] = p.previousZ[k] = position.z;
   const float inverseMass = pinned ? 0.0f : p.baseInverseMass[k];
+  Cloth& target = state_->cloths[cloth.index];
+  if (p.inverseMass[k] == 0.0f && inverseMass != 0.0f) --target.pinnedCount;
+  if (p.inverseMass[k] != 0.0f && inverseMass == 0.0f) ++target.pinnedCount;
   p.inverseMass[k] = inverseMass;
-  countPinned(state_->cloths[cloth.index]);
   // A tether anchor (a pinned particle) that moved takes its tethers with it.
-  if (p.baseInverseMass[k] == 0.0f) updateTetherAnchors(state_->cloths[cloth.index]);
+  if (p.baseInverseMass[k] == 0.0f) updateTetherAnchors(target);
 }
 
 const WorldDef& World::def() const { return state_->def; }

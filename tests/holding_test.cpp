@@ -245,3 +245,34 @@ INSTANTIATE_TEST_SUITE_P(TenthOfTheCloth, FreeClothNoPassThrough,
 
 }  // namespace
 }  // namespace drape
+
+namespace drape {
+namespace {
+
+// A particle held by a drag makes the cloth one that pins hold; letting it go makes it free again,
+// so a shot into it keeps its momentum (the closing sweep pushes sphere and cloth apart by mass).
+TEST(FreeClothNoPassThrough, ADragLetGoLeavesTheClothFree) {
+  WorldDef def = test::makeWorldDef(10, 1);
+  def.gravity = {};
+  World world(def);
+  const ClothDef curtain = test::makeCurtain(30, 2.0f, 2.0f, PinPattern::None);
+  const ClothId cloth = world.addCloth(curtain);
+  const int dragged = 15 * 30 + 15;
+  const ClothView view = world.cloth(cloth);
+  const Vec3 at = test::particle(view, static_cast<std::size_t>(dragged));
+  world.setParticle(cloth, dragged, at, true);
+  world.setParticle(cloth, dragged, at, true);  // pinned twice: still one pin to let go of
+  world.setParticle(cloth, dragged, at, false);
+  const float kg = 0.01f;
+  const Vec3 velocity{0.0f, 0.0f, -14.0f};
+  const SphereId ball = world.addSphere({at + Vec3{0.0f, 0.0f, 0.3f}, velocity, 0.04f, kg});
+  for (int step = 0; step < 30; ++step) {
+    world.step();
+    const Vec3 total = world.sphere(ball).velocity * kg + test::clothMomentum(world, cloth, curtain.mass);
+    const float resolution = curtain.mass * 2.4e-7f / world.substepSeconds();  // as in the test above
+    ASSERT_LE(length(total - velocity * kg), 0.02f * length(velocity * kg) + resolution) << "step " << step;
+  }
+}
+
+}  // namespace
+}  // namespace drape
