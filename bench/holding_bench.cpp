@@ -103,6 +103,8 @@ struct StepTally {
 struct HoldingFigures {
   Stretch stretch;                        // of the cloth after the timed steps
   double worstStretchDuringImpact = 0.0;  // shots: largest Stretch::worst after any step
+  double worstStretchWhileTouching = 0.0; // shots: the same over the steps that ended with contacts
+  double substepsMost = 0.0;              // shots: most substeps a step was cut into (StepResult::substeps)
   bool through = false;                   // shots: a ball ended a step behind the cloth
   double ballHeight = 0.0;                // net: ball centre y after the drop (0 if culled)
   double ballSpeed = 0.0;                 // net: ball speed after the drop (0 if culled)
@@ -121,6 +123,8 @@ void setCounters(benchmark::State& state, StepFigures steps, const StepTally& ta
   state.counters["worst_stretch"] = holding.stretch.worst;
   state.counters["mean_stretch"] = holding.stretch.mean;
   state.counters["worst_stretch_during_impact"] = holding.worstStretchDuringImpact;
+  state.counters["worst_stretch_while_touching"] = holding.worstStretchWhileTouching;
+  state.counters["substeps_most"] = holding.substepsMost;
   state.counters["through"] = holding.through;
   state.counters["ball_height"] = holding.ballHeight;
   state.counters["ball_speed"] = holding.ballSpeed;
@@ -200,10 +204,13 @@ void shootRepeatedly(benchmark::State& state, drape::World& world, drape::ClothI
   tally.fired = 1;
   int step = 0;
   for (auto _ : state) {
-    tally.step(world);
+    const drape::StepResult result = tally.step(world);
     state.PauseTiming();
     const drape::ClothView view = world.cloth(cloth);
-    holding.worstStretchDuringImpact = std::max(holding.worstStretchDuringImpact, structuralStretch(view, rest).worst);
+    const double worst = structuralStretch(view, rest).worst;
+    holding.worstStretchDuringImpact = std::max(holding.worstStretchDuringImpact, worst);
+    if (result.contacts > 0) holding.worstStretchWhileTouching = std::max(holding.worstStretchWhileTouching, worst);
+    holding.substepsMost = std::max(holding.substepsMost, static_cast<double>(result.substeps));
     if (world.isActive(ball)) watch.observe(view, world.sphere(ball).position);
     holding.through = holding.through || watch.through;
     if (++step % kShotSteps == 0 && step < state.max_iterations) {

@@ -36,6 +36,8 @@ Cloth makeCloth(const ClothDef& def) {
   cloth.thickness = def.thickness;
   cloth.friction = def.friction;
   cloth.windPerPressure = def.sizeU * def.sizeV / def.mass;
+  const std::vector<float>& rest = cloth.topology->batchRest;
+  cloth.spacing = rest.empty() ? std::min(def.sizeU, def.sizeV) : *std::min_element(rest.begin(), rest.end());
   cloth.patchBounds.resize(cloth.topology->patches.size());
   const std::size_t tethers = cloth.topology->tetherAnchor.size();
   cloth.anchorX = AlignedArray<float>(tethers);

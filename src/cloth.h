@@ -24,6 +24,7 @@ struct Cloth {
   float thickness = 0.0f;         // metres
   float friction = 0.0f;          // Coulomb coefficient against spheres
   float windPerPressure = 0.0f;   // acceleration per unit of wind pressure: area / mass (m^2/kg)
+  float spacing = 0.0f;           // shortest rest length of its links, metres: what a hit may travel in a substep
   Aabb bounds;                    // of current and previous positions, refreshed per substep
   std::vector<Aabb> patchBounds;  // same, per patch of the topology
   bool nearSpheres = false;       // a live sphere's box overlaps bounds (set by gatherContacts)

@@ -21,6 +21,12 @@ struct CannonState {
   int shotsFired = 0;
 };
 
+// How one step is cut: its substeps and the sweeps of each.
+struct SubstepPlan {
+  int substeps = 1;
+  int iterations = 1;
+};
+
 struct World::State {
   WorldDef def;
   std::vector<Cloth> cloths;
@@ -43,12 +49,81 @@ struct World::State {
 
   // The stages of one step, in order.
   std::uint32_t fireScheduledCannons();
+  SubstepPlan planSubsteps() const;
   void integrate(float dt);
-  void relax(float dt, StepResult& result);
+  void relax(float dt, int iterations, StepResult& result);
   float relaxationSweep(float dt, float& maxViolation, bool closing);
   bool isStateFinite() const;
   void cullSpheres();
 };
+
+namespace {
+
+// A fast hit stretches the links around it in proportion to how far the sphere travels in one
+// substep, measured in link lengths (the sweeps of a substep reach a few links around the contact,
+// whatever their number: 2 or 10 sweeps of a 256 curtain hit at 50 m/s stretch alike). A step in
+// which a sphere would travel further than this many of its cloth's links per substep is cut into
+// more substeps (Small Steps, Macklin et al. 2019).
+constexpr float kImpactTravelInLinks = 3.0f;
+// Most substeps an impact may cut a step into: bounds the cost of a step to about this many
+// substeps of the settings' sweeps (the sweeps are shared between the substeps, at least 2 each).
+constexpr int kMostImpactSubsteps = 64;
+
+// Multiplies every x - x_prev by `ratio` (the substep length changed: velocities are kept).
+void rescaleSubstepVelocities(std::span<Cloth> cloths, SpherePool& spheres, float ratio) {
+  auto rescale = [ratio](const float* x, float* previous, std::size_t count) {
+    for (std::size_t k = 0; k < count; ++k) previous[k] = x[k] - (x[k] - previous[k]) * ratio;
+  };
+  for (Cloth& cloth : cloths) {
+    ParticleArrays& p = cloth.particles;
+    rescale(p.x.data(), p.previousX.data(), p.size());
+    rescale(p.y.data(), p.previousY.data(), p.size());
+    rescale(p.z.data(), p.previousZ.data(), p.size());
+  }
+  rescale(spheres.x.data(), spheres.previousX.data(), spheres.slotsInUse);
+  rescale(spheres.y.data(), spheres.previousY.data(), spheres.slotsInUse);
+  rescale(spheres.z.data(), spheres.previousZ.data(), spheres.slotsInUse);
+}
+
+bool boxesOverlap(const Aabb& a, const Aabb& b) {
+  return a.min.x <= b.max.x && b.min.x <= a.max.x && a.min.y <= b.max.y && b.min.y <= a.max.y && a.min.z <= b.max.z &&
+         b.min.z <= a.max.z;
+}
+
+}  // namespace
+
+// The settings' substeps and sweeps, unless a sphere is about to hit a cloth so fast that it would
+// travel more than kImpactTravelInLinks of the cloth's links in a substep: then the step is cut
+// finer, and the settings' sweeps per step are shared between the substeps (at least 2 each, or 1
+// where the settings ask for 1). The engine does this by itself, only in the steps of such a hit.
+SubstepPlan World::State::planSubsteps() const {
+  const int base = def.solver.substeps;
+  int substeps = base;
+  for (std::uint32_t k = 0; k < spheres.slotsInUse; ++k) {
+    if (spheres.live[k] == 0) continue;
+    const Vec3 position = spheres.position(k);
+    const Vec3 travel = (position - spheres.previousPosition(k)) * static_cast<float>(base);  // over the step
+    const float distance = length(travel);
+    if (distance == 0.0f) continue;
+    // Where the sphere may go in this step, with the contact margin and room for the cloth's own
+    // motion during the step.
+    const float reach = 1.25f * spheres.radius[k] + 0.1f;
+    const Vec3 end = position + travel;
+    const Aabb path{{std::min(position.x, end.x) - reach, std::min(position.y, end.y) - reach,
+                     std::min(position.z, end.z) - reach},
+                    {std::max(position.x, end.x) + reach, std::max(position.y, end.y) + reach,
+                     std::max(position.z, end.z) + reach}};
+    for (const Cloth& cloth : cloths) {
+      if (!boxesOverlap(path, cloth.bounds)) continue;
+      const float needed = std::ceil(distance / (kImpactTravelInLinks * cloth.spacing));
+      substeps = std::max(substeps, static_cast<int>(std::min(needed, static_cast<float>(kMostImpactSubsteps))));
+    }
+  }
+  if (substeps == base) return {base, def.solver.iterations};
+  const int sweeps = base * def.solver.iterations;
+  const int least = std::min(def.solver.iterations, 2);
+  return {substeps, std::max(least, (sweeps + substeps - 1) / substeps)};
+}
 
 SphereId World::State::spawnSphere(Vec3 position, Vec3 velocity, float radius, float mass, CannonId cannon, int shot) {
   const Vec3 previous = previousPositionFor(position, velocity, def.gravity, substepSeconds());
@@ -120,11 +195,11 @@ float World::State::relaxationSweep(float dt, float& maxViolation, bool closing)
   return std::max(pairDepth, solveSphereCloth(cloths, spheres, contacts, ground, closing));
 }
 
-void World::State::relax(float dt, StepResult& result) {
+void World::State::relax(float dt, int iterations, StepResult& result) {
   int iteration = 0;
   float maxViolation = 0.0f;
-  while (iteration < def.solver.iterations) {
-    const bool closing = iteration + 1 == def.solver.iterations;
+  while (iteration < iterations) {
+    const bool closing = iteration + 1 == iterations;
     const float contactDepth = relaxationSweep(dt, maxViolation, closing);
     ++iteration;
     // Converged when links and contacts are both within the tolerance.
@@ -244,13 +319,19 @@ StepResult World::step() {
   s.events.erase(s.events.begin(), s.events.begin() + static_cast<std::ptrdiff_t>(s.eventsBeforeLastStepEnd));
   StepResult result;
   result.flags |= s.fireScheduledCannons();
-  const float dt = s.substepSeconds();
-  for (int substep = 0; substep < s.def.solver.substeps; ++substep) {
+  const SubstepPlan plan = s.planSubsteps();
+  const float ratio = static_cast<float>(s.def.solver.substeps) / static_cast<float>(plan.substeps);
+  if (plan.substeps != s.def.solver.substeps) rescaleSubstepVelocities(s.cloths, s.spheres, ratio);
+  const float dt = s.def.timestep / static_cast<float>(plan.substeps);
+  for (int substep = 0; substep < plan.substeps; ++substep) {
     s.integrate(dt);
     gatherContacts(s.cloths, s.spheres, s.broadPhase, s.contacts);
-    s.relax(dt, result);
+    s.relax(dt, plan.iterations, result);
     if (s.contacts.overflowed) result.flags |= kStepContactCapacity;
   }
+  // Between steps, x - x_prev is always over the settings' substep (World::substepSeconds()).
+  if (plan.substeps != s.def.solver.substeps) rescaleSubstepVelocities(s.cloths, s.spheres, 1.0f / ratio);
+  result.substeps = plan.substeps;
   result.contacts = static_cast<int>(s.contacts.pairCount + s.contacts.clothContactCount);
   if (!s.isStateFinite()) result.flags |= kStepNonFinite;
   s.cullSpheres();
@@ -267,20 +348,9 @@ void World::setSolverSettings(const SolverSettings& settings) {
   const char* error = checkWorldDef(changed);
   DRAPE_ASSERT(*error == '\0', error);
   // Velocities are (x - x_prev) / dt: a new substep length must rescale x - x_prev to keep them.
-  const float ratio = static_cast<float>(s.def.solver.substeps) / static_cast<float>(settings.substeps);
-  if (ratio != 1.0f) {
-    auto rescale = [ratio](float* x, float* previous, std::size_t count) {
-      for (std::size_t k = 0; k < count; ++k) previous[k] = x[k] - (x[k] - previous[k]) * ratio;
-    };
-    for (Cloth& cloth : s.cloths) {
-      ParticleArrays& p = cloth.particles;
-      rescale(p.x.data(), p.previousX.data(), p.size());
-      rescale(p.y.data(), p.previousY.data(), p.size());
-      rescale(p.z.data(), p.previousZ.data(), p.size());
-    }
-    rescale(s.spheres.x.data(), s.spheres.previousX.data(), s.spheres.slotsInUse);
-    rescale(s.spheres.y.data(), s.spheres.previousY.data(), s.spheres.slotsInUse);
-    rescale(s.spheres.z.data(), s.spheres.previousZ.data(), s.spheres.slotsInUse);
+  if (settings.substeps != s.def.solver.substeps) {
+    rescaleSubstepVelocities(s.cloths, s.spheres,
+                             static_cast<float>(s.def.solver.substeps) / static_cast<float>(settings.substeps));
   }
   s.def.solver = settings;
 }

@@ -42,15 +42,26 @@ Stretch structuralStretch(const ClothView& view, float size) {
 
 // The curtain: N x N, 2 m, 1 kg, pinned at its two top corners, structural and shear links
 // only, rigid, 1 x 10, damping 0.5 / s, settled for 3 s.
+struct CornerCurtain {
+  World world{worldDef()};
+  ClothId id;
+
+  explicit CornerCurtain(int n) {
+    ClothDef cloth = test::makeCurtain(n, 2.0f, 2.0f, PinPattern::FirstRowEnds);
+    cloth.bend.enabled = false;
+    id = world.addCloth(cloth);
+    for (int step = 0; step < 180; ++step) world.step();
+  }
+  static WorldDef worldDef() {
+    WorldDef def = test::makeWorldDef(10, 1);
+    def.damping = 0.5f;
+    return def;
+  }
+};
+
 Stretch settledCornerCurtain(int n) {
-  WorldDef def = test::makeWorldDef(10, 1);
-  def.damping = 0.5f;
-  World world(def);
-  ClothDef cloth = test::makeCurtain(n, 2.0f, 2.0f, PinPattern::FirstRowEnds);
-  cloth.bend.enabled = false;
-  const ClothId id = world.addCloth(cloth);
-  for (int step = 0; step < 180; ++step) world.step();
-  return structuralStretch(world.cloth(id), 2.0f);
+  const CornerCurtain curtain(n);
+  return structuralStretch(curtain.world.cloth(curtain.id), 2.0f);
 }
 
 class InextensibleCurtain : public testing::TestWithParam<int> {};
@@ -65,6 +76,36 @@ TEST_P(InextensibleCurtain, HangsFromTwoCornersWithoutStretching) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AnyResolution, InextensibleCurtain, testing::Values(30, 64, 128, 256, 1024));
+
+// The impact: a 0.1 kg, 5 cm ball at 50 m/s into the settled 256 curtain, 1 m in front of
+// its centre. At 1 x 10 the ball would travel 106 links of 7.8 mm in the step of the hit and
+// stretch the links round it 17.5 times; the engine cuts that step into substeps in which it
+// travels at most 3 links (36 here), so while the ball touches the cloth no link stretches by more
+// than a quarter. Steps without a fast hit keep the settings' single substep.
+TEST(InextensibleCurtain, AFastHitIsCutIntoSubstepsAndStretchesNoLinkBeyondAQuarterWhileItTouches) {
+  CornerCurtain curtain(256);
+  World& world = curtain.world;
+  ASSERT_EQ(world.step().substeps, 1);  // no sphere: the settings' substep
+  const Vec3 start{0.0f, 1.0f, 1.0f};
+  const SphereId ball = world.addSphere({start, {0.0f, 0.0f, -50.0f}, 0.05f, 0.1f});
+  test::SideWatch watch;
+  watch.start(world.cloth(curtain.id), start);
+  int cutSteps = 0, touchingSteps = 0;
+  float worstWhileTouching = 0.0f;
+  for (int step = 0; step < 30; ++step) {
+    const StepResult result = world.step();
+    cutSteps += result.substeps > 1 ? 1 : 0;
+    watch.observe(world.cloth(curtain.id), world.sphere(ball).position);
+    ASSERT_FALSE(watch.through) << "step " << step;
+    if (result.contacts == 0) continue;
+    ++touchingSteps;
+    worstWhileTouching = std::max(worstWhileTouching, structuralStretch(world.cloth(curtain.id), 2.0f).worst);
+  }
+  EXPECT_GE(touchingSteps, 1);
+  EXPECT_GE(cutSteps, 1);
+  EXPECT_LE(cutSteps, 4);  // the hit and the ball's rebound only
+  EXPECT_LE(worstWhileTouching, 0.25f);
+}
 
 // A ball 100 times the cloth's mass dropped on a sheet lying on the ground: the ground holds the
 // particles under it, so none ends a step below the floor (ground plus thickness) and the ball
@@ -183,11 +224,9 @@ INSTANTIATE_TEST_SUITE_P(AnyMassAnySpeed, NoPassThrough,
                          testing::Combine(testing::Values(0.001f, 0.01f, 0.1f, 1.0f, 10.0f),
                                           testing::Values(1.0f, 14.0f, 50.0f, 100.0f, 300.0f), testing::Values(0, 1, 2),
                                           testing::Values(0, 1)));
-// At 4 x 10 one 300 m/s shot (0.1 kg, an edge's midpoint) still ends a step behind the curtain while
-// the curtain, flung over its pins, folds onto the ball (docs/physics.md): up to 100 m/s here.
 INSTANTIATE_TEST_SUITE_P(FourSubstepsOfTen, NoPassThrough,
                          testing::Combine(testing::Values(0.001f, 0.01f, 0.1f, 1.0f, 10.0f),
-                                          testing::Values(1.0f, 14.0f, 50.0f, 100.0f), testing::Values(0, 1, 2),
+                                          testing::Values(1.0f, 14.0f, 50.0f, 100.0f, 300.0f), testing::Values(0, 1, 2),
                                           testing::Values(2)));
 
 }  // namespace
