@@ -4,7 +4,9 @@
 /// with one fixed time step at a time.
 ///
 /// One step, split into SolverSettings::substeps substeps, runs these stages in this order:
-///  1. fire the cannons whose scripted time has come;
+///  1. fire the cannons whose scripted time has come, and plan the substeps: a step in which a
+///     sphere would travel more than 3 of a cloth's links per substep is cut into more (at most 64),
+///     the settings' sweeps shared between them (at least 2 each) -- StepResult::substeps;
 ///  2. per substep: integrate (Verlet, gravity, wind, damping), gather contacts (sphere-sphere and
 ///     sphere-cloth candidates from a uniform grid), relax (distance constraints and tethers, then
 ///     ground, sphere-sphere and sphere-cloth contacts, repeated to the tolerance or the iteration cap);

@@ -10,7 +10,9 @@ namespace drape {
 
 /// Settings of the relaxation (non-linear Gauss-Seidel over all constraints and contacts).
 struct SolverSettings {
-  int substeps = 1;     ///< each step is split into this many equal substeps (>= 1)
+  /// Each step is split into this many equal substeps (>= 1); the engine cuts the step of a fast
+  /// hit into more by itself (StepResult::substeps).
+  int substeps = 1;
   int iterations = 10;  ///< most relaxation sweeps per substep (>= 1)
   /// Stop sweeping once every distance constraint is within this relative stretch |l - r| / l
   /// (0 = always run all iterations).
