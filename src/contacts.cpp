@@ -7,10 +7,7 @@
 namespace drape {
 namespace {
 
-bool overlaps(const Aabb& a, const Aabb& b) {
-  return a.min.x <= b.max.x && b.min.x <= a.max.x && a.min.y <= b.max.y && b.min.y <= a.max.y && a.min.z <= b.max.z &&
-         b.min.z <= a.max.z;
-}
+bool overlaps(const Aabb& a, const Aabb& b) { return a.overlaps(b); }
 
 Vec3 extent(const Aabb& box) { return box.max - box.min; }
 float largestSide(const Aabb& box) {

@@ -85,11 +85,6 @@ void rescaleSubstepVelocities(std::span<Cloth> cloths, SpherePool& spheres, floa
   rescale(spheres.z.data(), spheres.previousZ.data(), spheres.slotsInUse);
 }
 
-bool boxesOverlap(const Aabb& a, const Aabb& b) {
-  return a.min.x <= b.max.x && b.min.x <= a.max.x && a.min.y <= b.max.y && b.min.y <= a.max.y && a.min.z <= b.max.z &&
-         b.min.z <= a.max.z;
-}
-
 }  // namespace
 
 // The settings' substeps and sweeps, unless a sphere is about to hit a cloth so fast that it would
@@ -114,7 +109,7 @@ SubstepPlan World::State::planSubsteps() const {
                     {std::max(position.x, end.x) + reach, std::max(position.y, end.y) + reach,
                      std::max(position.z, end.z) + reach}};
     for (const Cloth& cloth : cloths) {
-      if (!boxesOverlap(path, cloth.bounds)) continue;
+      if (!path.overlaps(cloth.bounds)) continue;
       const float needed = std::ceil(distance / (kImpactTravelInLinks * cloth.spacing));
       substeps = std::max(substeps, static_cast<int>(std::min(needed, static_cast<float>(kMostImpactSubsteps))));
     }

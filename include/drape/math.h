@@ -71,6 +71,11 @@ struct Aabb {
   constexpr bool contains(Vec3 p) const {
     return p.x >= min.x && p.y >= min.y && p.z >= min.z && p.x <= max.x && p.y <= max.y && p.z <= max.z;
   }
+  /// True when the two boxes share a point (touching counts).
+  constexpr bool overlaps(const Aabb& b) const {
+    return min.x <= b.max.x && b.min.x <= max.x && min.y <= b.max.y && b.min.y <= max.y && min.z <= b.max.z &&
+           b.min.z <= max.z;
+  }
 };
 
 }  // namespace drape
