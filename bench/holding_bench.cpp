@@ -101,15 +101,15 @@ struct StepTally {
 // The physical counters. Every benchmark reports all of them (Google Benchmark's CSV writer needs the
 // same counters in every run): those a case does not measure are 0.
 struct HoldingFigures {
-  Stretch stretch;                        // of the cloth after the timed steps
-  double worstStretchDuringImpact = 0.0;  // shots: largest Stretch::worst after any step
-  double worstStretchWhileTouching = 0.0; // shots: the same over the steps that ended with contacts
-  double substepsMost = 0.0;              // shots: most substeps a step was cut into (StepResult::substeps)
-  bool through = false;                   // shots: a ball ended a step behind the cloth
-  double ballHeight = 0.0;                // net: ball centre y after the drop (0 if culled)
-  double ballSpeed = 0.0;                 // net: ball speed after the drop (0 if culled)
-  bool culled = false;                    // net: the ball was culled during the drop
-  double lowestParticle = 0.0;            // net: lowest cloth particle y after the drop
+  Stretch stretch;                         // of the cloth after the timed steps
+  double worstStretchDuringImpact = 0.0;   // shots: largest Stretch::worst after any step
+  double worstStretchWhileTouching = 0.0;  // shots: the same over the steps that ended with contacts
+  double substepsMost = 0.0;               // shots: most substeps a step was cut into (StepResult::substeps)
+  bool through = false;                    // shots: a ball ended a step behind the cloth
+  double ballHeight = 0.0;                 // net: ball centre y after the drop (0 if culled)
+  double ballSpeed = 0.0;                  // net: ball speed after the drop (0 if culled)
+  bool culled = false;                     // net: the ball was culled during the drop
+  double lowestParticle = 0.0;             // net: lowest cloth particle y after the drop
 };
 
 void setCounters(benchmark::State& state, StepFigures steps, const StepTally& tally, const HoldingFigures& holding) {

@@ -104,10 +104,10 @@ SubstepPlan World::State::planSubsteps() const {
     // motion during the step.
     const float reach = 1.25f * spheres.radius[k] + 0.1f;
     const Vec3 end = position + travel;
-    const Aabb path{{std::min(position.x, end.x) - reach, std::min(position.y, end.y) - reach,
-                     std::min(position.z, end.z) - reach},
-                    {std::max(position.x, end.x) + reach, std::max(position.y, end.y) + reach,
-                     std::max(position.z, end.z) + reach}};
+    const Aabb path{
+        {std::min(position.x, end.x) - reach, std::min(position.y, end.y) - reach, std::min(position.z, end.z) - reach},
+        {std::max(position.x, end.x) + reach, std::max(position.y, end.y) + reach,
+         std::max(position.z, end.z) + reach}};
     for (const Cloth& cloth : cloths) {
       if (!path.overlaps(cloth.bounds)) continue;
       const float needed = std::ceil(distance / (kImpactTravelInLinks * cloth.spacing));

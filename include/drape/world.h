@@ -36,7 +36,7 @@ enum StepFlags : std::uint32_t {
 
 /// What one step did.
 struct StepResult {
-  int iterations = 0;         ///< relaxation sweeps used, the most over this step's substeps
+  int iterations = 0;  ///< relaxation sweeps used, the most over this step's substeps
   /// Substeps this step was cut into: SolverSettings::substeps, or more in a step where a sphere
   /// hits cloth so fast that it would travel more than a few of its links in one substep.
   int substeps = 0;
