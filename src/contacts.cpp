@@ -7,8 +7,6 @@
 namespace drape {
 namespace {
 
-bool overlaps(const Aabb& a, const Aabb& b) { return a.overlaps(b); }
-
 Vec3 extent(const Aabb& box) { return box.max - box.min; }
 float largestSide(const Aabb& box) {
   const Vec3 e = extent(box);
@@ -18,14 +16,6 @@ float largestSide(const Aabb& box) {
 Vec3 particlePosition(const ParticleArrays& p, std::uint32_t k) { return {p.x[k], p.y[k], p.z[k]}; }
 Vec3 particlePreviousPosition(const ParticleArrays& p, std::uint32_t k) {
   return {p.previousX[k], p.previousY[k], p.previousZ[k]};
-}
-
-Aabb sweptSphereBox(const SpherePool& spheres, std::uint32_t k, float margin) {
-  const Vec3 now = spheres.position(k);
-  const Vec3 before = spheres.previousPosition(k);
-  const float reach = spheres.radius[k] + margin;
-  return {{std::min(now.x, before.x) - reach, std::min(now.y, before.y) - reach, std::min(now.z, before.z) - reach},
-          {std::max(now.x, before.x) + reach, std::max(now.y, before.y) + reach, std::max(now.z, before.z) + reach}};
 }
 
 Aabb triangleBox(const ParticleArrays& p, const std::uint32_t* corners) {
@@ -43,7 +33,7 @@ void gatherSpherePairs(BroadPhase& broadPhase, ContactSet& contacts) {
   for (std::uint32_t a : broadPhase.live()) {
     const Aabb& box = broadPhase.sphereBoxes[a];
     broadPhase.grid.forEachCandidate(box, [&](std::uint32_t b) {
-      if (b <= a || !overlaps(box, broadPhase.sphereBoxes[b])) return;
+      if (b <= a || !box.overlaps(broadPhase.sphereBoxes[b])) return;
       if (contacts.pairCount == contacts.pairs.size()) {
         contacts.overflowed = true;
         return;
@@ -61,13 +51,13 @@ void gatherPatchContacts(const Cloth& cloth, std::uint32_t clothIndex, std::size
   const int cellsU = topology.resolutionU - 1;
   broadPhase.grid.forEachCandidate(patchBox, [&](std::uint32_t sphere) {
     const Aabb& sphereBox = broadPhase.sphereBoxes[sphere];
-    if (!overlaps(patchBox, sphereBox)) return;
+    if (!patchBox.overlaps(sphereBox)) return;
     for (int v = patch.cellV0; v < patch.cellV1; ++v) {
       for (int u = patch.cellU0; u < patch.cellU1; ++u) {
         for (int half = 0; half < 2; ++half) {
           const auto triangle = static_cast<std::uint32_t>(2 * (v * cellsU + u) + half);
           const std::uint32_t* corners = &topology.triangles[3 * static_cast<std::size_t>(triangle)];
-          if (!overlaps(triangleBox(cloth.particles, corners), sphereBox)) continue;
+          if (!triangleBox(cloth.particles, corners).overlaps(sphereBox)) continue;
           if (contacts.clothContactCount == contacts.clothContacts.size()) {
             contacts.overflowed = true;
             return;
@@ -96,7 +86,7 @@ void groupClothContactsBySphere(std::uint32_t slots, ContactSet& contacts) {
 
 bool touchesAnySphere(const Cloth& cloth, const BroadPhase& broadPhase) {
   for (std::uint32_t sphere : broadPhase.live()) {
-    if (overlaps(cloth.bounds, broadPhase.sphereBoxes[sphere])) return true;
+    if (cloth.bounds.overlaps(broadPhase.sphereBoxes[sphere])) return true;
   }
   return false;
 }
@@ -115,6 +105,11 @@ void applyGroundFriction(float& x, float& z, float previousX, float previousZ, f
 
 }  // namespace
 
+Aabb sweptBox(Vec3 from, Vec3 to, float reach) {
+  return {{std::min(from.x, to.x) - reach, std::min(from.y, to.y) - reach, std::min(from.z, to.z) - reach},
+          {std::max(from.x, to.x) + reach, std::max(from.y, to.y) + reach, std::max(from.z, to.z) + reach}};
+}
+
 void gatherContacts(std::span<Cloth> cloths, const SpherePool& spheres, BroadPhase& broadPhase, ContactSet& contacts) {
   contacts.pairCount = 0;
   contacts.clothContactCount = 0;
@@ -129,7 +124,7 @@ void gatherContacts(std::span<Cloth> cloths, const SpherePool& spheres, BroadPha
     if (spheres.live[k] == 0) continue;
     // The margin catches what relaxation moves into reach after gathering.
     const float margin = 0.25f * spheres.radius[k] + thickest + 0.005f;
-    broadPhase.sphereBoxes[k] = sweptSphereBox(spheres, k, margin);
+    broadPhase.sphereBoxes[k] = sweptBox(spheres.previousPosition(k), spheres.position(k), spheres.radius[k] + margin);
     broadPhase.liveSpheres[broadPhase.liveCount++] = k;
     broadPhase.maxSphereTravel =
         std::max(broadPhase.maxSphereTravel, length(spheres.position(k) - spheres.previousPosition(k)));

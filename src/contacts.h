@@ -64,6 +64,10 @@ struct BroadPhase {
   std::span<const std::uint32_t> live() const { return {liveSpheres.data(), liveCount}; }
 };
 
+// The box of the segment from `from` to `to`, grown by `reach` on every side: what a sphere of that
+// reach sweeps moving along it.
+Aabb sweptBox(Vec3 from, Vec3 to, float reach);
+
 // Lists the live spheres and gathers sphere-sphere and sphere-cloth candidates for this substep.
 // Expects cloth bounds to be fresh (updateClothBounds after integration).
 void gatherContacts(std::span<Cloth> cloths, const SpherePool& spheres, BroadPhase& broadPhase, ContactSet& contacts);

@@ -102,16 +102,12 @@ SubstepPlan World::State::planSubsteps() const {
     if (distance == 0.0f) continue;
     // Where the sphere may go in this step, with the contact margin and room for the cloth's own
     // motion during the step.
-    const float reach = 1.25f * spheres.radius[k] + 0.1f;
-    const Vec3 end = position + travel;
-    const Aabb path{
-        {std::min(position.x, end.x) - reach, std::min(position.y, end.y) - reach, std::min(position.z, end.z) - reach},
-        {std::max(position.x, end.x) + reach, std::max(position.y, end.y) + reach,
-         std::max(position.z, end.z) + reach}};
+    const Aabb path = sweptBox(position, position + travel, 1.25f * spheres.radius[k] + 0.1f);
     for (const Cloth& cloth : cloths) {
       if (!path.overlaps(cloth.bounds)) continue;
       const float needed = std::ceil(distance / (kImpactTravelInLinks * cloth.spacing));
-      substeps = std::max(substeps, static_cast<int>(std::min(needed, static_cast<float>(kMostImpactSubsteps))));
+      // Written so that a NaN or infinite travel (a state the step will flag) asks for the most.
+      substeps = std::max(substeps, needed < kMostImpactSubsteps ? static_cast<int>(needed) : kMostImpactSubsteps);
     }
   }
   if (substeps == base) return {base, def.solver.iterations};
