@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "allocation_counter.h"
 #include "test_support.h"
 
@@ -46,6 +48,20 @@ TEST(Allocation, SteppingALargeClothOnTwoThreadsAllocatesNothing) {
   const long before = test::allocationCount.load();
   for (int step = 0; step < 20; ++step) world.step();
   EXPECT_EQ(test::allocationCount.load() - before, 0);
+}
+
+// A 300 m/s shot cuts its steps into impact substeps (World's planSubsteps): the cut, the velocity
+// rescaling and the extra substeps allocate nothing either.
+TEST(Allocation, AStepCutByAFastHitAllocatesNothing) {
+  World world(test::makeWorldDef(10, 1));
+  world.addCloth(test::makeCurtain(30, 2.0f, 2.0f, PinPattern::FirstRow));
+  world.step();
+  world.addSphere({{0.0f, 1.0f, 0.5f}, {0.0f, 0.0f, -300.0f}, 0.04f, 0.1f});
+  const long before = test::allocationCount.load();
+  int mostSubsteps = 0;
+  for (int step = 0; step < 10; ++step) mostSubsteps = std::max(mostSubsteps, world.step().substeps);
+  EXPECT_EQ(test::allocationCount.load() - before, 0);
+  EXPECT_GT(mostSubsteps, 1);
 }
 
 }  // namespace

@@ -189,6 +189,35 @@ INSTANTIATE_TEST_SUITE_P(SeedNetAndFiner, NetsCarryAnyLoad,
                          testing::Combine(testing::Values(30, 64, 128), testing::Values(2.0f, 10.0f, 50.0f),
                                           testing::Values(0, 1)));
 
+// The seed net's ball as a user would push it: the net 4 times finer (120 x 120), the ball 10 times
+// heavier (2.5 kg) and fired 10 times faster (30 m/s, straight down), the default 1 x 10 and no
+// damping. The ball would cross 25 of the net's 2.5 cm links in its first step of contact, so that
+// step is cut into impact substeps; without them it dragged the net down through its links and
+// ended on the ground.
+TEST(NetsCarryAnyLoad, AFinerNetHoldsAHeavierBallFiredFaster) {
+  WorldDef def = test::makeWorldDef(10, 1, 1e-3f);
+  def.ground = GroundDef{0.0f, 0.5f};
+  World world(def);
+  ClothDef net = test::makeSheet(120, 3.0f, 1.5f, PinPattern::Corners);
+  net.mass = 2.0f;
+  const ClothId cloth = world.addCloth(net);
+  for (int step = 0; step < 60; ++step) world.step();
+  const Vec3 start{0.2f, 2.5f, 0.1f};
+  const SphereId ball = world.addSphere({start, {0.0f, -30.0f, 0.0f}, 0.15f, 2.5f});
+  test::SideWatch watch;
+  watch.start(world.cloth(cloth), start);
+  int cutSteps = 0;
+  for (int step = 0; step < 240; ++step) {
+    cutSteps += world.step().substeps > 1 ? 1 : 0;
+    ASSERT_TRUE(world.isActive(ball)) << "step " << step;
+    if (step % 4 == 0) watch.observe(world.cloth(cloth), world.sphere(ball).position);
+    ASSERT_FALSE(watch.through) << "the ball went through the net at step " << step;
+  }
+  EXPECT_GE(cutSteps, 1);
+  const SphereState s = world.sphere(ball);
+  EXPECT_GE(s.position.y - s.radius, 1.0f);  // on the net, well above the ground (1.23 m measured)
+}
+
 // A 4 cm sphere shot square at a 30 x 30, 2 m, 1 kg curtain pinned along its top, 0.3 m in front
 // of a vertex, an edge's midpoint or a cell's centre near the middle (mass, speed, hit, settings).
 class NoPassThrough : public testing::TestWithParam<std::tuple<float, float, int, int>> {};
