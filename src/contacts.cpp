@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace drape {
 namespace {
@@ -11,22 +12,6 @@ Vec3 extent(const Aabb& box) { return box.max - box.min; }
 float largestSide(const Aabb& box) {
   const Vec3 e = extent(box);
   return std::max({e.x, e.y, e.z});
-}
-
-Vec3 particlePosition(const ParticleArrays& p, std::uint32_t k) { return {p.x[k], p.y[k], p.z[k]}; }
-Vec3 particlePreviousPosition(const ParticleArrays& p, std::uint32_t k) {
-  return {p.previousX[k], p.previousY[k], p.previousZ[k]};
-}
-
-Aabb triangleBox(const ParticleArrays& p, const std::uint32_t* corners) {
-  Aabb box{particlePosition(p, corners[0]), particlePosition(p, corners[0])};
-  for (int c = 0; c < 3; ++c) {
-    for (Vec3 v : {particlePosition(p, corners[c]), particlePreviousPosition(p, corners[c])}) {
-      box.min = {std::min(box.min.x, v.x), std::min(box.min.y, v.y), std::min(box.min.z, v.z)};
-      box.max = {std::max(box.max.x, v.x), std::max(box.max.y, v.y), std::max(box.max.z, v.z)};
-    }
-  }
-  return box;
 }
 
 void gatherSpherePairs(BroadPhase& broadPhase, ContactSet& contacts) {
@@ -43,21 +28,76 @@ void gatherSpherePairs(BroadPhase& broadPhase, ContactSet& contacts) {
   }
 }
 
+// The boxes of one patch's cells, each over the current and previous positions of its four corners:
+// a cell's box holds the boxes of both its triangles, so a cell whose box misses a sphere's box has
+// no candidate, and most of a patch is ruled out at the cost of a few min and max per particle.
+struct PatchCellBoxes {
+  static constexpr int kCorners = kPatchCells + 1;
+  // Per corner of the patch (row-major, kCorners a row): the range of its current and previous position.
+  float low[3][kCorners * kCorners];
+  float high[3][kCorners * kCorners];
+
+  PatchCellBoxes(const ParticleArrays& p, const ClothPatch& patch, int resolutionU) {
+    const float* now[3] = {p.x.data(), p.y.data(), p.z.data()};
+    const float* before[3] = {p.previousX.data(), p.previousY.data(), p.previousZ.data()};
+    const int columns = patch.cellU1 - patch.cellU0 + 1;
+    for (int j = 0; j <= patch.cellV1 - patch.cellV0; ++j) {
+      const std::size_t row = static_cast<std::size_t>(patch.cellV0 + j) * resolutionU + patch.cellU0;
+      for (int axis = 0; axis < 3; ++axis) {
+        for (int i = 0; i < columns; ++i) {
+          low[axis][j * kCorners + i] = std::min(now[axis][row + i], before[axis][row + i]);
+          high[axis][j * kCorners + i] = std::max(now[axis][row + i], before[axis][row + i]);
+        }
+      }
+    }
+  }
+
+  // Whether the box over corners `corner` (indices into low and high) overlaps box.
+  template <int Count>
+  bool overlaps(const int (&corner)[Count], const Aabb& box) const {
+    const float boxLow[3] = {box.min.x, box.min.y, box.min.z};
+    const float boxHigh[3] = {box.max.x, box.max.y, box.max.z};
+    for (int axis = 0; axis < 3; ++axis) {
+      float lo = low[axis][corner[0]], hi = high[axis][corner[0]];
+      for (int k = 1; k < Count; ++k) {
+        lo = std::min(lo, low[axis][corner[k]]);
+        hi = std::max(hi, high[axis][corner[k]]);
+      }
+      if (lo > boxHigh[axis] || hi < boxLow[axis]) return false;
+    }
+    return true;
+  }
+};
+
 void gatherPatchContacts(const Cloth& cloth, std::uint32_t clothIndex, std::size_t patchIndex,
                          const SpherePool& spheres, BroadPhase& broadPhase, ContactSet& contacts) {
   const ClothTopology& topology = *cloth.topology;
   const ClothPatch& patch = topology.patches[patchIndex];
   const Aabb& patchBox = cloth.patchBounds[patchIndex];
   const int cellsU = topology.resolutionU - 1;
+  std::optional<PatchCellBoxes> cellBoxes;  // built for the first sphere that meets the patch
   broadPhase.grid.forEachCandidate(patchBox, [&](std::uint32_t sphere) {
     const Aabb& sphereBox = broadPhase.sphereBoxes[sphere];
     if (!patchBox.overlaps(sphereBox)) return;
+    if (!cellBoxes) cellBoxes.emplace(cloth.particles, patch, topology.resolutionU);
     for (int v = patch.cellV0; v < patch.cellV1; ++v) {
       for (int u = patch.cellU0; u < patch.cellU1; ++u) {
+        // The cell's corners, as cellBoxes counts them: (u, v), (u + 1, v), (u, v + 1), (u + 1, v + 1).
+        const int first = (v - patch.cellV0) * PatchCellBoxes::kCorners + (u - patch.cellU0);
+        const int cell[4] = {first, first + 1, first + PatchCellBoxes::kCorners, first + PatchCellBoxes::kCorners + 1};
+        if (!cellBoxes->overlaps(cell, sphereBox)) continue;
+        const auto firstParticle = static_cast<std::uint32_t>(v * topology.resolutionU + u);
         for (int half = 0; half < 2; ++half) {
           const auto triangle = static_cast<std::uint32_t>(2 * (v * cellsU + u) + half);
           const std::uint32_t* corners = &topology.triangles[3 * static_cast<std::size_t>(triangle)];
-          if (!triangleBox(cloth.particles, corners).overlaps(sphereBox)) continue;
+          int local[3];
+          for (int k = 0; k < 3; ++k) {
+            const std::uint32_t offset = corners[k] - firstParticle;  // 0, 1, resolutionU or resolutionU + 1
+            local[k] =
+                cell[offset >= static_cast<std::uint32_t>(topology.resolutionU) ? 2 + (offset - topology.resolutionU)
+                                                                                : offset];
+          }
+          if (!cellBoxes->overlaps(local, sphereBox)) continue;
           if (contacts.clothContactCount == contacts.clothContacts.size()) {
             contacts.overflowed = true;
             return;
@@ -217,20 +257,25 @@ float floorFor(const Cloth& cloth, const GroundDef* ground) {
 // sphere moves by the average of their corrections (mass splitting, Tonge et al. 2012). Unlike moving
 // it after each contact, the result does not depend on the order of the contacts, so a deep hit does
 // not throw the sphere along whichever tilted contact plane came first.
-float projectWithSplitMass(std::span<Cloth> cloths, SpherePool& spheres, const ContactSet& contacts,
-                           std::uint32_t sphere, const GroundDef* ground) {
+float projectWithSplitMass(std::span<Cloth> cloths, SpherePool& spheres, ContactSet& contacts, std::uint32_t sphere,
+                           const GroundDef* ground) {
   const std::span<const std::uint32_t> own = contacts.clothContactsOf(sphere);
+  // Which contacts touch now: they share the sphere's mass. One clear now is left to the next sweep
+  // even if a push of this one brings it into reach, so each depth is measured once more at most.
+  float* touches = contacts.scratch.data();
   int touching = 0;
-  for (std::uint32_t k : own) {
-    const SphereClothContact& contact = contacts.clothContacts[k];
-    if (sphereClothDepth(cloths[contact.cloth], spheres, contact) > 0.0f) ++touching;
+  for (std::size_t i = 0; i < own.size(); ++i) {
+    const SphereClothContact& contact = contacts.clothContacts[own[i]];
+    touches[i] = sphereClothDepth(cloths[contact.cloth], spheres, contact);
+    if (touches[i] > 0.0f) ++touching;
   }
   if (touching == 0) return 0.0f;
   const float splitInverseMass = spheres.inverseMass[sphere] * static_cast<float>(touching);
   float deepest = 0.0f;
   Vec3 sphereMove{};
-  for (std::uint32_t k : own) {
-    const SphereClothContact& contact = contacts.clothContacts[k];
+  for (std::size_t i = 0; i < own.size(); ++i) {
+    if (touches[i] <= 0.0f) continue;
+    const SphereClothContact& contact = contacts.clothContacts[own[i]];
     Cloth& cloth = cloths[contact.cloth];
     deepest = std::max(deepest, projectSphereClothContact(cloth, spheres, contact, floorFor(cloth, ground),
                                                           splitInverseMass, sphereMove));

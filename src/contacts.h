@@ -42,7 +42,8 @@ struct ContactSet {
   // bySphere[sphereFirst[k] .. sphereFirst[k + 1]).
   AlignedArray<std::uint32_t> bySphere;
   AlignedArray<std::uint32_t> sphereFirst;
-  // Scratch of the closing pushes (PushScratch): two floats and three corner keys per contact.
+  // Scratch of the sweeps: the depths of a sphere's contacts, and for the closing pushes (PushScratch)
+  // two floats and three corner keys per contact.
   AlignedArray<float> scratch;
   AlignedArray<std::uint64_t> corners;
   std::span<const std::uint32_t> clothContactsOf(std::uint32_t sphere) const {
