@@ -10,34 +10,21 @@ Vec3 previousPosition(const ParticleArrays& p, std::uint32_t k) {
   return {p.previousX[k], p.previousY[k], p.previousZ[k]};
 }
 
-struct ClosestPoint {
-  Vec3 point;
-  float weights[3];
-};
-
-ClosestPoint closestOnSegment(Vec3 p, Vec3 q, Vec3 x, int first, int second) {
-  const Vec3 pq = q - p;
-  const float lengthSq = lengthSquared(pq);
-  const float t = lengthSq > 0.0f ? std::clamp(dot(x - p, pq) / lengthSq, 0.0f, 1.0f) : 0.0f;
-  ClosestPoint result{p + pq * t, {0.0f, 0.0f, 0.0f}};
+// The point a fraction t of the way from `from` to `to`, the corners `first` and `second` of a triangle.
+ClosestPoint onEdge(Vec3 from, Vec3 to, float t, int first, int second) {
+  ClosestPoint result{from + (to - from) * t, {0.0f, 0.0f, 0.0f}};
   result.weights[first] = 1.0f - t;
   result.weights[second] = t;
   return result;
 }
 
-// The point of triangle (a, b, c) closest to x: the projection onto the face when it falls inside,
-// otherwise the closest point of the three edges.
-ClosestPoint closestOnTriangle(Vec3 a, Vec3 b, Vec3 c, Vec3 x) {
-  const Vec3 e1 = b - a, e2 = c - a, ax = x - a;
-  const float d00 = dot(e1, e1), d01 = dot(e1, e2), d11 = dot(e2, e2);
-  const float d20 = dot(ax, e1), d21 = dot(ax, e2);
-  const float denominator = d00 * d11 - d01 * d01;  // |e1 x e2|^2
-  if (denominator > 0.0f) {
-    const float wb = (d11 * d20 - d01 * d21) / denominator;
-    const float wc = (d00 * d21 - d01 * d20) / denominator;
-    const float wa = 1.0f - wb - wc;
-    if (wa >= 0.0f && wb >= 0.0f && wc >= 0.0f) return {a * wa + b * wb + c * wc, {wa, wb, wc}};
-  }
+ClosestPoint closestOnSegment(Vec3 p, Vec3 q, Vec3 x, int first, int second) {
+  const float lengthSq = lengthSquared(q - p);
+  return onEdge(p, q, lengthSq > 0.0f ? std::clamp(dot(x - p, q - p) / lengthSq, 0.0f, 1.0f) : 0.0f, first, second);
+}
+
+// The closest of the three edges' closest points: what a collapsed triangle has.
+ClosestPoint closestOnEdges(Vec3 a, Vec3 b, Vec3 c, Vec3 x) {
   ClosestPoint best = closestOnSegment(a, b, x, 0, 1);
   for (const ClosestPoint& other : {closestOnSegment(b, c, x, 1, 2), closestOnSegment(c, a, x, 2, 0)}) {
     if (lengthSquared(x - other.point) < lengthSquared(x - best.point)) best = other;
@@ -46,6 +33,33 @@ ClosestPoint closestOnTriangle(Vec3 a, Vec3 b, Vec3 c, Vec3 x) {
 }
 
 }  // namespace
+
+ClosestPoint closestOnTriangle(Vec3 a, Vec3 b, Vec3 c, Vec3 x) {
+  const Vec3 ab = b - a, ac = c - a;
+  // Collapsed to a segment or a point: the regions below would divide by a zero length.
+  if (lengthSquared(cross(ab, ac)) <= 0.0f) return closestOnEdges(a, b, c, x);
+  const Vec3 fromA = x - a;
+  const float abA = dot(ab, fromA), acA = dot(ac, fromA);
+  if (abA <= 0.0f && acA <= 0.0f) return {a, {1.0f, 0.0f, 0.0f}};
+  const Vec3 fromB = x - b;
+  const float abB = dot(ab, fromB), acB = dot(ac, fromB);
+  if (abB >= 0.0f && acB <= abB) return {b, {0.0f, 1.0f, 0.0f}};
+  const float areaC = abA * acB - abB * acA;  // c's weight of x's projection, times |ab x ac|^2
+  if (areaC <= 0.0f && abA >= 0.0f && abB <= 0.0f) return onEdge(a, b, abA / (abA - abB), 0, 1);
+  const Vec3 fromC = x - c;
+  const float abC = dot(ab, fromC), acC = dot(ac, fromC);
+  if (acC >= 0.0f && abC <= acC) return {c, {0.0f, 0.0f, 1.0f}};
+  const float areaB = abC * acA - abA * acC;  // likewise for b
+  if (areaB <= 0.0f && acA >= 0.0f && acC <= 0.0f) return onEdge(a, c, acA / (acA - acC), 0, 2);
+  const float areaA = abB * acC - abC * acB;  // likewise for a
+  if (areaA <= 0.0f && acB - abB >= 0.0f && abC - acC >= 0.0f) {
+    return onEdge(b, c, (acB - abB) / ((acB - abB) + (abC - acC)), 1, 2);
+  }
+  const float area = areaA + areaB + areaC;
+  if (!(area > 0.0f)) return closestOnEdges(a, b, c, x);  // so thin that rounding lost its area
+  const float wb = areaB / area, wc = areaC / area;
+  return {a + ab * wb + ac * wc, {1.0f - wb - wc, wb, wc}};
+}
 
 SphereClothContact makeSphereClothContact(const Cloth& cloth, std::uint32_t clothIndex, std::uint32_t triangle,
                                           const SpherePool& spheres, std::uint32_t sphere) {

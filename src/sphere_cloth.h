@@ -37,6 +37,20 @@ struct SphereClothContact {
   Vec3 normal;                            // unit, from the triangle towards the sphere
 };
 
+// A point of a triangle and its barycentric weights.
+struct ClosestPoint {
+  Vec3 point;
+  float weights[3];
+};
+
+// The point of triangle (a, b, c) closest to x, by the region of the triangle's plane that x falls
+// in: beyond a corner, beyond an edge, or over the face (Ericson, Real-Time Collision Detection,
+// 5.1.5). Each region is told by the signs of dot products of the edges with x's offsets from the
+// corners, so only that region's point is computed: one division, where projecting onto the face and
+// then onto all three edges took four (most of a sphere's candidate triangles lie beside it, with an
+// edge or a corner closest). A triangle collapsed to a segment or a point gives its closest edge point.
+ClosestPoint closestOnTriangle(Vec3 a, Vec3 b, Vec3 c, Vec3 x);
+
 // The contact plane of a sphere and a triangle from their positions at the start of the substep.
 SphereClothContact makeSphereClothContact(const Cloth& cloth, std::uint32_t clothIndex, std::uint32_t triangle,
                                           const SpherePool& spheres, std::uint32_t sphere);
