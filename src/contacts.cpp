@@ -299,6 +299,15 @@ float closeContacts(std::span<Cloth> cloths, SpherePool& spheres, ContactSet& co
 
 }  // namespace
 
+void carryFreeCloth(std::span<Cloth> cloths, SpherePool& spheres, ContactSet& contacts) {
+  if (std::all_of(cloths.begin(), cloths.end(), [](const Cloth& cloth) { return cloth.isHeld(); })) return;
+  const PushScratch scratch{contacts.scratch.data(), contacts.corners.data()};
+  for (std::uint32_t sphere = 0; sphere < spheres.slotsInUse; ++sphere) {
+    const std::span<const std::uint32_t> own = contacts.clothContactsOf(sphere);
+    if (!own.empty()) carryFreeClothAlong(cloths, spheres, sphere, contacts.clothContacts.data(), own, scratch);
+  }
+}
+
 float solveSphereCloth(std::span<Cloth> cloths, SpherePool& spheres, ContactSet& contacts, const GroundDef* ground,
                        bool closing) {
   float deepest = 0.0f;

@@ -83,6 +83,10 @@ void solveGroundForSpheres(SpherePool& spheres, std::span<const std::uint32_t> l
 // Separates overlapping spheres, sharing the correction by inverse mass. Returns the deepest overlap
 // met, relative to the sum of radii.
 float solveSpherePairs(SpherePool& spheres, const ContactSet& contacts);
+// Carries each free cloth a sphere drags along with it, as the sphere-and-patch and the rest of the
+// cloth: two bodies moved apart or together by mass until the links between them are not stretched
+// (carryFreeClothAlong in sphere_cloth.h). Run after the links' sweep.
+void carryFreeCloth(std::span<Cloth> cloths, SpherePool& spheres, ContactSet& contacts);
 // Keeps spheres in front of their contact planes with the cloth; corners the ground holds do not
 // move (ground may be null). Returns the deepest penetration met, relative to radius plus thickness.
 // In the closing sweep (`closing`), each sphere is pushed out of all its contacts at once, by the

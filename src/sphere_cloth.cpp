@@ -216,6 +216,21 @@ float depthsOf(std::span<const Cloth> cloths, const SpherePool& spheres, const S
   return deepest;
 }
 
+// The corners of the contacts with free cloth (only those with depth[i] > 0 when depth is given),
+// each once, as sorted keys cloth << 32 | particle: so the corners of one cloth are consecutive.
+std::size_t gatherFreePatch(std::span<const Cloth> cloths, const SphereClothContact* all,
+                            std::span<const std::uint32_t> contacts, const float* depth, std::uint64_t* patch) {
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const SphereClothContact& contact = all[contacts[i]];
+    if (cloths[contact.cloth].isHeld() || (depth != nullptr && depth[i] <= 0.0f)) continue;
+    const std::uint32_t* corners = &cloths[contact.cloth].topology->triangles[3 * std::size_t{contact.triangle}];
+    for (int k = 0; k < 3; ++k) patch[count++] = (std::uint64_t{contact.cloth} << 32) | corners[k];
+  }
+  std::sort(patch, patch + count);
+  return static_cast<std::size_t>(std::unique(patch, patch + count) - patch);
+}
+
 }  // namespace
 
 float pushSphereOutOfHeldCloth(std::span<const Cloth> cloths, SpherePool& spheres, std::uint32_t sphere,
@@ -253,17 +268,9 @@ float pushSphereAndFreeClothApart(std::span<Cloth> cloths, SpherePool& spheres, 
   if (deepest <= 0.0f) return 0.0f;
   const Vec3 move = shortestPushOut(all, contacts, depth, scratch.floats, spheres.radius[sphere]);
 
-  // The patch: every corner of the triangles the sphere meets, once (sorted keys cloth << 32 | particle).
+  // The patch: every corner of the triangles the sphere meets (pushSphereOutOfHeldCloth takes held cloth).
   std::uint64_t* patch = scratch.corners;
-  std::size_t count = 0;
-  for (std::size_t i = 0; i < contacts.size(); ++i) {
-    const SphereClothContact& contact = all[contacts[i]];
-    if (cloths[contact.cloth].isHeld()) continue;  // pushed out by pushSphereOutOfHeldCloth
-    const std::uint32_t* corners = &cloths[contact.cloth].topology->triangles[3 * std::size_t{contact.triangle}];
-    for (int k = 0; k < 3; ++k) patch[count++] = (std::uint64_t{contact.cloth} << 32) | corners[k];
-  }
-  std::sort(patch, patch + count);
-  count = static_cast<std::size_t>(std::unique(patch, patch + count) - patch);
+  const std::size_t count = gatherFreePatch(cloths, all, contacts, nullptr, patch);
   const auto clothOf = [&](std::uint64_t key) -> Cloth& { return cloths[key >> 32]; };
   const auto particlesOf = [&](std::uint64_t key) -> ParticleArrays& { return clothOf(key).particles; };
   const auto indexOf = [](std::uint64_t key) { return static_cast<std::uint32_t>(key); };
@@ -287,6 +294,158 @@ float pushSphereAndFreeClothApart(std::span<Cloth> cloths, SpherePool& spheres, 
     p.z[v] -= move.z * patchShare;
   }
   return deepest;
+}
+
+}  // namespace drape
+
+namespace drape {
+namespace {
+
+// A link of a rigid family as a step on the grid: from particle (i, j) to (i + di, j + dj), rest long.
+struct GridStep {
+  int di = 0, dj = 0;
+  float rest = 0.0f;
+};
+constexpr int kMostGridSteps = 16;
+
+// The steps of the cloth's rigid structural and shear links (compliance 0, stiffness 1), both ways
+// along each. Bend links are left out: they resist folding, and the patch folds around the sphere.
+int rigidGridSteps(const Cloth& cloth, GridStep (&steps)[kMostGridSteps]) {
+  const ClothTopology& topology = *cloth.topology;
+  const auto nu = static_cast<std::uint32_t>(topology.resolutionU);
+  int count = 0;
+  for (std::size_t b = 0; b < topology.batches.size(); ++b) {
+    const auto kind = static_cast<ConstraintKind>(topology.batchKinds[b]);
+    const ConstraintParams& params = cloth.params[static_cast<std::size_t>(kind)];
+    if (kind == ConstraintKind::Bend || params.compliance != 0.0f || params.stiffness != 1.0f) continue;
+    if (topology.batches[b].size() == 0) continue;
+    const std::uint32_t a = topology.first[topology.batches[b].begin], c = topology.second[topology.batches[b].begin];
+    const int di = static_cast<int>(c % nu) - static_cast<int>(a % nu);
+    const int dj = static_cast<int>(c / nu) - static_cast<int>(a / nu);
+    for (const GridStep step : {GridStep{di, dj, topology.batchRest[b]}, GridStep{-di, -dj, topology.batchRest[b]}}) {
+      const bool known =
+          std::any_of(steps, steps + count, [&](const GridStep& s) { return s.di == step.di && s.dj == step.dj; });
+      if (!known && count < kMostGridSteps) steps[count++] = step;
+    }
+  }
+  return count;
+}
+
+// The links from the patch (sorted particle keys of one cloth) to the rest of the cloth, each visited
+// once: visit(a, b, rest) with a in the patch and b not.
+template <typename Visit>
+void forEachPatchBoundaryLink(const Cloth& cloth, const std::uint64_t* patch, std::size_t count, const GridStep* steps,
+                              int stepCount, Visit&& visit) {
+  const int nu = cloth.topology->resolutionU, nv = cloth.topology->resolutionV;
+  const std::uint64_t clothKey = patch[0] & ~std::uint64_t{0xffffffffu};
+  for (std::size_t k = 0; k < count; ++k) {
+    const auto a = static_cast<std::uint32_t>(patch[k]);
+    const int i = static_cast<int>(a) % nu, j = static_cast<int>(a) / nu;
+    for (int s = 0; s < stepCount; ++s) {
+      const int bi = i + steps[s].di, bj = j + steps[s].dj;
+      if (bi < 0 || bj < 0 || bi >= nu || bj >= nv) continue;
+      const auto b = static_cast<std::uint32_t>(bj * nu + bi);
+      if (std::binary_search(patch, patch + count, clothKey | b)) continue;
+      visit(a, b, steps[s].rest);
+    }
+  }
+}
+
+Vec3 positionOf(const ParticleArrays& p, std::uint32_t k) { return {p.x[k], p.y[k], p.z[k]}; }
+
+// The translations of the two bodies, A (patch, and sphere if it is in) and B (the rest of the
+// cloth), that take the stretch out of the links between them: each stretched link is projected as
+// between two particles of the bodies' masses, the bodies' moves accumulated, over a few passes
+// (the links pull in different directions, and each pass sees the moves of the one before).
+struct BodyMoves {
+  Vec3 a, b;
+};
+BodyMoves separateBodies(const Cloth& cloth, const std::uint64_t* patch, std::size_t count, const GridStep* steps,
+                         int stepCount, float inverseMassA, float inverseMassB) {
+  constexpr int kPasses = 8;
+  const ParticleArrays& p = cloth.particles;
+  BodyMoves moves;
+  for (int pass = 0; pass < kPasses; ++pass) {
+    forEachPatchBoundaryLink(cloth, patch, count, steps, stepCount, [&](std::uint32_t a, std::uint32_t b, float rest) {
+      const Vec3 offset = (positionOf(p, b) + moves.b) - (positionOf(p, a) + moves.a);
+      const float distance = length(offset);
+      if (distance <= rest) return;
+      const float lambda = (distance - rest) / (distance * (inverseMassA + inverseMassB));
+      moves.a += offset * (inverseMassA * lambda);
+      moves.b -= offset * (inverseMassB * lambda);
+    });
+  }
+  return moves;
+}
+
+// How far past its rest length a link between the patch and the rest of the cloth may be before the
+// two are carried towards each other: below it the sweeps keep up by themselves.
+constexpr float kCarrySlack = 0.01f;
+
+void translateParticles(ParticleArrays& p, Vec3 move) {
+  for (std::size_t k = 0; k < p.size(); ++k) p.x[k] += move.x;
+  for (std::size_t k = 0; k < p.size(); ++k) p.y[k] += move.y;
+  for (std::size_t k = 0; k < p.size(); ++k) p.z[k] += move.z;
+}
+
+// Carries one free cloth along with the sphere that presses `patch` (its sorted keys, all of this
+// cloth) in direction `pressing`.
+void carryOneCloth(Cloth& cloth, SpherePool& spheres, std::uint32_t sphere, const std::uint64_t* patch,
+                   std::size_t count, Vec3 pressing) {
+  GridStep steps[kMostGridSteps];
+  const int stepCount = rigidGridSteps(cloth, steps);
+  if (stepCount == 0) return;
+  ParticleArrays& p = cloth.particles;
+  bool lagging = false;
+  forEachPatchBoundaryLink(cloth, patch, count, steps, stepCount, [&](std::uint32_t a, std::uint32_t b, float rest) {
+    lagging = lagging || length(positionOf(p, b) - positionOf(p, a)) > rest * (1.0f + kCarrySlack);
+  });
+  if (!lagging) return;
+  float patchMass = 0.0f, clothMass = 0.0f;
+  for (std::size_t k = 0; k < count; ++k) patchMass += 1.0f / p.inverseMass[static_cast<std::uint32_t>(patch[k])];
+  for (std::size_t k = 0; k < p.size(); ++k) clothMass += 1.0f / p.inverseMass[k];
+  const float restMass = clothMass - patchMass;
+  if (!(restMass > 0.0f)) return;  // the patch is the whole cloth
+  const float sphereMass = 1.0f / spheres.inverseMass[sphere];
+  BodyMoves moves =
+      separateBodies(cloth, patch, count, steps, stepCount, 1.0f / (sphereMass + patchMass), 1.0f / restMass);
+  // The links pull the patch off the sphere (the cloth whips ahead of it): a contact does not pull,
+  // so the patch goes without the sphere.
+  const bool withSphere = dot(moves.a, pressing) >= 0.0f;
+  if (!withSphere) moves = separateBodies(cloth, patch, count, steps, stepCount, 1.0f / patchMass, 1.0f / restMass);
+  translateParticles(p, moves.b);
+  const Vec3 patchMove = moves.a - moves.b;
+  for (std::size_t k = 0; k < count; ++k) {
+    const auto v = static_cast<std::uint32_t>(patch[k]);
+    p.x[v] += patchMove.x;
+    p.y[v] += patchMove.y;
+    p.z[v] += patchMove.z;
+  }
+  if (withSphere) spheres.moveBy(sphere, moves.a);
+}
+
+}  // namespace
+
+void carryFreeClothAlong(std::span<Cloth> cloths, SpherePool& spheres, std::uint32_t sphere,
+                         const SphereClothContact* all, std::span<const std::uint32_t> contacts, PushScratch scratch) {
+  // The contacts the sphere presses now, and the direction it presses them in.
+  float* depth = scratch.floats;
+  Vec3 pressing{};
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const SphereClothContact& contact = all[contacts[i]];
+    const Cloth& cloth = cloths[contact.cloth];
+    depth[i] = cloth.isHeld() ? -1.0f : sphereClothDepth(cloth, spheres, contact);
+    if (depth[i] > 0.0f) pressing += contact.normal * depth[i];
+  }
+  std::uint64_t* patch = scratch.corners;
+  const std::size_t count = gatherFreePatch(cloths, all, contacts, depth, patch);
+  for (std::size_t first = 0; first < count;) {
+    std::size_t end = first;
+    while (end < count && (patch[end] >> 32) == (patch[first] >> 32)) ++end;
+    Cloth& cloth = cloths[patch[first] >> 32];
+    carryOneCloth(cloth, spheres, sphere, patch + first, end - first, pressing);
+    first = end;
+  }
 }
 
 }  // namespace drape

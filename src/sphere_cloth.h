@@ -90,4 +90,19 @@ float pushSphereAndFreeClothApart(std::span<Cloth> cloths, SpherePool& spheres, 
                                   const SphereClothContact* all, std::span<const std::uint32_t> contacts,
                                   PushScratch scratch, float groundHeight);
 
+// Carries free cloth along with a sphere that drags the patch under it ahead of the rest: a coarse
+// correction of two bodies. A light cloth hit by a heavy sphere lags behind the patch the sphere
+// pushes, the links around the patch stretch by several times (the sweeps bring the rest of the
+// cloth along a few links at a time) and the sphere breaks through the stretched cloth. So, after
+// the links' sweep, the sphere with the patch it presses (every corner of its touching contacts with
+// free cloth) and the rest of the cloth are treated as two rigid bodies, and translated so that the
+// rigid links between them (structural and shear) are no longer stretched: each such link is
+// projected as between two particles of the bodies' masses, over a few passes. Momentum is kept (the
+// bodies' moves are inverse to their masses); what remains of the lag inside each body is the
+// sweeps' to take up. Only a lag of more than 1 % of a link, only rigid links (a compliant family keeps
+// its XPBD law) and only unilaterally: where the links pull the patch off the sphere, the patch goes
+// alone. The sphere's scratch holds a float and three corner keys per contact.
+void carryFreeClothAlong(std::span<Cloth> cloths, SpherePool& spheres, std::uint32_t sphere,
+                         const SphereClothContact* all, std::span<const std::uint32_t> contacts, PushScratch scratch);
+
 }  // namespace drape

@@ -175,6 +175,7 @@ float World::State::relaxationSweep(float dt, float& maxViolation, bool closing)
   for (Cloth& cloth : cloths) {
     maxViolation = std::max(maxViolation, solveClothConstraints(cloth, dt, def.solver.sqrtApproximation, pool));
   }
+  carryFreeCloth(cloths, spheres, contacts);
   const GroundDef* ground = def.ground ? &*def.ground : nullptr;
   if (ground != nullptr) {
     for (Cloth& cloth : cloths) {

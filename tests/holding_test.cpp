@@ -269,12 +269,14 @@ namespace {
 class FreeClothNoPassThrough : public testing::TestWithParam<std::tuple<float, float, int, int>> {};
 
 // In the closing sweep sphere and patch of cloth under it are pushed apart by their masses, so the
-// patch, wider than the vertex or edge the sphere struck, stays in front of it; momentum is kept.
-// Heavier and faster shots still go through (docs/physics.md).
+// patch, wider than the vertex or edge the sphere struck, stays in front of it; a heavy sphere carries
+// the rest of the cloth along with the patch (carryFreeClothAlong), so the links around the patch do
+// not stretch open for it. Momentum is kept.
 TEST_P(FreeClothNoPassThrough, TheSphereStaysInFrontAndMomentumIsKept) {
   const auto [kg, speed, hit, setting] = GetParam();
   WorldDef def = test::makeWorldDef(kSettings[setting].iterations, kSettings[setting].substeps);
   def.gravity = {};
+  def.bounds = {{-1e3f, -1e3f, -1e3f}, {1e3f, 1e3f, 1e3f}};  // a 300 m/s shot carries the cloth 300 m
   World world(def);
   const int n = 30;
   const float size = 2.0f;
@@ -297,18 +299,19 @@ TEST_P(FreeClothNoPassThrough, TheSphereStaysInFrontAndMomentumIsKept) {
     watch.observe(world.cloth(cloth), s.position);
     ASSERT_FALSE(watch.through) << "behind the cloth at step " << step;
     const Vec3 total = s.velocity * kg + test::clothMomentum(world, cloth, curtain.mass);
-    // 2 %, plus what measuring can resolve: velocities come from positions near 2 m, whose floats are
-    // 2.4e-7 m apart, so the cloth's momentum is known to its mass x 2.4e-7 m / substep.
-    const float resolution = curtain.mass * 2.4e-7f / world.substepSeconds();
+    // 2 %, plus what measuring can resolve: velocities come from float positions (2^-23 of their size
+    // apart, the cloth travelling with the sphere), so the cloth's momentum is known to its mass x
+    // that spacing / substep.
+    const float reach = std::max(2.0f, length(s.position) + size);
+    const float resolution = curtain.mass * reach * 1.2e-7f / world.substepSeconds();
     ASSERT_LE(length(total - momentum), 0.02f * length(momentum) + resolution) << "step " << step;
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(LightShots, FreeClothNoPassThrough,
-                         testing::Combine(testing::Values(0.001f, 0.01f), testing::Values(1.0f, 14.0f, 50.0f, 100.0f),
-                                          testing::Values(0, 1, 2), testing::Values(0, 1, 2)));
-INSTANTIATE_TEST_SUITE_P(TenthOfTheCloth, FreeClothNoPassThrough,
-                         testing::Combine(testing::Values(0.1f), testing::Values(1.0f, 14.0f), testing::Values(0, 1, 2),
+// The whole range: 0.001 to 10 kg (ten times the cloth), 1 to 300 m/s (5 m a step).
+INSTANTIATE_TEST_SUITE_P(AnyShot, FreeClothNoPassThrough,
+                         testing::Combine(testing::Values(0.001f, 0.01f, 0.1f, 1.0f, 10.0f),
+                                          testing::Values(1.0f, 14.0f, 50.0f, 100.0f, 300.0f), testing::Values(0, 1, 2),
                                           testing::Values(0, 1, 2)));
 
 }  // namespace
