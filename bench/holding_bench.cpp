@@ -9,7 +9,9 @@
 //   net_heavy_ball/n:N/kg:M      the seed net (3 m, 2 kg, corners pinned) and one heavy ball dropped on
 //                                it: where the ball is after 4 s (held, on the ground, culled);
 //   fast_shot/kg:M/speed:300     a 30 x 30 curtain pinned along its top row, a 4 cm ball shot at it at
-//                                300 m/s (5 m a step) every 0.5 s: whether it went through.
+//                                300 m/s (5 m a step) every 0.5 s: whether it went through;
+//   free_shot/kg:M/speed:V       the same cloth with nothing pinned and no gravity, one shot at its
+//                                centre: whether it went through, and how well momentum is kept.
 //
 // The figures are reported, not checked (tests/holding_test.cpp checks what is guaranteed): some cases
 // still fail physically (the stretch during an impact into the 256 curtain, a shot into a curtain
@@ -28,6 +30,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "benchmark_main.h"
 #include "cloth_side.h"
@@ -110,6 +113,7 @@ struct HoldingFigures {
   double ballSpeed = 0.0;                  // net: ball speed after the drop (0 if culled)
   bool culled = false;                     // net: the ball was culled during the drop
   double lowestParticle = 0.0;             // net: lowest cloth particle y after the drop
+  double momentumError = 0.0;              // free shot: largest |p(sphere) + p(cloth) - p(shot)| / |p(shot)|
 };
 
 void setCounters(benchmark::State& state, StepFigures steps, const StepTally& tally, const HoldingFigures& holding) {
@@ -130,6 +134,7 @@ void setCounters(benchmark::State& state, StepFigures steps, const StepTally& ta
   state.counters["ball_speed"] = holding.ballSpeed;
   state.counters["culled"] = holding.culled;
   state.counters["lowest_particle"] = holding.lowestParticle;
+  state.counters["momentum_error"] = holding.momentumError;
 }
 
 // --- Worlds -------------------------------------------------------------------------------------
@@ -246,6 +251,54 @@ void fastShot(benchmark::State& state, float kg, float speed) {
   shootRepeatedly(state, world, cloth, restSpacing(curtain::kSize, kN), shot, world.def().solver.iterations);
 }
 
+void freeShot(benchmark::State& state, float kg, float speed) {
+  // fast_shot's cloth (bend links too), free: no pins, no gravity, and bounds that let the cloth
+  // travel with the ball; a 4 cm ball shot square at its centre vertex from 0.3 m.
+  constexpr int kN = 30;
+  drape::WorldDef def;
+  def.gravity = {};
+  def.bounds = {{-1e3f, -1e3f, -1e3f}, {1e3f, 1e3f, 1e3f}};
+  drape::World world{def};
+  drape::ClothDef clothDef = curtain::clothDef(kN, true);
+  clothDef.pinned.clear();
+  const drape::ClothId cloth = world.addCloth(clothDef);
+  const drape::ClothView start = world.cloth(cloth);
+  const std::size_t centre = start.x.size() / 2 + kN / 2;
+  const drape::SphereDef shot{
+      {start.x[centre], start.y[centre], start.z[centre] + 0.3f}, {0.0f, 0.0f, -speed}, 0.04f, kg};
+  const drape::SphereId ball = world.addSphere(shot);
+  drape::test::SideWatch watch;
+  watch.start(world.cloth(cloth), shot.position);
+  StepTally tally;
+  tally.fired = 1;
+  HoldingFigures holding;
+  const float rest = restSpacing(curtain::kSize, kN);
+  const double shotMomentum = static_cast<double>(kg) * speed;
+  for (auto _ : state) {
+    const drape::StepResult result = tally.step(world);
+    state.PauseTiming();
+    holding.substepsMost = std::max(holding.substepsMost, static_cast<double>(result.substeps));
+    const drape::ClothView view = world.cloth(cloth);
+    holding.worstStretchDuringImpact = std::max(holding.worstStretchDuringImpact, structuralStretch(view, rest).worst);
+    if (world.isActive(ball)) {
+      const drape::SphereState s = world.sphere(ball);
+      watch.observe(view, s.position);
+      holding.through = holding.through || watch.through;
+      Vec3 momentum = s.velocity * kg;
+      const float particleMass = clothDef.mass / static_cast<float>(view.x.size());
+      for (std::size_t k = 0; k < view.x.size(); ++k) {
+        const Vec3 moved{view.x[k] - view.previousX[k], view.y[k] - view.previousY[k], view.z[k] - view.previousZ[k]};
+        momentum += moved * (particleMass / world.substepSeconds());
+      }
+      const double error = drape::length(momentum - shot.velocity * kg) / shotMomentum;
+      holding.momentumError = std::max(holding.momentumError, error);
+    }
+    state.ResumeTiming();
+  }
+  holding.stretch = structuralStretch(world.cloth(cloth), rest);
+  setCounters(state, clothStepFigures(world, cloth, tally.seconds, world.def().solver.iterations), tally, holding);
+}
+
 void netHeavyBall(benchmark::State& state, int n, float kg) {
   NetDrop drop(n, kg);
   StepTally tally;
@@ -301,6 +354,9 @@ void registerHolding() {
   }
   for (const float kg : {0.01f, 10.0f}) {
     registerCase("fast_shot/kg:" + label(kg) + "/speed:300", kShots * kShotSteps, fastShot, kg, 300.0f);
+  }
+  for (const auto& [kg, speed] : {std::pair{0.1f, 100.0f}, std::pair{1.0f, 14.0f}, std::pair{10.0f, 300.0f}}) {
+    registerCase("free_shot/kg:" + label(kg) + "/speed:" + label(speed), 2 * kShotSteps, freeShot, kg, speed);
   }
 }
 
