@@ -107,10 +107,13 @@ TEST(InextensibleCurtain, AFastHitIsCutIntoSubstepsAndStretchesNoLinkBeyondAQuar
   EXPECT_LE(worstWhileTouching, 0.25f);
 }
 
-// A ball 100 times the cloth's mass dropped on a sheet lying on the ground: the ground holds the
-// particles under it, so none ends a step below the floor (ground plus thickness) and the ball
-// stays on top of the sheet (it used to push them 1.6 to 1.9 cm under).
-TEST(GroundHolds, AHeavyBallOnClothOnTheGroundPushesNoParticleUnder) {
+// The 2 kg ball and one 100 times the cloth's mass dropped on a sheet lying on the ground:
+// the ground holds the particles under it, so none ends a step below the floor (ground plus
+// thickness) and the ball stays on top of the sheet (a 2 kg ball used to push them 1.6 to 1.9 cm under).
+class GroundHolds : public testing::TestWithParam<float> {};
+
+TEST_P(GroundHolds, AHeavyBallOnClothOnTheGroundPushesNoParticleUnder) {
+  const float kg = GetParam();
   for (const auto& [iterations, substeps] : {std::pair{10, 1}, std::pair{2, 4}}) {
     WorldDef def = test::makeWorldDef(iterations, substeps, 1e-3f);
     def.ground = GroundDef{0.0f, 0.5f};
@@ -118,7 +121,7 @@ TEST(GroundHolds, AHeavyBallOnClothOnTheGroundPushesNoParticleUnder) {
     ClothDef sheet = test::makeSheet(20, 1.0f, 0.02f, PinPattern::None);
     sheet.mass = 0.5f;
     const ClothId cloth = world.addCloth(sheet);
-    const SphereId ball = world.addSphere({{0.0f, 0.5f, 0.0f}, {0, 0, 0}, 0.1f, 50.0f});
+    const SphereId ball = world.addSphere({{0.0f, 0.5f, 0.0f}, {0, 0, 0}, 0.1f, kg});
     for (int step = 0; step < 60; ++step) {
       world.step();
       const ClothView view = world.cloth(cloth);
@@ -131,6 +134,8 @@ TEST(GroundHolds, AHeavyBallOnClothOnTheGroundPushesNoParticleUnder) {
     }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(FourAndOneHundredTimesTheSheet, GroundHolds, testing::Values(2.0f, 50.0f));
 
 }  // namespace
 }  // namespace drape
@@ -186,7 +191,7 @@ TEST_P(NetsCarryAnyLoad, TheBallComesToRestOnTheNetWellAboveTheGround) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SeedNetAndFiner, NetsCarryAnyLoad,
-                         testing::Combine(testing::Values(30, 64, 128), testing::Values(2.0f, 10.0f, 50.0f),
+                         testing::Combine(testing::Values(30, 64, 128), testing::Values(0.5f, 2.0f, 10.0f, 50.0f),
                                           testing::Values(0, 1)));
 
 // The seed net's ball as a user would push it: the net 4 times finer (120 x 120), the ball 10 times
