@@ -148,7 +148,8 @@ struct Settings {
   int iterations;
   int substeps;
 };
-constexpr Settings kSettings[] = {{10, 1}, {2, 4}, {10, 4}};  // 1 x 10, 4 x 2, 4 x 10
+// 1 x 10, 4 x 2, 4 x 10, then the default sweeps at other substep counts: 2, 3, 8 and 16 x 10.
+constexpr Settings kSettings[] = {{10, 1}, {2, 4}, {10, 4}, {10, 2}, {10, 3}, {10, 8}, {10, 16}};
 
 // The seed net (3 m square, 2 kg, corners pinned at 1.5 m, ground at 0) at N x N, with a ball of
 // radius 0.2 m and the given mass dropped on it from 1.5 m above, 0.2 m off centre.
@@ -258,6 +259,10 @@ INSTANTIATE_TEST_SUITE_P(AnyMassAnySpeed, NoPassThrough,
                          testing::Combine(testing::Values(0.001f, 0.01f, 0.1f, 1.0f, 10.0f),
                                           testing::Values(1.0f, 14.0f, 50.0f, 100.0f, 300.0f), testing::Values(0, 1, 2),
                                           testing::Values(0, 1)));
+// Any substep count: the heavier and faster shots at 2, 3, 8 and 16 substeps of 10 sweeps.
+INSTANTIATE_TEST_SUITE_P(AnySubstepCount, NoPassThrough,
+                         testing::Combine(testing::Values(0.01f, 1.0f, 10.0f), testing::Values(14.0f, 100.0f, 300.0f),
+                                          testing::Values(0, 1, 2), testing::Values(3, 4, 5, 6)));
 INSTANTIATE_TEST_SUITE_P(FourSubstepsOfTen, NoPassThrough,
                          testing::Combine(testing::Values(0.001f, 0.01f, 0.1f, 1.0f, 10.0f),
                                           testing::Values(1.0f, 14.0f, 50.0f, 100.0f, 300.0f), testing::Values(0, 1, 2),
@@ -318,6 +323,11 @@ INSTANTIATE_TEST_SUITE_P(AnyShot, FreeClothNoPassThrough,
                          testing::Combine(testing::Values(0.001f, 0.01f, 0.1f, 1.0f, 10.0f),
                                           testing::Values(1.0f, 14.0f, 50.0f, 100.0f, 300.0f), testing::Values(0, 1, 2),
                                           testing::Values(0, 1, 2)));
+// Any substep count, as for the pinned curtain (the lightest and slowest shots left out: at 16
+// substeps the float positions cannot resolve a 1 g ball's momentum in a 1 kg cloth to 2 %).
+INSTANTIATE_TEST_SUITE_P(AnySubstepCount, FreeClothNoPassThrough,
+                         testing::Combine(testing::Values(0.01f, 1.0f, 10.0f), testing::Values(14.0f, 100.0f, 300.0f),
+                                          testing::Values(0, 1, 2), testing::Values(3, 4, 5, 6)));
 
 }  // namespace
 }  // namespace drape
