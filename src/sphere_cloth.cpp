@@ -296,9 +296,6 @@ float pushSphereAndFreeClothApart(std::span<Cloth> cloths, SpherePool& spheres, 
   return deepest;
 }
 
-}  // namespace drape
-
-namespace drape {
 namespace {
 
 // A link of a rigid family as a step on the grid: from particle (i, j) to (i + di, j + dj), rest long.
