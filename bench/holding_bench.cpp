@@ -1,4 +1,4 @@
-// drape_holding_bench: issue 9, "cloth that holds". Four cases, each timed per step and reporting
+// drape_holding_bench: issue 9, "cloth that holds". Five cases, each timed per step and reporting
 // what the cloth did as counters, so that a change to the solver shows its cost and its effect in
 // the same run:
 //
