@@ -1,6 +1,7 @@
 #include <cmath>
 
 #include "drape/cloth_def.h"
+#include "drape/limits.h"
 #include "drape/projectile.h"
 #include "drape/world_def.h"
 
@@ -8,10 +9,13 @@ namespace drape {
 namespace {
 
 bool isPositiveFinite(float v) { return std::isfinite(v) && v > 0.0f; }
+// Written so that NaN fails: every comparison with NaN is false.
+bool isWithin(float v, float low, float high) { return v >= low && v <= high; }
+bool isMass(float v) { return isWithin(v, kMinMass, kMaxMass); }
 
 const char* checkConstraintParams(const ConstraintParams& params) {
   if (!(params.stiffness > 0.0f && params.stiffness <= 1.0f)) return "stiffness must be in (0, 1]";
-  if (!(std::isfinite(params.compliance) && params.compliance >= 0.0f)) return "compliance must be >= 0";
+  if (!isWithin(params.compliance, 0.0f, kMaxCompliance)) return "compliance must be from 0 to kMaxCompliance";
   return "";
 }
 
@@ -43,9 +47,10 @@ const char* checkClothDef(const ClothDef& def) {
   if (lengthSquared(cross(normalize(def.axisU), normalize(def.axisV))) < 1e-6f)
     return "axisU and axisV must not be parallel";
   if (!isPositiveFinite(def.sizeU) || !isPositiveFinite(def.sizeV)) return "size must be positive";
+  if (def.sizeU > kMaxClothSize || def.sizeV > kMaxClothSize) return "size must be at most kMaxClothSize";
   if (def.resolutionU < 2 || def.resolutionV < 2) return "resolution must be at least 2 x 2";
   if (std::int64_t{def.resolutionU} * def.resolutionV > kMaxClothParticles) return "too many particles";
-  if (!isPositiveFinite(def.mass)) return "mass must be positive";
+  if (!isMass(def.mass)) return "mass must be from kMinMass to kMaxMass";
   if (!(std::isfinite(def.thickness) && def.thickness >= 0.0f)) return "thickness must be >= 0";
   if (!(std::isfinite(def.friction) && def.friction >= 0.0f)) return "friction must be >= 0";
   for (const GridIndex& pin : def.pinned) {
@@ -61,18 +66,19 @@ const char* checkClothDef(const ClothDef& def) {
 
 const char* checkSphereDef(const SphereDef& def) {
   if (!isFinite(def.position)) return "position must be finite";
-  if (!isFinite(def.velocity)) return "velocity must be finite";
-  if (!isPositiveFinite(def.radius)) return "radius must be positive";
-  if (!isPositiveFinite(def.mass)) return "mass must be positive";
+  if (!isFinite(def.velocity) || !(length(def.velocity) <= kMaxSpeed)) return "speed must be at most kMaxSpeed";
+  if (!(isPositiveFinite(def.radius) && def.radius <= kMaxRadius)) return "radius must be in (0, kMaxRadius]";
+  if (!isMass(def.mass)) return "mass must be from kMinMass to kMaxMass";
   return "";
 }
 
 const char* checkCannonDef(const CannonDef& def) {
   if (!isFinite(def.position)) return "position must be finite";
   if (!isFinite(def.direction) || lengthSquared(def.direction) <= 0.0f) return "direction must be non-zero";
-  if (!(std::isfinite(def.launch.speed) && def.launch.speed >= 0.0f)) return "speed must be >= 0";
-  if (!isPositiveFinite(def.launch.radius)) return "radius must be positive";
-  if (!isPositiveFinite(def.launch.mass)) return "mass must be positive";
+  if (!isWithin(def.launch.speed, 0.0f, kMaxSpeed)) return "speed must be from 0 to kMaxSpeed";
+  if (!(isPositiveFinite(def.launch.radius) && def.launch.radius <= kMaxRadius))
+    return "radius must be in (0, kMaxRadius]";
+  if (!isMass(def.launch.mass)) return "mass must be from kMinMass to kMaxMass";
   float previous = 0.0f;
   for (float t : def.fireTimes) {
     if (!(std::isfinite(t) && t >= previous)) return "fire times must be finite, >= 0 and ascending";
@@ -82,21 +88,25 @@ const char* checkCannonDef(const CannonDef& def) {
 }
 
 const char* checkWorldDef(const WorldDef& def) {
-  if (!isPositiveFinite(def.timestep)) return "timestep must be positive";
-  if (def.solver.substeps < 1) return "substeps must be >= 1";
-  if (def.solver.iterations < 1) return "iterations must be >= 1";
+  if (!isWithin(def.timestep, kMinTimestep, kMaxTimestep)) return "timestep must be from kMinTimestep to kMaxTimestep";
+  if (def.solver.substeps < 1 || def.solver.substeps > kMaxSolverCount)
+    return "substeps must be from 1 to kMaxSolverCount";
+  if (def.solver.iterations < 1 || def.solver.iterations > kMaxSolverCount)
+    return "iterations must be from 1 to kMaxSolverCount";
   if (!(std::isfinite(def.solver.tolerance) && def.solver.tolerance >= 0.0f)) return "tolerance must be >= 0";
-  if (!isFinite(def.gravity)) return "gravity must be finite";
-  if (!isFinite(def.wind)) return "wind must be finite";
-  if (!(std::isfinite(def.damping) && def.damping >= 0.0f)) return "damping must be >= 0";
+  if (!isFinite(def.gravity) || !(length(def.gravity) <= kMaxAcceleration))
+    return "gravity must be at most kMaxAcceleration";
+  if (!isFinite(def.wind) || !(length(def.wind) <= kMaxWindPressure)) return "wind must be at most kMaxWindPressure";
+  if (!isWithin(def.damping, 0.0f, kMaxDamping)) return "damping must be from 0 to kMaxDamping";
   if (def.ground &&
       !(std::isfinite(def.ground->height) && std::isfinite(def.ground->friction) && def.ground->friction >= 0.0f))
     return "ground height must be finite and friction >= 0";
   if (!isFinite(def.bounds.min) || !isFinite(def.bounds.max) || def.bounds.min.x > def.bounds.max.x ||
       def.bounds.min.y > def.bounds.max.y || def.bounds.min.z > def.bounds.max.z)
     return "bounds must be a finite box with min <= max";
-  if (def.maxSpheres < 0) return "maxSpheres must be >= 0";
-  if (def.maxContacts < 0) return "maxContacts must be >= 0";
+  if (def.maxSpheres < 0 || def.maxSpheres > kMaxSpheresLimit) return "maxSpheres must be from 0 to kMaxSpheresLimit";
+  if (def.maxContacts < 0 || def.maxContacts > kMaxContactsLimit)
+    return "maxContacts must be from 0 to kMaxContactsLimit";
   if (!(std::isfinite(def.restSpeed) && def.restSpeed >= 0.0f)) return "restSpeed must be >= 0";
   if (!(std::isfinite(def.cullRestSeconds) && def.cullRestSeconds >= 0.0f)) return "cullRestSeconds must be >= 0";
   if (def.threads < 0 || def.threads > kMaxThreads) return "threads must be from 0 (all) to kMaxThreads";

@@ -358,18 +358,31 @@ void World::setConstraintParams(ClothId cloth, ConstraintKind kind, const Constr
   allocateMultipliersIfCompliant(state_->cloths[cloth.index]);
 }
 
+namespace {
+
+// Asserts that the world's settings with one field changed still pass checkWorldDef.
+template <typename Change>
+void checkChangedDef(const WorldDef& def, Change change) {
+  WorldDef changed = def;
+  change(changed);
+  const char* error = checkWorldDef(changed);
+  DRAPE_ASSERT(*error == '\0', error);
+}
+
+}  // namespace
+
 void World::setGravity(Vec3 gravity) {
-  DRAPE_ASSERT(isFinite(gravity), "gravity must be finite");
+  checkChangedDef(state_->def, [&](WorldDef& def) { def.gravity = gravity; });
   state_->def.gravity = gravity;
 }
 
 void World::setWind(Vec3 wind) {
-  DRAPE_ASSERT(isFinite(wind), "wind must be finite");
+  checkChangedDef(state_->def, [&](WorldDef& def) { def.wind = wind; });
   state_->def.wind = wind;
 }
 
 void World::setDamping(float damping) {
-  DRAPE_ASSERT(std::isfinite(damping) && damping >= 0.0f, "damping must be >= 0");
+  checkChangedDef(state_->def, [&](WorldDef& def) { def.damping = damping; });
   state_->def.damping = damping;
 }
 

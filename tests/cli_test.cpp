@@ -214,10 +214,11 @@ TEST_F(Cli, UnusableDumpPathFailsBeforeSimulating) {
 }
 
 TEST_F(Cli, NonFiniteStateExitsWithOneAndWritesNoDump) {
-  // Gravity near the float limit overflows the positions within about a hundred steps.
+  // A cloth 3e38 m under the ground: lifted in one substep, it leaves with a velocity that overflows the
+  // next positions.
   const std::string scene = path("explode.json");
-  writeFile(scene, R"({"gravity": [0, -3e38, 0],
-                      "cloths": [{"name": "c", "origin": [0, 0, 0], "resolution": [4, 4]}]})");
+  writeFile(scene, R"({"ground": {},
+                      "cloths": [{"name": "c", "origin": [0, -3e38, 0], "resolution": [4, 4]}]})");
   const std::string dump = path("out.json");
   const ProgramRun run = drape("run " + quoted(scene) + " --steps 1000 --dump " + quoted(dump));
   EXPECT_EQ(run.status, 1) << run.out << run.error;

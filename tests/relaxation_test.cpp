@@ -31,12 +31,12 @@ TEST(Relaxation, SqrtApproximationConvergesToo) {
 }
 
 TEST(Relaxation, StopsAtTheToleranceBeforeTheIterationCap) {
-  WorldDef def = test::makeWorldDef(5000, 1, 1e-4f);
+  WorldDef def = test::makeWorldDef(kMaxSolverCount, 1, 1e-4f);
   World world(def);
   world.addCloth(test::makeCurtain(20, 1.0f, 2.0f, PinPattern::FirstRowEnds));
   const StepResult result = world.step();
   EXPECT_LE(result.maxViolation, 1e-4f);
-  EXPECT_LT(result.iterations, 5000);
+  EXPECT_LT(result.iterations, kMaxSolverCount);
   EXPECT_GT(result.iterations, 1);
 }
 

@@ -109,8 +109,8 @@ TEST_F(RenderCli, BadCameraExitsWithTwoAndNamesTheField) {
 }
 
 TEST_F(RenderCli, NonFiniteStateExitsWithOneAndLeavesNothing) {
-  const std::string scene = writeScene("explode.json", R"({"gravity": [0, -3e38, 0],
-      "cloths": [{"name": "c", "origin": [0, 0, 0], "resolution": [4, 4]}]})");
+  const std::string scene = writeScene("explode.json", R"({"ground": {},
+      "cloths": [{"name": "c", "origin": [0, -3e38, 0], "resolution": [4, 4]}]})");
   const ProgramRun run = render(quoted(scene) + " --frames 400 --size 32x32 --out " + quoted(path("out.mp4")));
   EXPECT_EQ(run.status, 1) << run.error;
   EXPECT_NE(run.error.find("non-finite"), std::string::npos) << run.error;

@@ -215,11 +215,11 @@ TEST(SceneFile, PinnedPatternsAndListsPickTheDocumentedParticles) {
 
 TEST(SceneFile, IntegersAreAcceptedWhereNumbersAreExpected) {
   json scene = validScene();
-  scene["timestep"] = 1;
+  scene["damping"] = 1;
   scene["cloths"][0]["mass"] = 3;
   const SceneResult result = parse(scene);
   ASSERT_TRUE(result.ok()) << result.error;
-  EXPECT_EQ(result.scene->world.timestep, 1.0f);
+  EXPECT_EQ(result.scene->world.damping, 1.0f);
   EXPECT_EQ(result.scene->cloths[0].cloth.mass, 3.0f);
 }
 
@@ -320,7 +320,7 @@ TEST(SceneFileErrors, MissingRequiredFieldsAreNamed) {
 TEST(SceneFileErrors, WrongTypesAreNamed) {
   json scene = validScene();
   scene["timestep"] = "fast";
-  EXPECT_TRUE(failsAt(scene, "timestep", "expected a number > 0, got \"fast\""));
+  EXPECT_TRUE(failsAt(scene, "timestep", "expected a number of seconds from 1e-05 to 0.1, got \"fast\""));
   scene = validScene();
   scene["substeps"] = 2.5;
   EXPECT_TRUE(failsAt(scene, "substeps", "expected an integer"));
@@ -368,33 +368,33 @@ TEST(SceneFileErrors, MassAndRadiusMustBePositive) {
   for (const double bad : {0.0, -1.0}) {
     json scene = validScene();
     scene["cloths"][0]["mass"] = bad;
-    EXPECT_TRUE(failsAt(scene, "cloths[0].mass", "expected a number > 0"));
+    EXPECT_TRUE(failsAt(scene, "cloths[0].mass", "expected a mass in kg from 1e-06"));
     scene = validScene();
     scene["spheres"][0]["mass"] = bad;
-    EXPECT_TRUE(failsAt(scene, "spheres[0].mass", "expected a number > 0"));
+    EXPECT_TRUE(failsAt(scene, "spheres[0].mass", "expected a mass in kg from 1e-06"));
     scene = validScene();
     scene["spheres"][0]["radius"] = bad;
-    EXPECT_TRUE(failsAt(scene, "spheres[0].radius", "expected a number > 0"));
+    EXPECT_TRUE(failsAt(scene, "spheres[0].radius", "expected a radius in metres in (0, 100]"));
     scene = validScene();
     scene["cannons"][0]["radius"] = bad;
-    EXPECT_TRUE(failsAt(scene, "cannons[0].radius", "expected a number > 0"));
+    EXPECT_TRUE(failsAt(scene, "cannons[0].radius", "expected a radius in metres in (0, 100]"));
     scene = validScene();
     scene["cannons"][0]["mass"] = bad;
-    EXPECT_TRUE(failsAt(scene, "cannons[0].mass", "expected a number > 0"));
+    EXPECT_TRUE(failsAt(scene, "cannons[0].mass", "expected a mass in kg from 1e-06"));
   }
 }
 
 TEST(SceneFileErrors, MassTooSmallForAFloatIsRejected) {
   json scene = validScene();
   scene["cloths"][0]["mass"] = 1e-50;  // rounds to 0 as a float
-  EXPECT_TRUE(failsAt(scene, "cloths[0].mass", "expected a number > 0"));
+  EXPECT_TRUE(failsAt(scene, "cloths[0].mass", "expected a mass in kg from 1e-06"));
 }
 
 TEST(SceneFileErrors, TimestepMustBePositive) {
   for (const double bad : {0.0, -0.01}) {
     json scene = validScene();
     scene["timestep"] = bad;
-    EXPECT_TRUE(failsAt(scene, "timestep", "expected a number > 0"));
+    EXPECT_TRUE(failsAt(scene, "timestep", "expected a number of seconds from 1e-05 to 0.1"));
   }
 }
 
@@ -414,7 +414,7 @@ TEST(SceneFileErrors, ToleranceDampingAndFrictionMustNotBeNegative) {
   EXPECT_TRUE(failsAt(scene, "tolerance", "expected a number >= 0"));
   scene = validScene();
   scene["damping"] = -0.1;
-  EXPECT_TRUE(failsAt(scene, "damping", "expected a number >= 0"));
+  EXPECT_TRUE(failsAt(scene, "damping", "expected a rate in 1/s from 0 to 1000"));
   scene = validScene();
   scene["ground"]["friction"] = -0.5;
   EXPECT_TRUE(failsAt(scene, "ground.friction", "expected a number >= 0"));
@@ -494,7 +494,7 @@ TEST(SceneFileErrors, SizeMustBePositive) {
   for (const char* bad : {"[0, 1]", "[1, -2]", "[1]", "[1, \"a\"]"}) {
     json scene = validScene();
     scene["cloths"][0]["size"] = json::parse(bad);
-    EXPECT_TRUE(failsAt(scene, "cloths[0].size", "expected two numbers > 0")) << bad;
+    EXPECT_TRUE(failsAt(scene, "cloths[0].size", "expected two numbers in (0, 10000]")) << bad;
   }
 }
 
@@ -512,7 +512,7 @@ TEST(SceneFileErrors, ThicknessAndConstraintParametersAreChecked) {
   }
   scene = validScene();
   scene["cloths"][0]["bend"] = {{"compliance", -1}};
-  EXPECT_TRUE(failsAt(scene, "cloths[0].bend.compliance", "expected a number >= 0"));
+  EXPECT_TRUE(failsAt(scene, "cloths[0].bend.compliance", "expected a compliance in m/N from 0 to 1000"));
   scene = validScene();
   scene["cloths"][0]["structural"] = {{"stifness", 1}};
   EXPECT_TRUE(failsAt(scene, "cloths[0].structural.stifness", "unknown field"));
@@ -548,7 +548,7 @@ TEST(SceneFileErrors, CannonDirectionMustBeNonZeroAndSpeedNotNegative) {
   EXPECT_TRUE(failsAt(scene, "cannons[0].direction", "expected a non-zero vector"));
   scene = validScene();
   scene["cannons"][0]["speed"] = -1;
-  EXPECT_TRUE(failsAt(scene, "cannons[0].speed", "expected a number >= 0"));
+  EXPECT_TRUE(failsAt(scene, "cannons[0].speed", "expected a speed in m/s from 0 to 10000"));
 }
 
 TEST(SceneFileErrors, MoreSpheresThanMaxSpheresAreRejected) {
@@ -624,3 +624,92 @@ TEST(SceneDump, NamesPlacedSpheresAndShotsAndKeepsCulledState) {
 }
 
 }  // namespace
+
+// ----- hostile input (issue 10) -----
+
+// A value nested 100,000 deep used to crash the loader (the message printed the value by recursion);
+// no scene nests more than a few levels, so depth beyond the limit is refused while parsing.
+TEST(SceneFileHostile, DeepNestingIsRefusedWithAMessage) {
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  EXPECT_TRUE(textFailsWith(R"({"gravity": )" + deep + "}", "test.json: gravity"));
+  EXPECT_TRUE(textFailsWith(R"({"gravity": )" + deep + "}", "nested deeper than"));
+  EXPECT_TRUE(textFailsWith(R"({"description": )" + deep + "}", "nested deeper than"));
+  EXPECT_TRUE(textFailsWith(deep, "nested deeper than"));
+  // A long but shallow value is fine to describe.
+  std::string wide = "1";
+  for (int k = 1; k < 20000; ++k) wide += ",1";
+  EXPECT_TRUE(textFailsWith(R"({"gravity": [)" + wide + "]}", "test.json: gravity: expected three finite numbers"));
+}
+
+// Values the float world cannot take: a time step that overflows the sphere grid (it hung the step),
+// compliance, masses and radii whose products overflow or vanish in a float.
+TEST(SceneFileHostile, ValuesBeyondThePhysicalLimitsAreRefusedNamingTheLimit) {
+  const auto breaks = [](const std::string& path, const json& value, const std::string& words) {
+    json scene = validScene();
+    json* field = &scene;
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t dot = path.find('.', start);
+      std::string key = path.substr(start, dot - start);
+      const std::size_t bracket = key.find('[');
+      if (bracket != std::string::npos) {
+        const int index = std::stoi(key.substr(bracket + 1));
+        field = &(*field)[key.substr(0, bracket)][index];
+      } else {
+        field = &(*field)[key];
+      }
+      if (dot == std::string::npos) break;
+      start = dot + 1;
+    }
+    *field = value;
+    return failsAt(scene, path, words);
+  };
+  EXPECT_TRUE(breaks("timestep", 1e30, "from 1e-05 to 0.1"));
+  EXPECT_TRUE(breaks("timestep", 1e-9, "from 1e-05 to 0.1"));
+  EXPECT_TRUE(breaks("cloths[0].structural.compliance", 3e38, "from 0 to 1000"));
+  EXPECT_TRUE(breaks("cloths[0].mass", 1e-40, "from 1e-06 to 1e+06"));
+  EXPECT_TRUE(breaks("cloths[0].size", json::array({2, 1e30}), "(0, 10000]"));
+  EXPECT_TRUE(breaks("spheres[0].radius", 1e30, "(0, 100]"));
+  EXPECT_TRUE(breaks("spheres[0].mass", 1e30, "from 1e-06 to 1e+06"));
+  EXPECT_TRUE(breaks("spheres[0].velocity", json::array({0, 0, 1e30}), "at most 10000 m/s"));
+  EXPECT_TRUE(breaks("cannons[0].speed", 1e30, "from 0 to 10000"));
+  EXPECT_TRUE(breaks("cannons[0].radius", 1e30, "(0, 100]"));
+  EXPECT_TRUE(breaks("cannons[0].mass", 1e-30, "from 1e-06 to 1e+06"));
+  EXPECT_TRUE(breaks("gravity", json::array({0, -1e30, 0}), "at most 1000 m/s^2"));
+  EXPECT_TRUE(breaks("wind", json::array({1e30, 0, 0}), "at most 10000 N/m^2"));
+  EXPECT_TRUE(breaks("damping", 1e30, "from 0 to 1000"));
+}
+
+// The words of those messages are the library's limits: a value at a limit loads and one just beyond
+// it does not, and the library's own checks agree.
+TEST(SceneFileHostile, TheWordsOfTheLimitsAreTheLibrarysLimits) {
+  const auto loads = [](const char* key, double value) {
+    json scene = validScene();
+    scene[key] = value;
+    return parse(scene).ok();
+  };
+  EXPECT_TRUE(loads("timestep", drape::kMaxTimestep));
+  EXPECT_FALSE(loads("timestep", drape::kMaxTimestep * 1.001));
+  EXPECT_TRUE(loads("timestep", drape::kMinTimestep));
+  EXPECT_FALSE(loads("timestep", drape::kMinTimestep * 0.999));
+  EXPECT_TRUE(loads("damping", drape::kMaxDamping));
+  EXPECT_FALSE(loads("damping", drape::kMaxDamping * 1.001));
+  json scene = validScene();
+  scene["spheres"][0]["mass"] = drape::kMaxMass;
+  scene["spheres"][0]["radius"] = drape::kMaxRadius;
+  scene["cloths"][0]["mass"] = drape::kMinMass;
+  scene["cannons"][0]["speed"] = drape::kMaxSpeed;
+  ASSERT_TRUE(parse(scene).ok()) << parse(scene).error;
+  drape::WorldDef world;
+  world.timestep = drape::kMaxTimestep * 1.001f;
+  EXPECT_STRNE(drape::checkWorldDef(world), "");
+  drape::SphereDef sphere;
+  sphere.radius = drape::kMaxRadius * 1.001f;
+  EXPECT_STRNE(drape::checkSphereDef(sphere), "");
+  drape::ClothDef cloth;
+  cloth.mass = 1e-40f;
+  EXPECT_STRNE(drape::checkClothDef(cloth), "");
+  cloth.mass = 1.0f;
+  cloth.structural.compliance = 3e38f;
+  EXPECT_STRNE(drape::checkClothDef(cloth), "");
+}

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cstring>
 #include <functional>
+#include <limits>
+#include <string>
 
 #include "test_support.h"
 
@@ -293,9 +295,13 @@ TEST(World, RigidClothMadeCompliantBetweenStepsGetsItsMultipliers) {
 }
 
 TEST(World, NonFiniteStateIsReportedNotHidden) {
-  World world(test::makeWorldDef());
-  world.addCloth(test::makeCurtain(5, 1.0f, 1.0f, PinPattern::None));
-  world.setGravity({0, -3e38f, 0});  // overflows float within a few dozen steps
+  // A cloth placed 3e38 m under the ground: the ground lifts it in one substep, and the velocity that
+  // leaves overflows the next positions. (Gravity near the float limit did it before the library
+  // refused accelerations beyond kMaxAcceleration; positions are only required to be finite.)
+  WorldDef def = test::makeWorldDef();
+  def.ground = GroundDef{};
+  World world(def);
+  world.addCloth(test::makeCurtain(5, 1.0f, -3e38f, PinPattern::None));
   bool reported = false;
   for (int step = 0; step < 200 && !reported; ++step) reported = (world.step().flags & kStepNonFinite) != 0;
   EXPECT_TRUE(reported);
@@ -352,6 +358,51 @@ TEST(World, AssertHandlerCatchesProgrammerErrors) {
   ClothDef bad = test::makeCurtain(1, 1.0f, 1.0f, PinPattern::None);  // resolution 1 is invalid
   EXPECT_THROW(world.addCloth(bad), std::runtime_error);
   EXPECT_TRUE(called);
+  setAssertHandler(previous);
+}
+
+// Values beyond the limits of drape/limits.h fail through the assert handler with a message, at the
+// library's boundary (issue 10): a time step of 1e30 hung the step, INT_MAX capacities took minutes
+// and gigabytes to allocate, and the other values made the first step non-finite.
+TEST(World, ValuesBeyondTheLimitsFailThroughTheAssertHandler) {
+  static std::string message;
+  const AssertHandler previous = setAssertHandler([](const char*, const char* what, const char*, int) {
+    message = what;
+    throw std::runtime_error("assert");
+  });
+  const auto refusedWorld = [](auto change) {
+    WorldDef def = test::makeWorldDef();
+    change(def);
+    message.clear();
+    EXPECT_THROW(World{def}, std::runtime_error);
+    return message;
+  };
+  EXPECT_NE(refusedWorld([](WorldDef& d) { d.timestep = 1e30f; }).find("kMaxTimestep"), std::string::npos);
+  EXPECT_NE(refusedWorld([](WorldDef& d) { d.maxSpheres = std::numeric_limits<int>::max(); }).find("kMaxSpheresLimit"),
+            std::string::npos);
+  EXPECT_NE(
+      refusedWorld([](WorldDef& d) { d.maxContacts = std::numeric_limits<int>::max(); }).find("kMaxContactsLimit"),
+      std::string::npos);
+  EXPECT_NE(refusedWorld([](WorldDef& d) {
+              d.gravity = {0.0f, -1e30f, 0.0f};
+            }).find("kMaxAcceleration"),
+            std::string::npos);
+  EXPECT_NE(refusedWorld([](WorldDef& d) { d.solver.iterations = 1 << 30; }).find("kMaxSolverCount"),
+            std::string::npos);
+
+  World world(test::makeWorldDef());
+  EXPECT_THROW(world.setGravity({0.0f, -1e30f, 0.0f}), std::runtime_error);
+  EXPECT_THROW(world.setDamping(1e30f), std::runtime_error);
+  ClothDef cloth = test::makeCurtain(4, 1.0f, 1.0f, PinPattern::None);
+  cloth.mass = 1e-40f;
+  EXPECT_THROW(world.addCloth(cloth), std::runtime_error);
+  cloth.mass = 1.0f;
+  cloth.structural.compliance = 3e38f;
+  EXPECT_THROW(world.addCloth(cloth), std::runtime_error);
+  EXPECT_THROW(world.addSphere({{0.0f, 1.0f, 0.0f}, {}, 1e30f, 1.0f}), std::runtime_error);
+  EXPECT_THROW(world.addSphere({{0.0f, 1.0f, 0.0f}, {0.0f, 0.0f, 1e30f}, 0.1f, 1.0f}), std::runtime_error);
+  EXPECT_EQ(world.clothCount(), 0);
+  EXPECT_EQ(world.liveSphereCount(), 0);
   setAssertHandler(previous);
 }
 

@@ -5,6 +5,7 @@
 #include "drape/assert.h"
 #include "drape/cloth_def.h"
 #include "drape/ids.h"
+#include "drape/limits.h"
 #include "drape/math.h"
 #include "drape/projectile.h"
 #include "drape/simd.h"

@@ -19,9 +19,9 @@ namespace {
 
 using Json = nlohmann::json;
 
-/// Largest accepted max_spheres and max_contacts: the world sizes its buffers from them up front.
-constexpr int kMaxSpheresLimit = 1 << 20;
-constexpr int kMaxContactsLimit = 1 << 24;
+using drape::kMaxContactsLimit;
+using drape::kMaxSolverCount;
+using drape::kMaxSpheresLimit;
 
 /// What went wrong at one field. Thrown inside this file only; parseScene turns it into a message.
 struct FieldError {
@@ -69,6 +69,19 @@ constexpr NumberRule kNonNegative{"expected a number >= 0", [](float v) { return
 constexpr NumberRule kStiffness{"expected a number in (0, 1]", [](float v) { return v > 0.0f && v <= 1.0f; }};
 constexpr NumberRule kFieldOfView{"expected an angle in degrees in (0, 180)",
                                   [](float v) { return v > 0.0f && v < 180.0f; }};
+// The library's limits (drape/limits.h), in words; SceneFileHostile tests that the words match them.
+constexpr NumberRule kTimestep{"expected a number of seconds from 1e-05 to 0.1",
+                               [](float v) { return v >= drape::kMinTimestep && v <= drape::kMaxTimestep; }};
+constexpr NumberRule kMass{"expected a mass in kg from 1e-06 to 1e+06",
+                           [](float v) { return v >= drape::kMinMass && v <= drape::kMaxMass; }};
+constexpr NumberRule kCompliance{"expected a compliance in m/N from 0 to 1000",
+                                 [](float v) { return v >= 0.0f && v <= drape::kMaxCompliance; }};
+constexpr NumberRule kRadius{"expected a radius in metres in (0, 100]",
+                             [](float v) { return v > 0.0f && v <= drape::kMaxRadius; }};
+constexpr NumberRule kSpeed{"expected a speed in m/s from 0 to 10000",
+                            [](float v) { return v >= 0.0f && v <= drape::kMaxSpeed; }};
+constexpr NumberRule kDamping{"expected a rate in 1/s from 0 to 1000",
+                              [](float v) { return v >= 0.0f && v <= drape::kMaxDamping; }};
 
 /// A JSON number as a finite float. A double beyond the float range (1e39) is rejected rather than
 /// silently becoming infinity.
@@ -132,6 +145,13 @@ drape::Vec3 readVec3(const Json& value, const std::string& path) {
   const NumberRule rule{kExpected, kAnyNumber.accepts};
   return {readFloat(value[0], path, rule, value), readFloat(value[1], path, rule, value),
           readFloat(value[2], path, rule, value)};
+}
+
+/// A vector no longer than `longest`: expected says so in words.
+drape::Vec3 readVec3AtMost(const Json& value, const std::string& path, float longest, const char* expected) {
+  const drape::Vec3 vector = readVec3(value, path);
+  if (!(drape::length(vector) <= longest)) failWithValue(path, expected, value);
+  return vector;
 }
 
 drape::Vec3 readNonZeroVec3(const Json& value, const std::string& path) {
@@ -254,14 +274,18 @@ drape::Aabb readBounds(const Json& value, const std::string& path) {
 
 drape::WorldDef readWorld(const ObjectReader& top) {
   drape::WorldDef world;
-  top.number("timestep", world.timestep, kPositive);
+  top.number("timestep", world.timestep, kTimestep);
   top.integer("substeps", world.solver.substeps, 1, kMaxSolverCount);
   top.integer("iterations", world.solver.iterations, 1, kMaxSolverCount);
   top.number("tolerance", world.solver.tolerance, kNonNegative);
   top.boolean("sqrt_approximation", world.solver.sqrtApproximation);
-  top.vector("gravity", world.gravity);
-  top.vector("wind", world.wind);
-  top.number("damping", world.damping, kNonNegative);
+  if (const Json* gravity = top.find("gravity"))
+    world.gravity = readVec3AtMost(*gravity, top.path("gravity"), drape::kMaxAcceleration,
+                                   "expected an acceleration [x, y, z] of at most 1000 m/s^2");
+  if (const Json* wind = top.find("wind"))
+    world.wind = readVec3AtMost(*wind, top.path("wind"), drape::kMaxWindPressure,
+                                "expected a pressure [x, y, z] of at most 10000 N/m^2");
+  top.number("damping", world.damping, kDamping);
   if (const Json* ground = top.find("ground")) world.ground = readGround(*ground, top.path("ground"));
   if (const Json* bounds = top.find("bounds")) world.bounds = readBounds(*bounds, top.path("bounds"));
   top.integer("max_spheres", world.maxSpheres, 0, kMaxSpheresLimit);
@@ -285,7 +309,8 @@ SceneCamera readCamera(const Json& value, const std::string& path) {
 // ----- cloths -----
 
 void readSize(const Json& value, const std::string& path, drape::ClothDef& cloth) {
-  constexpr NumberRule kRule{"expected two numbers > 0 [u, v] in metres", kPositive.accepts};
+  constexpr NumberRule kRule{"expected two numbers in (0, 10000] [u, v] in metres",
+                             [](float v) { return v > 0.0f && v <= drape::kMaxClothSize; }};
   if (!value.is_array() || value.size() != 2) failWithValue(path, kRule.expected, value);
   cloth.sizeU = readFloat(value[0], path, kRule, value);
   cloth.sizeV = readFloat(value[1], path, kRule, value);
@@ -340,7 +365,7 @@ void readConstraintParams(const ObjectReader& cloth, std::string_view key, drape
   const ObjectReader reader(*value, cloth.path(key), {"enabled", "stiffness", "compliance"});
   reader.boolean("enabled", params.enabled);
   reader.number("stiffness", params.stiffness, kStiffness);
-  reader.number("compliance", params.compliance, kNonNegative);
+  reader.number("compliance", params.compliance, kCompliance);
 }
 
 void checkAxesNotParallel(const ObjectReader& reader, const drape::ClothDef& cloth) {
@@ -366,7 +391,7 @@ NamedCloth readCloth(const Json& value, const std::string& path, NameRegistry& n
   checkAxesNotParallel(reader, cloth);
   if (const Json* size = reader.find("size")) readSize(*size, reader.path("size"), cloth);
   if (const Json* resolution = reader.find("resolution")) readResolution(*resolution, reader.path("resolution"), cloth);
-  reader.number("mass", cloth.mass, kPositive);
+  reader.number("mass", cloth.mass, kMass);
   reader.number("thickness", cloth.thickness, kNonNegative);
   reader.number("friction", cloth.friction, kNonNegative);
   if (const Json* pinned = reader.find("pinned")) cloth.pinned = readPinned(*pinned, reader.path("pinned"), cloth);
@@ -385,9 +410,11 @@ NamedSphere readSphere(const Json& value, const std::string& path, NameRegistry&
   named.name = names.claim(reader);
   drape::SphereDef& sphere = named.sphere;
   sphere.position = readVec3(reader.require("position"), reader.path("position"));
-  reader.vector("velocity", sphere.velocity);
-  reader.number("radius", sphere.radius, kPositive);
-  reader.number("mass", sphere.mass, kPositive);
+  if (const Json* velocity = reader.find("velocity"))
+    sphere.velocity = readVec3AtMost(*velocity, reader.path("velocity"), drape::kMaxSpeed,
+                                     "expected a velocity [x, y, z] of at most 10000 m/s");
+  reader.number("radius", sphere.radius, kRadius);
+  reader.number("mass", sphere.mass, kMass);
   return named;
 }
 
@@ -411,9 +438,9 @@ NamedCannon readCannon(const Json& value, const std::string& path, NameRegistry&
   drape::CannonDef& cannon = named.cannon;
   cannon.position = readVec3(reader.require("position"), reader.path("position"));
   reader.nonZeroVector("direction", cannon.direction);
-  reader.number("speed", cannon.launch.speed, kNonNegative);
-  reader.number("radius", cannon.launch.radius, kPositive);
-  reader.number("mass", cannon.launch.mass, kPositive);
+  reader.number("speed", cannon.launch.speed, kSpeed);
+  reader.number("radius", cannon.launch.radius, kRadius);
+  reader.number("mass", cannon.launch.mass, kMass);
   if (const Json* times = reader.find("fire_at")) cannon.fireTimes = readFireTimes(*times, reader.path("fire_at"));
   return named;
 }
@@ -465,11 +492,17 @@ Scene readScene(const Json& document) {
 /// copy-and-paste mistakes. Tracks the field path of the value being parsed from parser events.
 class DuplicateFieldDetector {
  public:
+  static constexpr std::size_t kMostNesting = 32;
   bool operator()(int /*depth*/, Json::parse_event_t event, Json& parsed) {
     switch (event) {
       case Json::parse_event_t::object_start:
       case Json::parse_event_t::array_start:
         countElement();
+        // No scene nests more than a few levels; a value nested 100,000 deep overflowed the stack
+        // when its message printed it.
+        if (frames_.size() >= kMostNesting)
+          fail(currentPath(), "expected at most " + std::to_string(kMostNesting) +
+                                  " levels of arrays and objects, got a value nested deeper than that");
         frames_.push_back({event == Json::parse_event_t::array_start, {}, {}, 0});
         break;
       case Json::parse_event_t::object_end:

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "drape/cloth_def.h"
+#include "drape/limits.h"
 #include "drape/math.h"
 #include "drape/projectile.h"
 #include "drape/world_def.h"
@@ -73,6 +74,6 @@ SceneResult loadSceneFile(const std::string& path);
 SceneResult parseScene(std::string_view jsonText, const std::string& pathForMessages);
 
 /// Largest accepted substeps and iterations: a typo such as 10000 would make a step take seconds.
-inline constexpr int kMaxSolverCount = 1000;
+using drape::kMaxSolverCount;
 
 }  // namespace drape_scene

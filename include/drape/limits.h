@@ -1,0 +1,28 @@
+#pragma once
+/// \file limits.h
+/// The ranges of the physical values the library accepts. checkWorldDef, checkClothDef, checkSphereDef
+/// and checkCannonDef refuse a value outside them, and the scene loader refuses it naming the field
+/// and the limit. Beyond them single-precision arithmetic overflows or vanishes: a time step of 1e30
+/// made a sphere's swept box infinite, a cloth mass of 1e-40 made its particles' inverse masses
+/// infinite, a compliance of 3e38 overflowed the XPBD update. Inside them the engine stays finite.
+
+#include <cstdint>
+
+namespace drape {
+
+inline constexpr float kMinTimestep = 1e-5f;        ///< seconds per step, smallest
+inline constexpr float kMaxTimestep = 0.1f;         ///< seconds per step, largest
+inline constexpr int kMaxSolverCount = 1000;        ///< most substeps, and most iterations per substep
+inline constexpr float kMaxAcceleration = 1000.0f;  ///< largest |gravity|, m/s^2
+inline constexpr float kMaxWindPressure = 1e4f;     ///< largest |wind|, N/m^2
+inline constexpr float kMaxDamping = 1000.0f;       ///< largest damping rate, 1/s
+inline constexpr float kMinMass = 1e-6f;            ///< lightest cloth, sphere or shot, kg
+inline constexpr float kMaxMass = 1e6f;             ///< heaviest cloth, sphere or shot, kg
+inline constexpr float kMaxCompliance = 1e3f;       ///< softest link, m/N
+inline constexpr float kMaxRadius = 100.0f;         ///< largest sphere or shot, m
+inline constexpr float kMaxSpeed = 1e4f;            ///< fastest sphere or shot, m/s
+inline constexpr float kMaxClothSize = 1e4f;        ///< longest side of a cloth, m
+inline constexpr int kMaxSpheresLimit = 1 << 20;    ///< largest WorldDef::maxSpheres (buffers are sized up front)
+inline constexpr int kMaxContactsLimit = 1 << 24;   ///< largest WorldDef::maxContacts
+
+}  // namespace drape
