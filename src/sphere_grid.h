@@ -4,6 +4,8 @@
 // as large as the largest box queried or inserted, so each box touches at most 2 x 2 x 2 cells.
 // Everything is sized for the sphere capacity up front: building and querying never allocate.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <span>
 
@@ -30,7 +32,15 @@ class SphereGrid {
   template <typename Visit>
   void forEachCell(const Aabb& box, Visit&& visit) const;
   std::uint32_t cellHash(int ix, int iy, int iz) const;
-  int cellCoordinate(float value) const { return static_cast<int>(std::floor(value * inverseCellSize_)); }
+  // The cell of a coordinate, clamped to +-kFarthestCell so that a non-finite or huge value (a state
+  // the step reports as non-finite) cannot reach an undefined float-to-int cast; NaN goes to the
+  // lowest cell. A NaN box once made the build loop from INT_MIN and never return.
+  int cellCoordinate(float value) const {
+    const float cell = std::floor(value * inverseCellSize_);
+    if (!(cell >= -kFarthestCell)) return -static_cast<int>(kFarthestCell);
+    return cell <= kFarthestCell ? static_cast<int>(cell) : static_cast<int>(kFarthestCell);
+  }
+  static constexpr float kFarthestCell = 1 << 24;
 
   AlignedArray<std::uint32_t> cellStart_;    // bucket b holds entries [cellStart_[b], cellStart_[b + 1])
   AlignedArray<std::uint32_t> entries_;      // sphere indices, grouped by bucket
@@ -44,9 +54,11 @@ class SphereGrid {
 
 template <typename Visit>
 void SphereGrid::forEachCell(const Aabb& box, Visit&& visit) const {
-  const int x0 = cellCoordinate(box.min.x), x1 = cellCoordinate(box.max.x);
-  const int y0 = cellCoordinate(box.min.y), y1 = cellCoordinate(box.max.y);
-  const int z0 = cellCoordinate(box.min.z), z1 = cellCoordinate(box.max.z);
+  // Cells are at least as large as any box, so a box spans at most two cells along each axis; one
+  // that seems to span more has non-finite or overflowing bounds, and gets its first two.
+  const int x0 = cellCoordinate(box.min.x), x1 = std::min(cellCoordinate(box.max.x), x0 + 1);
+  const int y0 = cellCoordinate(box.min.y), y1 = std::min(cellCoordinate(box.max.y), y0 + 1);
+  const int z0 = cellCoordinate(box.min.z), z1 = std::min(cellCoordinate(box.max.z), z0 + 1);
   for (int ix = x0; ix <= x1; ++ix) {
     for (int iy = y0; iy <= y1; ++iy) {
       for (int iz = z0; iz <= z1; ++iz) visit(cellHash(ix, iy, iz));
