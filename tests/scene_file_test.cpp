@@ -641,6 +641,13 @@ TEST(SceneFileHostile, DeepNestingIsRefusedWithAMessage) {
   EXPECT_TRUE(textFailsWith(R"({"gravity": [)" + wide + "]}", "test.json: gravity: expected three finite numbers"));
 }
 
+// /dev/zero (or any endless or huge file given by mistake) used to be read until memory ran out.
+TEST(SceneFileHostile, AnEndlessFileIsRefusedAfterASizeLimit) {
+  const SceneResult result = drape_scene::loadSceneFile("/dev/zero");
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.error, "/dev/zero: expected a scene file of at most 64 MiB, got a larger one");
+}
+
 // Values the float world cannot take: a time step that overflows the sphere grid (it hung the step),
 // compliance, masses and radii whose products overflow or vanish in a float.
 TEST(SceneFileHostile, ValuesBeyondThePhysicalLimitsAreRefusedNamingTheLimit) {

@@ -19,6 +19,9 @@ namespace {
 
 using Json = nlohmann::json;
 
+/// Largest scene file read.
+constexpr std::size_t kMostSceneBytes = std::size_t{64} << 20;
+
 using drape::kMaxContactsLimit;
 using drape::kMaxSolverCount;
 using drape::kMaxSpheresLimit;
@@ -585,7 +588,15 @@ SceneResult loadSceneFile(const std::string& path) {
     std::string text;
     char buffer[1 << 16];
     std::size_t count = 0;
-    while ((count = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) text.append(buffer, count);
+    while ((count = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) {
+      // A scene is a few kilobytes; /dev/zero or a wrong path to a huge file would be read until
+      // memory ran out.
+      if (text.size() + count > kMostSceneBytes)
+        return failure(formatError(
+            path, "",
+            "expected a scene file of at most " + std::to_string(kMostSceneBytes >> 20) + " MiB, got a larger one"));
+      text.append(buffer, count);
+    }
     // fread sets errno on Linux (for example EISDIR when the path is a directory).
     if (std::ferror(file.get()))
       return failure(formatError(path, "", std::string("cannot read the file: ") + std::strerror(errno)));
