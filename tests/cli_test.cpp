@@ -1,6 +1,7 @@
 // The drape program, run as a user runs it: exit statuses, messages, statistics lines and dumps.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -204,6 +205,22 @@ TEST_F(Cli, NoDumpIsWrittenForAnInvalidScene) {
 }
 
 TEST_F(Cli, UnusableDumpPathFailsBeforeSimulating) {
+  // A pipe stands in for /dev/full (a node that a rename would replace), and a file of mode 0444.
+  const std::string pipe = path("pipe");
+  ASSERT_EQ(::mkfifo(pipe.c_str(), 0644), 0);
+  const std::string readOnly = path("kept.json");
+  writeFile(readOnly, "kept");
+  fs::permissions(readOnly, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+  for (const std::string& target : {pipe, readOnly}) {
+    const ProgramRun run = drape("run " + quoted(kHanging) + " --steps 5 --dump " + quoted(target));
+    EXPECT_EQ(run.status, 2) << target;
+    EXPECT_NE(run.error.find("drape: --dump: cannot write " + target), std::string::npos) << run.error;
+    EXPECT_EQ(countLinesStartingWith(run.out, "summary:"), 0) << run.out;
+  }
+  EXPECT_TRUE(fs::is_fifo(pipe));
+  EXPECT_EQ(readFile(readOnly), "kept");
+  fs::remove(pipe);
+  fs::remove(readOnly);
   for (const std::string& target : {path("missing/out.json"), directory_.string()}) {
     const ProgramRun run = drape("run " + quoted(kHanging) + " --steps 5 --dump " + quoted(target));
     EXPECT_EQ(run.status, 2) << target;

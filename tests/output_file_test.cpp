@@ -3,6 +3,7 @@
 #include "drape_scene/output_file.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -52,6 +53,27 @@ TEST_F(OutputFile, CheckRejectsMissingDirectoriesDirectoriesAndEmptyPaths) {
   EXPECT_NE(drape_scene::checkOutputPath(directory_.string()), "");
   EXPECT_NE(drape_scene::checkOutputPath(""), "");
   EXPECT_EQ(fileCount(), 0u);
+}
+
+// As root, --dump /dev/full renamed a regular file over the device node, and --dump onto a file of
+// mode 0444 replaced it: a path that exists and is not a writable regular file is refused, by the
+// check up front and by the write itself, and left as it was. (A pipe stands in for the device: if
+// this ever regressed, the test would replace a pipe of its own, not /dev/full.)
+TEST_F(OutputFile, ADeviceOrPipeAndAReadOnlyFileAreRefusedAndLeftAsTheyWere) {
+  const std::string pipe = path("pipe");
+  ASSERT_EQ(::mkfifo(pipe.c_str(), 0644), 0);
+  EXPECT_EQ(drape_scene::checkOutputPath(pipe), "cannot write " + pipe + ": it is not a regular file");
+  EXPECT_EQ(drape_scene::writeFileAtomically(pipe, "text"), "cannot write " + pipe + ": it is not a regular file");
+  EXPECT_TRUE(fs::is_fifo(pipe));
+  EXPECT_EQ(drape_scene::checkOutputPath("/dev/full"), "cannot write /dev/full: it is not a regular file");
+
+  const std::string readOnly = path("kept.json");
+  ASSERT_EQ(drape_scene::writeFileAtomically(readOnly, "kept"), "");
+  fs::permissions(readOnly, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+  EXPECT_EQ(drape_scene::checkOutputPath(readOnly), "cannot write " + readOnly + ": it is read-only");
+  EXPECT_EQ(drape_scene::writeFileAtomically(readOnly, "new"), "cannot write " + readOnly + ": it is read-only");
+  EXPECT_EQ(contents(readOnly), "kept");
+  EXPECT_EQ(fileCount(), 2u);
 }
 
 TEST_F(OutputFile, CheckRejectsAReadOnlyDirectory) {

@@ -50,13 +50,25 @@ void syncDirectory(const std::string& directory) {
   ::close(descriptor);
 }
 
+/// Why an existing path must not be replaced, or empty when it may (or does not exist). A rename
+/// over a device, a pipe or a socket would replace the node itself with a regular file (as root,
+/// `--dump /dev/full` did), and over a read-only file would ignore that the user made it read-only.
+std::string whyNotReplaceable(const std::string& path) {
+  struct stat status {};
+  if (::stat(path.c_str(), &status) != 0) return "";
+  if (S_ISDIR(status.st_mode)) return "cannot write " + path + ": it is a directory";
+  if (!S_ISREG(status.st_mode)) return "cannot write " + path + ": it is not a regular file";
+  // Root passes access(W_OK) for any file, so the permission bits are looked at too.
+  if ((status.st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) == 0 || ::access(path.c_str(), W_OK) != 0)
+    return "cannot write " + path + ": it is read-only";
+  return "";
+}
+
 }  // namespace
 
 std::string checkOutputPath(const std::string& path) {
   if (path.empty()) return "the output path is empty";
-  struct stat status {};
-  if (::stat(path.c_str(), &status) == 0 && S_ISDIR(status.st_mode))
-    return "cannot write " + path + ": it is a directory";
+  if (std::string problem = whyNotReplaceable(path); !problem.empty()) return problem;
   // Creating (and removing) a file is the only reliable test: permissions, read-only mounts and
   // missing directories all show up here, before any long work is done.
   std::string probePath;
@@ -68,6 +80,7 @@ std::string checkOutputPath(const std::string& path) {
 }
 
 std::string writeFileAtomically(const std::string& path, std::string_view text) {
+  if (std::string problem = whyNotReplaceable(path); !problem.empty()) return problem;
   std::string temporaryPath;
   const int descriptor = createTemporaryFile(path, temporaryPath);
   if (descriptor < 0) return systemError("cannot create a file in", directoryOf(path));
