@@ -245,14 +245,19 @@ void World::State::cullSpheres() {
   }
 }
 
+World::State& World::state() const {
+  DRAPE_ASSERT(state_ != nullptr, "this World was moved from: move a World into another, then use that one");
+  return *state_;
+}
+
 World::World(const WorldDef& def) : state_(std::make_unique<State>()) {
   const char* error = checkWorldDef(def);
   DRAPE_ASSERT(*error == '\0', error);
-  state_->def = def;
-  state_->spheres = SpherePool(def.maxSpheres);
-  state_->broadPhase = BroadPhase(def.maxSpheres);
-  state_->contacts = ContactSet(def.maxContacts, def.maxSpheres);
-  state_->events.reserve(2 * static_cast<std::size_t>(def.maxSpheres) + 16);
+  state().def = def;
+  state().spheres = SpherePool(def.maxSpheres);
+  state().broadPhase = BroadPhase(def.maxSpheres);
+  state().contacts = ContactSet(def.maxContacts, def.maxSpheres);
+  state().events.reserve(2 * static_cast<std::size_t>(def.maxSpheres) + 16);
   setThreads(def.threads);
 }
 
@@ -263,50 +268,50 @@ World& World::operator=(World&&) noexcept = default;
 ClothId World::addCloth(const ClothDef& def) {
   const char* error = checkClothDef(def);
   DRAPE_ASSERT(*error == '\0', error);
-  state_->cloths.push_back(makeCloth(def));
-  return {static_cast<std::uint32_t>(state_->cloths.size() - 1), 0};
+  state().cloths.push_back(makeCloth(def));
+  return {static_cast<std::uint32_t>(state().cloths.size() - 1), 0};
 }
 
 SphereId World::addSphere(const SphereDef& def) {
   const char* error = checkSphereDef(def);
   DRAPE_ASSERT(*error == '\0', error);
-  return state_->spawnSphere(def.position, def.velocity, def.radius, def.mass, CannonId{}, -1);
+  return state().spawnSphere(def.position, def.velocity, def.radius, def.mass, CannonId{}, -1);
 }
 
 CannonId World::addCannon(const CannonDef& def) {
   const char* error = checkCannonDef(def);
   DRAPE_ASSERT(*error == '\0', error);
-  state_->cannons.push_back({def, 0, 0});
-  return {static_cast<std::uint32_t>(state_->cannons.size() - 1)};
+  state().cannons.push_back({def, 0, 0});
+  return {static_cast<std::uint32_t>(state().cannons.size() - 1)};
 }
 
 SphereId World::fire(CannonId cannon) {
-  DRAPE_ASSERT(cannon.index < state_->cannons.size(), "no such cannon");
-  return state_->fireCannon(cannon);
+  DRAPE_ASSERT(cannon.index < state().cannons.size(), "no such cannon");
+  return state().fireCannon(cannon);
 }
 
 void World::aimCannon(CannonId cannon, Vec3 direction) {
-  DRAPE_ASSERT(cannon.index < state_->cannons.size(), "no such cannon");
+  DRAPE_ASSERT(cannon.index < state().cannons.size(), "no such cannon");
   DRAPE_ASSERT(isFinite(direction) && lengthSquared(direction) > 0.0f, "aim must be a non-zero vector");
-  state_->cannons[cannon.index].def.direction = normalize(direction);
+  state().cannons[cannon.index].def.direction = normalize(direction);
 }
 
 void World::setLaunchParams(CannonId cannon, const LaunchParams& launch) {
-  DRAPE_ASSERT(cannon.index < state_->cannons.size(), "no such cannon");
-  CannonDef changed = state_->cannons[cannon.index].def;
+  DRAPE_ASSERT(cannon.index < state().cannons.size(), "no such cannon");
+  CannonDef changed = state().cannons[cannon.index].def;
   changed.launch = launch;
   const char* error = checkCannonDef(changed);
   DRAPE_ASSERT(*error == '\0', error);
-  state_->cannons[cannon.index].def.launch = launch;
+  state().cannons[cannon.index].def.launch = launch;
 }
 
 void World::removeSphere(SphereId sphere) {
-  DRAPE_ASSERT(state_->spheres.isLive(sphere), "removeSphere needs a live sphere");
-  state_->cull(sphere.index, CullReason::Removed);
+  DRAPE_ASSERT(state().spheres.isLive(sphere), "removeSphere needs a live sphere");
+  state().cull(sphere.index, CullReason::Removed);
 }
 
 StepResult World::step() {
-  State& s = *state_;
+  State& s = state();
   // Drop what the previous step reported; keep what calls since then (fire, removeSphere) reported.
   s.events.erase(s.events.begin(), s.events.begin() + static_cast<std::ptrdiff_t>(s.eventsBeforeLastStepEnd));
   StepResult result;
@@ -334,7 +339,7 @@ StepResult World::step() {
 }
 
 void World::setSolverSettings(const SolverSettings& settings) {
-  State& s = *state_;
+  State& s = state();
   WorldDef changed = s.def;
   changed.solver = settings;
   const char* error = checkWorldDef(changed);
@@ -348,14 +353,14 @@ void World::setSolverSettings(const SolverSettings& settings) {
 }
 
 void World::setConstraintParams(ClothId cloth, ConstraintKind kind, const ConstraintParams& params) {
-  DRAPE_ASSERT(cloth.index < state_->cloths.size(), "no such cloth");
+  DRAPE_ASSERT(cloth.index < state().cloths.size(), "no such cloth");
   DRAPE_ASSERT(params.stiffness > 0.0f && params.stiffness <= 1.0f, "stiffness must be in (0, 1]");
   DRAPE_ASSERT(std::isfinite(params.compliance) && params.compliance >= 0.0f, "compliance must be >= 0");
-  ConstraintParams& target = state_->cloths[cloth.index].params[static_cast<int>(kind)];
+  ConstraintParams& target = state().cloths[cloth.index].params[static_cast<int>(kind)];
   const bool enabled = target.enabled;
   target = params;
   target.enabled = enabled;
-  allocateMultipliersIfCompliant(state_->cloths[cloth.index]);
+  allocateMultipliersIfCompliant(state().cloths[cloth.index]);
 }
 
 namespace {
@@ -372,31 +377,31 @@ void checkChangedDef(const WorldDef& def, Change change) {
 }  // namespace
 
 void World::setGravity(Vec3 gravity) {
-  checkChangedDef(state_->def, [&](WorldDef& def) { def.gravity = gravity; });
-  state_->def.gravity = gravity;
+  checkChangedDef(state().def, [&](WorldDef& def) { def.gravity = gravity; });
+  state().def.gravity = gravity;
 }
 
 void World::setWind(Vec3 wind) {
-  checkChangedDef(state_->def, [&](WorldDef& def) { def.wind = wind; });
-  state_->def.wind = wind;
+  checkChangedDef(state().def, [&](WorldDef& def) { def.wind = wind; });
+  state().def.wind = wind;
 }
 
 void World::setDamping(float damping) {
-  checkChangedDef(state_->def, [&](WorldDef& def) { def.damping = damping; });
-  state_->def.damping = damping;
+  checkChangedDef(state().def, [&](WorldDef& def) { def.damping = damping; });
+  state().def.damping = damping;
 }
 
 void World::setThreads(int threads) {
   DRAPE_ASSERT(threads >= 0 && threads <= kMaxThreads, "threads must be from 0 (all) to kMaxThreads");
-  state_->def.threads = threads;
-  state_->pool.resize(threads == 0 ? std::min(hardwareThreads(), kMaxThreads) : threads);
+  state().def.threads = threads;
+  state().pool.resize(threads == 0 ? std::min(hardwareThreads(), kMaxThreads) : threads);
 }
 
-int World::threadCount() const { return state_->pool.size(); }
+int World::threadCount() const { return state().pool.size(); }
 
 void World::setParticle(ClothId cloth, int index, Vec3 position, bool pinned) {
-  DRAPE_ASSERT(cloth.index < state_->cloths.size(), "no such cloth");
-  ParticleArrays& p = state_->cloths[cloth.index].particles;
+  DRAPE_ASSERT(cloth.index < state().cloths.size(), "no such cloth");
+  ParticleArrays& p = state().cloths[cloth.index].particles;
   DRAPE_ASSERT(index >= 0 && static_cast<std::size_t>(index) < p.size(), "particle index out of range");
   DRAPE_ASSERT(isFinite(position), "position must be finite");
   const auto k = static_cast<std::size_t>(index);
@@ -404,7 +409,7 @@ void World::setParticle(ClothId cloth, int index, Vec3 position, bool pinned) {
   p.y[k] = p.previousY[k] = position.y;
   p.z[k] = p.previousZ[k] = position.z;
   const float inverseMass = pinned ? 0.0f : p.baseInverseMass[k];
-  Cloth& target = state_->cloths[cloth.index];
+  Cloth& target = state().cloths[cloth.index];
   if (p.inverseMass[k] == 0.0f && inverseMass != 0.0f) --target.pinnedCount;
   if (p.inverseMass[k] != 0.0f && inverseMass == 0.0f) ++target.pinnedCount;
   p.inverseMass[k] = inverseMass;
@@ -412,11 +417,11 @@ void World::setParticle(ClothId cloth, int index, Vec3 position, bool pinned) {
   if (p.baseInverseMass[k] == 0.0f) updateTetherAnchors(target);
 }
 
-const WorldDef& World::def() const { return state_->def; }
-double World::time() const { return static_cast<double>(state_->steps) * state_->def.timestep; }
-float World::substepSeconds() const { return state_->substepSeconds(); }
-std::int64_t World::stepCount() const { return state_->steps; }
-int World::clothCount() const { return static_cast<int>(state_->cloths.size()); }
+const WorldDef& World::def() const { return state().def; }
+double World::time() const { return static_cast<double>(state().steps) * state().def.timestep; }
+float World::substepSeconds() const { return state().substepSeconds(); }
+std::int64_t World::stepCount() const { return state().steps; }
+int World::clothCount() const { return static_cast<int>(state().cloths.size()); }
 
 ClothId World::clothId(int i) const {
   DRAPE_ASSERT(i >= 0 && i < clothCount(), "cloth index out of range");
@@ -424,8 +429,8 @@ ClothId World::clothId(int i) const {
 }
 
 ClothView World::cloth(ClothId cloth) const {
-  DRAPE_ASSERT(cloth.index < state_->cloths.size(), "no such cloth");
-  const Cloth& c = state_->cloths[cloth.index];
+  DRAPE_ASSERT(cloth.index < state().cloths.size(), "no such cloth");
+  const Cloth& c = state().cloths[cloth.index];
   const ParticleArrays& p = c.particles;
   return {c.topology->resolutionU,
           c.topology->resolutionV,
@@ -440,8 +445,8 @@ ClothView World::cloth(ClothId cloth) const {
 }
 
 ClothCounts World::clothCounts(ClothId cloth) const {
-  DRAPE_ASSERT(cloth.index < state_->cloths.size(), "no such cloth");
-  const Cloth& c = state_->cloths[cloth.index];
+  DRAPE_ASSERT(cloth.index < state().cloths.size(), "no such cloth");
+  const Cloth& c = state().cloths[cloth.index];
   ClothCounts counts;
   counts.particles = static_cast<int>(c.particles.size());
   for (int kind = 0; kind < kConstraintKindCount; ++kind) {
@@ -451,20 +456,20 @@ ClothCounts World::clothCounts(ClothId cloth) const {
   return counts;
 }
 
-bool World::isActive(SphereId sphere) const { return state_->spheres.isLive(sphere); }
+bool World::isActive(SphereId sphere) const { return state().spheres.isLive(sphere); }
 
 SphereState World::sphere(SphereId sphere) const {
-  DRAPE_ASSERT(state_->spheres.isLive(sphere), "sphere() needs a live sphere");
-  const SpherePool& pool = state_->spheres;
+  DRAPE_ASSERT(state().spheres.isLive(sphere), "sphere() needs a live sphere");
+  const SpherePool& pool = state().spheres;
   const std::uint32_t k = sphere.index;
-  return {pool.position(k),         state_->velocityOf(k), pool.radius[k], 1.0f / pool.inverseMass[k], true,
+  return {pool.position(k),         state().velocityOf(k), pool.radius[k], 1.0f / pool.inverseMass[k], true,
           CannonId{pool.cannon[k]}, pool.shot[k]};
 }
 
-int World::liveSphereCount() const { return state_->spheres.liveCount; }
+int World::liveSphereCount() const { return state().spheres.liveCount; }
 
 int World::liveSpheres(std::span<SphereId> out) const {
-  const SpherePool& pool = state_->spheres;
+  const SpherePool& pool = state().spheres;
   std::size_t written = 0;
   for (std::uint32_t k = 0; k < pool.slotsInUse && written < out.size(); ++k) {
     if (pool.live[k] != 0) out[written++] = {k, pool.generation[k]};
@@ -472,13 +477,13 @@ int World::liveSpheres(std::span<SphereId> out) const {
   return static_cast<int>(written);
 }
 
-int World::cannonCount() const { return static_cast<int>(state_->cannons.size()); }
+int World::cannonCount() const { return static_cast<int>(state().cannons.size()); }
 
 const CannonDef& World::cannon(CannonId cannon) const {
-  DRAPE_ASSERT(cannon.index < state_->cannons.size(), "no such cannon");
-  return state_->cannons[cannon.index].def;
+  DRAPE_ASSERT(cannon.index < state().cannons.size(), "no such cannon");
+  return state().cannons[cannon.index].def;
 }
 
-std::span<const SphereEvent> World::events() const { return state_->events; }
+std::span<const SphereEvent> World::events() const { return state().events; }
 
 }  // namespace drape

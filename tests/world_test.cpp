@@ -361,6 +361,25 @@ TEST(World, AssertHandlerCatchesProgrammerErrors) {
   setAssertHandler(previous);
 }
 
+// Stepping (or asking anything of) a World that was moved from dereferenced null; it fails through the
+// assert handler, and the World it moved into works.
+TEST(World, AMovedFromWorldFailsThroughTheAssertHandler) {
+  static std::string message;
+  const AssertHandler previous = setAssertHandler([](const char*, const char* what, const char*, int) {
+    message = what;
+    throw std::runtime_error("assert");
+  });
+  World first(test::makeWorldDef());
+  first.addCloth(test::makeCurtain(4, 1.0f, 1.0f, PinPattern::FirstRow));
+  World second(std::move(first));
+  EXPECT_THROW(first.step(), std::runtime_error);  // NOLINT(bugprone-use-after-move): what is tested
+  EXPECT_NE(message.find("moved from"), std::string::npos) << message;
+  EXPECT_THROW((void)first.clothCount(), std::runtime_error);  // NOLINT(bugprone-use-after-move)
+  EXPECT_EQ(second.clothCount(), 1);
+  EXPECT_EQ(second.step().flags, 0u);
+  setAssertHandler(previous);
+}
+
 // Values beyond the limits of drape/limits.h fail through the assert handler with a message, at the
 // library's boundary (issue 10): a time step of 1e30 hung the step, INT_MAX capacities took minutes
 // and gigabytes to allocate, and the other values made the first step non-finite.

@@ -187,6 +187,8 @@ class World {
 
  private:
   struct State;
+  // The state, through an assertion: a moved-from World has none, and stepping it dereferenced null.
+  State& state() const;
   std::unique_ptr<State> state_;
 };
 
