@@ -13,19 +13,23 @@ namespace drape {
 
 inline constexpr std::size_t kArrayAlignment = 64;  // a cache line, and enough for AVX-512 loads
 
+/// Asks AlignedArray for storage that is not filled: for scratch written before it is read (the
+/// contact buffers), so that a large capacity costs address space, not memory, until it is used.
+struct Unfilled {};
+
 template <typename T>
 class AlignedArray {
   static_assert(std::is_trivially_copyable_v<T>, "packed arrays hold plain values");
 
  public:
   AlignedArray() = default;
-  explicit AlignedArray(std::size_t count, T value = T{}) : size_(count) {
-    if (count > 0) {
-      data_ = static_cast<T*>(::operator new (count * sizeof(T), std::align_val_t{kArrayAlignment}));
-      std::fill(data_, data_ + count, value);
-    }
+  explicit AlignedArray(std::size_t count, T value = T{}) : AlignedArray(count, Unfilled{}) {
+    std::fill(data_, data_ + count, value);
   }
-  AlignedArray(const AlignedArray& other) : AlignedArray(other.size_) {
+  AlignedArray(std::size_t count, Unfilled) : size_(count) {
+    if (count > 0) data_ = static_cast<T*>(::operator new (count * sizeof(T), std::align_val_t{kArrayAlignment}));
+  }
+  AlignedArray(const AlignedArray& other) : AlignedArray(other.size_, Unfilled{}) {
     std::copy(other.data_, other.data_ + size_, data_);
   }
   AlignedArray(AlignedArray&& other) noexcept

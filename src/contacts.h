@@ -25,13 +25,16 @@ struct SpherePairContact {
 // Contacts of one substep, in fixed-capacity arrays.
 struct ContactSet {
   ContactSet() = default;
+  // The per-contact buffers are not filled: every entry is written before it is read, so a capacity
+  // of millions costs memory only as contacts use it (filling them made a world with max_contacts
+  // 2^24 take seconds to build and touch 1.3 GB).
   ContactSet(int capacity, int sphereCapacity)
-      : pairs(capacity),
-        clothContacts(capacity),
-        bySphere(capacity),
+      : pairs(static_cast<std::size_t>(capacity), Unfilled{}),
+        clothContacts(static_cast<std::size_t>(capacity), Unfilled{}),
+        bySphere(static_cast<std::size_t>(capacity), Unfilled{}),
         sphereFirst(static_cast<std::size_t>(sphereCapacity) + 1),
-        scratch(2 * static_cast<std::size_t>(capacity)),
-        corners(3 * static_cast<std::size_t>(capacity)) {}
+        scratch(2 * static_cast<std::size_t>(capacity), Unfilled{}),
+        corners(3 * static_cast<std::size_t>(capacity), Unfilled{}) {}
 
   AlignedArray<SpherePairContact> pairs;
   AlignedArray<SphereClothContact> clothContacts;

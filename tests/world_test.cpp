@@ -1,9 +1,11 @@
 // The scene manager: culling, handles, capacity, scripted cannons, events, determinism, errors.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstring>
+#include <fstream>
 #include <functional>
 #include <limits>
 #include <string>
@@ -359,6 +361,28 @@ TEST(World, AssertHandlerCatchesProgrammerErrors) {
   EXPECT_THROW(world.addCloth(bad), std::runtime_error);
   EXPECT_TRUE(called);
   setAssertHandler(previous);
+}
+
+// Resident memory of this process, in bytes (Linux: /proc/self/statm, in pages).
+std::size_t residentBytes() {
+  std::ifstream statm("/proc/self/statm");
+  std::size_t total = 0, resident = 0;
+  statm >> total >> resident;
+  return resident * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+}
+
+// A world of the largest contact capacity used to fill 1.3 GB of contact buffers when it was built
+// (max_contacts 2^24 made the seed net take seconds for 120 steps): the buffers are reserved, and
+// memory is used only as contacts are gathered.
+TEST(World, ALargeContactCapacityCostsMemoryOnlyAsContactsUseIt) {
+  const std::size_t before = residentBytes();
+  WorldDef def = test::makeWorldDef();
+  def.maxContacts = kMaxContactsLimit;
+  World world(def);
+  world.addCloth(test::makeCurtain(30, 2.0f, 2.0f, PinPattern::FirstRow));
+  world.addSphere({{0.0f, 1.0f, 0.5f}, {0.0f, 0.0f, -5.0f}, 0.1f, 1.0f});
+  for (int step = 0; step < 30; ++step) world.step();
+  EXPECT_LT(residentBytes() - std::min(before, residentBytes()), std::size_t{64} << 20);
 }
 
 // Stepping (or asking anything of) a World that was moved from dereferenced null; it fails through the
