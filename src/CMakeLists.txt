@@ -29,7 +29,10 @@ target_compile_options(drape PRIVATE -fno-math-errno -ffp-contract=off)
 set_target_properties(drape PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # GCC 12 reports its own AVX-512 intrinsics (_mm512_undefined_ps inside gathers and reductions) as
 # "(maybe) uninitialized"; a known false positive of the compiler's headers, not of our code.
-set_source_files_properties(distance_simd.cpp tether_lens.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized;-Wno-uninitialized")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(distance_simd.cpp tether_lens.cpp PROPERTIES COMPILE_OPTIONS
+                              "-Wno-maybe-uninitialized;-Wno-uninitialized")
+endif()
 # Bounds are min / max reductions over positions; letting the compiler reorder them vectorises the
 # loops (min and max are exact, so the result is the same in any order for finite values).
 set_source_files_properties(cloth.cpp PROPERTIES COMPILE_OPTIONS "-ffinite-math-only;-fno-signed-zeros")

@@ -663,11 +663,12 @@ namespace {
 // vectors, raising the vector of largest violations, and returns the first constraint it left; the
 // vector is reduced once at the end (a reduction per run costs as much as a short run). Always
 // inlined, also without optimisation: the vector must not cross a call into code built without its
-// instruction set (which passes it differently).
+// instruction set (which passes it differently). It is passed by reference, never by value, for the
+// same reason: clang refuses a vector argument to a function not built for its instruction set.
 template <LinkLaw law, class Largest, class ProjectRun, class Reduce>
 __attribute__((always_inline)) inline float projectRunsWith(const LinkArrays& arrays, const ConstraintRun* runs,
-                                                            std::uint32_t count, Largest largest, ProjectRun projectRun,
-                                                            Reduce reduce) {
+                                                            std::uint32_t count, Largest& largest,
+                                                            ProjectRun projectRun, Reduce reduce) {
   float maxViolation = 0.0f;
   for (std::uint32_t r = 0; r < count; ++r) {
     const ConstraintRun& run = runs[r];
@@ -682,21 +683,23 @@ __attribute__((always_inline)) inline float projectRunsWith(const LinkArrays& ar
 template <LinkLaw law>
 __attribute__((target("avx512f"))) float projectRunsAvx512(const LinkArrays& arrays, const ConstraintRun* runs,
                                                            std::uint32_t count) {
+  __m512 largest = _mm512_setzero_ps();
   return projectRunsWith<law>(
-      arrays, runs, count, _mm512_setzero_ps(),
-      [&](const ConstraintRun& run, __m512& largest)
-          __attribute__((target("avx512f"))) { return projectRunAvx512<law>(arrays, run, largest); },
-      [](__m512 largest) __attribute__((target("avx512f"))) { return _mm512_reduce_max_ps(largest); });
+      arrays, runs, count, largest,
+      [&](const ConstraintRun& run, __m512& most)
+          __attribute__((target("avx512f"))) { return projectRunAvx512<law>(arrays, run, most); },
+      [](const __m512& most) __attribute__((target("avx512f"))) { return _mm512_reduce_max_ps(most); });
 }
 
 template <LinkLaw law>
 __attribute__((target("avx2"))) float projectRunsAvx2(const LinkArrays& arrays, const ConstraintRun* runs,
                                                       std::uint32_t count) {
+  __m256 largest = _mm256_setzero_ps();
   return projectRunsWith<law>(
-      arrays, runs, count, _mm256_setzero_ps(),
-      [&](const ConstraintRun& run, __m256& largest)
-          __attribute__((target("avx2"))) { return projectRunAvx2<law>(arrays, run, largest); },
-      [](__m256 largest) __attribute__((target("avx2"))) { return reduceMax8(largest); });
+      arrays, runs, count, largest,
+      [&](const ConstraintRun& run, __m256& most)
+          __attribute__((target("avx2"))) { return projectRunAvx2<law>(arrays, run, most); },
+      [](const __m256& most) __attribute__((target("avx2"))) { return reduceMax8(most); });
 }
 #endif
 
@@ -712,9 +715,10 @@ float projectRunsAtLevel(const LinkArrays& arrays, const ConstraintRun* runs, st
       break;
   }
 #endif
+  float largest = 0.0f;
   return projectRunsWith<law>(
-      arrays, runs, count, 0.0f, [](const ConstraintRun& run, float&) { return run.begin; },
-      [](float largest) { return largest; });
+      arrays, runs, count, largest, [](const ConstraintRun& run, float&) { return run.begin; },
+      [](const float& most) { return most; });
 }
 
 }  // namespace

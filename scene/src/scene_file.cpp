@@ -67,7 +67,6 @@ struct NumberRule {
 };
 
 constexpr NumberRule kAnyNumber{"expected a finite number", [](float) { return true; }};
-constexpr NumberRule kPositive{"expected a number > 0", [](float v) { return v > 0.0f; }};
 constexpr NumberRule kNonNegative{"expected a number >= 0", [](float v) { return v >= 0.0f; }};
 constexpr NumberRule kStiffness{"expected a number in (0, 1]", [](float v) { return v > 0.0f && v <= 1.0f; }};
 constexpr NumberRule kFieldOfView{"expected an angle in degrees in (0, 180)",
