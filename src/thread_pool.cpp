@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "denormals.h"
+
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
 #endif
@@ -75,6 +77,7 @@ void ThreadPool::run(void (*task)(void*, int), void* context) {
 }
 
 void ThreadPool::workerLoop(int worker, std::uint32_t seen) {
+  const DenormalsAsZero denormalsAsZero;  // as the calling thread during a step: the same bytes
   for (;;) {
     for (int spin = 0; generation_.load(std::memory_order_acquire) == seen; ++spin) {
       if (spin < kSpins)

@@ -7,6 +7,7 @@
 
 #include "cloth.h"
 #include "contacts.h"
+#include "denormals.h"
 #include "distance_solver.h"
 #include "drape/assert.h"
 #include "integrate.h"
@@ -312,6 +313,7 @@ void World::removeSphere(SphereId sphere) {
 
 StepResult World::step() {
   State& s = state();
+  const DenormalsAsZero denormalsAsZero;
   // Drop what the previous step reported; keep what calls since then (fire, removeSphere) reported.
   s.events.erase(s.events.begin(), s.events.begin() + static_cast<std::ptrdiff_t>(s.eventsBeforeLastStepEnd));
   StepResult result;

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <functional>
@@ -361,6 +362,30 @@ TEST(World, AssertHandlerCatchesProgrammerErrors) {
   EXPECT_THROW(world.addCloth(bad), std::runtime_error);
   EXPECT_TRUE(called);
   setAssertHandler(previous);
+}
+
+// Denormal floats are read and written as zero during a step (they took x86's slow path as a cloth
+// came to rest), on every thread alike, and the caller's own floating-point mode comes back after it.
+TEST(World, AStepTreatsDenormalsAsZeroAndRestoresTheCallersMode) {
+  for (const int threads : {1, 2}) {
+    WorldDef def = test::makeWorldDef();
+    def.gravity = {};
+    def.threads = threads;
+    World world(def);
+    const ClothId cloth = world.addCloth(test::makeCurtain(64, 1.0f, 1.0f, PinPattern::None));  // in z = 0
+    for (int k = 0; k < 64 * 64; k += 7) {
+      const Vec3 at = test::particle(world.cloth(cloth), static_cast<std::size_t>(k));
+      world.setParticle(cloth, k, {at.x, at.y, 1e-39f}, false);  // a denormal height
+    }
+    world.step();
+    const ClothView view = world.cloth(cloth);
+    for (std::size_t k = 0; k < view.z.size(); ++k) {
+      ASSERT_NE(std::fpclassify(view.z[k]), FP_SUBNORMAL) << "particle " << k << ", " << threads << " threads";
+    }
+    volatile float tiny = 1e-38f;
+    const float quarter = tiny * 0.25f;
+    EXPECT_EQ(std::fpclassify(quarter), FP_SUBNORMAL);  // the caller still computes denormals
+  }
 }
 
 // Resident memory of this process, in bytes (Linux: /proc/self/statm, in pages).
