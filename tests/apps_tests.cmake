@@ -7,6 +7,7 @@ drape_add_test(drape_scene_tests SOURCES
   output_file_test.cpp
   scene_mutation_test.cpp
   seed_shots_test.cpp
+  determinism_hash_test.cpp
   LIBS drape_scene nlohmann_json::nlohmann_json
 )
 

@@ -1,0 +1,73 @@
+// One fixed hash of every position after stepping each seed scene, the same for every thread count
+// and every SIMD level this machine has (and, checked when the constants were taken, for gcc 12 and
+// clang 14): the order of work is fixed, so the bytes are. A deliberate change to the solver updates
+// the constants in the same commit; an accidental one fails here.
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <string>
+
+#include "drape/drape.h"
+#include "drape_scene/scene_file.h"
+#include "drape_scene/scene_world.h"
+
+namespace {
+
+constexpr int kSteps = 600;  // 10 s: every ball of both scenes has been fired and has landed
+
+// FNV-1a over the bytes of every cloth particle's and live sphere's position, in world order.
+std::uint64_t positionsHash(const drape::World& world) {
+  std::uint64_t hash = 14695981039346656037ull;
+  const auto add = [&](const float* values, std::size_t count) {
+    const auto* bytes = reinterpret_cast<const unsigned char*>(values);
+    for (std::size_t b = 0; b < count * sizeof(float); ++b) hash = (hash ^ bytes[b]) * 1099511628211ull;
+  };
+  for (int c = 0; c < world.clothCount(); ++c) {
+    const drape::ClothView view = world.cloth(drape::ClothId{static_cast<std::uint32_t>(c), 0});
+    add(view.x.data(), view.x.size());
+    add(view.y.data(), view.y.size());
+    add(view.z.data(), view.z.size());
+  }
+  drape::SphereId live[64];
+  const int count = world.liveSpheres(live);
+  for (int k = 0; k < count; ++k) {
+    const drape::Vec3 p = world.sphere(live[k]).position;
+    const float values[3] = {p.x, p.y, p.z};
+    add(values, 3);
+  }
+  return hash;
+}
+
+std::uint64_t hashAfterSteps(const std::string& scene, int threads, drape::SimdLevel level) {
+  const drape_scene::SceneResult loaded =
+      drape_scene::loadSceneFile(std::string(DRAPE_SOURCE_DIR) + "/scenes/" + scene);
+  EXPECT_TRUE(loaded.ok()) << loaded.error;
+  drape_scene::SceneWorld built = drape_scene::buildWorld(*loaded.scene);
+  built.world.setThreads(threads);
+  const drape::SimdLevel previous = drape::simdLevel();
+  drape::setSimdLevel(level);
+  for (int step = 0; step < kSteps; ++step) built.world.step();
+  drape::setSimdLevel(previous);
+  return positionsHash(built.world);
+}
+
+class DeterminismHash : public testing::TestWithParam<std::pair<const char*, std::uint64_t>> {};
+
+TEST_P(DeterminismHash, IsTheFixedConstantForEveryThreadCountAndSimdLevel) {
+  const auto [scene, expected] = GetParam();
+  for (const drape::SimdLevel level : {drape::SimdLevel::Scalar, drape::SimdLevel::Avx2, drape::SimdLevel::Avx512}) {
+    if (static_cast<int>(level) > static_cast<int>(drape::detectedSimdLevel())) continue;
+    for (const int threads : {1, 2, 3}) {
+      EXPECT_EQ(hashAfterSteps(scene, threads, level), expected)
+          << scene << ", " << threads << " threads, " << drape::simdLevelName(level);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(SeedScenes, DeterminismHash,
+                         testing::Values(std::pair{"hanging.json", std::uint64_t{7950700265168117208u}},
+                                         std::pair{"net.json", std::uint64_t{17062574364019865664u}}));
+
+}  // namespace
