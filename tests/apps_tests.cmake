@@ -8,6 +8,7 @@ drape_add_test(drape_scene_tests SOURCES
   scene_mutation_test.cpp
   seed_shots_test.cpp
   determinism_hash_test.cpp
+  soak_test.cpp
   LIBS drape_scene nlohmann_json::nlohmann_json
 )
 
