@@ -18,6 +18,7 @@ option(DRAPE_BUILD_TESTS "Build the unit tests" ON)
 option(DRAPE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(DRAPE_BUILD_APPS "Build the drape program and scene loader" ON)
 option(DRAPE_BUILD_EXAMPLES "Build the examples" ON)
+option(DRAPE_BUILD_FUZZERS "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
 
 include(GNUInstallDirs)
 
@@ -44,6 +45,9 @@ if(DRAPE_BUILD_TESTS)
 endif()
 if(DRAPE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(DRAPE_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 # Install: library, headers and a CMake package so that find_package(drape) gives drape::drape.

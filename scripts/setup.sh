@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential clang-14 cmake ninja-build pkg-config
+  build-essential clang-14 libclang-rt-14-dev cmake ninja-build pkg-config
   nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev libbullet-dev
   libglfw3-dev libimgui-dev libepoxy-dev libegl-dev libgl1-mesa-dri libstb-dev

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite: set up, build with warnings as errors, run every test with ctest; then the same
-# with clang 14 (the library must build with both of Debian's compilers).
+# with clang 14 (the library must build with both of Debian's compilers); then each libFuzzer target
+# for 60 s under address and undefined-behaviour sanitizers (a finding fails the run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
@@ -10,3 +11,5 @@ ctest --preset ci -j2
 cmake --preset clang >/dev/null
 cmake --build --preset clang
 ctest --preset clang -j2
+scripts/fuzz.sh scene_loader 60
+scripts/fuzz.sh load_and_step 60

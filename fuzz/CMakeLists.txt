@@ -1,0 +1,8 @@
+# libFuzzer targets (clang only): the scene loader on any bytes, and load-then-step. Built by the
+# `fuzz` preset, which compiles everything with address and undefined-behaviour sanitizers and
+# libFuzzer's coverage; scripts/fuzz.sh TARGET SECONDS runs one on a copy of its seed corpus.
+foreach(target scene_loader load_and_step)
+  add_executable(${target}_fuzz ${target}_fuzz.cpp)
+  target_link_libraries(${target}_fuzz PRIVATE drape_scene drape drape_warnings)
+  target_link_options(${target}_fuzz PRIVATE -fsanitize=fuzzer)
+endforeach()
