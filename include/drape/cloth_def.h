@@ -31,7 +31,7 @@ struct ConstraintParams {
   float stiffness = 1.0f;  ///< fraction of the violation removed per projection, in (0, 1]
   /// XPBD compliance (inverse stiffness) in metres per newton. 0 gives Jakobsen's rigid stick; a
   /// positive value makes the stiffness independent of the iteration count and the time step
-  /// (Macklin, Mueller, Chentanez, "XPBD", 2016).
+  /// (Macklin, Mueller, Chentanez, "XPBD", 2016). At most kMaxCompliance (limits.h).
   float compliance = 0.0f;
 };
 
@@ -61,8 +61,8 @@ struct ClothDef {
   float sizeV = 1.0f;             ///< extent along axisV, metres (> 0)
   int resolutionU = 30;           ///< particles along axisU (>= 2)
   int resolutionV = 30;           ///< particles along axisV (>= 2)
-  float mass = 1.0f;              ///< total mass, kilograms (> 0), shared equally by the particles
-  float thickness = 0.01f;        ///< collision thickness against spheres and the ground, metres (>= 0)
+  float mass = 1.0f;        ///< total mass, kilograms (kMinMass to kMaxMass, limits.h), shared equally by the particles
+  float thickness = 0.01f;  ///< collision thickness against spheres and the ground, metres (>= 0)
   /// Coulomb friction coefficient (>= 0) between the cloth and the spheres that rest on it while pins
   /// hold the cloth: a ball caught in a net stops sliding where tan(slope) < friction.
   float friction = 0.5f;

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "drape/limits.h"
 #include "drape/math.h"
 
 namespace drape {
@@ -12,16 +13,16 @@ namespace drape {
 /// A sphere placed in the world directly.
 struct SphereDef {
   Vec3 position;        ///< centre, metres
-  Vec3 velocity;        ///< initial velocity, metres per second
-  float radius = 0.1f;  ///< metres (> 0)
-  float mass = 1.0f;    ///< kilograms (> 0)
+  Vec3 velocity;        ///< initial velocity, metres per second (at most kMaxSpeed, limits.h)
+  float radius = 0.1f;  ///< metres (> 0, <= kMaxRadius)
+  float mass = 1.0f;    ///< kilograms (kMinMass to kMaxMass)
 };
 
 /// What a cannon shot looks like: how fast and how big the projectile is.
 struct LaunchParams {
-  float speed = 10.0f;  ///< muzzle speed, metres per second (>= 0)
-  float radius = 0.1f;  ///< projectile radius, metres (> 0)
-  float mass = 1.0f;    ///< projectile mass, kilograms (> 0)
+  float speed = 10.0f;  ///< muzzle speed, metres per second (0 to kMaxSpeed)
+  float radius = 0.1f;  ///< projectile radius, metres (> 0, <= kMaxRadius)
+  float mass = 1.0f;    ///< projectile mass, kilograms (kMinMass to kMaxMass)
 };
 
 /// A cannon: a position, an aim and launch parameters. Shots are fired by World::fire, and also at the

@@ -4,6 +4,7 @@
 
 #include <optional>
 
+#include "drape/limits.h"
 #include "drape/math.h"
 
 namespace drape {
@@ -30,9 +31,9 @@ struct GroundDef {
 
 /// Everything a World needs before objects are added.
 struct WorldDef {
-  float timestep = 1.0f / 60.0f;     ///< seconds per step (> 0)
+  float timestep = 1.0f / 60.0f;     ///< seconds per step (kMinTimestep to kMaxTimestep, limits.h)
   SolverSettings solver;             ///< relaxation settings
-  Vec3 gravity{0.0f, -9.81f, 0.0f};  ///< acceleration of every particle and sphere, m/s^2
+  Vec3 gravity{0.0f, -9.81f, 0.0f};  ///< acceleration of every particle and sphere, m/s^2 (<= kMaxAcceleration)
   /// Wind pressure on cloth, newtons per square metre of cloth, spread over its particles (a constant
   /// force vector; spheres feel no wind).
   Vec3 wind;
@@ -41,8 +42,8 @@ struct WorldDef {
   std::optional<GroundDef> ground;  ///< absent: no ground
   /// Spheres whose centre leaves this box are culled.
   Aabb bounds{{-100.0f, -100.0f, -100.0f}, {100.0f, 100.0f, 100.0f}};
-  int maxSpheres = 1024;         ///< cap on live spheres; a shot beyond it is refused
-  int maxContacts = 1 << 16;     ///< cap on sphere contacts gathered per substep
+  int maxSpheres = 1024;         ///< cap on live spheres (<= kMaxSpheresLimit); a shot beyond it is refused
+  int maxContacts = 1 << 16;     ///< cap on sphere contacts gathered per substep (<= kMaxContactsLimit)
   float restSpeed = 0.05f;       ///< a sphere on the ground slower than this (m/s) is resting
   float cullRestSeconds = 2.0f;  ///< a sphere resting this long on the ground is culled
   /// Threads that step the world: 1 is the calling thread only, 0 all hardware threads, at most
