@@ -37,7 +37,14 @@ struct PatchCellBoxes {
   float low[3][kCorners * kCorners];
   float high[3][kCorners * kCorners];
 
-  PatchCellBoxes(const ParticleArrays& p, const ClothPatch& patch, int resolutionU) {
+  // Where a particle of the patch is in low and high.
+  int cornerOf(std::uint32_t particle) const {
+    const int i = static_cast<int>(particle) % resolutionU_, j = static_cast<int>(particle) / resolutionU_;
+    return (j - firstRow_) * kCorners + (i - firstColumn_);
+  }
+
+  PatchCellBoxes(const ParticleArrays& p, const ClothPatch& patch, int resolutionU)
+      : resolutionU_(resolutionU), firstColumn_(patch.cellU0), firstRow_(patch.cellV0) {
     const float* now[3] = {p.x.data(), p.y.data(), p.z.data()};
     const float* before[3] = {p.previousX.data(), p.previousY.data(), p.previousZ.data()};
     const int columns = patch.cellU1 - patch.cellU0 + 1;
@@ -67,6 +74,9 @@ struct PatchCellBoxes {
     }
     return true;
   }
+
+ private:
+  int resolutionU_, firstColumn_, firstRow_;
 };
 
 void gatherPatchContacts(const Cloth& cloth, std::uint32_t clothIndex, std::size_t patchIndex,
@@ -82,21 +92,15 @@ void gatherPatchContacts(const Cloth& cloth, std::uint32_t clothIndex, std::size
     if (!cellBoxes) cellBoxes.emplace(cloth.particles, patch, topology.resolutionU);
     for (int v = patch.cellV0; v < patch.cellV1; ++v) {
       for (int u = patch.cellU0; u < patch.cellU1; ++u) {
-        // The cell's corners, as cellBoxes counts them: (u, v), (u + 1, v), (u, v + 1), (u + 1, v + 1).
-        const int first = (v - patch.cellV0) * PatchCellBoxes::kCorners + (u - patch.cellU0);
+        // The cell's corners (u, v), (u + 1, v), (u, v + 1), (u + 1, v + 1), as cellBoxes counts them.
+        const int first = cellBoxes->cornerOf(topology.particleIndex(u, v));
         const int cell[4] = {first, first + 1, first + PatchCellBoxes::kCorners, first + PatchCellBoxes::kCorners + 1};
         if (!cellBoxes->overlaps(cell, sphereBox)) continue;
-        const auto firstParticle = static_cast<std::uint32_t>(v * topology.resolutionU + u);
         for (int half = 0; half < 2; ++half) {
           const auto triangle = static_cast<std::uint32_t>(2 * (v * cellsU + u) + half);
           const std::uint32_t* corners = &topology.triangles[3 * static_cast<std::size_t>(triangle)];
-          int local[3];
-          for (int k = 0; k < 3; ++k) {
-            const std::uint32_t offset = corners[k] - firstParticle;  // 0, 1, resolutionU or resolutionU + 1
-            local[k] =
-                cell[offset >= static_cast<std::uint32_t>(topology.resolutionU) ? 2 + (offset - topology.resolutionU)
-                                                                                : offset];
-          }
+          const int local[3] = {cellBoxes->cornerOf(corners[0]), cellBoxes->cornerOf(corners[1]),
+                                cellBoxes->cornerOf(corners[2])};
           if (!cellBoxes->overlaps(local, sphereBox)) continue;
           if (contacts.clothContactCount == contacts.clothContacts.size()) {
             contacts.overflowed = true;

@@ -86,6 +86,15 @@ void rescaleSubstepVelocities(std::span<Cloth> cloths, SpherePool& spheres, floa
   rescale(spheres.z.data(), spheres.previousZ.data(), spheres.slotsInUse);
 }
 
+// Asserts that the world's settings with one field changed still pass checkWorldDef.
+template <typename Change>
+void checkChangedDef(const WorldDef& def, Change change) {
+  WorldDef changed = def;
+  change(changed);
+  const char* error = checkWorldDef(changed);
+  DRAPE_ASSERT(*error == '\0', error);
+}
+
 }  // namespace
 
 // The settings' substeps and sweeps, unless a sphere is about to hit a cloth so fast that it would
@@ -342,10 +351,7 @@ StepResult World::step() {
 
 void World::setSolverSettings(const SolverSettings& settings) {
   State& s = state();
-  WorldDef changed = s.def;
-  changed.solver = settings;
-  const char* error = checkWorldDef(changed);
-  DRAPE_ASSERT(*error == '\0', error);
+  checkChangedDef(s.def, [&](WorldDef& def) { def.solver = settings; });
   // Velocities are (x - x_prev) / dt: a new substep length must rescale x - x_prev to keep them.
   if (settings.substeps != s.def.solver.substeps) {
     rescaleSubstepVelocities(s.cloths, s.spheres,
@@ -364,19 +370,6 @@ void World::setConstraintParams(ClothId cloth, ConstraintKind kind, const Constr
   target.enabled = enabled;
   allocateMultipliersIfCompliant(state().cloths[cloth.index]);
 }
-
-namespace {
-
-// Asserts that the world's settings with one field changed still pass checkWorldDef.
-template <typename Change>
-void checkChangedDef(const WorldDef& def, Change change) {
-  WorldDef changed = def;
-  change(changed);
-  const char* error = checkWorldDef(changed);
-  DRAPE_ASSERT(*error == '\0', error);
-}
-
-}  // namespace
 
 void World::setGravity(Vec3 gravity) {
   checkChangedDef(state().def, [&](WorldDef& def) { def.gravity = gravity; });
