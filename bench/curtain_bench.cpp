@@ -15,13 +15,18 @@
 // CSV:  build/release/bench/drape_curtain_bench --benchmark_out=FILE.csv --benchmark_out_format=csv
 //       (the table still goes to the terminal); bench/run_benchmarks.sh DIR writes all the CSVs.
 // Also: --simd=scalar|avx2|avx512 forces a kernel, as in drape_bench; --benchmark_filter=REGEX picks
-// benchmarks by name (curtain/..., curtain_bend/..., net_500_projectiles/...).
+// benchmarks by name (curtain/..., curtain_bend/..., curtain_busy/..., net_500_projectiles/...).
+//
+// curtain_busy/n:N/threads:T is the curtain while threads of the benchmark spin on every core but
+// one, as other programs on a loaded machine: more threads must never be slower than one there.
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "benchmark_main.h"
@@ -37,6 +42,31 @@ constexpr int kThreadCounts[] = {1, 2};
 // About 8 million particle-steps per benchmark (about half a second at any N), at least 20 steps
 // so that the 1024 x 1024 cloth (4 million constraints, ~0.1 s a step) is timed over two seconds.
 std::int64_t timedSteps(int n) { return std::max<std::int64_t>(20, 8'000'000 / (std::int64_t{n} * n)); }
+
+// Threads that keep every core but one busy while they live, as other programs on a loaded machine:
+// the curtain_busy cases check that more threads are never slower than one there.
+class BusyCores {
+ public:
+  BusyCores() {
+    const int others = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) - 1);
+    for (int k = 0; k < others; ++k) {
+      spinners_.emplace_back([this] {
+        while (!stop_.load(std::memory_order_relaxed)) {
+        }
+      });
+    }
+  }
+  ~BusyCores() {
+    stop_.store(true);
+    for (std::thread& spinner : spinners_) spinner.join();
+  }
+  BusyCores(const BusyCores&) = delete;
+  BusyCores& operator=(const BusyCores&) = delete;
+
+ private:
+  std::atomic<bool> stop_{false};
+  std::vector<std::thread> spinners_;
+};
 
 void curtainBenchmark(benchmark::State& state, int n, int threads, bool bend) {
   drape::World world(curtain::worldDef(threads));
@@ -54,6 +84,11 @@ void curtainBenchmark(benchmark::State& state, int n, int threads, bool bend) {
   setStepCounters(state, figures);
 }
 
+void busyCurtainBenchmark(benchmark::State& state, int n, int threads) {
+  const BusyCores busy;
+  curtainBenchmark(state, n, threads, false);
+}
+
 void registerCurtains() {
   for (const bool bend : {false, true}) {
     for (const int n : kSizes) {
@@ -65,6 +100,15 @@ void registerCurtains() {
             ->UseRealTime()
             ->Unit(benchmark::kMillisecond);
       }
+    }
+  }
+  for (const int n : {256, 1024}) {
+    for (const int threads : kThreadCounts) {
+      const std::string name = "curtain_busy/n:" + std::to_string(n) + "/threads:" + std::to_string(threads);
+      benchmark::RegisterBenchmark(name.c_str(), busyCurtainBenchmark, n, threads)
+          ->Iterations(timedSteps(n))
+          ->UseRealTime()
+          ->Unit(benchmark::kMillisecond);
     }
   }
 }

@@ -14,6 +14,7 @@ add_library(drape
   sphere_cloth.cpp
   world.cpp
   thread_pool.cpp
+  split_governor.cpp
 )
 add_library(drape::drape ALIAS drape)
 target_include_directories(drape PUBLIC

@@ -87,6 +87,10 @@ constexpr Aabb kEmptyBox{{kHuge, kHuge, kHuge}, {-kHuge, -kHuge, -kHuge}};
 
 }  // namespace
 
+bool splitsNow(const Cloth& cloth, const ThreadPool& pool) {
+  return worthSplitting(cloth.particles.size(), pool) && cloth.splitGovernor.splitting();
+}
+
 void updateClothBounds(Cloth& cloth, ThreadPool* pool) {
   const ClothTopology& topology = *cloth.topology;
   const auto nu = static_cast<std::size_t>(topology.resolutionU);
@@ -106,7 +110,7 @@ void updateClothBounds(Cloth& cloth, ThreadPool* pool) {
   };
   // Each patch's box is its own, so any split of the patches gives the same boxes.
   if (pool != nullptr) {
-    parallelMax(*pool, worthSplitting(cloth.particles.size(), *pool), [&](int worker, int workers) {
+    parallelMax(*pool, splitsNow(cloth, *pool), [&](int worker, int workers) {
       const Share share = shareOf(patches, worker, workers, 1);
       return boundPatches(share.begin, share.end);
     });

@@ -9,6 +9,7 @@
 #include "drape/cloth_def.h"
 #include "drape/math.h"
 #include "particles.h"
+#include "split_governor.h"
 
 namespace drape {
 
@@ -35,6 +36,9 @@ struct Cloth {
 
   // Particles with inverse mass 0 (pinned or drag-pinned): counted by makeCloth, kept by World::setParticle.
   std::size_t pinnedCount = 0;
+  // Whether its stages run on all of the pool's threads, when it is large enough to split at all
+  // (worthSplitting): decided from measured sweep times, so that a busy machine does not make it slower.
+  SplitGovernor splitGovernor;
 
   bool isCompliant() const;  // some family has compliance > 0, so XPBD multipliers are needed
   // Pins hold it: what rests on it is carried by the pins, through the links and tethers.
@@ -53,6 +57,10 @@ void allocateMultipliersIfCompliant(Cloth& cloth);
 
 // Bytes held by the cloth and its topology (counted whole, even when shared).
 std::size_t clothMemoryBytes(const Cloth& cloth);
+
+// Whether the cloth's stages are split between the pool's threads now: it is large enough
+// (worthSplitting) and its governor finds splitting faster.
+bool splitsNow(const Cloth& cloth, const ThreadPool& pool);
 
 // Refreshes bounds and patchBounds from the current and previous positions; a large cloth's patches
 // are split between the pool's threads when there is one.

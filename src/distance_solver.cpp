@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 
 #include "distance_simd.h"
@@ -114,16 +115,25 @@ float solveClothConstraints(Cloth& cloth, float dt, bool sqrtApproximation, Thre
     return projectLinkRuns(batch, laws[kind], runs, count);
   };
 
+  if (!worthSplitting(particles, pool))
+    return sweepRegion(tileRegionOf(topology.tileCount, 0, 1), 0, stages, nullptr, stage);
   const int workers =
-      worthSplitting(particles, pool)
+      cloth.splitGovernor.splitting()
           ? std::min(pool.size(), static_cast<int>(std::min<std::uint32_t>(topology.tileCount, kMaxThreads)))
           : 1;
-  if (workers == 1) return sweepRegion(tileRegionOf(topology.tileCount, 0, 1), 0, stages, nullptr, stage);
-  SweepProgress progress;
-  return parallelMax(pool, true, [&](int worker, int) {
-    if (worker >= workers) return 0.0f;
-    return sweepRegion(tileRegionOf(topology.tileCount, worker, workers), worker, stages, &progress, stage);
-  });
+  const auto start = std::chrono::steady_clock::now();
+  float largest = 0.0f;
+  if (workers == 1) {
+    largest = sweepRegion(tileRegionOf(topology.tileCount, 0, 1), 0, stages, nullptr, stage);
+  } else {
+    SweepProgress progress;
+    largest = parallelMax(pool, true, [&](int worker, int) {
+      if (worker >= workers) return 0.0f;
+      return sweepRegion(tileRegionOf(topology.tileCount, worker, workers), worker, stages, &progress, stage);
+    });
+  }
+  cloth.splitGovernor.record(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return largest;
 }
 
 void resetMultipliers(Cloth& cloth) { std::fill(cloth.lambda.data(), cloth.lambda.data() + cloth.lambda.size(), 0.0f); }

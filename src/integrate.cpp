@@ -21,8 +21,7 @@ void integrateCloth(Cloth& cloth, Vec3 acceleration, float dt, float keep, Threa
   ParticleArrays& p = cloth.particles;
   const float dt2 = dt * dt;
   parallelMaxOverRange(
-      pool, worthSplitting(p.size(), pool), static_cast<std::uint32_t>(p.size()),
-      [&](std::uint32_t begin, std::uint32_t end) {
+      pool, splitsNow(cloth, pool), static_cast<std::uint32_t>(p.size()), [&](std::uint32_t begin, std::uint32_t end) {
         const std::size_t count = end - begin;
         const float* w = p.inverseMass.data() + begin;
         integrateComponent(p.x.data() + begin, p.previousX.data() + begin, w, count, acceleration.x * dt2, keep);

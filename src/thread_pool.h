@@ -87,7 +87,8 @@ float parallelMax(ThreadPool& pool, bool split, Body&& body) {
 // 192 x 192 (37k) 1.4 times faster.
 inline constexpr std::uint32_t kMinParticlesPerThread = 12288;
 
-// Whether a cloth of that many particles is worth splitting between the pool's threads.
+// Whether a cloth of that many particles is large enough to split between the pool's threads (a
+// cloth's stages ask splitsNow in cloth.h, which also asks the cloth's SplitGovernor).
 inline bool worthSplitting(std::size_t particles, const ThreadPool& pool) {
   return pool.size() > 1 && particles >= std::size_t{kMinParticlesPerThread} * static_cast<std::size_t>(pool.size());
 }
