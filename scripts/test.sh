@@ -1,15 +1,31 @@
 #!/usr/bin/env bash
-# The whole test suite: set up, build with warnings as errors, run every test with ctest; then the same
-# with clang 14 (the library must build with both of Debian's compilers); then each libFuzzer target
-# for 60 s under address and undefined-behaviour sanitizers (a finding fails the run).
+# The whole test suite, in four passes (about 20 minutes on a 2-core machine):
+#  1. gcc 12, optimised, warnings as errors: every test.
+#  2. clang 14 with address and undefined-behaviour sanitizers, optimised (-O2), warnings as errors:
+#     every test but the three heaviest physics checks, which pass 1 runs (the two 100,000-step soaks
+#     and the 1024 x 1024 curtain: 6 of the 13 minutes this pass would take, on code the smaller
+#     cases of the same tests cover). This is also the clang 14 build: both of Debian's compilers.
+#  3. clang 14 with the thread sanitizer: the tests that step a cloth split between threads, or
+#     drive the thread pool (wavefront, threaded worlds, the determinism hash on 1 to 3 threads).
+#  4. each libFuzzer target for 60 s under address and undefined-behaviour sanitizers.
+# Any failure, sanitizer report or fuzzer finding fails the run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
+
 cmake --preset ci >/dev/null
 cmake --build --preset ci
 ctest --preset ci -j2
-cmake --preset clang >/dev/null
-cmake --build --preset clang
-ctest --preset clang -j2
+
+heavy='Soak\.|HangsFromTwoCornersWithoutStretching/1024$'
+cmake --preset sanitize >/dev/null
+cmake --build --preset sanitize
+ctest --preset sanitize -j2 -E "$heavy"
+
+threaded='^Wavefront\.|^World\.|DeterminismHash|^SplitGovernor\.'
+cmake --preset tsan >/dev/null
+cmake --build --preset tsan --target drape_internal_tests drape_library_tests drape_scene_tests
+ctest --preset tsan -j2 -R "$threaded"
+
 scripts/fuzz.sh scene_loader 60
 scripts/fuzz.sh load_and_step 60

@@ -10,8 +10,10 @@ function(drape_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-# Library tests (one file per module).
-drape_add_test(drape_library_tests SOURCES
+# Library tests (one file per module). The allocation tests replace the global operator new, which
+# the thread sanitizer's runtime defines itself: the tsan preset leaves them out.
+option(DRAPE_COUNT_ALLOCATIONS "Build the tests that count heap allocations (replace operator new)" ON)
+set(library_test_sources
   integration_test.cpp
   relaxation_test.cpp
   ground_test.cpp
@@ -19,8 +21,11 @@ drape_add_test(drape_library_tests SOURCES
   sphere_cloth_test.cpp
   holding_test.cpp
   world_test.cpp
-  allocation_test.cpp
 )
+if(DRAPE_COUNT_ALLOCATIONS)
+  list(APPEND library_test_sources allocation_test.cpp)
+endif()
+drape_add_test(drape_library_tests SOURCES ${library_test_sources})
 
 # White-box tests of internal parts (src/ headers).
 drape_add_test(drape_internal_tests SOURCES wavefront_test.cpp tether_lens_test.cpp closest_point_test.cpp

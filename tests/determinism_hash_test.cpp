@@ -12,6 +12,7 @@
 #include "drape/drape.h"
 #include "drape_scene/scene_file.h"
 #include "drape_scene/scene_world.h"
+#include "test_support.h"
 
 namespace {
 
@@ -62,6 +63,34 @@ TEST_P(DeterminismHash, IsTheFixedConstantForEveryThreadCountAndSimdLevel) {
     for (const int threads : {1, 2, 3}) {
       EXPECT_EQ(hashAfterSteps(scene, threads, level), expected)
           << scene << ", " << threads << " threads, " << drape::simdLevelName(level);
+    }
+  }
+}
+
+// The seed cloths are too small to be split between threads; this one (192 x 192: 12,288 particles for
+// each of 3 threads) is, so its sweep, integration and bounds run on every thread the
+// world has, and a ball hits it while it swings: contacts with a split cloth.
+std::uint64_t largeClothHash(int threads, drape::SimdLevel level) {
+  drape::WorldDef def = drape::test::makeWorldDef(10, 1);
+  def.threads = threads;
+  drape::World world(def);
+  drape::ClothDef cloth = drape::test::makeCurtain(192, 2.0f, 2.0f, drape::PinPattern::FirstRowEnds);
+  cloth.shear.compliance = 1e-7f;  // a compliant family too: XPBD multipliers
+  world.addCloth(cloth);
+  world.addSphere({{0.1f, 1.2f, 1.0f}, {0.0f, 0.0f, -15.0f}, 0.15f, 0.5f});
+  const drape::SimdLevel previous = drape::simdLevel();
+  drape::setSimdLevel(level);
+  for (int step = 0; step < 30; ++step) world.step();
+  drape::setSimdLevel(previous);
+  return positionsHash(world);
+}
+
+TEST(DeterminismHash, ALargeClothSplitBetweenThreadsHasOneFixedHash) {
+  constexpr std::uint64_t kExpected = 13755975791902100664u;
+  for (const drape::SimdLevel level : {drape::SimdLevel::Scalar, drape::SimdLevel::Avx2, drape::SimdLevel::Avx512}) {
+    if (static_cast<int>(level) > static_cast<int>(drape::detectedSimdLevel())) continue;
+    for (const int threads : {1, 2, 3}) {
+      EXPECT_EQ(largeClothHash(threads, level), kExpected) << threads << " threads, " << drape::simdLevelName(level);
     }
   }
 }

@@ -14,6 +14,7 @@
 
 #include "cloth.h"
 #include "distance_solver.h"
+#include "drape/simd.h"
 #include "test_support.h"
 #include "thread_pool.h"
 
@@ -60,19 +61,27 @@ bool sameBytes(const std::vector<float>& a, const std::vector<float>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
 }
 
+// At the scalar level too: the thread sanitizer (scripts/test.sh) sees plain loads and stores, not
+// the vector kernels' gathers and scatters, so only there does it check the seams between workers.
 TEST(Wavefront, EveryTileHeightAndThreadCountGivesTheBytesOfTheLiteralOrder) {
   const ClothDef def = raggedCloth();
   ASSERT_TRUE(worthSplitting(static_cast<std::size_t>(def.resolutionU) * def.resolutionV, ThreadPool(3)));
-  for (const bool sqrtApproximation : {false, true}) {
-    // One tile as tall as the cloth: stage k of tile 0 in step k, i.e. batch after batch.
-    const std::vector<float> literal = sweptPositions(def, def.resolutionV, 1, sqrtApproximation);
-    for (const int tileRows : {2, 3, 7, 0}) {
-      for (const int threads : {1, 2, 3}) {
-        EXPECT_TRUE(sameBytes(sweptPositions(def, tileRows, threads, sqrtApproximation), literal))
-            << "tiles of " << tileRows << " rows, " << threads << " threads, sqrt approximation " << sqrtApproximation;
+  const SimdLevel detected = detectedSimdLevel();
+  for (const SimdLevel level : {SimdLevel::Scalar, detected}) {
+    setSimdLevel(level);
+    for (const bool sqrtApproximation : {false, true}) {
+      // One tile as tall as the cloth: stage k of tile 0 in step k, i.e. batch after batch.
+      const std::vector<float> literal = sweptPositions(def, def.resolutionV, 1, sqrtApproximation);
+      for (const int tileRows : {2, 3, 7, 0}) {
+        for (const int threads : {1, 2, 3}) {
+          EXPECT_TRUE(sameBytes(sweptPositions(def, tileRows, threads, sqrtApproximation), literal))
+              << "tiles of " << tileRows << " rows, " << threads << " threads, sqrt approximation " << sqrtApproximation
+              << ", " << simdLevelName(level);
+        }
       }
     }
   }
+  setSimdLevel(detected);
 }
 
 TEST(Wavefront, RegionsCoverTheTilesInOrderAndDifferByAtMostOneTile) {

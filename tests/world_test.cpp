@@ -222,16 +222,23 @@ std::vector<float> simulateThreadedCloth(int threads, bool sqrtApproximation) {
   return state;
 }
 
+// At the scalar level too: the thread sanitizer (scripts/test.sh) sees plain loads and stores, not
+// the vector kernels' gathers and scatters, so only there does it check the seams between workers.
 TEST(World, EveryThreadCountGivesTheSameBytes) {
-  for (const bool sqrtApproximation : {false, true}) {
-    const std::vector<float> one = simulateThreadedCloth(1, sqrtApproximation);
-    for (const int threads : {2, 3}) {
-      const std::vector<float> many = simulateThreadedCloth(threads, sqrtApproximation);
-      ASSERT_EQ(many.size(), one.size());
-      EXPECT_EQ(std::memcmp(many.data(), one.data(), one.size() * sizeof(float)), 0)
-          << threads << " threads, sqrt approximation " << sqrtApproximation;
+  const SimdLevel detected = detectedSimdLevel();
+  for (const SimdLevel level : {SimdLevel::Scalar, detected}) {
+    setSimdLevel(level);
+    for (const bool sqrtApproximation : {false, true}) {
+      const std::vector<float> one = simulateThreadedCloth(1, sqrtApproximation);
+      for (const int threads : {2, 3}) {
+        const std::vector<float> many = simulateThreadedCloth(threads, sqrtApproximation);
+        ASSERT_EQ(many.size(), one.size());
+        EXPECT_EQ(std::memcmp(many.data(), one.data(), one.size() * sizeof(float)), 0)
+            << threads << " threads, sqrt approximation " << sqrtApproximation << ", " << simdLevelName(level);
+      }
     }
   }
+  setSimdLevel(detected);
 }
 
 TEST(World, WorldWithThreadsThatNeverSteppedShutsDown) {
