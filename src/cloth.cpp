@@ -145,8 +145,8 @@ std::size_t clothMemoryBytes(const Cloth& cloth) {
   const ClothTopology& t = *cloth.topology;
   std::size_t bytes = 0;
   for (const AlignedArray<float>* array :
-       {&p.x, &p.y, &p.z, &p.previousX, &p.previousY, &p.previousZ, &p.inverseMass, &p.baseInverseMass, &cloth.lambda,
-        &cloth.anchorX, &cloth.anchorY, &cloth.anchorZ, &t.tetherLength})
+       {&p.x, &p.y, &p.z, &p.previousX, &p.previousY, &p.previousZ, &p.carryX, &p.carryY, &p.carryZ, &p.inverseMass,
+        &p.baseInverseMass, &cloth.lambda, &cloth.anchorX, &cloth.anchorY, &cloth.anchorZ, &t.tetherLength})
     bytes += bytesOf(*array);
   bytes += bytesOf(t.first) + bytesOf(t.second) + bytesOf(t.triangles) + bytesOf(t.tetherAnchor);
   bytes += bytesOf(t.batches) + bytesOf(t.runs) + bytesOf(t.tileRuns) + bytesOf(t.batchKinds) + bytesOf(t.batchRest) +

@@ -91,6 +91,8 @@ const char* checkWorldDef(const WorldDef& def) {
   if (!isWithin(def.timestep, kMinTimestep, kMaxTimestep)) return "timestep must be from kMinTimestep to kMaxTimestep";
   if (def.solver.substeps < 1 || def.solver.substeps > kMaxSolverCount)
     return "substeps must be from 1 to kMaxSolverCount";
+  if (def.timestep < kMinSubstep * static_cast<float>(def.solver.substeps))
+    return "timestep / substeps must be at least kMinSubstep";
   if (def.solver.iterations < 1 || def.solver.iterations > kMaxSolverCount)
     return "iterations must be from 1 to kMaxSolverCount";
   if (!(std::isfinite(def.solver.tolerance) && def.solver.tolerance >= 0.0f)) return "tolerance must be >= 0";

@@ -4,14 +4,21 @@ namespace drape {
 namespace {
 
 // One component of every particle; written as a branch-free loop over packed arrays so that it
-// vectorises: a pinned particle (inverse mass 0) takes a zero step.
-void integrateComponent(float* __restrict x, float* __restrict previous, const float* __restrict inverseMass,
-                        std::size_t count, float step, float keep) {
+// vectorises: a pinned particle (inverse mass 0) takes a zero step and keeps no carry.
+void integrateComponent(float* __restrict x, float* __restrict previous, float* __restrict carry,
+                        const float* __restrict inverseMass, std::size_t count, float step, float keep) {
   for (std::size_t k = 0; k < count; ++k) {
     const float current = x[k];
     const float movable = inverseMass[k] > 0.0f ? 1.0f : 0.0f;
-    x[k] = current + movable * ((current - previous[k]) * keep + step);
+    // The displacement is (x - x_prev) * keep, a whole number of the position's rounding steps when
+    // keep is 1, plus the fine part: it is never rounded to one float, so that the fine part keeps
+    // an acceleration far below the rounding step.
+    const float coarse = movable * ((current - previous[k]) * keep);
+    const float fine = movable * (carry[k] * keep + step);
+    const float next = current + (coarse + fine);
+    x[k] = next;
     previous[k] = current;
+    carry[k] = (coarse - (next - current)) + fine;  // next - current and the difference are exact
   }
 }
 
@@ -20,15 +27,18 @@ void integrateComponent(float* __restrict x, float* __restrict previous, const f
 void integrateCloth(Cloth& cloth, Vec3 acceleration, float dt, float keep, ThreadPool& pool) {
   ParticleArrays& p = cloth.particles;
   const float dt2 = dt * dt;
-  parallelMaxOverRange(
-      pool, splitsNow(cloth, pool), static_cast<std::uint32_t>(p.size()), [&](std::uint32_t begin, std::uint32_t end) {
-        const std::size_t count = end - begin;
-        const float* w = p.inverseMass.data() + begin;
-        integrateComponent(p.x.data() + begin, p.previousX.data() + begin, w, count, acceleration.x * dt2, keep);
-        integrateComponent(p.y.data() + begin, p.previousY.data() + begin, w, count, acceleration.y * dt2, keep);
-        integrateComponent(p.z.data() + begin, p.previousZ.data() + begin, w, count, acceleration.z * dt2, keep);
-        return 0.0f;
-      });
+  parallelMaxOverRange(pool, splitsNow(cloth, pool), static_cast<std::uint32_t>(p.size()),
+                       [&](std::uint32_t begin, std::uint32_t end) {
+                         const std::size_t count = end - begin;
+                         const float* w = p.inverseMass.data() + begin;
+                         integrateComponent(p.x.data() + begin, p.previousX.data() + begin, p.carryX.data() + begin, w,
+                                            count, acceleration.x * dt2, keep);
+                         integrateComponent(p.y.data() + begin, p.previousY.data() + begin, p.carryY.data() + begin, w,
+                                            count, acceleration.y * dt2, keep);
+                         integrateComponent(p.z.data() + begin, p.previousZ.data() + begin, p.carryZ.data() + begin, w,
+                                            count, acceleration.z * dt2, keep);
+                         return 0.0f;
+                       });
 }
 
 void integrateSpheres(SpherePool& spheres, Vec3 acceleration, float dt, float keep) {
@@ -36,16 +46,17 @@ void integrateSpheres(SpherePool& spheres, Vec3 acceleration, float dt, float ke
   // free slot has inverse mass 0, so it stays where it is.
   const float dt2 = dt * dt;
   const std::size_t count = spheres.slotsInUse;
-  integrateComponent(spheres.x.data(), spheres.previousX.data(), spheres.inverseMass.data(), count,
-                     acceleration.x * dt2, keep);
-  integrateComponent(spheres.y.data(), spheres.previousY.data(), spheres.inverseMass.data(), count,
-                     acceleration.y * dt2, keep);
-  integrateComponent(spheres.z.data(), spheres.previousZ.data(), spheres.inverseMass.data(), count,
-                     acceleration.z * dt2, keep);
+  const float* w = spheres.inverseMass.data();
+  integrateComponent(spheres.x.data(), spheres.previousX.data(), spheres.carryX.data(), w, count, acceleration.x * dt2,
+                     keep);
+  integrateComponent(spheres.y.data(), spheres.previousY.data(), spheres.carryY.data(), w, count, acceleration.y * dt2,
+                     keep);
+  integrateComponent(spheres.z.data(), spheres.previousZ.data(), spheres.carryZ.data(), w, count, acceleration.z * dt2,
+                     keep);
 }
 
-Vec3 previousPositionFor(Vec3 position, Vec3 velocity, Vec3 acceleration, float dt) {
-  return position - velocity * dt + acceleration * (0.5f * dt * dt);
+Vec3 displacementFor(Vec3 velocity, Vec3 acceleration, float dt) {
+  return velocity * dt - acceleration * (0.5f * dt * dt);
 }
 
 }  // namespace drape

@@ -1,7 +1,8 @@
 #pragma once
 // Packed particle state: one array per component (struct of arrays), 64-byte aligned, so that a
 // sweep reads whole cache lines and a batch can be loaded into SIMD registers. Verlet keeps no
-// velocity: it is (x - previous) / dt.
+// velocity: it is (x - previous + carry) / dt, where carry is the part of the last substep's
+// displacement that rounded positions could not hold (integrate.h).
 
 #include <cstddef>
 
@@ -18,6 +19,9 @@ struct ParticleArrays {
         previousX(count),
         previousY(count),
         previousZ(count),
+        carryX(count),
+        carryY(count),
+        carryZ(count),
         inverseMass(count),
         baseInverseMass(count) {}
 
@@ -25,6 +29,7 @@ struct ParticleArrays {
 
   AlignedArray<float> x, y, z;                          // positions, metres
   AlignedArray<float> previousX, previousY, previousZ;  // positions one substep ago
+  AlignedArray<float> carryX, carryY, carryZ;           // displacement below the positions' rounding, metres
   AlignedArray<float> inverseMass;                      // 1/kg; 0 = pinned (never moves)
   AlignedArray<float> baseInverseMass;                  // inverse mass before any drag-pinning
 };

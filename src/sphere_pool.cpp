@@ -1,5 +1,7 @@
 #include "sphere_pool.h"
 
+#include "integrate.h"
+
 namespace drape {
 
 SpherePool::SpherePool(int capacity)
@@ -9,6 +11,9 @@ SpherePool::SpherePool(int capacity)
       previousX(capacity),
       previousY(capacity),
       previousZ(capacity),
+      carryX(capacity),
+      carryY(capacity),
+      carryZ(capacity),
       radius(capacity),
       inverseMass(capacity),
       restSeconds(capacity),
@@ -19,7 +24,7 @@ SpherePool::SpherePool(int capacity)
   freeSlots.reserve(static_cast<std::size_t>(capacity));
 }
 
-SphereId SpherePool::spawn(Vec3 position, Vec3 previousPosition, float sphereRadius, float mass, CannonId from,
+SphereId SpherePool::spawn(Vec3 position, Vec3 displacement, float sphereRadius, float mass, CannonId from,
                            int shotIndex) {
   std::uint32_t k = 0;
   if (!freeSlots.empty()) {
@@ -33,9 +38,9 @@ SphereId SpherePool::spawn(Vec3 position, Vec3 previousPosition, float sphereRad
   x[k] = position.x;
   y[k] = position.y;
   z[k] = position.z;
-  previousX[k] = previousPosition.x;
-  previousY[k] = previousPosition.y;
-  previousZ[k] = previousPosition.z;
+  setDisplacement(x[k], displacement.x, previousX[k], carryX[k]);
+  setDisplacement(y[k], displacement.y, previousY[k], carryY[k]);
+  setDisplacement(z[k], displacement.z, previousZ[k], carryZ[k]);
   radius[k] = sphereRadius;
   inverseMass[k] = 1.0f / mass;
   restSeconds[k] = 0.0f;

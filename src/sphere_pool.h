@@ -28,14 +28,16 @@ struct SpherePool {
   }
 
   // Takes a free slot (the most recently freed first); returns an invalid id when all are live.
-  SphereId spawn(Vec3 position, Vec3 previousPosition, float radius, float mass, CannonId cannon, int shot);
+  // displacement: how far it moved over the substep before (velocity * dt, as displacementFor).
+  SphereId spawn(Vec3 position, Vec3 displacement, float radius, float mass, CannonId cannon, int shot);
   void release(std::uint32_t k);
 
   AlignedArray<float> x, y, z;
   AlignedArray<float> previousX, previousY, previousZ;
-  AlignedArray<float> radius;       // metres
-  AlignedArray<float> inverseMass;  // 1/kg
-  AlignedArray<float> restSeconds;  // how long it has lain still on the ground
+  AlignedArray<float> carryX, carryY, carryZ;  // as ParticleArrays: displacement below the rounding
+  AlignedArray<float> radius;                  // metres
+  AlignedArray<float> inverseMass;             // 1/kg
+  AlignedArray<float> restSeconds;             // how long it has lain still on the ground
   AlignedArray<std::uint8_t> live;
   AlignedArray<std::uint32_t> generation;
   AlignedArray<std::uint32_t> cannon;  // CannonId::index of the cannon that fired it

@@ -42,7 +42,8 @@ struct World::State {
 
   float substepSeconds() const { return def.timestep / static_cast<float>(def.solver.substeps); }
   Vec3 velocityOf(std::uint32_t k) const {
-    return (spheres.position(k) - spheres.previousPosition(k)) / substepSeconds();
+    const Vec3 carry{spheres.carryX[k], spheres.carryY[k], spheres.carryZ[k]};
+    return (spheres.position(k) - spheres.previousPosition(k) + carry) / substepSeconds();
   }
   SphereId spawnSphere(Vec3 position, Vec3 velocity, float radius, float mass, CannonId cannon, int shot);
   SphereId fireCannon(CannonId id);
@@ -70,20 +71,22 @@ constexpr float kImpactTravelInLinks = 3.0f;
 // substeps of the settings' sweeps (the sweeps are shared between the substeps, at least 2 each).
 constexpr int kMostImpactSubsteps = 64;
 
-// Multiplies every x - x_prev by `ratio` (the substep length changed: velocities are kept).
+// Multiplies every displacement x - x_prev + carry by `ratio` (the substep length changed:
+// velocities are kept).
 void rescaleSubstepVelocities(std::span<Cloth> cloths, SpherePool& spheres, float ratio) {
-  auto rescale = [ratio](const float* x, float* previous, std::size_t count) {
-    for (std::size_t k = 0; k < count; ++k) previous[k] = x[k] - (x[k] - previous[k]) * ratio;
+  auto rescale = [ratio](const float* x, float* previous, float* carry, std::size_t count) {
+    for (std::size_t k = 0; k < count; ++k)
+      setDisplacement(x[k], ((x[k] - previous[k]) + carry[k]) * ratio, previous[k], carry[k]);
   };
   for (Cloth& cloth : cloths) {
     ParticleArrays& p = cloth.particles;
-    rescale(p.x.data(), p.previousX.data(), p.size());
-    rescale(p.y.data(), p.previousY.data(), p.size());
-    rescale(p.z.data(), p.previousZ.data(), p.size());
+    rescale(p.x.data(), p.previousX.data(), p.carryX.data(), p.size());
+    rescale(p.y.data(), p.previousY.data(), p.carryY.data(), p.size());
+    rescale(p.z.data(), p.previousZ.data(), p.carryZ.data(), p.size());
   }
-  rescale(spheres.x.data(), spheres.previousX.data(), spheres.slotsInUse);
-  rescale(spheres.y.data(), spheres.previousY.data(), spheres.slotsInUse);
-  rescale(spheres.z.data(), spheres.previousZ.data(), spheres.slotsInUse);
+  rescale(spheres.x.data(), spheres.previousX.data(), spheres.carryX.data(), spheres.slotsInUse);
+  rescale(spheres.y.data(), spheres.previousY.data(), spheres.carryY.data(), spheres.slotsInUse);
+  rescale(spheres.z.data(), spheres.previousZ.data(), spheres.carryZ.data(), spheres.slotsInUse);
 }
 
 // Asserts that the world's settings with one field changed still pass checkWorldDef.
@@ -127,8 +130,8 @@ SubstepPlan World::State::planSubsteps() const {
 }
 
 SphereId World::State::spawnSphere(Vec3 position, Vec3 velocity, float radius, float mass, CannonId cannon, int shot) {
-  const Vec3 previous = previousPositionFor(position, velocity, def.gravity, substepSeconds());
-  const SphereId id = spheres.spawn(position, previous, radius, mass, cannon, shot);
+  const Vec3 displacement = displacementFor(velocity, def.gravity, substepSeconds());
+  const SphereId id = spheres.spawn(position, displacement, radius, mass, cannon, shot);
   if (id.isValid()) {
     events.push_back({SphereEvent::Kind::Spawned, id, cannon, shot, CullReason::Resting, position, velocity});
   }
@@ -403,6 +406,7 @@ void World::setParticle(ClothId cloth, int index, Vec3 position, bool pinned) {
   p.x[k] = p.previousX[k] = position.x;
   p.y[k] = p.previousY[k] = position.y;
   p.z[k] = p.previousZ[k] = position.z;
+  p.carryX[k] = p.carryY[k] = p.carryZ[k] = 0.0f;
   const float inverseMass = pinned ? 0.0f : p.baseInverseMass[k];
   Cloth& target = state().cloths[cloth.index];
   if (p.inverseMass[k] == 0.0f && inverseMass != 0.0f) --target.pinnedCount;

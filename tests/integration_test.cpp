@@ -36,6 +36,39 @@ TEST(Integration, ParabolaIsExactWithSubstepsToo) {
   EXPECT_LT(largestParabolaError(world, sphere, x0, v0, 2.0f), 0.005f);
 }
 
+// A float position holds a displacement only to its rounding step (1.2e-7 m at 1 m): plain Verlet
+// rounded the pull of gravity away once g dt^2 fell below it, and a ball with 1,000 substeps of 1/60 s
+// fell at its initial speed for ever. The integrator carries what the positions cannot hold
+// (integrate.h), so the fall is the parabola's at every substep length the library accepts, down to
+// kMinSubstep: within 1 % of the drop and of the speed gained, over 0.2 s (or 200,000 substeps).
+TEST(Integration, GravityIsKeptAtEverySubstepLength) {
+  struct Case {
+    float timestep;
+    int substeps;
+  };
+  for (const Case c : {Case{1e-5f, 10}, Case{1e-5f, 1}, Case{1.0f / 60.0f, 1000}, Case{1e-3f, 10},
+                       Case{1.0f / 60.0f, 2}, Case{0.1f, 1}}) {
+    for (const float speed : {3.0f, 20.0f}) {
+      WorldDef def = test::makeWorldDef(1, c.substeps);
+      def.timestep = c.timestep;
+      World world(def);
+      const Vec3 x0{0.5f, 1.0f, 0.0f}, v0{speed, speed, 0.0f};
+      const SphereId sphere = world.addSphere({x0, v0, 0.1f, 1.0f});
+      const int steps = static_cast<int>(std::min(0.2f / c.timestep, 200'000.0f / static_cast<float>(c.substeps)));
+      for (int step = 0; step < steps; ++step) world.step();
+      const double t = world.time(), h = world.substepSeconds(), g = 9.81;
+      const SphereState state = world.sphere(sphere);
+      const double drop = 0.5 * g * t * t;
+      const double fell = x0.y + speed * t - state.position.y;
+      // The velocity read back is that of the last substep: the one at t - h / 2.
+      const double gained = speed - state.velocity.y;
+      EXPECT_NEAR(fell, drop, 0.01 * drop) << c.timestep << " s, " << c.substeps << " substeps, " << speed << " m/s";
+      EXPECT_NEAR(gained, g * (t - 0.5 * h), 0.01 * g * t)
+          << c.timestep << " s, " << c.substeps << " substeps, " << speed << " m/s";
+    }
+  }
+}
+
 TEST(Integration, CannonShotFollowsTheParabolaFromTheMuzzle) {
   World world(test::makeWorldDef());
   CannonDef cannonDef;

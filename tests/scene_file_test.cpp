@@ -699,6 +699,18 @@ TEST(SceneFileHostile, TheWordsOfTheLimitsAreTheLibrarysLimits) {
   EXPECT_FALSE(loads("timestep", drape::kMaxTimestep * 1.001));
   EXPECT_TRUE(loads("timestep", drape::kMinTimestep));
   EXPECT_FALSE(loads("timestep", drape::kMinTimestep * 0.999));
+  {
+    // A substep is at least kMinSubstep: 10 substeps of the shortest time step, not 11.
+    json scene = validScene();
+    scene["timestep"] = drape::kMinTimestep;
+    scene["substeps"] = 10;
+    EXPECT_TRUE(parse(scene).ok()) << parse(scene).error;
+    scene["substeps"] = 11;
+    const SceneResult refused = parse(scene);
+    EXPECT_EQ(refused.error, std::string(kFile) +
+                                 ": substeps: expected at most 10 substeps for a timestep of 1e-05 s (a substep, "
+                                 "timestep / substeps, is at least 1e-6 s), got 11");
+  }
   EXPECT_TRUE(loads("damping", drape::kMaxDamping));
   EXPECT_FALSE(loads("damping", drape::kMaxDamping * 1.001));
   json scene = validScene();

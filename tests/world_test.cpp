@@ -274,10 +274,10 @@ TEST(World, ClothCountsReportTheMemoryOfEveryArray) {
   const std::size_t particles = static_cast<std::size_t>(counts.particles);
   std::size_t constraints = 0;
   for (const int c : counts.constraints) constraints += static_cast<std::size_t>(c);
-  // At least: 8 float arrays per particle plus 3 tether anchor components, tether length and anchor
-  // index; per constraint two indices (a batch has one rest length); two triangles of 3 indices per
-  // cell.
-  const std::size_t floor = particles * (8 + 3 + 2) * 4 + constraints * 2 * 4 + 63 * 63 * 2 * 3 * 4;
+  // At least: 11 float arrays per particle (position, previous position, carry, inverse mass and
+  // base inverse mass) plus 3 tether anchor components, tether length and anchor index; per
+  // constraint two indices (a batch has one rest length); two triangles of 3 indices per cell.
+  const std::size_t floor = particles * (11 + 3 + 2) * 4 + constraints * 2 * 4 + 63 * 63 * 2 * 3 * 4;
   EXPECT_GE(counts.bytes, floor);
   EXPECT_LT(counts.bytes, floor + floor / 4) << "nothing large is left out of the floor";
 }
@@ -463,6 +463,11 @@ TEST(World, ValuesBeyondTheLimitsFailThroughTheAssertHandler) {
             }).find("kMaxAcceleration"),
             std::string::npos);
   EXPECT_NE(refusedWorld([](WorldDef& d) { d.solver.iterations = 1 << 30; }).find("kMaxSolverCount"),
+            std::string::npos);
+  EXPECT_NE(refusedWorld([](WorldDef& d) {
+              d.timestep = kMinTimestep;
+              d.solver.substeps = 11;
+            }).find("kMinSubstep"),
             std::string::npos);
 
   World world(test::makeWorldDef());

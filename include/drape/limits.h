@@ -10,9 +10,13 @@
 
 namespace drape {
 
-inline constexpr float kMinTimestep = 1e-5f;        ///< seconds per step, smallest
-inline constexpr float kMaxTimestep = 0.1f;         ///< seconds per step, largest
-inline constexpr int kMaxSolverCount = 1000;        ///< most substeps, and most iterations per substep
+inline constexpr float kMinTimestep = 1e-5f;  ///< seconds per step, smallest
+inline constexpr float kMaxTimestep = 0.1f;   ///< seconds per step, largest
+inline constexpr int kMaxSolverCount = 1000;  ///< most substeps, and most iterations per substep
+/// Shortest substep (timestep / substeps), seconds. A float position holds a displacement to 6e-8 of
+/// its size, so below this a fast body's path and the pull of gravity on it are lost to rounding
+/// (docs/physics.md, "Integration"); an impact may still cut one step finer (World::step).
+inline constexpr float kMinSubstep = 1e-6f;
 inline constexpr float kMaxAcceleration = 1000.0f;  ///< largest |gravity|, m/s^2
 inline constexpr float kMaxWindPressure = 1e4f;     ///< largest |wind|, N/m^2
 inline constexpr float kMaxDamping = 1000.0f;       ///< largest damping rate, 1/s

@@ -274,10 +274,23 @@ drape::Aabb readBounds(const Json& value, const std::string& path) {
   return bounds;
 }
 
+// A time in seconds as a short number ("1e-05", "0.016"), for messages.
+std::string secondsText(float seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", static_cast<double>(seconds));
+  return text;
+}
+
 drape::WorldDef readWorld(const ObjectReader& top) {
   drape::WorldDef world;
   top.number("timestep", world.timestep, kTimestep);
   top.integer("substeps", world.solver.substeps, 1, kMaxSolverCount);
+  if (world.timestep < drape::kMinSubstep * static_cast<float>(world.solver.substeps)) {
+    const auto most = static_cast<long long>(std::floor(world.timestep / drape::kMinSubstep * (1.0f + 1e-6f)));
+    fail(top.path("substeps"),
+         "expected at most " + std::to_string(most) + " substeps for a timestep of " + secondsText(world.timestep) +
+             " s (a substep, timestep / substeps, is at least 1e-6 s), got " + std::to_string(world.solver.substeps));
+  }
   top.integer("iterations", world.solver.iterations, 1, kMaxSolverCount);
   top.number("tolerance", world.solver.tolerance, kNonNegative);
   top.boolean("sqrt_approximation", world.solver.sqrtApproximation);
