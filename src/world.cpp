@@ -197,7 +197,12 @@ float World::State::relaxationSweep(float dt, float& maxViolation, bool closing)
     solveGroundForSpheres(spheres, broadPhase.live(), *ground);
   }
   const float pairDepth = solveSpherePairs(spheres, contacts);
-  return std::max(pairDepth, solveSphereCloth(cloths, spheres, contacts, ground, closing));
+  const float clothDepth = solveSphereCloth(cloths, spheres, contacts, ground, closing);
+  // The closing sweep pushes a sphere out of cloth that pins hold by the whole depth at once, which
+  // could press it into the ground under a hanging cloth (0.18 mm, tests/extreme_parameters_test.cpp):
+  // the ground does not give way either, so it has the last word.
+  if (closing && ground != nullptr) solveGroundForSpheres(spheres, broadPhase.live(), *ground);
+  return std::max(pairDepth, clothDepth);
 }
 
 void World::State::relax(float dt, int iterations, StepResult& result) {

@@ -21,6 +21,7 @@ set(library_test_sources
   sphere_cloth_test.cpp
   holding_test.cpp
   world_test.cpp
+  extreme_parameters_test.cpp
 )
 if(DRAPE_COUNT_ALLOCATIONS)
   list(APPEND library_test_sources allocation_test.cpp)
