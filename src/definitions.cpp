@@ -1,5 +1,6 @@
 #include <cmath>
 
+#include "drape/assert.h"
 #include "drape/cloth_def.h"
 #include "drape/limits.h"
 #include "drape/projectile.h"
@@ -13,15 +14,18 @@ bool isPositiveFinite(float v) { return std::isfinite(v) && v > 0.0f; }
 bool isWithin(float v, float low, float high) { return v >= low && v <= high; }
 bool isMass(float v) { return isWithin(v, kMinMass, kMaxMass); }
 
+}  // namespace
+
 const char* checkConstraintParams(const ConstraintParams& params) {
   if (!(params.stiffness > 0.0f && params.stiffness <= 1.0f)) return "stiffness must be in (0, 1]";
   if (!isWithin(params.compliance, 0.0f, kMaxCompliance)) return "compliance must be from 0 to kMaxCompliance";
   return "";
 }
 
-}  // namespace
-
 std::vector<GridIndex> pinnedParticles(PinPattern pattern, int resolutionU, int resolutionV) {
+  DRAPE_ASSERT(resolutionU >= 1 && resolutionV >= 1 && std::int64_t{resolutionU} * resolutionV <= kMaxClothParticles,
+               "pinnedParticles needs a resolution of at least 1 x 1 and at most kMaxClothParticles particles");
+  DRAPE_ASSERT(static_cast<int>(pattern) <= static_cast<int>(PinPattern::FirstRowEnds), "no such pin pattern");
   const int lastU = resolutionU - 1;
   const int lastV = resolutionV - 1;
   switch (pattern) {
@@ -42,8 +46,8 @@ std::vector<GridIndex> pinnedParticles(PinPattern pattern, int resolutionU, int 
 
 const char* checkClothDef(const ClothDef& def) {
   if (!isFinite(def.origin)) return "origin must be finite";
-  if (!isFinite(def.axisU) || lengthSquared(def.axisU) <= 0.0f) return "axisU must be a non-zero vector";
-  if (!isFinite(def.axisV) || lengthSquared(def.axisV) <= 0.0f) return "axisV must be a non-zero vector";
+  if (!isDirection(def.axisU)) return "axisU must be a non-zero vector";
+  if (!isDirection(def.axisV)) return "axisV must be a non-zero vector";
   if (lengthSquared(cross(normalize(def.axisU), normalize(def.axisV))) < 1e-6f)
     return "axisU and axisV must not be parallel";
   if (!isPositiveFinite(def.sizeU) || !isPositiveFinite(def.sizeV)) return "size must be positive";
@@ -74,7 +78,7 @@ const char* checkSphereDef(const SphereDef& def) {
 
 const char* checkCannonDef(const CannonDef& def) {
   if (!isFinite(def.position)) return "position must be finite";
-  if (!isFinite(def.direction) || lengthSquared(def.direction) <= 0.0f) return "direction must be non-zero";
+  if (!isDirection(def.direction)) return "direction must be non-zero";
   if (!isWithin(def.launch.speed, 0.0f, kMaxSpeed)) return "speed must be from 0 to kMaxSpeed";
   if (!(isPositiveFinite(def.launch.radius) && def.launch.radius <= kMaxRadius))
     return "radius must be in (0, kMaxRadius]";
@@ -116,6 +120,7 @@ const char* checkWorldDef(const WorldDef& def) {
 }
 
 Vec3 aimDirection(float yaw, float pitch) {
+  DRAPE_ASSERT(std::isfinite(yaw) && std::isfinite(pitch), "yaw and pitch must be finite");
   const float horizontal = std::cos(pitch);
   return {-std::sin(yaw) * horizontal, std::sin(pitch), -std::cos(yaw) * horizontal};
 }

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 
+#include "drape/assert.h"
 #include "drape/simd.h"
 
 #if defined(__x86_64__) || defined(_M_X64)
@@ -623,6 +624,8 @@ SimdLevel detectedSimdLevel() { return g_detected; }
 SimdLevel simdLevel() { return g_level.load(std::memory_order_relaxed); }
 
 SimdLevel setSimdLevel(SimdLevel level) {
+  DRAPE_ASSERT(static_cast<int>(level) >= 0 && static_cast<int>(level) <= static_cast<int>(SimdLevel::Avx512),
+               "no such SIMD level");
   const SimdLevel chosen = static_cast<int>(level) < static_cast<int>(g_detected) ? level : g_detected;
   g_level.store(chosen, std::memory_order_relaxed);
   return chosen;
@@ -637,7 +640,8 @@ const char* simdLevelName(SimdLevel level) {
     case SimdLevel::Avx512:
       return "avx512";
   }
-  return "scalar";
+  DRAPE_ASSERT(false, "no such SIMD level");
+  return "";
 }
 
 std::uint32_t projectTethersSimd(const TetherArrays& arrays, std::uint32_t count, float& overshoot) {

@@ -310,7 +310,7 @@ SphereId World::fire(CannonId cannon) {
 
 void World::aimCannon(CannonId cannon, Vec3 direction) {
   DRAPE_ASSERT(cannon.index < state().cannons.size(), "no such cannon");
-  DRAPE_ASSERT(isFinite(direction) && lengthSquared(direction) > 0.0f, "aim must be a non-zero vector");
+  DRAPE_ASSERT(isDirection(direction), "aim must be a non-zero vector");
   state().cannons[cannon.index].def.direction = normalize(direction);
 }
 
@@ -370,8 +370,9 @@ void World::setSolverSettings(const SolverSettings& settings) {
 
 void World::setConstraintParams(ClothId cloth, ConstraintKind kind, const ConstraintParams& params) {
   DRAPE_ASSERT(cloth.index < state().cloths.size(), "no such cloth");
-  DRAPE_ASSERT(params.stiffness > 0.0f && params.stiffness <= 1.0f, "stiffness must be in (0, 1]");
-  DRAPE_ASSERT(std::isfinite(params.compliance) && params.compliance >= 0.0f, "compliance must be >= 0");
+  DRAPE_ASSERT(static_cast<int>(kind) < kConstraintKindCount, "no such constraint kind");
+  const char* error = checkConstraintParams(params);
+  DRAPE_ASSERT(*error == '\0', error);
   ConstraintParams& target = state().cloths[cloth.index].params[static_cast<int>(kind)];
   const bool enabled = target.enabled;
   target = params;

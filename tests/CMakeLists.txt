@@ -22,6 +22,7 @@ set(library_test_sources
   holding_test.cpp
   world_test.cpp
   extreme_parameters_test.cpp
+  library_boundary_test.cpp
 )
 if(DRAPE_COUNT_ALLOCATIONS)
   list(APPEND library_test_sources allocation_test.cpp)

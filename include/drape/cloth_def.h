@@ -77,11 +77,16 @@ struct ClothDef {
   bool tethers = true;
 };
 
-/// The particles a pattern pins on a resolutionU x resolutionV grid.
+/// The particles a pattern pins on a resolutionU x resolutionV grid (at least 1 x 1, at most
+/// kMaxClothParticles; asserted).
 std::vector<GridIndex> pinnedParticles(PinPattern pattern, int resolutionU, int resolutionV);
 
 /// Empty string when def can be built, otherwise what is wrong with it (in words, naming the field).
 /// World::addCloth asserts this.
 const char* checkClothDef(const ClothDef& def);
+
+/// Empty string when params are usable (stiffness in (0, 1], compliance from 0 to kMaxCompliance),
+/// otherwise what is wrong with them.
+const char* checkConstraintParams(const ConstraintParams& params);
 
 }  // namespace drape

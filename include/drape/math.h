@@ -61,6 +61,12 @@ inline Vec3 normalize(Vec3 a) {
 }
 /// True when every component is finite (no NaN, no infinity).
 inline bool isFinite(Vec3 a) { return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z); }
+/// True when a can be normalised: finite and non-zero, with a finite squared length (a component
+/// beyond about 1e19 would overflow it, and normalize would give zero).
+inline bool isDirection(Vec3 a) {
+  const float squared = lengthSquared(a);
+  return isFinite(a) && squared > 0.0f && std::isfinite(squared);
+}
 
 /// Axis-aligned box, min and max corners in metres.
 struct Aabb {
