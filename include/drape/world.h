@@ -82,7 +82,8 @@ struct ClothView {
   int resolutionU = 0;             ///< particles along axis_u
   int resolutionV = 0;             ///< particles along axis_v
   std::span<const float> x, y, z;  ///< positions, index j*resolutionU + i
-  /// Positions one substep ago: velocity = (x - previousX) / World::substepSeconds().
+  /// Positions one substep ago: velocity = (x - previousX) / World::substepSeconds(), to within a
+  /// position's rounding step per substep (the integrator keeps the rest of the displacement itself).
   std::span<const float> previousX, previousY, previousZ;
   std::span<const float> inverseMass;        ///< 0 for pinned particles
   std::span<const std::uint32_t> triangles;  ///< three particle indices per triangle
