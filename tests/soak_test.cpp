@@ -49,7 +49,7 @@ double mechanicalEnergy(const drape::World& world, float gravity) {
 
 class Soak : public testing::TestWithParam<const char*> {};
 
-TEST_P(Soak, AHundredThousandStepsStayFiniteAndHeldByThePins) {
+TEST_P(Soak, StaysFiniteHeldByThePinsAndWithinItsEnergy) {
   const drape_scene::SceneResult loaded =
       drape_scene::loadSceneFile(std::string(DRAPE_SOURCE_DIR) + "/scenes/" + GetParam());
   ASSERT_TRUE(loaded.ok()) << loaded.error;
