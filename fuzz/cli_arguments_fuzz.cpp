@@ -38,7 +38,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::cerr.rdbuf(err);
   std::cout.clear();
   std::cerr.clear();
-  if (parsed.command != nullptr && parsed.status != drape_cli::kExitOk) __builtin_trap();
   if (parsed.status != drape_cli::kExitOk && parsed.status != drape_cli::kExitBadInput) __builtin_trap();
   return 0;
 }

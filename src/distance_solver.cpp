@@ -115,23 +115,23 @@ float solveClothConstraints(Cloth& cloth, float dt, bool sqrtApproximation, Thre
     return projectLinkRuns(batch, laws[kind], runs, count);
   };
 
-  if (!worthSplitting(particles, pool))
-    return sweepRegion(tileRegionOf(topology.tileCount, 0, 1), 0, stages, nullptr, stage);
-  const int workers =
-      cloth.splitGovernor.splitting()
-          ? std::min(pool.size(), static_cast<int>(std::min<std::uint32_t>(topology.tileCount, kMaxThreads)))
-          : 1;
-  const auto start = std::chrono::steady_clock::now();
-  float largest = 0.0f;
-  if (workers == 1) {
-    largest = sweepRegion(tileRegionOf(topology.tileCount, 0, 1), 0, stages, nullptr, stage);
-  } else {
+  // The sweep on `workers` threads (1: on the calling thread alone).
+  auto sweep = [&](int workers) -> float {
+    if (workers == 1) return sweepRegion(tileRegionOf(topology.tileCount, 0, 1), 0, stages, nullptr, stage);
     SweepProgress progress;
-    largest = parallelMax(pool, true, [&](int worker, int) {
+    return parallelMax(pool, true, [&](int worker, int) {
       if (worker >= workers) return 0.0f;
       return sweepRegion(tileRegionOf(topology.tileCount, worker, workers), worker, stages, &progress, stage);
     });
-  }
+  };
+  if (!worthSplitting(particles, pool)) return sweep(1);
+  // A cloth large enough to split: split or not as its governor finds faster, and timed for it.
+  const int workers =
+      splitsNow(cloth, pool)
+          ? std::min(pool.size(), static_cast<int>(std::min<std::uint32_t>(topology.tileCount, kMaxThreads)))
+          : 1;
+  const auto start = std::chrono::steady_clock::now();
+  const float largest = sweep(workers);
   cloth.splitGovernor.record(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   return largest;
 }
