@@ -22,6 +22,8 @@ if(DRAPE_BUILD_APPS)
   target_link_libraries(drape_curtain_bench PRIVATE drape_scene)
 endif()
 target_compile_definitions(drape_curtain_bench PRIVATE DRAPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The mesh cloths of the mesh benchmarks are the tests' (tests/mesh_shapes.h).
+target_include_directories(drape_curtain_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 # drape and Bullet's btSoftBody on the same curtain, side by side: only where Bullet is installed
 # (Debian: libbullet-dev, from scripts/setup.sh). CMake's FindBullet module is asked for explicitly:

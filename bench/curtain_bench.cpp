@@ -32,6 +32,7 @@
 #include "benchmark_main.h"
 #include "curtain.h"
 #include "drape/drape.h"
+#include "mesh_shapes.h"
 #include "step_counters.h"
 
 namespace {
@@ -84,6 +85,37 @@ void curtainBenchmark(benchmark::State& state, int n, int threads, bool bend) {
   setStepCounters(state, figures);
 }
 
+// A cloth from a triangle mesh, timed as the curtain is (same world, settling, counters).
+void meshBenchmark(benchmark::State& state, const drape::MeshClothDef& def, int threads) {
+  drape::World world(curtain::worldDef(threads));
+  const std::int64_t heapBefore = curtain::heapBytesInUse();
+  const drape::ClothId id = world.addCloth(def);
+  for (int step = 0; step < curtain::kSettleSteps; ++step) world.step();
+  const std::int64_t heapAfter = curtain::heapBytesInUse();
+  const double start = curtain::nowSeconds();
+  for (auto _ : state) benchmark::DoNotOptimize(world.step());
+  const double seconds = curtain::nowSeconds() - start;
+  StepFigures figures = clothStepFigures(world, id, seconds, curtain::kIterations);
+  if (heapBefore >= 0) figures.heapBytesPerParticle = static_cast<double>(heapAfter - heapBefore) / figures.particles;
+  setStepCounters(state, figures);
+}
+
+// The curtain as a triangle mesh (the grid triangulated as the library triangulates its own, what
+// an OBJ export of it holds): the same particles, pins and size, the mesh's three families.
+void curtainMeshBenchmark(benchmark::State& state, int n, int threads) {
+  meshBenchmark(state, mesh_shapes::gridMesh(n, curtain::kSize, curtain::kTop), threads);
+}
+
+// An irregular mesh: a disc of 50,311 vertices in concentric rings (tests/mesh_shapes.h), 2 m
+// across, pinned along its rim, sagging under gravity.
+void discMeshBenchmark(benchmark::State& state, int threads) {
+  constexpr int kRings = 129;
+  drape::MeshClothDef def = mesh_shapes::discMesh(kRings, 0.5f * curtain::kSize, curtain::kTop);
+  def.pinned = mesh_shapes::discRim(kRings);
+  def.mass = curtain::kMass;
+  meshBenchmark(state, def, threads);
+}
+
 void busyCurtainBenchmark(benchmark::State& state, int n, int threads) {
   const BusyCores busy;
   curtainBenchmark(state, n, threads, false);
@@ -101,6 +133,22 @@ void registerCurtains() {
             ->Unit(benchmark::kMillisecond);
       }
     }
+  }
+  for (const int n : {30, 256}) {
+    for (const int threads : kThreadCounts) {
+      const std::string name = "curtain_mesh/n:" + std::to_string(n) + "/threads:" + std::to_string(threads);
+      benchmark::RegisterBenchmark(name.c_str(), curtainMeshBenchmark, n, threads)
+          ->Iterations(timedSteps(n))
+          ->UseRealTime()
+          ->Unit(benchmark::kMillisecond);
+    }
+  }
+  for (const int threads : kThreadCounts) {
+    const std::string name = "disc_mesh/vertices:50311/threads:" + std::to_string(threads);
+    benchmark::RegisterBenchmark(name.c_str(), discMeshBenchmark, threads)
+        ->Iterations(timedSteps(224))
+        ->UseRealTime()
+        ->Unit(benchmark::kMillisecond);
   }
   for (const int n : {256, 1024}) {
     for (const int threads : kThreadCounts) {

@@ -3,6 +3,7 @@ add_library(drape
   assert.cpp
   definitions.cpp
   cloth_topology.cpp
+  mesh_topology.cpp
   cloth.cpp
   sphere_pool.cpp
   integrate.cpp

@@ -1,8 +1,10 @@
 #include "cloth.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
+#include "mesh_topology.h"
 #include "thread_pool.h"
 
 namespace drape {
@@ -10,6 +12,23 @@ namespace drape {
 bool Cloth::isCompliant() const {
   return std::any_of(params.begin(), params.end(), [](const ConstraintParams& p) { return p.compliance > 0.0f; });
 }
+
+namespace {
+
+// What makeCloth does alike for grids and meshes once the particles and parameters are set: the
+// multipliers, the patch boxes and the tethers' anchors.
+void finishCloth(Cloth& cloth) {
+  allocateMultipliersIfCompliant(cloth);
+  cloth.patchBounds.resize(cloth.topology->patches.size());
+  const std::size_t tethers = cloth.topology->tetherAnchor.size();
+  cloth.anchorX = AlignedArray<float>(tethers);
+  cloth.anchorY = AlignedArray<float>(tethers);
+  cloth.anchorZ = AlignedArray<float>(tethers);
+  updateTetherAnchors(cloth);
+  updateClothBounds(cloth);
+}
+
+}  // namespace
 
 Cloth makeCloth(const ClothDef& def) {
   Cloth cloth;
@@ -32,19 +51,41 @@ Cloth makeCloth(const ClothDef& def) {
   std::copy(p.inverseMass.data(), p.inverseMass.data() + count, p.baseInverseMass.data());
   cloth.pinnedCount = static_cast<std::size_t>(std::count(p.inverseMass.data(), p.inverseMass.data() + count, 0.0f));
   cloth.params = {def.structural, def.shear, def.bend};
-  allocateMultipliersIfCompliant(cloth);
   cloth.thickness = def.thickness;
   cloth.friction = def.friction;
   cloth.windPerPressure = def.sizeU * def.sizeV / def.mass;
   const std::vector<float>& rest = cloth.topology->batchRest;
   cloth.spacing = rest.empty() ? std::min(def.sizeU, def.sizeV) : *std::min_element(rest.begin(), rest.end());
-  cloth.patchBounds.resize(cloth.topology->patches.size());
-  const std::size_t tethers = cloth.topology->tetherAnchor.size();
-  cloth.anchorX = AlignedArray<float>(tethers);
-  cloth.anchorY = AlignedArray<float>(tethers);
-  cloth.anchorZ = AlignedArray<float>(tethers);
-  updateTetherAnchors(cloth);
-  updateClothBounds(cloth);
+  finishCloth(cloth);
+  return cloth;
+}
+
+Cloth makeCloth(const MeshClothDef& def) {
+  MeshCloth mesh = buildMeshCloth(def);
+  Cloth cloth;
+  const std::size_t count = mesh.positions.size();
+  cloth.particles = ParticleArrays(count);
+  ParticleArrays& p = cloth.particles;
+  double mass = 0.0;
+  for (std::size_t k = 0; k < count; ++k) {
+    const Vec3 position = mesh.positions[k];
+    p.x[k] = p.previousX[k] = position.x;
+    p.y[k] = p.previousY[k] = position.y;
+    p.z[k] = p.previousZ[k] = position.z;
+    p.inverseMass[k] = mesh.pinned[k] ? 0.0f : 1.0f / mesh.mass[k];
+    mass += mesh.mass[k];
+  }
+  std::copy(p.inverseMass.data(), p.inverseMass.data() + count, p.baseInverseMass.data());
+  cloth.pinnedCount = static_cast<std::size_t>(std::count(p.inverseMass.data(), p.inverseMass.data() + count, 0.0f));
+  cloth.params = {def.structural, def.shear, def.bend};
+  cloth.thickness = def.thickness;
+  cloth.friction = def.friction;
+  cloth.windPerPressure = static_cast<float>(mesh.area / mass);
+  const AlignedArray<float>& rest = mesh.topology.restLength;
+  cloth.spacing = rest.size() > 0 ? *std::min_element(rest.data(), rest.data() + rest.size())
+                                  : static_cast<float>(std::sqrt(mesh.area / static_cast<double>(count)));
+  cloth.topology = std::make_shared<const ClothTopology>(std::move(mesh.topology));
+  finishCloth(cloth);
   return cloth;
 }
 
@@ -82,6 +123,18 @@ void growBounds(const ParticleArrays& p, std::size_t begin, std::size_t end, Aab
   growRange(p.z.data(), p.previousZ.data(), begin, end, box.min.z, box.max.z);
 }
 
+// Grows box by the current and previous positions of the particles listed in [first, last).
+void growBounds(const ParticleArrays& p, const std::uint32_t* first, const std::uint32_t* last, Aabb& box) {
+  for (const std::uint32_t* k = first; k != last; ++k) {
+    box.min = {std::min(box.min.x, std::min(p.x[*k], p.previousX[*k])),
+               std::min(box.min.y, std::min(p.y[*k], p.previousY[*k])),
+               std::min(box.min.z, std::min(p.z[*k], p.previousZ[*k]))};
+    box.max = {std::max(box.max.x, std::max(p.x[*k], p.previousX[*k])),
+               std::max(box.max.y, std::max(p.y[*k], p.previousY[*k])),
+               std::max(box.max.z, std::max(p.z[*k], p.previousZ[*k]))};
+  }
+}
+
 constexpr float kHuge = std::numeric_limits<float>::max();
 constexpr Aabb kEmptyBox{{kHuge, kHuge, kHuge}, {-kHuge, -kHuge, -kHuge}};
 
@@ -99,10 +152,15 @@ void updateClothBounds(Cloth& cloth, ThreadPool* pool) {
     for (std::uint32_t k = begin; k < end; ++k) {
       const ClothPatch& patch = topology.patches[k];
       Aabb box = kEmptyBox;
-      // A patch of cells [u0, u1) touches particle columns u0 .. u1 inclusive, rows likewise.
-      for (int j = patch.cellV0; j <= patch.cellV1; ++j) {
-        const std::size_t row = static_cast<std::size_t>(j) * nu;
-        growBounds(cloth.particles, row + patch.cellU0, row + patch.cellU1 + 1, box);
+      if (topology.isGrid()) {
+        // A patch of cells [u0, u1) touches particle columns u0 .. u1 inclusive, rows likewise.
+        for (int j = patch.cellV0; j <= patch.cellV1; ++j) {
+          const std::size_t row = static_cast<std::size_t>(j) * nu;
+          growBounds(cloth.particles, row + patch.cellU0, row + patch.cellU1 + 1, box);
+        }
+      } else {
+        growBounds(cloth.particles, topology.patchCorners.data() + patch.cornerBegin,
+                   topology.patchCorners.data() + patch.cornerEnd, box);
       }
       cloth.patchBounds[k] = box;
     }
@@ -150,7 +208,9 @@ std::size_t clothMemoryBytes(const Cloth& cloth) {
     bytes += bytesOf(*array);
   bytes += bytesOf(t.first) + bytesOf(t.second) + bytesOf(t.triangles) + bytesOf(t.tetherAnchor);
   bytes += bytesOf(t.batches) + bytesOf(t.runs) + bytesOf(t.tileRuns) + bytesOf(t.batchKinds) + bytesOf(t.batchRest) +
-           bytesOf(t.patches) + bytesOf(cloth.patchBounds);
+           bytesOf(t.patches) + bytesOf(cloth.patchBounds) + bytesOf(t.restLength) + bytesOf(t.tileStart) +
+           bytesOf(t.patchCorners) + bytesOf(t.linkStart) + bytesOf(t.linkOther) + bytesOf(t.linkRest) +
+           bytesOf(t.linkKind) + bytesOf(t.vertexParticle);
   return bytes;
 }
 

@@ -8,6 +8,7 @@
 #include "cloth_topology.h"
 #include "drape/cloth_def.h"
 #include "drape/math.h"
+#include "drape/mesh_cloth_def.h"
 #include "particles.h"
 #include "split_governor.h"
 
@@ -47,6 +48,8 @@ struct Cloth {
 
 // Builds a cloth from a definition that passed checkClothDef.
 Cloth makeCloth(const ClothDef& def);
+// Builds a cloth from a definition that passed checkMeshClothDef.
+Cloth makeCloth(const MeshClothDef& def);
 
 // Copies the anchor positions of the tethers from the particles (after a pinned particle moved).
 void updateTetherAnchors(Cloth& cloth);

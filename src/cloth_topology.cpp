@@ -280,26 +280,10 @@ void buildTethers(const ClothDef& def, ClothTopology& topology) {
   std::vector<std::vector<std::uint32_t>> nearest;
   for (const auto& group : groups) nearest.push_back(nearestPinsOf(def, topology, group, rest));
 
-  const int layers = std::min(static_cast<int>(groups.size()), kMaxTetherLayers);
-  topology.tetherLayers = layers;
-  topology.tetherAnchor = AlignedArray<std::uint32_t>(count * static_cast<std::size_t>(layers));
-  topology.tetherLength =
-      AlignedArray<float>(count * static_cast<std::size_t>(layers), std::numeric_limits<float>::infinity());
-  std::vector<std::uint32_t> order(groups.size());
-  for (std::uint32_t k = 0; k < count; ++k) {
-    // The groups by the distance of their nearest pin, ties to the earlier group.
-    std::iota(order.begin(), order.end(), 0u);
-    const auto distanceTo = [&](std::uint32_t g) { return lengthSquared(rest[k] - rest[nearest[g][k]]); };
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::uint32_t a, std::uint32_t b) { return distanceTo(a) < distanceTo(b); });
-    const bool isPin = nearest[order[0]][k] == k;
-    for (int layer = 0; layer < layers; ++layer) {
-      const std::size_t entry = static_cast<std::size_t>(layer) * count + k;
-      const std::uint32_t anchor = nearest[order[static_cast<std::size_t>(layer)]][k];
-      topology.tetherAnchor[entry] = isPin ? k : anchor;
-      if (!isPin) topology.tetherLength[entry] = length(rest[k] - rest[anchor]);
-    }
-  }
+  layTethers(
+      topology, count, groups.size(), [&](std::size_t g, std::uint32_t k) { return nearest[g][k]; },
+      [&](std::size_t g, std::uint32_t k) { return lengthSquared(rest[k] - rest[nearest[g][k]]); },
+      [&](std::size_t g, std::uint32_t k) { return length(rest[k] - rest[nearest[g][k]]); });
 }
 
 std::vector<ClothPatch> buildPatches(const ClothDef& def) {
@@ -391,24 +375,23 @@ float batchRestLength(const ClothDef& def, const ConstraintList& list, Constrain
   return restLength(def, di, dj);
 }
 
-// Cuts each batch into its tiles (by the row of each constraint's first end) and each tile into
-// runs.
+}  // namespace
+
 void buildTileRuns(ClothTopology& topology) {
-  const std::uint32_t tileParticles = static_cast<std::uint32_t>(topology.tileRows * topology.resolutionU);
-  topology.tileRuns.push_back(0);
+  topology.runs.clear();
+  topology.tileRuns.assign(1, 0);
   for (const ConstraintRange& batch : topology.batches) {
     std::uint32_t c = batch.begin;
     for (std::uint32_t tile = 0; tile < topology.tileCount; ++tile) {
       std::uint32_t end = c;
-      while (end < batch.end && topology.first[end] / tileParticles <= tile) ++end;
+      while (end < batch.end && topology.first[end] < topology.tileStart[tile + 1]) ++end;
       appendRuns(topology, {c, end}, topology.runs);
       topology.tileRuns.push_back(static_cast<std::uint32_t>(topology.runs.size()));
       c = end;
     }
+    DRAPE_ASSERT(c == batch.end, "a batch's constraints are in the order of their tiles");
   }
 }
-
-}  // namespace
 
 ClothTopology buildGridTopology(const ClothDef& def, int tileRows) {
   ConstraintList list;
@@ -418,6 +401,12 @@ ClothTopology buildGridTopology(const ClothDef& def, int tileRows) {
   topology.tileRows =
       tileRows > 0 ? std::max(tileRows, kMinTileRows) : defaultTileRows(def.resolutionU, def.resolutionV);
   topology.tileCount = static_cast<std::uint32_t>((def.resolutionV + topology.tileRows - 1) / topology.tileRows);
+  const auto particles = static_cast<std::uint32_t>(def.resolutionU * def.resolutionV);
+  for (std::uint32_t tile = 0; tile <= topology.tileCount; ++tile)
+    topology.tileStart.push_back(
+        std::min(particles, tile * static_cast<std::uint32_t>(topology.tileRows * def.resolutionU)));
+  topology.vertexParticle.resize(particles);
+  std::iota(topology.vertexParticle.begin(), topology.vertexParticle.end(), 0u);
   const ConstraintParams* params[kConstraintKindCount] = {&def.structural, &def.shear, &def.bend};
   void (*builders[kConstraintKindCount])(ConstraintList&, Batches&, const ClothDef&, int) = {addStructural, addShear,
                                                                                              addBend};

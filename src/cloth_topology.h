@@ -5,8 +5,11 @@
 // (const) between instances, the way Jolt separates soft-body shared settings from per-instance
 // motion state.
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
+#include <limits>
+#include <numeric>
 #include <vector>
 
 #include "aligned_array.h"
@@ -37,9 +40,14 @@ struct ConstraintRun {
 // The stride code of paired skips (see ConstraintRun).
 inline constexpr std::uint32_t kPairedSkips = 3;
 
-// A rectangle of grid cells [cellU0, cellU1) x [cellV0, cellV1): the unit of the broad phase.
+// The unit of the broad phase. On a grid, a rectangle of cells [cellU0, cellU1) x [cellV0, cellV1),
+// whose particles are rows of consecutive indices. On a mesh, the triangles [triangleBegin,
+// triangleEnd) that lie in one cube of space at rest, and their corners, topology.patchCorners
+// [cornerBegin, cornerEnd).
 struct ClothPatch {
   int cellU0 = 0, cellV0 = 0, cellU1 = 0, cellV1 = 0;
+  std::uint32_t triangleBegin = 0, triangleEnd = 0;
+  std::uint32_t cornerBegin = 0, cornerEnd = 0;
 };
 
 // Most tether layers a cloth gets: a particle is tethered to at most this many groups of pins. Two
@@ -54,24 +62,43 @@ inline constexpr std::size_t kMaxPinGroups = 16;
 // next to the constraints, small enough that a sphere tests few triangles it cannot touch.
 inline constexpr int kPatchCells = 8;
 
+// A cloth's shape comes in two forms. A grid (resolutionU x resolutionV > 0) is implicit: its links
+// have one rest length per batch and its patches are rectangles of cells, found from indices. A mesh
+// (resolutionU = resolutionV = 0) keeps what the grid implies: a rest length per link, patches as
+// lists of triangles and corners, and each particle's links (for carrying a free cloth). Both are
+// coloured into batches and cut into tiles in the same way, so the solver and its kernels do not
+// tell them apart; the broad phase and the carry read the form they are given.
 struct ClothTopology {
-  int resolutionU = 0;
+  int resolutionU = 0;  // 0 for a mesh
   int resolutionV = 0;
   AlignedArray<std::uint32_t> first;                         // particle index of each constraint's first end
   AlignedArray<std::uint32_t> second;                        // particle index of each constraint's second end
   std::array<ConstraintRange, kConstraintKindCount> ranges;  // indexed by ConstraintKind
   std::vector<ConstraintRange> batches;                      // consecutive sets of constraints sharing no particle
   std::vector<std::uint8_t> batchKinds;                      // the ConstraintKind of each batch
-  std::vector<float> batchRest;                              // rest length of each batch's constraints, metres
-  // Tiles: bands of tileRows particle rows, the unit of the wavefront sweep. A constraint belongs to
-  // the tile of its first end, which is on its top row; it reaches at most 2 rows down, so into the
-  // next tile at most (tileRows >= kMinTileRows).
-  int tileRows = 0;
+  std::vector<float> batchRest;                              // rest length of each batch's constraints, metres (grids)
+  AlignedArray<float> restLength;  // rest length of each constraint, metres (meshes; empty on grids)
+  // Tiles: ranges of consecutive particles, the unit of the wavefront sweep; tile t holds particles
+  // [tileStart[t], tileStart[t + 1]). A constraint belongs to the tile of its first end, the lower
+  // index, and its second end is in that tile or the next. On a grid a tile is tileRows particle
+  // rows (a link reaches at most 2 rows down, and tileRows >= kMinTileRows); on a mesh, rows of its
+  // scan order (mesh_topology.cpp).
+  int tileRows = 0;  // grids only
   std::uint32_t tileCount = 0;
+  std::vector<std::uint32_t> tileStart;
   std::vector<ConstraintRun> runs;        // every batch cut into strided runs, tile by tile, in constraint order
   std::vector<std::uint32_t> tileRuns;    // batch b's runs in tile t: [tileRuns[b * tileCount + t], ... + 1)
   AlignedArray<std::uint32_t> triangles;  // three particle indices per triangle, two per cell
   std::vector<ClothPatch> patches;
+  std::vector<std::uint32_t> patchCorners;  // meshes: the particles of each patch's triangles (ClothPatch)
+  // Meshes: each particle's structural and shear links, both ways: particle k's are entries
+  // [linkStart[k], linkStart[k + 1]) of linkOther, linkRest and linkKind.
+  std::vector<std::uint32_t> linkStart, linkOther;
+  std::vector<float> linkRest;
+  std::vector<std::uint8_t> linkKind;
+  // Which particle each vertex of the definition became (kNoParticle for a vertex left out); on a
+  // grid, vertex j * resolutionU + i is particle j * resolutionU + i.
+  std::vector<std::uint32_t> vertexParticle;
   // Long-range attachments in layers of one entry per particle: entry l * particles + k says that
   // particle k may be at most tetherLength[...] from the pinned particle tetherAnchor[...]. Layer l
   // holds each particle's tether to the l-th nearest group of pins (a group is a connected set of
@@ -85,6 +112,7 @@ struct ClothTopology {
   std::uint32_t constraintCount() const { return static_cast<std::uint32_t>(first.size()); }
   std::uint32_t triangleCount() const { return static_cast<std::uint32_t>(triangles.size() / 3); }
   std::uint32_t particleIndex(int i, int j) const { return static_cast<std::uint32_t>(j * resolutionU + i); }
+  bool isGrid() const { return resolutionU > 0; }
 };
 
 // Where particle (i, j) of def starts.
@@ -92,6 +120,10 @@ Vec3 gridPosition(const ClothDef& def, int i, int j);
 
 // Cuts the constraints of one batch into maximal strided runs.
 void appendRuns(const ClothTopology& topology, ConstraintRange batch, std::vector<ConstraintRun>& runs);
+
+// Cuts each batch into its tiles (by the tile of each constraint's first end, which must not
+// decrease along a batch) and each tile into runs: fills runs and tileRuns from tileStart.
+void buildTileRuns(ClothTopology& topology);
 
 // Particles per tile the default tile height aims at: 9 tiles in flight (8 batches and the tethers
 // of a structural + shear cloth, each a tile behind the one before) stay within one core's 1 MiB L2.
@@ -102,6 +134,33 @@ inline constexpr int kMinTileRows = 2;
 // Rows per tile for a cloth of that resolution: about kTileParticles particles, at least
 // kMinTileRows rows, no more than the cloth has (a small cloth is one tile).
 int defaultTileRows(int resolutionU, int resolutionV);
+
+// Fills the tether layers of `particles` particles from `groups` groups of pins: anchor(g, k) is the
+// pin of group g nearest to particle k, rank(g, k) how near (smaller is nearer; ties go to the
+// earlier group) and length(g, k) the tether's length. Layer l holds each particle's tether to its
+// l-th nearest group; a pin is tethered to itself, with an infinite length.
+template <class Anchor, class Rank, class Length>
+void layTethers(ClothTopology& topology, std::size_t particles, std::size_t groups, Anchor&& anchor, Rank&& rank,
+                Length&& length) {
+  const int layers = std::min(static_cast<int>(groups), kMaxTetherLayers);
+  topology.tetherLayers = layers;
+  topology.tetherAnchor = AlignedArray<std::uint32_t>(particles * static_cast<std::size_t>(layers));
+  topology.tetherLength =
+      AlignedArray<float>(particles * static_cast<std::size_t>(layers), std::numeric_limits<float>::infinity());
+  std::vector<std::uint32_t> order(groups);
+  for (std::uint32_t k = 0; k < particles; ++k) {
+    std::iota(order.begin(), order.end(), 0u);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::uint32_t a, std::uint32_t b) { return rank(a, k) < rank(b, k); });
+    const bool isPin = anchor(order[0], k) == k;
+    for (int layer = 0; layer < layers; ++layer) {
+      const std::size_t entry = static_cast<std::size_t>(layer) * particles + k;
+      const std::size_t group = order[static_cast<std::size_t>(layer)];
+      topology.tetherAnchor[entry] = isPin ? k : anchor(group, k);
+      if (!isPin) topology.tetherLength[entry] = length(group, k);
+    }
+  }
+}
 
 // Builds constraints (in grid order, which is cache friendly and fixed), triangles and patches.
 // tileRows 0 takes defaultTileRows; any height gives the same simulation, only its speed changes.

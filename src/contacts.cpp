@@ -79,9 +79,52 @@ struct PatchCellBoxes {
   int resolutionU_, firstColumn_, firstRow_;
 };
 
+// Whether the box over the current and previous positions of a triangle's corners overlaps box.
+bool triangleMeetsBox(const ParticleArrays& p, const std::uint32_t* corners, const Aabb& box) {
+  const float* now[3] = {p.x.data(), p.y.data(), p.z.data()};
+  const float* before[3] = {p.previousX.data(), p.previousY.data(), p.previousZ.data()};
+  const float boxLow[3] = {box.min.x, box.min.y, box.min.z};
+  const float boxHigh[3] = {box.max.x, box.max.y, box.max.z};
+  for (int axis = 0; axis < 3; ++axis) {
+    float lo = std::numeric_limits<float>::max(), hi = -lo;
+    for (int c = 0; c < 3; ++c) {
+      lo = std::min({lo, now[axis][corners[c]], before[axis][corners[c]]});
+      hi = std::max({hi, now[axis][corners[c]], before[axis][corners[c]]});
+    }
+    if (lo > boxHigh[axis] || hi < boxLow[axis]) return false;
+  }
+  return true;
+}
+
+// A mesh's patch: its triangles, each tested by its own box.
+void gatherMeshPatchContacts(const Cloth& cloth, std::uint32_t clothIndex, std::size_t patchIndex,
+                             const SpherePool& spheres, BroadPhase& broadPhase, ContactSet& contacts) {
+  const ClothTopology& topology = *cloth.topology;
+  const ClothPatch& patch = topology.patches[patchIndex];
+  const Aabb& patchBox = cloth.patchBounds[patchIndex];
+  broadPhase.grid.forEachCandidate(patchBox, [&](std::uint32_t sphere) {
+    const Aabb& sphereBox = broadPhase.sphereBoxes[sphere];
+    if (!patchBox.overlaps(sphereBox)) return;
+    for (std::uint32_t triangle = patch.triangleBegin; triangle < patch.triangleEnd; ++triangle) {
+      if (!triangleMeetsBox(cloth.particles, &topology.triangles[3 * static_cast<std::size_t>(triangle)], sphereBox))
+        continue;
+      if (contacts.clothContactCount == contacts.clothContacts.size()) {
+        contacts.overflowed = true;
+        return;
+      }
+      contacts.clothContacts[contacts.clothContactCount++] =
+          makeSphereClothContact(cloth, clothIndex, triangle, spheres, sphere);
+    }
+  });
+}
+
 void gatherPatchContacts(const Cloth& cloth, std::uint32_t clothIndex, std::size_t patchIndex,
                          const SpherePool& spheres, BroadPhase& broadPhase, ContactSet& contacts) {
   const ClothTopology& topology = *cloth.topology;
+  if (!topology.isGrid()) {
+    gatherMeshPatchContacts(cloth, clothIndex, patchIndex, spheres, broadPhase, contacts);
+    return;
+  }
   const ClothPatch& patch = topology.patches[patchIndex];
   const Aabb& patchBox = cloth.patchBounds[patchIndex];
   const int cellsU = topology.resolutionU - 1;

@@ -1,10 +1,13 @@
+#include <algorithm>
 #include <cmath>
 
 #include "drape/assert.h"
 #include "drape/cloth_def.h"
 #include "drape/limits.h"
+#include "drape/mesh_cloth_def.h"
 #include "drape/projectile.h"
 #include "drape/world_def.h"
+#include "mesh_topology.h"
 
 namespace drape {
 namespace {
@@ -66,6 +69,48 @@ const char* checkClothDef(const ClothDef& def) {
     if (*error != '\0') return error;
   }
   return "";
+}
+
+const char* checkMeshClothDef(const MeshClothDef& def) {
+  if (def.positions.empty()) return "positions: the mesh has no vertex";
+  // Seams repeat vertices: a mesh may have a few times more vertices than particles.
+  if (def.positions.size() > 4 * static_cast<std::size_t>(kMaxClothParticles)) return "positions: too many vertices";
+  if (def.triangles.empty() || def.triangles.size() % 3 != 0)
+    return "triangles: must be three vertex indices per triangle, at least one triangle";
+  if (def.triangles.size() / 3 > 8 * static_cast<std::size_t>(kMaxClothParticles)) return "triangles: too many";
+  Aabb box{def.positions[0], def.positions[0]};
+  for (const Vec3& p : def.positions) {
+    if (!isFinite(p)) return "positions: every position must be finite";
+    box.min = {std::min(box.min.x, p.x), std::min(box.min.y, p.y), std::min(box.min.z, p.z)};
+    box.max = {std::max(box.max.x, p.x), std::max(box.max.y, p.y), std::max(box.max.z, p.z)};
+  }
+  const Vec3 extent = box.max - box.min;
+  if (!(std::max({extent.x, extent.y, extent.z}) <= kMaxClothSize))
+    return "positions: the mesh must be at most kMaxClothSize across";
+  for (std::uint32_t v : def.triangles)
+    if (v >= def.positions.size()) return "triangles: a vertex index is out of range";
+  for (std::uint32_t v : def.pinned)
+    if (v >= def.positions.size()) return "pinned: a vertex index is out of range";
+  if (def.vertexMasses.empty()) {
+    if (!isMass(def.mass)) return "mass must be from kMinMass to kMaxMass";
+  } else {
+    if (def.vertexMasses.size() != def.positions.size()) return "vertexMasses: must have one mass per vertex";
+    double total = 0.0;
+    for (float m : def.vertexMasses) {
+      if (!isWithin(m, kMinVertexMass, kMaxMass)) return "vertexMasses: each must be from kMinVertexMass to kMaxMass";
+      total += m;
+    }
+    if (!(total <= kMaxMass)) return "vertexMasses: must add up to at most kMaxMass";
+  }
+  if (!isWithin(def.weldDistance, 0.0f, kMaxClothSize)) return "weldDistance must be from 0 to kMaxClothSize";
+  if (!(std::isfinite(def.thickness) && def.thickness >= 0.0f)) return "thickness must be >= 0";
+  if (!(std::isfinite(def.friction) && def.friction >= 0.0f)) return "friction must be >= 0";
+  for (const ConstraintParams* params : {&def.structural, &def.shear, &def.bend}) {
+    const char* error = checkConstraintParams(*params);
+    if (*error != '\0') return error;
+  }
+  CleanedMesh mesh;
+  return cleanMesh(def, mesh);
 }
 
 const char* checkSphereDef(const SphereDef& def) {

@@ -20,9 +20,10 @@ namespace {
 // the largest relative violation of a constraint that can move.
 template <LinkLaw law>
 float projectLinksScalar(const LinkArrays& r, std::uint32_t begin, std::uint32_t end) {
-  const float restSq = r.rest * r.rest;
   float maxViolation = 0.0f;
   for (std::uint32_t c = begin; c < end; ++c) {
+    const float rest = r.restOf != nullptr ? r.restOf[c] : r.rest;
+    const float restSq = rest * rest;
     const std::uint32_t a = r.first[c];
     const std::uint32_t b = r.second[c];
     const float dx = r.x[b] - r.x[a];
@@ -35,7 +36,7 @@ float projectLinksScalar(const LinkArrays& r, std::uint32_t begin, std::uint32_t
       violation = lengthSq - restSq;
     } else {
       scale = std::sqrt(lengthSq);
-      violation = scale - r.rest;
+      violation = scale - rest;
     }
     const float wa = r.inverseMass[a], wb = r.inverseMass[b];
     float weight = wa + wb;
@@ -155,19 +156,24 @@ struct EndLanes {
 // and raises `largest`. `lanes` masks the constraints present; c is the constraint of lane 0.
 template <LinkLaw law>
 struct LawLanes {
-  __m512 rest, restSq, stiffness, alphaTilde;
+  __m512 batchRest, batchRestSq, stiffness, alphaTilde;
   float* lambda;
+  const float* restOf;
 
   __attribute__((target("avx512f"), always_inline)) inline explicit LawLanes(const LinkArrays& r)
-      : rest(_mm512_set1_ps(r.rest)),
-        restSq(_mm512_set1_ps(r.rest * r.rest)),
+      : batchRest(_mm512_set1_ps(r.rest)),
+        batchRestSq(_mm512_set1_ps(r.rest * r.rest)),
         stiffness(_mm512_set1_ps(r.stiffness)),
         alphaTilde(_mm512_set1_ps(r.alphaTilde)),
-        lambda(r.lambda) {}
+        lambda(r.lambda),
+        restOf(r.restOf) {}
 
   __attribute__((target("avx512f"), always_inline)) inline void project(EndLanes& a, EndLanes& b, __m512 wa, __m512 wb,
                                                                         __mmask16 lanes, std::uint32_t c,
                                                                         __m512& largest) const {
+    // A mesh's links have a rest length each (a branch per chunk, the same way for a whole batch).
+    const __m512 rest = restOf != nullptr ? _mm512_maskz_loadu_ps(lanes, restOf + c) : batchRest;
+    const __m512 restSq = restOf != nullptr ? _mm512_mul_ps(rest, rest) : batchRestSq;
     const __m512 dx = _mm512_sub_ps(b.x, a.x), dy = _mm512_sub_ps(b.y, a.y), dz = _mm512_sub_ps(b.z, a.z);
     const __m512 lengthSq =
         _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy)), _mm512_mul_ps(dz, dz));
@@ -445,19 +451,23 @@ struct EndLanes8 {
 // bits set per lane); c is the constraint of lane 0.
 template <LinkLaw law>
 struct LawLanes8 {
-  __m256 rest, restSq, stiffness, alphaTilde;
+  __m256 batchRest, batchRestSq, stiffness, alphaTilde;
   float* lambda;
+  const float* restOf;
 
   __attribute__((target("avx2"), always_inline)) inline explicit LawLanes8(const LinkArrays& r)
-      : rest(_mm256_set1_ps(r.rest)),
-        restSq(_mm256_set1_ps(r.rest * r.rest)),
+      : batchRest(_mm256_set1_ps(r.rest)),
+        batchRestSq(_mm256_set1_ps(r.rest * r.rest)),
         stiffness(_mm256_set1_ps(r.stiffness)),
         alphaTilde(_mm256_set1_ps(r.alphaTilde)),
-        lambda(r.lambda) {}
+        lambda(r.lambda),
+        restOf(r.restOf) {}
 
   __attribute__((target("avx2"), always_inline)) inline void project(EndLanes8& a, EndLanes8& b, __m256 wa, __m256 wb,
                                                                      __m256i present, std::uint32_t c,
                                                                      __m256& largest) const {
+    const __m256 rest = restOf != nullptr ? _mm256_maskload_ps(restOf + c, present) : batchRest;
+    const __m256 restSq = restOf != nullptr ? _mm256_mul_ps(rest, rest) : batchRestSq;
     const __m256 signMask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
     const __m256 dx = _mm256_sub_ps(b.x, a.x), dy = _mm256_sub_ps(b.y, a.y), dz = _mm256_sub_ps(b.z, a.z);
     const __m256 lengthSq =

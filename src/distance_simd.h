@@ -29,8 +29,8 @@ enum class LinkLaw : std::uint8_t {
 // SIMD level. The Compliant step is XPBD's dlambda = -(C + alphaTilde lambda) / (w_a + w_b + alphaTilde)
 // with C = l - rest; the square-root approximation is Jakobsen's r^2 / (l^2 + r^2) - 1/2 split by
 // mass. One division serves both the direction and the split by mass; nothing per constraint is
-// kept but the multipliers of compliant cloths (a batch has one rest length), which is what keeps a
-// cloth's memory small and its sweep light on memory traffic.
+// kept but the multipliers of compliant cloths (a grid's batch has one rest length), which is what keeps
+// a cloth's memory small and its sweep light on memory traffic; a mesh's links have one each.
 struct LinkArrays {
   float* x;
   float* y;
@@ -38,8 +38,9 @@ struct LinkArrays {
   const float* inverseMass;  // per particle
   const std::uint32_t* first;
   const std::uint32_t* second;
-  float* lambda;  // XPBD multipliers, one per constraint (Compliant only)
-  float rest;     // of every constraint of the batch (a grid's batch links particles the same distance apart)
+  float* lambda;        // XPBD multipliers, one per constraint (Compliant only)
+  const float* restOf;  // rest length of each constraint (a mesh's links), or null: `rest` for all
+  float rest;           // of every constraint of the batch (a grid's batch links particles the same distance apart)
   float stiffness;
   float alphaTilde;  // compliance / dt^2 (Compliant only)
 };

@@ -89,20 +89,19 @@ float solveClothConstraints(Cloth& cloth, float dt, bool sqrtApproximation, Thre
                    topology.first.data(),
                    topology.second.data(),
                    cloth.lambda.size() > 0 ? cloth.lambda.data() : nullptr,
+                   topology.restLength.size() > 0 ? topology.restLength.data() : nullptr,
                    0.0f,
                    params.stiffness,
                    params.compliance / (dt * dt)};
   }
 
   const auto particles = static_cast<std::uint32_t>(p.size());
-  const auto tileParticles = static_cast<std::uint32_t>(topology.tileRows * topology.resolutionU);
   // Stage k < batches is batch k; the last stage is the tethers. Returns the largest relative
   // violation of a distance constraint met (a tether's overshoot is not a violation: it is only ever
   // pulled back, never pushed out).
   auto stage = [&](std::uint32_t k, std::uint32_t tile) -> float {
     if (k == batches) {
-      const std::uint32_t begin = tile * tileParticles;
-      projectTetherRange(cloth, begin, std::min(particles, begin + tileParticles));
+      projectTetherRange(cloth, topology.tileStart[tile], topology.tileStart[tile + 1]);
       return 0.0f;
     }
     const std::uint32_t* tileRuns = topology.tileRuns.data() + k * topology.tileCount + tile;
@@ -111,7 +110,7 @@ float solveClothConstraints(Cloth& cloth, float dt, bool sqrtApproximation, Thre
     if (count == 0) return 0.0f;
     const int kind = topology.batchKinds[k];
     LinkArrays batch = links[kind];
-    batch.rest = topology.batchRest[k];
+    if (batch.restOf == nullptr) batch.rest = topology.batchRest[k];
     return projectLinkRuns(batch, laws[kind], runs, count);
   };
 

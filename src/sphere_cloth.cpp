@@ -298,6 +298,13 @@ float pushSphereAndFreeClothApart(std::span<Cloth> cloths, SpherePool& spheres, 
 
 namespace {
 
+// Whether a family's links are rigid sticks (compliance 0, stiffness 1) that carry the cloth. Bend
+// links are left out: they resist folding, and the patch folds around the sphere.
+bool carries(const Cloth& cloth, ConstraintKind kind) {
+  const ConstraintParams& params = cloth.params[static_cast<std::size_t>(kind)];
+  return kind != ConstraintKind::Bend && params.compliance == 0.0f && params.stiffness == 1.0f;
+}
+
 // A link of a rigid family as a step on the grid: from particle (i, j) to (i + di, j + dj), rest long.
 struct GridStep {
   int di = 0, dj = 0;
@@ -305,45 +312,63 @@ struct GridStep {
 };
 constexpr int kMostGridSteps = 16;
 
-// The steps of the cloth's rigid structural and shear links (compliance 0, stiffness 1), both ways
-// along each. Bend links are left out: they resist folding, and the patch folds around the sphere.
-int rigidGridSteps(const Cloth& cloth, GridStep (&steps)[kMostGridSteps]) {
+// The links that carry a cloth: on a grid, the steps of its rigid structural and shear links, both
+// ways along each; on a mesh, which families are rigid (each particle's links are in the topology).
+struct CarryingLinks {
+  GridStep steps[kMostGridSteps];
+  int stepCount = 0;
+  bool rigid[kConstraintKindCount] = {};
+  bool any() const { return stepCount > 0 || rigid[0] || rigid[1]; }
+};
+
+CarryingLinks carryingLinks(const Cloth& cloth) {
+  CarryingLinks links;
   const ClothTopology& topology = *cloth.topology;
+  if (!topology.isGrid()) {
+    for (int kind = 0; kind < kConstraintKindCount; ++kind)
+      links.rigid[kind] = topology.ranges[kind].size() > 0 && carries(cloth, static_cast<ConstraintKind>(kind));
+    return links;
+  }
   const auto nu = static_cast<std::uint32_t>(topology.resolutionU);
-  int count = 0;
   for (std::size_t b = 0; b < topology.batches.size(); ++b) {
     const auto kind = static_cast<ConstraintKind>(topology.batchKinds[b]);
-    const ConstraintParams& params = cloth.params[static_cast<std::size_t>(kind)];
-    if (kind == ConstraintKind::Bend || params.compliance != 0.0f || params.stiffness != 1.0f) continue;
-    if (topology.batches[b].size() == 0) continue;
+    if (!carries(cloth, kind) || topology.batches[b].size() == 0) continue;
     const std::uint32_t a = topology.first[topology.batches[b].begin], c = topology.second[topology.batches[b].begin];
     const int di = static_cast<int>(c % nu) - static_cast<int>(a % nu);
     const int dj = static_cast<int>(c / nu) - static_cast<int>(a / nu);
     for (const GridStep step : {GridStep{di, dj, topology.batchRest[b]}, GridStep{-di, -dj, topology.batchRest[b]}}) {
-      const bool known =
-          std::any_of(steps, steps + count, [&](const GridStep& s) { return s.di == step.di && s.dj == step.dj; });
-      if (!known && count < kMostGridSteps) steps[count++] = step;
+      const bool known = std::any_of(links.steps, links.steps + links.stepCount,
+                                     [&](const GridStep& s) { return s.di == step.di && s.dj == step.dj; });
+      if (!known && links.stepCount < kMostGridSteps) links.steps[links.stepCount++] = step;
     }
   }
-  return count;
+  return links;
 }
 
 // The links from the patch (sorted particle keys of one cloth) to the rest of the cloth, each visited
 // once: visit(a, b, rest) with a in the patch and b not.
 template <typename Visit>
-void forEachPatchBoundaryLink(const Cloth& cloth, const std::uint64_t* patch, std::size_t count, const GridStep* steps,
-                              int stepCount, Visit&& visit) {
-  const int nu = cloth.topology->resolutionU, nv = cloth.topology->resolutionV;
+void forEachPatchBoundaryLink(const Cloth& cloth, const std::uint64_t* patch, std::size_t count,
+                              const CarryingLinks& links, Visit&& visit) {
+  const ClothTopology& topology = *cloth.topology;
+  const int nu = topology.resolutionU, nv = topology.resolutionV;
   const std::uint64_t clothKey = patch[0] & ~std::uint64_t{0xffffffffu};
+  auto outside = [&](std::uint32_t b) { return !std::binary_search(patch, patch + count, clothKey | b); };
   for (std::size_t k = 0; k < count; ++k) {
     const auto a = static_cast<std::uint32_t>(patch[k]);
+    if (!topology.isGrid()) {
+      for (std::uint32_t e = topology.linkStart[a]; e < topology.linkStart[a + 1]; ++e) {
+        if (links.rigid[topology.linkKind[e]] && outside(topology.linkOther[e]))
+          visit(a, topology.linkOther[e], topology.linkRest[e]);
+      }
+      continue;
+    }
     const int i = static_cast<int>(a) % nu, j = static_cast<int>(a) / nu;
-    for (int s = 0; s < stepCount; ++s) {
-      const int bi = i + steps[s].di, bj = j + steps[s].dj;
+    for (int s = 0; s < links.stepCount; ++s) {
+      const int bi = i + links.steps[s].di, bj = j + links.steps[s].dj;
       if (bi < 0 || bj < 0 || bi >= nu || bj >= nv) continue;
       const auto b = static_cast<std::uint32_t>(bj * nu + bi);
-      if (std::binary_search(patch, patch + count, clothKey | b)) continue;
-      visit(a, b, steps[s].rest);
+      if (outside(b)) visit(a, b, links.steps[s].rest);
     }
   }
 }
@@ -357,13 +382,13 @@ Vec3 positionOf(const ParticleArrays& p, std::uint32_t k) { return {p.x[k], p.y[
 struct BodyMoves {
   Vec3 a, b;
 };
-BodyMoves separateBodies(const Cloth& cloth, const std::uint64_t* patch, std::size_t count, const GridStep* steps,
-                         int stepCount, float inverseMassA, float inverseMassB) {
+BodyMoves separateBodies(const Cloth& cloth, const std::uint64_t* patch, std::size_t count, const CarryingLinks& links,
+                         float inverseMassA, float inverseMassB) {
   constexpr int kPasses = 8;
   const ParticleArrays& p = cloth.particles;
   BodyMoves moves;
   for (int pass = 0; pass < kPasses; ++pass) {
-    forEachPatchBoundaryLink(cloth, patch, count, steps, stepCount, [&](std::uint32_t a, std::uint32_t b, float rest) {
+    forEachPatchBoundaryLink(cloth, patch, count, links, [&](std::uint32_t a, std::uint32_t b, float rest) {
       const Vec3 offset = (positionOf(p, b) + moves.b) - (positionOf(p, a) + moves.a);
       const float distance = length(offset);
       if (distance <= rest) return;
@@ -389,12 +414,11 @@ void translateParticles(ParticleArrays& p, Vec3 move) {
 // cloth) in direction `pressing`.
 void carryOneCloth(Cloth& cloth, SpherePool& spheres, std::uint32_t sphere, const std::uint64_t* patch,
                    std::size_t count, Vec3 pressing) {
-  GridStep steps[kMostGridSteps];
-  const int stepCount = rigidGridSteps(cloth, steps);
-  if (stepCount == 0) return;
+  const CarryingLinks links = carryingLinks(cloth);
+  if (!links.any()) return;
   ParticleArrays& p = cloth.particles;
   bool lagging = false;
-  forEachPatchBoundaryLink(cloth, patch, count, steps, stepCount, [&](std::uint32_t a, std::uint32_t b, float rest) {
+  forEachPatchBoundaryLink(cloth, patch, count, links, [&](std::uint32_t a, std::uint32_t b, float rest) {
     lagging = lagging || length(positionOf(p, b) - positionOf(p, a)) > rest * (1.0f + kCarrySlack);
   });
   if (!lagging) return;
@@ -404,12 +428,11 @@ void carryOneCloth(Cloth& cloth, SpherePool& spheres, std::uint32_t sphere, cons
   const float restMass = clothMass - patchMass;
   if (!(restMass > 0.0f)) return;  // the patch is the whole cloth
   const float sphereMass = 1.0f / spheres.inverseMass[sphere];
-  BodyMoves moves =
-      separateBodies(cloth, patch, count, steps, stepCount, 1.0f / (sphereMass + patchMass), 1.0f / restMass);
+  BodyMoves moves = separateBodies(cloth, patch, count, links, 1.0f / (sphereMass + patchMass), 1.0f / restMass);
   // The links pull the patch off the sphere (the cloth whips ahead of it): a contact does not pull,
   // so the patch goes without the sphere.
   const bool withSphere = dot(moves.a, pressing) >= 0.0f;
-  if (!withSphere) moves = separateBodies(cloth, patch, count, steps, stepCount, 1.0f / patchMass, 1.0f / restMass);
+  if (!withSphere) moves = separateBodies(cloth, patch, count, links, 1.0f / patchMass, 1.0f / restMass);
   translateParticles(p, moves.b);
   const Vec3 patchMove = moves.a - moves.b;
   for (std::size_t k = 0; k < count; ++k) {

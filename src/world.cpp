@@ -290,6 +290,13 @@ ClothId World::addCloth(const ClothDef& def) {
   return {static_cast<std::uint32_t>(state().cloths.size() - 1), 0};
 }
 
+ClothId World::addCloth(const MeshClothDef& def) {
+  const char* error = checkMeshClothDef(def);
+  DRAPE_ASSERT(*error == '\0', error);
+  state().cloths.push_back(makeCloth(def));
+  return {static_cast<std::uint32_t>(state().cloths.size() - 1), 0};
+}
+
 SphereId World::addSphere(const SphereDef& def) {
   const char* error = checkSphereDef(def);
   DRAPE_ASSERT(*error == '\0', error);
@@ -446,7 +453,8 @@ ClothView World::cloth(ClothId cloth) const {
           p.previousY.span(),
           p.previousZ.span(),
           p.inverseMass.span(),
-          c.topology->triangles.span()};
+          c.topology->triangles.span(),
+          c.topology->vertexParticle};
 }
 
 ClothCounts World::clothCounts(ClothId cloth) const {

@@ -23,6 +23,7 @@ set(library_test_sources
   world_test.cpp
   extreme_parameters_test.cpp
   library_boundary_test.cpp
+  mesh_cloth_test.cpp
 )
 if(DRAPE_COUNT_ALLOCATIONS)
   list(APPEND library_test_sources allocation_test.cpp)

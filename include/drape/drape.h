@@ -7,6 +7,7 @@
 #include "drape/ids.h"
 #include "drape/limits.h"
 #include "drape/math.h"
+#include "drape/mesh_cloth_def.h"
 #include "drape/projectile.h"
 #include "drape/simd.h"
 #include "drape/world.h"

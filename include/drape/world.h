@@ -22,6 +22,7 @@
 #include "drape/cloth_def.h"
 #include "drape/ids.h"
 #include "drape/math.h"
+#include "drape/mesh_cloth_def.h"
 #include "drape/projectile.h"
 #include "drape/world_def.h"
 
@@ -79,14 +80,18 @@ struct SphereState {
 
 /// Read-only view of a cloth's particles, valid until the world changes shape (an object is added).
 struct ClothView {
-  int resolutionU = 0;             ///< particles along axis_u
-  int resolutionV = 0;             ///< particles along axis_v
-  std::span<const float> x, y, z;  ///< positions, index j*resolutionU + i
+  int resolutionU = 0;             ///< particles along axis_u (0 for a mesh cloth)
+  int resolutionV = 0;             ///< particles along axis_v (0 for a mesh cloth)
+  std::span<const float> x, y, z;  ///< positions: of a grid at index j*resolutionU + i; of a mesh see vertexParticle
   /// Positions one substep ago: velocity = (x - previousX) / World::substepSeconds(), to within a
   /// position's rounding step per substep (the integrator keeps the rest of the displacement itself).
   std::span<const float> previousX, previousY, previousZ;
   std::span<const float> inverseMass;        ///< 0 for pinned particles
   std::span<const std::uint32_t> triangles;  ///< three particle indices per triangle
+  /// The particle each vertex of the definition became: a mesh's particles are welded and put in an
+  /// order of the library's (close vertices share one, and vertices in no triangle have
+  /// kNoParticle); a grid's vertex j*resolutionU + i is its particle of that index.
+  std::span<const std::uint32_t> vertexParticle;
 };
 
 /// Per-cloth constraint counts.
@@ -111,6 +116,9 @@ class World {
 
   /// Builds a cloth (particles, constraints, triangles); def must pass checkClothDef.
   ClothId addCloth(const ClothDef& def);
+  /// Builds a cloth from a triangle mesh; def must pass checkMeshClothDef. Its particles are numbered
+  /// by the library: ClothView::vertexParticle maps the definition's vertices to them.
+  ClothId addCloth(const MeshClothDef& def);
   /// Places a sphere; def must pass checkSphereDef. Returns an invalid id when maxSpheres are live.
   SphereId addSphere(const SphereDef& def);
   /// Adds a cannon; def must pass checkCannonDef.

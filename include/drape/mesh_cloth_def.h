@@ -1,0 +1,61 @@
+#pragma once
+/// \file mesh_cloth_def.h
+/// Definition of a cloth made from any triangle mesh: a flag with a sleeve, a cape, a round
+/// tablecloth, a net with a coarse rim. World::addCloth builds its links from the triangles: a
+/// structural link along every edge, and across every edge shared by two triangles a link between
+/// the two vertices opposite it -- a shear link where the shared edge is the longest of both
+/// triangles (the diagonal of a quad, whose other diagonal it is), a bend link otherwise. On a
+/// triangulated grid these are exactly the grid's three families.
+
+#include <cstdint>
+#include <vector>
+
+#include "drape/cloth_def.h"
+#include "drape/limits.h"
+#include "drape/math.h"
+
+namespace drape {
+
+/// Vertex index meaning "no particle" (a vertex that is in no triangle, or a dropped one).
+inline constexpr std::uint32_t kNoParticle = 0xFFFFFFFFu;
+
+/// Definition of a cloth from a triangle mesh, in world space.
+///
+/// The mesh is cleaned before it is simulated, never refused for its shape: vertices closer than
+/// weldDistance become one particle (seams of UV-mapped meshes repeat their vertices); triangles
+/// with a repeated corner or no area, and repeats of a triangle, are dropped; an edge shared by more
+/// than two triangles (non-manifold) gets one structural link and a link across it for every pair of
+/// its triangles; pieces that do not touch are simulated together as one cloth; vertices in no
+/// triangle are left out. What is refused (checkMeshClothDef) is what has no meaning: an index out of
+/// range, a non-finite position, a mesh with no triangle left, or more than kMaxClothParticles.
+struct MeshClothDef {
+  std::vector<Vec3> positions;           ///< vertex positions at rest, metres
+  std::vector<std::uint32_t> triangles;  ///< three vertex indices per triangle
+  /// Total mass, kilograms (kMinMass to kMaxMass), spread over the particles by area: each gets a
+  /// third of the area of every triangle it is a corner of, as a uniform sheet would.
+  float mass = 1.0f;
+  /// Optional: the mass of each vertex, kilograms (kMinVertexMass to kMaxMass each); welded vertices
+  /// add theirs up. When given, `mass` is not used. Empty: `mass` spread by area.
+  std::vector<float> vertexMasses;
+  std::vector<std::uint32_t> pinned;  ///< vertices with infinite mass (they never move)
+  float weldDistance = 1e-6f;         ///< vertices closer than this are one particle, metres (>= 0)
+  float thickness = 0.01f;            ///< collision thickness against spheres and the ground, metres (>= 0)
+  float friction = 0.5f;              ///< Coulomb coefficient against spheres held on the cloth (as ClothDef)
+  ConstraintParams structural;        ///< links along the edges
+  ConstraintParams shear;             ///< links across quad diagonals
+  ConstraintParams bend;              ///< links across the other shared edges
+  /// Long-range attachments to the pins, as ClothDef::tethers, with lengths measured along the
+  /// surface (through the mesh, not through the air), so a curved cape is not pulled flat.
+  bool tethers = true;
+};
+
+/// Lightest vertex of MeshClothDef::vertexMasses, kilograms: the lightest particle a grid cloth can
+/// have (kMinMass shared by kMaxClothParticles).
+inline constexpr float kMinVertexMass = kMinMass / static_cast<float>(kMaxClothParticles);
+
+/// Empty string when def can be built, otherwise what is wrong with it, naming the field. It cleans
+/// the mesh as World::addCloth will, so it also refuses a mesh that has no triangle left after
+/// cleaning. World::addCloth asserts this.
+const char* checkMeshClothDef(const MeshClothDef& def);
+
+}  // namespace drape

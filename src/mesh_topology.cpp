@@ -1,0 +1,713 @@
+#include "mesh_topology.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <numeric>
+#include <queue>
+#include <tuple>
+#include <unordered_map>
+
+#include "drape/assert.h"
+
+namespace drape {
+namespace {
+
+// ---- Cleaning --------------------------------------------------------------------------------------
+
+// Union-find whose representative is always the smallest member, so welding does not depend on the
+// order in which close pairs are found.
+struct SmallestRoot {
+  std::vector<std::uint32_t> parent;
+  explicit SmallestRoot(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+  std::uint32_t find(std::uint32_t v) {
+    while (parent[v] != v) {
+      parent[v] = parent[parent[v]];
+      v = parent[v];
+    }
+    return v;
+  }
+  void join(std::uint32_t a, std::uint32_t b) {
+    a = find(a);
+    b = find(b);
+    if (a < b) parent[b] = a;
+    if (b < a) parent[a] = b;
+  }
+};
+
+// Most vertex pairs the weld compares per vertex (and a million more): a hostile cluster of vertices
+// in a few cells then costs bounded time, the pairs beyond it are not welded, and any triangle they
+// leave without area is dropped. A mesh of real cloth compares a few pairs per vertex.
+constexpr std::size_t kWeldPairsPerVertex = 32;
+
+// Vertices within `distance` of each other, found cell by cell in a grid of that size: the vertices
+// of each cell are compared with each other and with those of the 13 neighbouring cells after it
+// (the 13 before it compare themselves with it).
+std::vector<std::uint32_t> weldVertices(const std::vector<Vec3>& positions, float distance) {
+  const std::size_t n = positions.size();
+  SmallestRoot roots(n);
+  float largest = 0.0f;
+  for (const Vec3& p : positions) largest = std::max({largest, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+  // Cells no finer than keeps their coordinates within 2^50; below that, only equal positions weld.
+  const double cell = std::max({static_cast<double>(distance), largest * std::ldexp(1.0, -50), 1e-30});
+  using Key = std::array<std::int64_t, 3>;
+  auto keyOf = [&](const Vec3& p) -> Key {
+    return {static_cast<std::int64_t>(std::floor(p.x / cell)), static_cast<std::int64_t>(std::floor(p.y / cell)),
+            static_cast<std::int64_t>(std::floor(p.z / cell))};
+  };
+  std::vector<std::pair<Key, std::uint32_t>> sorted(n);
+  for (std::uint32_t v = 0; v < n; ++v) sorted[v] = {keyOf(positions[v]), v};
+  std::sort(sorted.begin(), sorted.end());
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const {
+      return std::hash<std::int64_t>()(k[0] * 73856093 ^ k[1] * 19349663 ^ k[2] * 83492791);
+    }
+  };
+  std::unordered_map<Key, std::pair<std::size_t, std::size_t>, KeyHash> cells;  // key -> range of sorted
+  for (std::size_t begin = 0; begin < n;) {
+    std::size_t end = begin;
+    while (end < n && sorted[end].first == sorted[begin].first) ++end;
+    cells.emplace(sorted[begin].first, std::make_pair(begin, end));
+    begin = end;
+  }
+  const float distanceSq = distance * distance;
+  std::size_t budget = kWeldPairsPerVertex * n + 1000000;
+  auto compare = [&](std::uint32_t u, std::uint32_t v) {
+    --budget;
+    if (lengthSquared(positions[u] - positions[v]) <= distanceSq) roots.join(u, v);
+  };
+  for (std::size_t begin = 0; begin < n;) {
+    const Key key = sorted[begin].first;
+    const std::size_t end = cells[key].second;
+    for (std::size_t i = begin; i < end && budget > 0; ++i)
+      for (std::size_t j = i + 1; j < end && budget > 0; ++j) compare(sorted[i].second, sorted[j].second);
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dz = -1; dz <= 1; ++dz) {
+          const Key other{key[0] + dx, key[1] + dy, key[2] + dz};
+          if (!(key < other)) continue;
+          const auto it = cells.find(other);
+          if (it == cells.end()) continue;
+          for (std::size_t i = begin; i < end && budget > 0; ++i)
+            for (std::size_t j = it->second.first; j < it->second.second && budget > 0; ++j)
+              compare(sorted[i].second, sorted[j].second);
+        }
+      }
+    }
+    begin = end;
+  }
+  std::vector<std::uint32_t> weldedTo(n);
+  for (std::uint32_t v = 0; v < n; ++v) weldedTo[v] = roots.find(v);
+  return weldedTo;
+}
+
+// Whether a triangle has no area to speak of: its height is below a millionth of its longest side.
+bool isDegenerate(Vec3 a, Vec3 b, Vec3 c) {
+  const Vec3 ab = b - a, ac = c - a, bc = c - b;
+  const float longestSq = std::max({lengthSquared(ab), lengthSquared(ac), lengthSquared(bc)});
+  const float twiceArea = length(cross(ab, ac));
+  return !(twiceArea > 1e-6f * longestSq);
+}
+
+}  // namespace
+
+const char* cleanMesh(const MeshClothDef& def, CleanedMesh& mesh) {
+  mesh.weldedTo = weldVertices(def.positions, def.weldDistance);
+  mesh.triangles.clear();
+  // Triangles with three distinct corners and an area, then the first of each set of three corners.
+  std::vector<std::array<std::uint32_t, 3>> kept;
+  for (std::size_t t = 0; t + 2 < def.triangles.size(); t += 3) {
+    const std::uint32_t a = mesh.weldedTo[def.triangles[t]], b = mesh.weldedTo[def.triangles[t + 1]],
+                        c = mesh.weldedTo[def.triangles[t + 2]];
+    if (a == b || b == c || a == c) continue;
+    if (isDegenerate(def.positions[a], def.positions[b], def.positions[c])) continue;
+    kept.push_back({a, b, c});
+  }
+  std::vector<std::pair<std::array<std::uint32_t, 3>, std::uint32_t>> sorted(kept.size());
+  for (std::uint32_t t = 0; t < kept.size(); ++t) {
+    std::array<std::uint32_t, 3> corners = kept[t];
+    std::sort(corners.begin(), corners.end());
+    sorted[t] = {corners, t};
+  }
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<std::uint8_t> repeat(kept.size(), 0);
+  for (std::size_t k = 1; k < sorted.size(); ++k) {
+    if (sorted[k].first == sorted[k - 1].first) repeat[sorted[k].second] = 1;
+  }
+  std::vector<std::uint8_t> used(def.positions.size(), 0);
+  for (std::size_t t = 0; t < kept.size(); ++t) {
+    if (repeat[t]) continue;
+    for (std::uint32_t corner : kept[t]) {
+      mesh.triangles.push_back(corner);
+      used[corner] = 1;
+    }
+  }
+  mesh.particles = static_cast<std::uint32_t>(std::count(used.begin(), used.end(), 1));
+  if (mesh.triangles.empty()) return "triangles: none is left with an area once close vertices are welded";
+  if (mesh.particles > kMaxClothParticles) return "positions: too many particles (at most kMaxClothParticles)";
+  return "";
+}
+
+namespace {
+
+// ---- Particle order and tiles -------------------------------------------------------------------------
+
+double distanceOf(Vec3 a, Vec3 b) {
+  const double x = double{b.x} - a.x, y = double{b.y} - a.y, z = double{b.z} - a.z;
+  return std::sqrt(x * x + y * y + z * z);
+}
+
+float component(Vec3 v, int axis) { return axis == 0 ? v.x : axis == 1 ? v.y : v.z; }
+
+// The median length of the triangles' edges: the mesh's typical spacing.
+double medianEdge(const std::vector<Vec3>& positions, const std::vector<std::uint32_t>& triangles) {
+  std::vector<double> lengths;
+  lengths.reserve(triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); t += 3) {
+    for (int e = 0; e < 3; ++e)
+      lengths.push_back(distanceOf(positions[triangles[t + e]], positions[triangles[t + (e + 1) % 3]]));
+  }
+  std::nth_element(lengths.begin(), lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2), lengths.end());
+  return lengths[lengths.size() / 2];
+}
+
+// The scan order: particles in rows one spacing apart along the mesh's longest extent, each row
+// along its second longest. Links join particles a few rows apart at most, so tiles of whole rows
+// keep every link within two neighbouring tiles, and a regular grid comes out in its own row-major
+// order (the kernels then find its strided runs). Returns, per vertex representative, its row.
+struct ScanOrder {
+  std::vector<std::uint32_t> particleOf;  // per vertex (representatives only): its particle, or kNoParticle
+  std::vector<std::uint32_t> vertexOf;    // per particle: its representative vertex
+  std::vector<std::int64_t> row;          // per particle
+};
+
+ScanOrder scanOrder(const MeshClothDef& def, const CleanedMesh& mesh, double spacing) {
+  std::vector<std::uint32_t> vertices;
+  std::vector<std::uint8_t> used(def.positions.size(), 0);
+  for (std::uint32_t v : mesh.triangles) used[v] = 1;
+  Aabb box{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}};
+  for (std::uint32_t v = 0; v < used.size(); ++v) {
+    if (!used[v]) continue;
+    vertices.push_back(v);
+    const Vec3 p = def.positions[v];
+    box.min = {std::min(box.min.x, p.x), std::min(box.min.y, p.y), std::min(box.min.z, p.z)};
+    box.max = {std::max(box.max.x, p.x), std::max(box.max.y, p.y), std::max(box.max.z, p.z)};
+  }
+  const Vec3 extent = box.max - box.min;
+  std::array<int, 3> axes{0, 1, 2};
+  std::stable_sort(axes.begin(), axes.end(), [&](int a, int b) { return component(extent, a) > component(extent, b); });
+  const int along = axes[0], across = axes[1];
+  auto rowOf = [&](std::uint32_t v) {
+    return static_cast<std::int64_t>(
+        std::llround((double{component(def.positions[v], along)} - component(box.min, along)) / spacing));
+  };
+  std::sort(vertices.begin(), vertices.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const std::int64_t ra = rowOf(a), rb = rowOf(b);
+    if (ra != rb) return ra < rb;
+    const float ca = component(def.positions[a], across), cb = component(def.positions[b], across);
+    if (ca != cb) return ca < cb;
+    return a < b;
+  });
+  ScanOrder order;
+  order.particleOf.assign(def.positions.size(), kNoParticle);
+  order.vertexOf = vertices;
+  for (std::uint32_t k = 0; k < vertices.size(); ++k) {
+    order.particleOf[vertices[k]] = k;
+    order.row.push_back(rowOf(vertices[k]));
+  }
+  return order;
+}
+
+// Tiles of whole rows, each at least `target` particles and at least `span` rows wide (the most rows
+// a link spans), so that every link's second end is in its first end's tile or the next.
+void buildTiles(const std::vector<std::int64_t>& row, std::int64_t span, std::uint32_t target,
+                ClothTopology& topology) {
+  const auto particles = static_cast<std::uint32_t>(row.size());
+  topology.tileStart.assign(1, 0);
+  std::uint32_t begin = 0;
+  while (begin < particles) {
+    std::uint32_t end = begin;
+    while (end < particles && (end - begin < target || row[end] - row[begin] < span)) {
+      const std::int64_t r = row[end];
+      while (end < particles && row[end] == r) ++end;  // whole rows
+    }
+    topology.tileStart.push_back(end);
+    begin = end;
+  }
+  // A last tile narrower than a link's span joins the one before it.
+  const std::size_t tiles = topology.tileStart.size() - 1;
+  if (tiles >= 2 && row[particles - 1] - row[topology.tileStart[tiles - 1]] < span) {
+    topology.tileStart.erase(topology.tileStart.end() - 2);
+  }
+  topology.tileCount = static_cast<std::uint32_t>(topology.tileStart.size() - 1);
+}
+
+std::uint32_t tileOf(const ClothTopology& topology, std::uint32_t particle) {
+  const auto it = std::upper_bound(topology.tileStart.begin(), topology.tileStart.end(), particle);
+  return static_cast<std::uint32_t>(it - topology.tileStart.begin() - 1);
+}
+
+// ---- Links ----------------------------------------------------------------------------------------
+
+struct Link {
+  std::uint32_t first = 0, second = 0;  // first < second
+  std::uint8_t kind = 0;
+  friend bool operator<(const Link& a, const Link& b) {
+    return std::tie(a.first, a.second, a.kind) < std::tie(b.first, b.second, b.kind);
+  }
+};
+
+Link makeLink(std::uint32_t a, std::uint32_t b, ConstraintKind kind) {
+  return {std::min(a, b), std::max(a, b), static_cast<std::uint8_t>(kind)};
+}
+
+// An edge of a triangle and the corner opposite it.
+struct EdgeSide {
+  std::uint32_t first = 0, second = 0, opposite = 0, triangle = 0;
+};
+
+// Every triangle's three edges, sorted by edge: the sides of one edge are consecutive.
+std::vector<EdgeSide> edgeSides(const std::vector<std::uint32_t>& triangles) {
+  std::vector<EdgeSide> sides;
+  sides.reserve(triangles.size());
+  for (std::uint32_t t = 0; t * 3 < triangles.size(); ++t) {
+    for (int e = 0; e < 3; ++e) {
+      const std::uint32_t a = triangles[3 * t + e], b = triangles[3 * t + (e + 1) % 3],
+                          c = triangles[3 * t + (e + 2) % 3];
+      sides.push_back({std::min(a, b), std::max(a, b), c, t});
+    }
+  }
+  std::sort(sides.begin(), sides.end(), [](const EdgeSide& x, const EdgeSide& y) {
+    return std::tie(x.first, x.second, x.triangle) < std::tie(y.first, y.second, y.triangle);
+  });
+  return sides;
+}
+
+bool sameEdge(const EdgeSide& x, const EdgeSide& y) { return x.first == y.first && x.second == y.second; }
+
+// Whether the edge a-b is the longest side of the triangle with corner c, with a margin (a right
+// triangle's hypotenuse is; an equilateral triangle has no longest side).
+bool isLongestSide(Vec3 a, Vec3 b, Vec3 c) {
+  const float shared = lengthSquared(b - a);
+  return shared > 1.001f * lengthSquared(c - a) && shared > 1.001f * lengthSquared(c - b);
+}
+
+// The shortest way from c to d over the surface of the two triangles that share the edge a-b: the
+// two unfolded into one plane, if the straight line between them there crosses the edge; infinite
+// otherwise (the way is then through a or b, along edges).
+double unfoldedDistance(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
+  const double ab = distanceOf(a, b);
+  auto coordinates = [&](Vec3 p, double& along, double& off) {
+    const double ap = distanceOf(a, p), bp = distanceOf(b, p);
+    along = (ap * ap - bp * bp + ab * ab) / (2.0 * ab);
+    off = std::sqrt(std::max(0.0, ap * ap - along * along));
+  };
+  double cu = 0.0, cv = 0.0, du = 0.0, dv = 0.0;
+  coordinates(c, cu, cv);
+  coordinates(d, du, dv);
+  const double crossing = cv + dv > 0.0 ? cu + (du - cu) * cv / (cv + dv) : cu;
+  if (crossing < 0.0 || crossing > ab) return std::numeric_limits<double>::infinity();
+  return std::hypot(du - cu, cv + dv);
+}
+
+struct MeshLinks {
+  std::vector<Link> links;  // structural, then shear, then bend; each family in (first, second) order
+  // The mesh's edges and its triangle pairs' unfolded ways, whatever families are built: the graph
+  // along which tethers are measured and pins grouped.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+  std::vector<std::tuple<std::uint32_t, std::uint32_t, double>> acrossPairs;
+};
+
+MeshLinks buildLinks(const std::vector<Vec3>& rest, const std::vector<std::uint32_t>& triangles,
+                     const MeshClothDef& def) {
+  MeshLinks result;
+  const std::vector<EdgeSide> sides = edgeSides(triangles);
+  std::vector<Link> across;
+  for (std::size_t begin = 0; begin < sides.size();) {
+    std::size_t end = begin + 1;
+    while (end < sides.size() && sameEdge(sides[end], sides[begin])) ++end;
+    const std::uint32_t a = sides[begin].first, b = sides[begin].second;
+    result.edges.push_back({a, b});
+    // Every pair of the edge's triangles: one pair on a manifold edge, more on a non-manifold one.
+    for (std::size_t i = begin; i < end; ++i) {
+      for (std::size_t j = i + 1; j < end; ++j) {
+        const std::uint32_t c = sides[i].opposite, d = sides[j].opposite;
+        if (c == d) continue;
+        const bool quad = isLongestSide(rest[a], rest[b], rest[c]) && isLongestSide(rest[a], rest[b], rest[d]);
+        across.push_back(makeLink(c, d, quad ? ConstraintKind::Shear : ConstraintKind::Bend));
+        result.acrossPairs.emplace_back(c, d, unfoldedDistance(rest[a], rest[b], rest[c], rest[d]));
+      }
+    }
+    begin = end;
+  }
+  // A link across an edge that is also an edge, or repeats another, is left out (the first kept:
+  // shear before bend).
+  std::sort(across.begin(), across.end());
+  std::vector<Link> families[kConstraintKindCount];
+  for (const auto& [a, b] : result.edges) families[0].push_back(makeLink(a, b, ConstraintKind::Structural));
+  for (std::size_t k = 0; k < across.size(); ++k) {
+    const Link& link = across[k];
+    if (k > 0 && across[k - 1].first == link.first && across[k - 1].second == link.second) continue;
+    const bool isEdge =
+        std::binary_search(result.edges.begin(), result.edges.end(), std::make_pair(link.first, link.second));
+    if (!isEdge) families[link.kind].push_back(link);
+  }
+  const ConstraintParams* params[kConstraintKindCount] = {&def.structural, &def.shear, &def.bend};
+  for (int kind = 0; kind < kConstraintKindCount; ++kind) {
+    if (params[kind]->enabled) result.links.insert(result.links.end(), families[kind].begin(), families[kind].end());
+  }
+  return result;
+}
+
+// ---- Colouring -------------------------------------------------------------------------------------
+
+// The colours already taken at each particle: 64 in a word, more (a particle with more than 63
+// links of one family, the centre of a fan) in a side table.
+class TakenColours {
+ public:
+  explicit TakenColours(std::size_t particles) : low_(particles, 0) {}
+  bool taken(std::uint32_t particle, std::uint32_t colour) const {
+    if (colour < 64) return (low_[particle] >> colour) & 1u;
+    const auto it = high_.find(particle);
+    return it != high_.end() && colour - 64 < it->second.size() && it->second[colour - 64];
+  }
+  void take(std::uint32_t particle, std::uint32_t colour) {
+    if (colour < 64) {
+      low_[particle] |= std::uint64_t{1} << colour;
+      return;
+    }
+    std::vector<bool>& more = high_[particle];
+    if (more.size() <= colour - 64) more.resize(colour - 63, false);
+    more[colour - 64] = true;
+  }
+
+ private:
+  std::vector<std::uint64_t> low_;
+  std::unordered_map<std::uint32_t, std::vector<bool>> high_;
+};
+
+// Colours one family's links (greedily, the smallest colour free at both ends) in the order of
+// their index offset and first end: links of one direction on a regular part of the mesh are then
+// coloured alike, and a batch holds runs of them with both ends advancing by a fixed stride, which
+// the kernels load without gathers. Appends the batches, each in tile order, to the constraint list.
+void colourFamily(std::vector<Link> links, std::size_t particles, ClothTopology& topology,
+                  std::vector<std::uint32_t>& first, std::vector<std::uint32_t>& second, std::vector<float>& rest,
+                  const std::vector<Vec3>& positions, ConstraintKind kind) {
+  auto offsetOrder = [](const Link& a, const Link& b) {
+    return std::make_tuple(a.second - a.first, a.first) < std::make_tuple(b.second - b.first, b.first);
+  };
+  std::sort(links.begin(), links.end(), offsetOrder);
+  TakenColours taken(particles);
+  std::vector<std::uint32_t> colourOf(links.size());
+  std::uint32_t colours = 0;
+  for (std::size_t k = 0; k < links.size(); ++k) {
+    std::uint32_t colour = 0;
+    while (taken.taken(links[k].first, colour) || taken.taken(links[k].second, colour)) ++colour;
+    taken.take(links[k].first, colour);
+    taken.take(links[k].second, colour);
+    colourOf[k] = colour;
+    colours = std::max(colours, colour + 1);
+  }
+  std::vector<std::vector<Link>> batches(colours);
+  for (std::size_t k = 0; k < links.size(); ++k) batches[colourOf[k]].push_back(links[k]);
+  for (std::vector<Link>& batch : batches) {
+    std::vector<std::uint32_t> tiles(batch.size());
+    std::vector<std::uint32_t> order(batch.size());
+    std::iota(order.begin(), order.end(), 0u);
+    for (std::size_t k = 0; k < batch.size(); ++k) tiles[k] = tileOf(topology, batch[k].first);
+    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return std::make_tuple(tiles[a], batch[a].second - batch[a].first, batch[a].first) <
+             std::make_tuple(tiles[b], batch[b].second - batch[b].first, batch[b].first);
+    });
+    const auto begin = static_cast<std::uint32_t>(first.size());
+    for (std::uint32_t k : order) {
+      first.push_back(batch[k].first);
+      second.push_back(batch[k].second);
+      rest.push_back(static_cast<float>(distanceOf(positions[batch[k].first], positions[batch[k].second])));
+    }
+    topology.batches.push_back({begin, static_cast<std::uint32_t>(first.size())});
+    topology.batchKinds.push_back(static_cast<std::uint8_t>(kind));
+    topology.batchRest.push_back(0.0f);  // unused: restLength holds each link's
+  }
+}
+
+void buildConstraints(const MeshLinks& meshLinks, const std::vector<Vec3>& positions, ClothTopology& topology) {
+  std::vector<std::uint32_t> first, second;
+  std::vector<float> rest;
+  for (int kind = 0; kind < kConstraintKindCount; ++kind) {
+    std::vector<Link> family;
+    for (const Link& link : meshLinks.links)
+      if (link.kind == kind) family.push_back(link);
+    topology.ranges[kind].begin = static_cast<std::uint32_t>(first.size());
+    colourFamily(std::move(family), positions.size(), topology, first, second, rest, positions,
+                 static_cast<ConstraintKind>(kind));
+    topology.ranges[kind].end = static_cast<std::uint32_t>(first.size());
+  }
+  topology.first = AlignedArray<std::uint32_t>(first.size());
+  topology.second = AlignedArray<std::uint32_t>(second.size());
+  topology.restLength = AlignedArray<float>(rest.size());
+  std::copy(first.begin(), first.end(), topology.first.data());
+  std::copy(second.begin(), second.end(), topology.second.data());
+  std::copy(rest.begin(), rest.end(), topology.restLength.data());
+  buildTileRuns(topology);
+}
+
+// Each particle's structural and shear links, both ways (what carries a free cloth along a sphere).
+void buildParticleLinks(ClothTopology& topology, std::size_t particles) {
+  std::vector<std::uint32_t> count(particles + 1, 0);
+  const std::uint32_t end = topology.ranges[static_cast<int>(ConstraintKind::Shear)].end;
+  for (std::uint32_t c = 0; c < end; ++c) {
+    ++count[topology.first[c] + 1];
+    ++count[topology.second[c] + 1];
+  }
+  for (std::size_t k = 0; k < particles; ++k) count[k + 1] += count[k];
+  topology.linkStart = count;
+  topology.linkOther.resize(count[particles]);
+  topology.linkRest.resize(count[particles]);
+  topology.linkKind.resize(count[particles]);
+  const std::uint32_t shearBegin = topology.ranges[static_cast<int>(ConstraintKind::Shear)].begin;
+  for (std::uint32_t c = 0; c < end; ++c) {
+    const std::uint32_t ends[2] = {topology.first[c], topology.second[c]};
+    for (int e = 0; e < 2; ++e) {
+      const std::uint32_t slot = count[ends[e]]++;
+      topology.linkOther[slot] = ends[1 - e];
+      topology.linkRest[slot] = topology.restLength[c];
+      topology.linkKind[slot] =
+          static_cast<std::uint8_t>(c < shearBegin ? ConstraintKind::Structural : ConstraintKind::Shear);
+    }
+  }
+}
+
+// ---- Patches ---------------------------------------------------------------------------------------
+
+// Triangles grouped by the cube of side kPatchCells spacings that holds their centre at rest: a
+// patch stays compact in space however the mesh is shaped (the front and back of a skirt are
+// different patches). Reorders the triangles so that each patch's are consecutive.
+void buildPatches(const std::vector<Vec3>& positions, double spacing, ClothTopology& topology,
+                  std::vector<std::uint32_t>& triangles) {
+  const double side = spacing * kPatchCells;
+  const std::size_t count = triangles.size() / 3;
+  using Key = std::array<std::int64_t, 3>;
+  std::vector<std::pair<Key, std::uint32_t>> keys(count);
+  for (std::uint32_t t = 0; t < count; ++t) {
+    const Vec3 a = positions[triangles[3 * t]], b = positions[triangles[3 * t + 1]],
+               c = positions[triangles[3 * t + 2]];
+    const double centre[3] = {(double{a.x} + b.x + c.x) / 3.0, (double{a.y} + b.y + c.y) / 3.0,
+                              (double{a.z} + b.z + c.z) / 3.0};
+    keys[t] = {{static_cast<std::int64_t>(std::floor(centre[0] / side)),
+                static_cast<std::int64_t>(std::floor(centre[1] / side)),
+                static_cast<std::int64_t>(std::floor(centre[2] / side))},
+               t};
+  }
+  std::sort(keys.begin(), keys.end());
+  std::vector<std::uint32_t> sorted;
+  sorted.reserve(triangles.size());
+  for (std::size_t begin = 0; begin < count;) {
+    std::size_t end = begin;
+    while (end < count && keys[end].first == keys[begin].first) ++end;
+    ClothPatch patch;
+    patch.triangleBegin = static_cast<std::uint32_t>(begin);
+    patch.triangleEnd = static_cast<std::uint32_t>(end);
+    patch.cornerBegin = static_cast<std::uint32_t>(topology.patchCorners.size());
+    std::vector<std::uint32_t> corners;
+    for (std::size_t k = begin; k < end; ++k) {
+      for (int c = 0; c < 3; ++c) {
+        const std::uint32_t particle = triangles[3 * keys[k].second + c];
+        sorted.push_back(particle);
+        corners.push_back(particle);
+      }
+    }
+    std::sort(corners.begin(), corners.end());
+    corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+    topology.patchCorners.insert(topology.patchCorners.end(), corners.begin(), corners.end());
+    patch.cornerEnd = static_cast<std::uint32_t>(topology.patchCorners.size());
+    topology.patches.push_back(patch);
+    begin = end;
+  }
+  triangles = std::move(sorted);
+}
+
+// ---- Tethers ---------------------------------------------------------------------------------------
+
+// The mesh as a weighted graph: its edges at their rest lengths and, across each edge shared by two
+// triangles, the way over the two unfolded (a straight line on the surface, which edges alone would
+// lengthen into a zigzag). Every way is no shorter than the particles' distance at rest, so a tether
+// measured along them never pulls the cloth at rest.
+struct SurfaceGraph {
+  std::vector<std::uint32_t> start, other;
+  std::vector<double> length;
+};
+
+SurfaceGraph surfaceGraph(const MeshLinks& links, const std::vector<Vec3>& positions) {
+  std::vector<std::tuple<std::uint32_t, std::uint32_t, double>> ways;
+  for (const auto& [a, b] : links.edges) ways.emplace_back(a, b, distanceOf(positions[a], positions[b]));
+  for (const auto& way : links.acrossPairs)
+    if (std::isfinite(std::get<2>(way))) ways.push_back(way);
+  SurfaceGraph graph;
+  graph.start.assign(positions.size() + 1, 0);
+  for (const auto& [a, b, d] : ways) {
+    ++graph.start[a + 1];
+    ++graph.start[b + 1];
+  }
+  for (std::size_t k = 0; k < positions.size(); ++k) graph.start[k + 1] += graph.start[k];
+  graph.other.resize(graph.start.back());
+  graph.length.resize(graph.start.back());
+  std::vector<std::uint32_t> next(graph.start.begin(), graph.start.end() - 1);
+  for (const auto& [a, b, d] : ways) {
+    graph.other[next[a]] = b;
+    graph.length[next[a]++] = d;
+    graph.other[next[b]] = a;
+    graph.length[next[b]++] = d;
+  }
+  return graph;
+}
+
+// Pinned particles in groups connected by mesh edges, each ascending, in the order of their first pin.
+std::vector<std::vector<std::uint32_t>> pinGroups(const std::vector<std::uint8_t>& pinned, const MeshLinks& links) {
+  SmallestRoot roots(pinned.size());
+  for (const auto& [a, b] : links.edges)
+    if (pinned[a] && pinned[b]) roots.join(a, b);
+  std::vector<std::vector<std::uint32_t>> groups;
+  std::vector<std::uint32_t> groupOf(pinned.size(), kNoParticle);
+  for (std::uint32_t k = 0; k < pinned.size(); ++k) {
+    if (!pinned[k]) continue;
+    const std::uint32_t root = roots.find(k);
+    if (groupOf[root] == kNoParticle) {
+      groupOf[root] = static_cast<std::uint32_t>(groups.size());
+      groups.emplace_back();
+    }
+    groups[groupOf[root]].push_back(k);
+  }
+  return groups;
+}
+
+// For every particle, the pin of `sources` nearest along the surface and how far it is (infinite,
+// with the particle as its own anchor, where no way leads to one): a multi-source Dijkstra. Ties
+// go to the smaller pin index.
+void nearestPinsAlongSurface(const SurfaceGraph& graph, const std::vector<std::uint32_t>& sources,
+                             std::vector<std::uint32_t>& anchor, std::vector<float>& distanceOut) {
+  const std::size_t count = graph.start.size() - 1;
+  std::vector<double> distance(count, std::numeric_limits<double>::infinity());
+  anchor.resize(count);
+  std::iota(anchor.begin(), anchor.end(), 0u);
+  using Entry = std::pair<double, std::uint32_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> frontier;
+  for (std::uint32_t k : sources) {
+    distance[k] = 0.0;
+    frontier.push({0.0, k});
+  }
+  while (!frontier.empty()) {
+    const auto [d, k] = frontier.top();
+    frontier.pop();
+    if (d > distance[k]) continue;
+    for (std::uint32_t e = graph.start[k]; e < graph.start[k + 1]; ++e) {
+      const std::uint32_t n = graph.other[e];
+      const double through = d + graph.length[e];
+      if (through < distance[n] || (through == distance[n] && anchor[k] < anchor[n])) {
+        distance[n] = through;
+        anchor[n] = anchor[k];
+        frontier.push({through, n});
+      }
+    }
+  }
+  distanceOut.resize(count);
+  for (std::size_t k = 0; k < count; ++k) distanceOut[k] = static_cast<float>(distance[k]);
+}
+
+void buildTethers(const MeshLinks& links, const std::vector<Vec3>& positions, const std::vector<std::uint8_t>& pinned,
+                  ClothTopology& topology) {
+  std::vector<std::vector<std::uint32_t>> groups = pinGroups(pinned, links);
+  if (groups.empty()) return;
+  if (groups.size() > kMaxPinGroups) {
+    std::vector<std::uint32_t> all;
+    for (const auto& group : groups) all.insert(all.end(), group.begin(), group.end());
+    std::sort(all.begin(), all.end());
+    groups.assign(1, all);
+  }
+  const SurfaceGraph graph = surfaceGraph(links, positions);
+  std::vector<std::vector<std::uint32_t>> anchors(groups.size());
+  std::vector<std::vector<float>> distances(groups.size());
+  for (std::size_t g = 0; g < groups.size(); ++g) nearestPinsAlongSurface(graph, groups[g], anchors[g], distances[g]);
+  const auto along = [&](std::size_t g, std::uint32_t k) { return distances[g][k]; };
+  layTethers(
+      topology, positions.size(), groups.size(), [&](std::size_t g, std::uint32_t k) { return anchors[g][k]; }, along,
+      along);
+}
+
+// ---- Masses ----------------------------------------------------------------------------------------
+
+// Each particle's share of the area (a third of each triangle it is a corner of), scaled to `mass`
+// in all; or the definition's vertex masses, welded vertices added up.
+std::vector<float> particleMasses(const MeshClothDef& def, const CleanedMesh& mesh, const ScanOrder& order,
+                                  const std::vector<Vec3>& positions, const std::vector<std::uint32_t>& triangles,
+                                  double& area) {
+  std::vector<double> mass(positions.size(), 0.0);
+  area = 0.0;
+  for (std::size_t t = 0; t < triangles.size(); t += 3) {
+    const Vec3 a = positions[triangles[t]], b = positions[triangles[t + 1]], c = positions[triangles[t + 2]];
+    const double x[3] = {double{b.x} - a.x, double{b.y} - a.y, double{b.z} - a.z};
+    const double y[3] = {double{c.x} - a.x, double{c.y} - a.y, double{c.z} - a.z};
+    const double n[3] = {x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]};
+    const double triangleArea = 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    area += triangleArea;
+    for (int k = 0; k < 3; ++k) mass[triangles[t + k]] += triangleArea / 3.0;
+  }
+  if (!def.vertexMasses.empty()) {
+    std::fill(mass.begin(), mass.end(), 0.0);
+    for (std::size_t v = 0; v < def.positions.size(); ++v) {
+      const std::uint32_t particle = order.particleOf[mesh.weldedTo[v]];
+      if (particle != kNoParticle) mass[particle] += def.vertexMasses[v];
+    }
+  } else {
+    for (double& m : mass) m *= def.mass / area;
+  }
+  return {mass.begin(), mass.end()};
+}
+
+}  // namespace
+
+MeshCloth buildMeshCloth(const MeshClothDef& def, std::uint32_t tileParticles) {
+  CleanedMesh mesh;
+  const char* error = cleanMesh(def, mesh);
+  DRAPE_ASSERT(*error == '\0', error);
+  const double spacing = medianEdge(def.positions, mesh.triangles);
+  const ScanOrder order = scanOrder(def, mesh, spacing);
+
+  MeshCloth cloth;
+  ClothTopology& topology = cloth.topology;
+  for (std::uint32_t v : order.vertexOf) cloth.positions.push_back(def.positions[v]);
+  std::vector<std::uint32_t> triangles;
+  for (std::uint32_t v : mesh.triangles) triangles.push_back(order.particleOf[v]);
+  topology.vertexParticle.resize(def.positions.size());
+  for (std::size_t v = 0; v < def.positions.size(); ++v)
+    topology.vertexParticle[v] = order.particleOf[mesh.weldedTo[v]];
+
+  const MeshLinks links = buildLinks(cloth.positions, triangles, def);
+  std::int64_t span = 1;
+  for (const auto& [a, b] : links.edges) span = std::max(span, order.row[b] - order.row[a]);
+  for (const Link& link : links.links) span = std::max(span, order.row[link.second] - order.row[link.first]);
+  buildTiles(order.row, span, tileParticles > 0 ? tileParticles : kMeshTileParticles, topology);
+  buildConstraints(links, cloth.positions, topology);
+  for (std::uint32_t c = 0; c < topology.constraintCount(); ++c) {
+    DRAPE_ASSERT(tileOf(topology, topology.second[c]) <= tileOf(topology, topology.first[c]) + 1,
+                 "a link reaches at most into the next tile");
+  }
+  buildParticleLinks(topology, cloth.positions.size());
+
+  cloth.mass = particleMasses(def, mesh, order, cloth.positions, triangles, cloth.area);
+  buildPatches(cloth.positions, spacing, topology, triangles);
+  topology.triangles = AlignedArray<std::uint32_t>(triangles.size());
+  std::copy(triangles.begin(), triangles.end(), topology.triangles.data());
+
+  cloth.pinned.assign(cloth.positions.size(), 0);
+  for (std::uint32_t v : def.pinned) {
+    const std::uint32_t particle = topology.vertexParticle[v];
+    if (particle != kNoParticle) cloth.pinned[particle] = 1;
+  }
+  if (def.tethers) buildTethers(links, cloth.positions, cloth.pinned, topology);
+  return cloth;
+}
+
+}  // namespace drape

@@ -1,0 +1,44 @@
+#pragma once
+// A cloth's shape from a triangle mesh (MeshClothDef): the mesh cleaned, its particles put in a scan
+// order that keeps neighbours close in memory, its links built, coloured into batches and cut into
+// tiles for the same kernels and wavefront as a grid, its patches for the broad phase, and its
+// tethers measured along the surface.
+
+#include <cstdint>
+#include <vector>
+
+#include "cloth_topology.h"
+#include "drape/mesh_cloth_def.h"
+
+namespace drape {
+
+// The mesh after cleaning, in the definition's vertex indices.
+struct CleanedMesh {
+  std::vector<std::uint32_t> weldedTo;   // each vertex's representative: the smallest vertex it is welded to
+  std::vector<std::uint32_t> triangles;  // the triangles kept, three representatives each, in the definition's order
+  std::uint32_t particles = 0;           // representatives that are a corner of a kept triangle
+};
+
+// Welds and drops (mesh_cloth_def.h says what); returns "" or, when no triangle is left or the
+// mesh has too many particles, what is wrong. def must have indices in range.
+const char* cleanMesh(const MeshClothDef& def, CleanedMesh& mesh);
+
+// A mesh cloth ready for makeCloth: its topology and the particles' rest state.
+struct MeshCloth {
+  ClothTopology topology;
+  std::vector<Vec3> positions;  // rest position of each particle
+  std::vector<float> mass;      // of each particle, kilograms
+  std::vector<std::uint8_t> pinned;
+  double area = 0.0;  // of the kept triangles, m^2
+};
+
+// Particles per tile a mesh aims at. Meshes have more batches than grids (a colour for each link
+// of their busiest particle), so more tiles are in flight in a sweep: half a grid's tile keeps them
+// within one core's L2 as well.
+inline constexpr std::uint32_t kMeshTileParticles = kTileParticles / 2;
+
+// Builds the cloth of a definition that passed checkMeshClothDef. tileParticles 0 takes
+// kMeshTileParticles; any value gives the same simulation, only its speed changes.
+MeshCloth buildMeshCloth(const MeshClothDef& def, std::uint32_t tileParticles = 0);
+
+}  // namespace drape
