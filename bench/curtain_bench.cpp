@@ -69,41 +69,33 @@ class BusyCores {
   std::vector<std::thread> spinners_;
 };
 
-void curtainBenchmark(benchmark::State& state, int n, int threads, bool bend) {
-  drape::World world(curtain::worldDef(threads));
-  const std::int64_t heapBefore = curtain::heapBytesInUse();
-  const drape::ClothId id = world.addCloth(curtain::clothDef(n, bend));
-  for (int step = 0; step < curtain::kSettleSteps; ++step) world.step();
-  const std::int64_t heapAfter = curtain::heapBytesInUse();
-
-  const double start = curtain::nowSeconds();
-  for (auto _ : state) benchmark::DoNotOptimize(world.step());
-  const double seconds = curtain::nowSeconds() - start;
-
-  StepFigures figures = clothStepFigures(world, id, seconds, curtain::kIterations);
-  if (heapBefore >= 0) figures.heapBytesPerParticle = static_cast<double>(heapAfter - heapBefore) / figures.particles;
-  setStepCounters(state, figures);
-}
-
-// A cloth from a triangle mesh, timed as the curtain is (same world, settling, counters).
-void meshBenchmark(benchmark::State& state, const drape::MeshClothDef& def, int threads) {
+// Times the steps of a world with one cloth, built by addCloth, after it has settled for a second:
+// the counters of step_counters.h, with the heap bytes the cloth added.
+template <class Def>
+void clothBenchmark(benchmark::State& state, const Def& def, int threads) {
   drape::World world(curtain::worldDef(threads));
   const std::int64_t heapBefore = curtain::heapBytesInUse();
   const drape::ClothId id = world.addCloth(def);
   for (int step = 0; step < curtain::kSettleSteps; ++step) world.step();
   const std::int64_t heapAfter = curtain::heapBytesInUse();
+
   const double start = curtain::nowSeconds();
   for (auto _ : state) benchmark::DoNotOptimize(world.step());
   const double seconds = curtain::nowSeconds() - start;
+
   StepFigures figures = clothStepFigures(world, id, seconds, curtain::kIterations);
   if (heapBefore >= 0) figures.heapBytesPerParticle = static_cast<double>(heapAfter - heapBefore) / figures.particles;
   setStepCounters(state, figures);
 }
 
+void curtainBenchmark(benchmark::State& state, int n, int threads, bool bend) {
+  clothBenchmark(state, curtain::clothDef(n, bend), threads);
+}
+
 // The curtain as a triangle mesh (the grid triangulated as the library triangulates its own, what
 // an OBJ export of it holds): the same particles, pins and size, the mesh's three families.
 void curtainMeshBenchmark(benchmark::State& state, int n, int threads) {
-  meshBenchmark(state, mesh_shapes::gridMesh(n, curtain::kSize, curtain::kTop), threads);
+  clothBenchmark(state, mesh_shapes::gridMesh(n, curtain::kSize, curtain::kTop), threads);
 }
 
 // An irregular mesh: a disc of 50,311 vertices in concentric rings (tests/mesh_shapes.h), 2 m
@@ -113,7 +105,7 @@ void discMeshBenchmark(benchmark::State& state, int threads) {
   drape::MeshClothDef def = mesh_shapes::discMesh(kRings, 0.5f * curtain::kSize, curtain::kTop);
   def.pinned = mesh_shapes::discRim(kRings);
   def.mass = curtain::kMass;
-  meshBenchmark(state, def, threads);
+  clothBenchmark(state, def, threads);
 }
 
 void busyCurtainBenchmark(benchmark::State& state, int n, int threads) {

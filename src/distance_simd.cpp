@@ -18,12 +18,14 @@ namespace {
 // One link law, one constraint at a time: the portable level, and what the vector kernels leave
 // (LinkArrays has the formula, which every vector kernel follows operation by operation). Returns
 // the largest relative violation of a constraint that can move.
-template <LinkLaw law>
-float projectLinksScalar(const LinkArrays& r, std::uint32_t begin, std::uint32_t end) {
+// perLink: the rest lengths are restOf's, one per constraint (a mesh), instead of the batch's one.
+template <LinkLaw law, bool perLink>
+float projectLinksScalarWith(const LinkArrays& r, std::uint32_t begin, std::uint32_t end) {
   float maxViolation = 0.0f;
+  const float batchRest = r.rest, batchRestSq = batchRest * batchRest;  // in locals: stores could alias r
   for (std::uint32_t c = begin; c < end; ++c) {
-    const float rest = r.restOf != nullptr ? r.restOf[c] : r.rest;
-    const float restSq = rest * rest;
+    const float rest = perLink ? r.restOf[c] : batchRest;
+    const float restSq = perLink ? rest * rest : batchRestSq;
     const std::uint32_t a = r.first[c];
     const std::uint32_t b = r.second[c];
     const float dx = r.x[b] - r.x[a];
@@ -57,6 +59,12 @@ float projectLinksScalar(const LinkArrays& r, std::uint32_t begin, std::uint32_t
     r.z[b] -= wb * k * dz;
   }
   return maxViolation;
+}
+
+template <LinkLaw law>
+float projectLinksScalar(const LinkArrays& r, std::uint32_t begin, std::uint32_t end) {
+  return r.restOf != nullptr ? projectLinksScalarWith<law, true>(r, begin, end)
+                             : projectLinksScalarWith<law, false>(r, begin, end);
 }
 
 #ifdef DRAPE_X86_64
