@@ -32,6 +32,7 @@ endif()
 
 add_subdirectory(src)
 if(DRAPE_BUILD_APPS)
+  add_subdirectory(mesh)
   add_subdirectory(scene)
   add_subdirectory(render)
   add_subdirectory(apps/drape)

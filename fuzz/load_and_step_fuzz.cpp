@@ -16,7 +16,10 @@ namespace {
 
 bool smallEnough(const drape_scene::Scene& scene) {
   std::int64_t particles = 0;
-  for (const auto& cloth : scene.cloths) particles += std::int64_t{cloth.cloth.resolutionU} * cloth.cloth.resolutionV;
+  for (const auto& cloth : scene.cloths) {
+    particles += cloth.mesh ? static_cast<std::int64_t>(cloth.mesh->def.positions.size())
+                            : std::int64_t{cloth.cloth.resolutionU} * cloth.cloth.resolutionV;
+  }
   const drape::SolverSettings& solver = scene.world.solver;
   return particles <= 4096 && scene.spheres.size() + scene.cannons.size() <= 16 &&
          solver.substeps * solver.iterations <= 400 && scene.world.maxSpheres <= 4096 &&

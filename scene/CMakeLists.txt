@@ -11,4 +11,4 @@ add_library(drape_scene STATIC
 target_include_directories(drape_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(drape_scene
   PUBLIC drape
-  PRIVATE nlohmann_json::nlohmann_json drape_warnings)
+  PRIVATE drape_mesh nlohmann_json::nlohmann_json drape_warnings)

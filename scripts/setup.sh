@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential clang-14 libclang-rt-14-dev cmake ninja-build pkg-config
-  nlohmann-json3-dev libcli11-dev
+  nlohmann-json3-dev libcli11-dev libtinyobjloader-dev libtinygltf-dev
   libgtest-dev libgmock-dev libbenchmark-dev libbullet-dev
   libglfw3-dev libimgui-dev libepoxy-dev libegl-dev libgl1-mesa-dri libstb-dev
   xvfb xauth mesa-utils ffmpeg

@@ -9,7 +9,8 @@ drape_add_test(drape_scene_tests SOURCES
   seed_shots_test.cpp
   determinism_hash_test.cpp
   soak_test.cpp
-  LIBS drape_scene nlohmann_json::nlohmann_json
+  mesh_file_test.cpp
+  LIBS drape_scene drape_mesh nlohmann_json::nlohmann_json
 )
 
 # Runs the built program, so it needs its path and must be built after it.

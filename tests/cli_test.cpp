@@ -103,6 +103,22 @@ TEST_F(Cli, ValidateAcceptsEverySceneInTheRepository) {
   EXPECT_GE(scenes, 2);
 }
 
+TEST_F(Cli, AMeshFileIsASceneOfItsOwnWithItsHighestVerticesPinned) {
+  for (const char* mesh : {"cape.obj", "tablecloth.gltf"}) {
+    const std::string file = kSceneDirectory + "/meshes/" + mesh;
+    const ProgramRun validate = drape("validate " + quoted(file));
+    EXPECT_EQ(validate.status, 0) << validate.error;
+    EXPECT_NE(validate.out.find("particles"), std::string::npos) << validate.out;
+    const ProgramRun run = drape("run " + quoted(file) + " --steps 30");
+    EXPECT_EQ(run.status, 0) << run.error;
+    EXPECT_EQ(countLinesStartingWith(run.out, "summary:"), 1) << run.out;
+  }
+  std::ofstream(path("broken.obj")) << "v 0 0 0\nv 1 0 0\nf 1 2 3\n";
+  const ProgramRun broken = drape("validate " + quoted(path("broken.obj")));
+  EXPECT_EQ(broken.status, 2);
+  EXPECT_EQ(broken.error.rfind("drape: " + path("broken.obj") + ": ", 0), 0u) << broken.error;
+}
+
 TEST_F(Cli, BadSceneFileExitsWithTwoAndNamesTheField) {
   const std::string scene = writeInvalidScene();
   for (const char* command : {"validate ", "run "}) {

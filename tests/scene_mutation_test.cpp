@@ -86,7 +86,8 @@ void loadAndStep(const std::string& text, Tally& tally) {
   // Very large cloths are legal but slow; the mutation test only steps small worlds.
   std::int64_t particles = 0;
   for (const auto& cloth : result.scene->cloths) {
-    particles += std::int64_t{cloth.cloth.resolutionU} * cloth.cloth.resolutionV;
+    particles += cloth.mesh ? static_cast<std::int64_t>(cloth.mesh->def.positions.size())
+                            : std::int64_t{cloth.cloth.resolutionU} * cloth.cloth.resolutionV;
   }
   if (particles > 20000 || result.scene->world.solver.substeps * result.scene->world.solver.iterations > 200) return;
   drape_scene::SceneWorld scene = drape_scene::buildWorld(*result.scene);

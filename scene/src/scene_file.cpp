@@ -1,10 +1,13 @@
 #include "drape_scene/scene_file.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <initializer_list>
 #include <limits>
 #include <map>
@@ -13,6 +16,8 @@
 #include <optional>
 #include <set>
 #include <utility>
+
+#include "drape_mesh/mesh_file.h"
 
 namespace drape_scene {
 namespace {
@@ -393,7 +398,123 @@ void checkAxesNotParallel(const ObjectReader& reader, const drape::ClothDef& clo
   }
 }
 
-NamedCloth readCloth(const Json& value, const std::string& path, NameRegistry& names) {
+// ----- mesh cloths -----
+
+constexpr NumberRule kPositive{"expected a number > 0", [](float v) { return v > 0.0f; }};
+constexpr NumberRule kWeldDistance{"expected a distance in metres from 0 to 10000",
+                                   [](float v) { return v >= 0.0f && v <= drape::kMaxClothSize; }};
+
+/// translation + rotation (degrees about x, then y, then z) of scale times a point.
+struct MeshTransform {
+  drape::Vec3 translation;
+  drape::Vec3 rotationDegrees;
+  drape::Vec3 scale{1.0f, 1.0f, 1.0f};
+
+  drape::Vec3 apply(drape::Vec3 p) const {
+    constexpr double kRadians = 3.14159265358979323846 / 180.0;
+    double v[3] = {double{p.x} * scale.x, double{p.y} * scale.y, double{p.z} * scale.z};
+    const double angles[3] = {rotationDegrees.x * kRadians, rotationDegrees.y * kRadians, rotationDegrees.z * kRadians};
+    for (int axis = 0; axis < 3; ++axis) {
+      const int a = (axis + 1) % 3, b = (axis + 2) % 3;  // the plane the rotation about `axis` turns
+      const double c = std::cos(angles[axis]), s = std::sin(angles[axis]);
+      const double va = v[a] * c - v[b] * s, vb = v[a] * s + v[b] * c;
+      v[a] = va;
+      v[b] = vb;
+    }
+    return {static_cast<float>(v[0] + translation.x), static_cast<float>(v[1] + translation.y),
+            static_cast<float>(v[2] + translation.z)};
+  }
+};
+
+MeshTransform readMeshTransform(const Json& value, const std::string& path) {
+  const ObjectReader reader(value, path, {"translation", "rotation", "scale"});
+  MeshTransform transform;
+  reader.vector("translation", transform.translation);
+  reader.vector("rotation", transform.rotationDegrees);
+  if (const Json* scale = reader.find("scale")) {
+    constexpr const char* kExpected = "expected a number > 0 or three numbers [x, y, z] > 0";
+    const NumberRule rule{kExpected, kPositive.accepts};
+    if (scale->is_array() && scale->size() == 3) {
+      transform.scale = {readFloat((*scale)[0], reader.path("scale"), rule, *scale),
+                         readFloat((*scale)[1], reader.path("scale"), rule, *scale),
+                         readFloat((*scale)[2], reader.path("scale"), rule, *scale)};
+    } else {
+      const float uniform = readFloat(*scale, reader.path("scale"), rule);
+      transform.scale = {uniform, uniform, uniform};
+    }
+  }
+  return transform;
+}
+
+/// "pinned" of a mesh cloth: vertex indices, a box (in the scene, after the transform) or "weights"
+/// (the file's per-vertex pin weights, >= 0.5 pins).
+std::vector<std::uint32_t> readMeshPins(const Json& value, const std::string& path, const drape_mesh::MeshData& mesh,
+                                        const std::vector<drape::Vec3>& positions) {
+  const auto count = static_cast<std::int64_t>(positions.size());
+  std::vector<std::uint32_t> pins;
+  if (value.is_array()) {
+    const std::string expected = "expected a vertex index from 0 to " + std::to_string(count - 1);
+    for (std::size_t k = 0; k < value.size(); ++k)
+      pins.push_back(
+          static_cast<std::uint32_t>(readInteger(value[k], elementPath(path, k), 0, count - 1, expected, value[k])));
+    return pins;
+  }
+  if (value.is_string() && value.get<std::string>() == "weights") {
+    if (mesh.pinWeights.empty())
+      fail(path, "expected pin weights in the mesh file (a glTF _PIN or COLOR_0 attribute), but it has none");
+    for (std::uint32_t v = 0; v < mesh.pinWeights.size(); ++v)
+      if (mesh.pinWeights[v] >= 0.5f) pins.push_back(v);
+    if (pins.empty()) fail(path, "expected some vertex with a pin weight >= 0.5, but none has");
+    return pins;
+  }
+  if (!value.is_object()) failWithValue(path, "expected vertex indices, {\"box\": {...}} or \"weights\"", value);
+  const ObjectReader reader(value, path, {"box"});
+  const drape::Aabb box = readBounds(reader.require("box"), reader.path("box"));
+  for (std::uint32_t v = 0; v < positions.size(); ++v)
+    if (box.contains(positions[v])) pins.push_back(v);
+  if (pins.empty()) fail(reader.path("box"), "expected a box that holds some vertex of the mesh, but it holds none");
+  return pins;
+}
+
+NamedCloth readMeshCloth(const ObjectReader& reader, NameRegistry& names, const std::filesystem::path& folder) {
+  NamedCloth named;
+  named.name = names.claim(reader);
+  auto mesh = std::make_shared<ClothMesh>();
+  const std::filesystem::path file(readString(reader.require("mesh"), reader.path("mesh")));
+  mesh->file = (file.is_absolute() ? file : folder / file).string();
+  const drape_mesh::MeshLoad load = drape_mesh::loadMeshFile(mesh->file);
+  if (!load.ok()) fail(reader.path("mesh"), load.error);
+  drape::MeshClothDef& def = mesh->def;
+  MeshTransform transform;
+  if (const Json* value = reader.find("transform")) transform = readMeshTransform(*value, reader.path("transform"));
+  for (const drape::Vec3& p : load.mesh->positions) def.positions.push_back(transform.apply(p));
+  def.triangles = load.mesh->triangles;
+  mesh->cornerUvs = load.mesh->cornerUvs;
+  if (const Json* pinned = reader.find("pinned"))
+    def.pinned = readMeshPins(*pinned, reader.path("pinned"), *load.mesh, def.positions);
+  reader.number("mass", def.mass, kMass);
+  reader.number("thickness", def.thickness, kNonNegative);
+  reader.number("friction", def.friction, kNonNegative);
+  reader.number("weld_distance", def.weldDistance, kWeldDistance);
+  readConstraintParams(reader, "structural", def.structural);
+  readConstraintParams(reader, "shear", def.shear);
+  readConstraintParams(reader, "bend", def.bend);
+  reader.boolean("tethers", def.tethers);
+  // What only the whole mesh can tell (its extent, whether any triangle has an area, its size).
+  if (const char* problem = drape::checkMeshClothDef(def); *problem != '\0')
+    fail(reader.path("mesh"), mesh->file + ": " + problem);
+  named.mesh = std::move(mesh);
+  return named;
+}
+
+NamedCloth readCloth(const Json& value, const std::string& path, NameRegistry& names,
+                     const std::filesystem::path& folder) {
+  if (value.is_object() && value.contains("mesh")) {
+    const ObjectReader reader(value, path,
+                              {"name", "mesh", "transform", "pinned", "mass", "thickness", "friction", "weld_distance",
+                               "structural", "shear", "bend", "tethers"});
+    return readMeshCloth(reader, names, folder);
+  }
   const ObjectReader reader(value, path,
                             {"name", "origin", "axis_u", "axis_v", "size", "resolution", "mass", "thickness",
                              "friction", "pinned", "structural", "shear", "bend", "tethers"});
@@ -469,15 +590,18 @@ void checkWithLibrary(const Scene& scene) {
     if (*problem != '\0') fail(path, std::string("rejected by the library: ") + problem);
   };
   check(drape::checkWorldDef(scene.world), "");
-  for (std::size_t i = 0; i < scene.cloths.size(); ++i)
-    check(drape::checkClothDef(scene.cloths[i].cloth), elementPath("cloths", i));
+  for (std::size_t i = 0; i < scene.cloths.size(); ++i) {
+    const NamedCloth& cloth = scene.cloths[i];
+    check(cloth.mesh ? drape::checkMeshClothDef(cloth.mesh->def) : drape::checkClothDef(cloth.cloth),
+          elementPath("cloths", i));
+  }
   for (std::size_t i = 0; i < scene.spheres.size(); ++i)
     check(drape::checkSphereDef(scene.spheres[i].sphere), elementPath("spheres", i));
   for (std::size_t i = 0; i < scene.cannons.size(); ++i)
     check(drape::checkCannonDef(scene.cannons[i].cannon), elementPath("cannons", i));
 }
 
-Scene readScene(const Json& document) {
+Scene readScene(const Json& document, const std::filesystem::path& folder) {
   const ObjectReader top(document, "",
                          {"description", "timestep", "substeps", "iterations", "tolerance", "sqrt_approximation",
                           "gravity", "wind", "damping", "ground", "bounds", "max_spheres", "max_contacts", "rest_speed",
@@ -488,7 +612,7 @@ Scene readScene(const Json& document) {
   if (const Json* camera = top.find("camera")) scene.camera = readCamera(*camera, "camera");
   NameRegistry names;
   forEachElement(top, "cloths", [&](const Json& value, const std::string& path) {
-    scene.cloths.push_back(readCloth(value, path, names));
+    scene.cloths.push_back(readCloth(value, path, names, folder));
   });
   forEachElement(top, "spheres", [&](const Json& value, const std::string& path) {
     scene.spheres.push_back(readSphere(value, path, names));
@@ -581,7 +705,8 @@ SceneResult failure(std::string message) { return SceneResult{std::nullopt, std:
 SceneResult parseScene(std::string_view jsonText, const std::string& pathForMessages) {
   try {
     const Json document = Json::parse(jsonText.begin(), jsonText.end(), DuplicateFieldDetector{});
-    Scene scene = readScene(document);
+    // Mesh files are found relative to the scene file's folder.
+    Scene scene = readScene(document, std::filesystem::path(pathForMessages).parent_path());
     scene.path = pathForMessages;
     return SceneResult{std::move(scene), {}};
   } catch (const FieldError& error) {
@@ -593,7 +718,71 @@ SceneResult parseScene(std::string_view jsonText, const std::string& pathForMess
   }
 }
 
+namespace {
+
+bool isMeshFile(const std::string& path) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return extension == ".obj" || extension == ".gltf" || extension == ".glb";
+}
+
+/// A mesh file as a scene of its own: the mesh as a cloth (1 kg, its highest 2 % of vertices pinned),
+/// moved so that it stands centred over a ground, with a camera in front of it and a cannon there.
+SceneResult meshScene(const std::string& path) {
+  const drape_mesh::MeshLoad load = drape_mesh::loadMeshFile(path);
+  if (!load.ok()) return failure(load.error);
+  const drape_mesh::MeshData& data = *load.mesh;
+  drape::Aabb box{data.positions[0], data.positions[0]};
+  for (const drape::Vec3& p : data.positions) {
+    box.min = {std::min(box.min.x, p.x), std::min(box.min.y, p.y), std::min(box.min.z, p.z)};
+    box.max = {std::max(box.max.x, p.x), std::max(box.max.y, p.y), std::max(box.max.z, p.z)};
+  }
+  const drape::Vec3 extent = box.max - box.min;
+  const float size = std::max({extent.x, extent.y, extent.z, 1e-3f});
+  const drape::Vec3 shift{-(box.min.x + box.max.x) / 2, size * 0.25f - box.min.y, -(box.min.z + box.max.z) / 2};
+  auto mesh = std::make_shared<ClothMesh>();
+  mesh->file = path;
+  mesh->cornerUvs = data.cornerUvs;
+  for (const drape::Vec3& p : data.positions) mesh->def.positions.push_back(p + shift);
+  mesh->def.triangles = data.triangles;
+  std::vector<std::uint32_t> byHeight(data.positions.size());
+  for (std::uint32_t v = 0; v < byHeight.size(); ++v) byHeight[v] = v;
+  std::stable_sort(byHeight.begin(), byHeight.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return data.positions[a].y > data.positions[b].y; });
+  byHeight.resize(std::max<std::size_t>(1, (byHeight.size() * 2 + 99) / 100));
+  std::sort(byHeight.begin(), byHeight.end());
+  mesh->def.pinned = byHeight;
+  if (const char* problem = drape::checkMeshClothDef(mesh->def); *problem != '\0')
+    return failure(path + ": " + problem);
+  Scene scene;
+  scene.path = path;
+  scene.description = "The mesh " + path + " as a cloth, its highest 2 % of vertices pinned.";
+  scene.world.solver = {4, 4, 1e-3f, false};
+  scene.world.damping = 0.05f;
+  scene.world.ground = drape::GroundDef{0.0f, 0.5f};
+  const float half = std::max(size, 1.0f) * 60.0f;  // room for the cannon's balls
+  scene.world.bounds = {{-half, -half, -half}, {half, half, half}};
+  const drape::Vec3 centre{0.0f, size * 0.25f + extent.y / 2, 0.0f};
+  const drape::Vec3 eye = centre + drape::Vec3{0.0f, size * 0.3f, size * 2.2f + 0.5f};
+  scene.camera = SceneCamera{eye, centre, 45.0f};
+  NamedCannon cannon;
+  cannon.name = "cannon";
+  cannon.cannon.position = eye + drape::Vec3{0.0f, -size * 0.3f, 0.0f};
+  cannon.cannon.direction = drape::normalize(centre - cannon.cannon.position);
+  cannon.cannon.launch = {std::clamp(size * 6.0f, 1.0f, 60.0f), std::clamp(size * 0.05f, 0.01f, 1.0f), 0.2f};
+  scene.cannons.push_back(cannon);
+  NamedCloth cloth;
+  cloth.name = std::filesystem::path(path).stem().string();
+  if (cloth.name.empty() || cloth.name.find('#') != std::string::npos) cloth.name = "mesh";
+  cloth.mesh = std::move(mesh);
+  scene.cloths.push_back(std::move(cloth));
+  return SceneResult{std::move(scene), {}};
+}
+
+}  // namespace
+
 SceneResult loadSceneFile(const std::string& path) {
+  if (isMeshFile(path)) return meshScene(path);
   try {
     const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
     if (!file) return failure(formatError(path, "", std::string("cannot read the file: ") + std::strerror(errno)));
@@ -616,6 +805,18 @@ SceneResult loadSceneFile(const std::string& path) {
   } catch (const std::exception& error) {
     return failure(formatError(path, "", error.what()));
   }
+}
+
+const drape::ConstraintParams& NamedCloth::params(drape::ConstraintKind kind) const {
+  switch (kind) {
+    case drape::ConstraintKind::Structural:
+      return mesh ? mesh->def.structural : cloth.structural;
+    case drape::ConstraintKind::Shear:
+      return mesh ? mesh->def.shear : cloth.shear;
+    case drape::ConstraintKind::Bend:
+      break;
+  }
+  return mesh ? mesh->def.bend : cloth.bend;
 }
 
 }  // namespace drape_scene

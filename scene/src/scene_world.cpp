@@ -4,7 +4,8 @@ namespace drape_scene {
 
 SceneWorld buildWorld(const Scene& scene) {
   SceneWorld built{drape::World(scene.world), {}, {}, {}};
-  for (const NamedCloth& cloth : scene.cloths) built.cloths.push_back(built.world.addCloth(cloth.cloth));
+  for (const NamedCloth& cloth : scene.cloths)
+    built.cloths.push_back(cloth.mesh ? built.world.addCloth(cloth.mesh->def) : built.world.addCloth(cloth.cloth));
   for (const NamedSphere& sphere : scene.spheres) built.spheres.push_back(built.world.addSphere(sphere.sphere));
   for (const NamedCannon& cannon : scene.cannons) built.cannons.push_back(built.world.addCannon(cannon.cannon));
   return built;

@@ -410,14 +410,13 @@ class DemoApp {
     controls_.damping = def.damping;
     controls_.cloths.clear();
     for (std::size_t i = 0; i < session_->scene.cloths.size(); ++i) {
-      const drape::ClothDef& cloth = session_->scene.cloths[i].cloth;
+      const drape_scene::NamedCloth& cloth = session_->scene.cloths[i];
       ClothControls entry;
-      entry.name = session_->scene.cloths[i].name;
+      entry.name = cloth.name;
       entry.cloth = session_->sceneWorld.cloths[i];
-      const drape::ConstraintParams* params[] = {&cloth.structural, &cloth.shear, &cloth.bend};
       for (int kind = 0; kind < drape::kConstraintKindCount; ++kind) {
-        entry.params[kind] = *params[kind];
-        entry.built[kind] = params[kind]->enabled;
+        entry.params[kind] = cloth.params(static_cast<drape::ConstraintKind>(kind));
+        entry.built[kind] = entry.params[kind].enabled;
       }
       controls_.cloths.push_back(std::move(entry));
     }

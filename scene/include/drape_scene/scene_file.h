@@ -6,6 +6,7 @@
 /// "scenes/x.json: cloths[0].resolution: expected two integers >= 2, got [1, 30]".
 /// The format is documented in docs/scene-format.md.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -14,15 +15,27 @@
 #include "drape/cloth_def.h"
 #include "drape/limits.h"
 #include "drape/math.h"
+#include "drape/mesh_cloth_def.h"
 #include "drape/projectile.h"
 #include "drape/world_def.h"
 
 namespace drape_scene {
 
-/// A cloth of the scene with the name it has in the file.
+/// A cloth made from a mesh file ("mesh" in the scene), ready for the library.
+struct ClothMesh {
+  std::string file;              ///< the mesh file, as resolved against the scene file's folder
+  drape::MeshClothDef def;       ///< transformed, pinned and with the scene's parameters
+  std::vector<float> cornerUvs;  ///< two per triangle corner of def.triangles, or empty (mesh_file.h)
+};
+
+/// A cloth of the scene with the name it has in the file: a grid, or a mesh when mesh is set.
 struct NamedCloth {
-  std::string name;       ///< unique in the scene, non-empty, without '#'
-  drape::ClothDef cloth;  ///< what the library builds
+  std::string name;                       ///< unique in the scene, non-empty, without '#'
+  drape::ClothDef cloth;                  ///< what the library builds, for a grid cloth
+  std::shared_ptr<const ClothMesh> mesh;  ///< a mesh cloth (shared: scenes are copied); null for a grid
+
+  /// The parameters of one family, of whichever form the cloth has.
+  const drape::ConstraintParams& params(drape::ConstraintKind kind) const;
 };
 
 /// A placed sphere of the scene with the name it has in the file.
@@ -66,7 +79,9 @@ struct SceneResult {
   bool ok() const { return scene.has_value(); }
 };
 
-/// Reads and validates a scene file. Never throws.
+/// Reads and validates a scene file. Never throws. A mesh file (.obj, .gltf, .glb) is a scene of
+/// its own: the mesh as a 1 kg cloth with its highest 2 % of vertices pinned, moved to stand centred
+/// a quarter of its size above a ground, a camera and a cannon in front of it.
 SceneResult loadSceneFile(const std::string& path);
 
 /// Validates scene text; pathForMessages names it in error messages and becomes Scene::path.
