@@ -2,7 +2,7 @@
 # Runs one libFuzzer target for SECONDS on a copy of its seed corpus (fuzz/corpus/TARGET), built by the
 # fuzz preset (clang 14, address and undefined-behaviour sanitizers). Fails on any finding (a crash,
 # a sanitizer report, a leak or an input slower than 10 s), leaving the input in build/fuzz/findings.
-# Usage: scripts/fuzz.sh scene_loader|load_and_step|cli_arguments SECONDS
+# Usage: scripts/fuzz.sh scene_loader|load_and_step|cli_arguments|mesh_file SECONDS
 set -euo pipefail
 cd "$(dirname "$0")/.."
 target="${1:?usage: scripts/fuzz.sh TARGET SECONDS}"

@@ -30,3 +30,4 @@ ctest --preset tsan -j2 -R "$threaded"
 scripts/fuzz.sh scene_loader 60
 scripts/fuzz.sh load_and_step 60
 scripts/fuzz.sh cli_arguments 60
+scripts/fuzz.sh mesh_file 60

@@ -199,15 +199,38 @@ bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int
   return true;
 }
 
+// Files a glTF document names (external buffers): read from its folder, none when it has none.
+bool readNamedFile(std::vector<unsigned char>* out, std::string* error, const std::string& path, void* folder) {
+  const auto* base = static_cast<const std::string*>(folder);
+  if (base->empty()) {
+    *error = "this glTF document names an external file, " + path + ", and has no folder to read it from";
+    return false;
+  }
+  return tinygltf::ReadWholeFile(out, error, path, nullptr);
+}
+
+bool fileExists(const std::string& path, void* folder) {
+  return !static_cast<const std::string*>(folder)->empty() && tinygltf::FileExists(path, nullptr);
+}
+
+std::string keepPath(const std::string& path, void*) { return path; }
+
+bool writeNothing(std::string*, const std::string&, const std::vector<unsigned char>&, void*) { return false; }
+
 }  // namespace
 
-std::string readGltf(const std::string& path, bool binary, MeshData& mesh) {
+std::string readGltf(std::string_view bytes, bool binary, const std::string& folder, MeshData& mesh) {
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skipImage, nullptr);
+  std::string base = folder;
+  loader.SetFsCallbacks({fileExists, keepPath, readNamedFile, writeNothing, &base});
   tinygltf::Model model;
   std::string error, warning;
-  const bool read = binary ? loader.LoadBinaryFromFile(&model, &error, &warning, path)
-                           : loader.LoadASCIIFromFile(&model, &error, &warning, path);
+  const bool read = binary ? loader.LoadBinaryFromMemory(&model, &error, &warning,
+                                                         reinterpret_cast<const unsigned char*>(bytes.data()),
+                                                         static_cast<unsigned int>(bytes.size()), folder)
+                           : loader.LoadASCIIFromString(&model, &error, &warning, bytes.data(),
+                                                        static_cast<unsigned int>(bytes.size()), folder);
   if (!read) {
     while (!error.empty() && (error.back() == '\n' || error.back() == ' ')) error.pop_back();
     return "not a readable glTF file" + (error.empty() ? std::string() : " (" + error + ")");

@@ -2,6 +2,7 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <system_error>
 
 #include "mesh_reading.h"
@@ -36,6 +37,28 @@ std::string lowerExtension(const std::string& path) {
 
 }  // namespace
 
+namespace {
+
+MeshLoad readMesh(std::string_view bytes, MeshFormat format, const std::string& folder, const std::string& name) {
+  MeshData mesh;
+  std::string problem =
+      format == MeshFormat::Obj ? readObj(bytes, mesh) : readGltf(bytes, format == MeshFormat::Glb, folder, mesh);
+  if (problem.empty()) problem = checkMeshData(mesh);
+  MeshLoad load;
+  if (problem.empty()) {
+    load.mesh = std::move(mesh);
+  } else {
+    load.error = name + ": " + problem;
+  }
+  return load;
+}
+
+}  // namespace
+
+MeshLoad loadMeshBytes(std::string_view bytes, MeshFormat format, const std::string& nameForMessages) {
+  return readMesh(bytes, format, "", nameForMessages);
+}
+
 MeshLoad loadMeshFile(const std::string& path) {
   MeshLoad load;
   auto failed = [&](const std::string& what) {
@@ -46,21 +69,22 @@ MeshLoad loadMeshFile(const std::string& path) {
   if (!std::filesystem::is_regular_file(path, error)) return failed("cannot read the mesh file (not a regular file)");
   const std::uintmax_t bytes = std::filesystem::file_size(path, error);
   if (error) return failed("cannot read the mesh file (" + error.message() + ")");
-  if (bytes > kMostMeshBytes) return failed("the mesh file is larger than 256 MiB");
   const std::string extension = lowerExtension(path);
-  MeshData mesh;
-  std::string problem;
-  if (extension == ".obj") {
-    problem = readObj(path, mesh);
-  } else if (extension == ".gltf" || extension == ".glb") {
-    problem = readGltf(path, extension == ".glb", mesh);
-  } else {
+  MeshFormat format = MeshFormat::Obj;
+  if (extension == ".gltf") {
+    format = MeshFormat::Gltf;
+  } else if (extension == ".glb") {
+    format = MeshFormat::Glb;
+  } else if (extension != ".obj") {
     return failed("expected a mesh file ending in .obj, .gltf or .glb");
   }
-  if (problem.empty()) problem = checkMeshData(mesh);
-  if (!problem.empty()) return failed(problem);
-  load.mesh = std::move(mesh);
-  return load;
+  if (bytes > kMostMeshBytes) return failed("the mesh file is larger than 256 MiB");
+  std::ifstream in(path, std::ios::binary);
+  std::string text(static_cast<std::size_t>(bytes), '\0');
+  if (!in.read(text.data(), static_cast<std::streamsize>(bytes))) return failed("cannot read the mesh file");
+  // A glTF file's external buffers are found beside it.
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  return readMesh(text, format, ((parent.empty() ? std::filesystem::path(".") : parent) / "").string(), path);
 }
 
 }  // namespace drape_mesh

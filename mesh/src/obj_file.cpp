@@ -8,12 +8,12 @@
 
 namespace drape_mesh {
 
-std::string readObj(const std::string& path, MeshData& mesh) {
+std::string readObj(std::string_view bytes, MeshData& mesh) {
   tinyobj::ObjReaderConfig config;
   config.triangulate = false;  // fanned below, the same way for every polygon
   config.vertex_color = false;
   tinyobj::ObjReader reader;
-  if (!reader.ParseFromFile(path, config)) {
+  if (!reader.ParseFromString(std::string(bytes), "", config)) {
     std::string error = reader.Error();
     while (!error.empty() && (error.back() == '\n' || error.back() == ' ')) error.pop_back();
     return error.empty() ? "not a readable OBJ file" : "not a readable OBJ file (" + error + ")";

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "drape/math.h"
@@ -40,5 +41,13 @@ inline constexpr std::uintmax_t kMostMeshBytes = std::uintmax_t{256} << 20;
 /// (or its first) is read node by node with each node's transform applied; its triangle
 /// primitives are joined into one mesh.
 MeshLoad loadMeshFile(const std::string& path);
+
+/// The formats loadMeshBytes reads.
+enum class MeshFormat { Obj, Gltf, Glb };
+
+/// Reads a mesh from bytes in memory, as loadMeshFile reads a file of that format; nameForMessages
+/// starts the error message. A glTF document read this way may only hold its buffers inline (data
+/// URIs or the GLB's own chunk): it has no folder to find others in, and no file is opened.
+MeshLoad loadMeshBytes(std::string_view bytes, MeshFormat format, const std::string& nameForMessages);
 
 }  // namespace drape_mesh
