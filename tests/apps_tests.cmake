@@ -16,7 +16,8 @@ drape_add_test(drape_scene_tests SOURCES
 # Runs the built program, so it needs its path and must be built after it.
 drape_add_test(drape_cli_tests SOURCES
   cli_test.cpp
-  LIBS nlohmann_json::nlohmann_json
+  export_cli_test.cpp
+  LIBS drape_mesh nlohmann_json::nlohmann_json
 )
 target_compile_definitions(drape_cli_tests PRIVATE DRAPE_CLI_PATH="$<TARGET_FILE:drape_cli>")
 add_dependencies(drape_cli_tests drape_cli)

@@ -11,6 +11,7 @@ add_library(drape_cli_program STATIC
   program.cpp
   command.cpp
   run_command.cpp
+  export_command.cpp
   validate_command.cpp
   render_command.cpp
   render_job.cpp
@@ -19,7 +20,7 @@ add_library(drape_cli_program STATIC
   demo_command.cpp
 )
 target_include_directories(drape_cli_program PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(drape_cli_program PUBLIC drape_scene drape_render drape_demo CLI11::CLI11
+target_link_libraries(drape_cli_program PUBLIC drape_scene drape_mesh drape_render drape_demo CLI11::CLI11
                       PRIVATE drape_warnings)
 # Where `drape demo` finds its default scene and the scene list when run from outside the repository.
 target_compile_definitions(drape_cli_program PRIVATE DRAPE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")

@@ -32,6 +32,8 @@ Command addRunCommand(CLI::App& program);
 Command addValidateCommand(CLI::App& program);
 /// `drape render SCENE --frames N --size WxH --out FILE.mp4|FILE.png|DIR/`.
 Command addRenderCommand(CLI::App& program);
+/// `drape export SCENE --out FILE.obj|FILE.pc2 [--steps N | --seconds T] [--fps F] [--from T] [--to T]`.
+Command addExportCommand(CLI::App& program);
 /// `drape demo [SCENE]`: the interactive window.
 Command addDemoCommand(CLI::App& program);
 

@@ -10,10 +10,7 @@ namespace {
 
 /// Every sub-command, in the order --help lists them.
 constexpr AddCommand kCommands[] = {
-    addRunCommand,
-    addValidateCommand,
-    addRenderCommand,
-    addDemoCommand,
+    addRunCommand, addValidateCommand, addRenderCommand, addExportCommand, addDemoCommand,
 };
 
 /// "unknown command 'frob' (expected run or validate)" when the first argument names no

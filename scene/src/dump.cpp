@@ -22,12 +22,18 @@ Json number(float value) {
 
 Json vector(drape::Vec3 v) { return Json::array({number(v.x), number(v.y), number(v.z)}); }
 
-Json clothJson(const std::string& name, const drape::ClothView& view) {
+// Positions in the order of the cloth's definition: a grid's particles, a mesh file's vertices (a
+// vertex the library left out, in no triangle, where it was defined).
+Json clothJson(const NamedCloth& named, const drape::ClothView& view) {
   Json positions = Json::array();
-  for (std::size_t k = 0; k < view.x.size(); ++k)
-    positions.push_back(Json::array({number(view.x[k]), number(view.y[k]), number(view.z[k])}));
+  for (std::size_t v = 0; v < view.vertexParticle.size(); ++v) {
+    const std::uint32_t k = view.vertexParticle[v];
+    const drape::Vec3 p =
+        k != drape::kNoParticle ? drape::Vec3{view.x[k], view.y[k], view.z[k]} : named.mesh->def.positions[v];
+    positions.push_back(Json::array({number(p.x), number(p.y), number(p.z)}));
+  }
   Json cloth = Json::object();
-  cloth["name"] = name;
+  cloth["name"] = named.name;
   cloth["positions"] = std::move(positions);
   return cloth;
 }
@@ -118,7 +124,7 @@ std::string dumpText(const Scene& scene, const SceneWorld& sceneWorld, const Sph
   document["steps"] = world.stepCount();
   Json cloths = Json::array();
   for (std::size_t i = 0; i < scene.cloths.size() && i < sceneWorld.cloths.size(); ++i)
-    cloths.push_back(clothJson(scene.cloths[i].name, world.cloth(sceneWorld.cloths[i])));
+    cloths.push_back(clothJson(scene.cloths[i], world.cloth(sceneWorld.cloths[i])));
   document["cloths"] = std::move(cloths);
   Json spheres = Json::array();
   for (const SphereHistory::Entry& entry : history.entries()) {

@@ -1,0 +1,251 @@
+/// \file export_command.cpp
+/// `drape export`: simulates a scene headless and writes its cloths' animation for other tools: an
+/// OBJ file per frame, or a PC2 point cache with its rest mesh (drape_mesh/animation_export.h).
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "command.h"
+#include "drape/world.h"
+#include "drape_mesh/animation_export.h"
+#include "drape_scene/output_file.h"
+#include "drape_scene/scene_file.h"
+#include "drape_scene/scene_world.h"
+#include "number_options.h"
+
+namespace drape_cli {
+namespace {
+
+constexpr std::int64_t kDefaultSteps = 600;
+constexpr std::int64_t kMaxSteps = std::int64_t{1} << 32;
+/// Most frames kept in memory before writing (the whole animation is written at the end, so a
+/// failed run leaves nothing half-written).
+constexpr std::int64_t kMaxFrames = 100000;
+
+enum class ExportFormat { ObjSequence, PointCache };
+
+struct ExportOptions {
+  std::string scenePath;
+  std::string outPath;
+  std::int64_t steps = 0;  // 0: not given
+  double seconds = 0.0;    // 0: not given
+  double fps = 0.0;        // 0: one frame per step
+  double from = 0.0;       // seconds
+  double to = -1.0;        // seconds; < 0: the end
+  int threads = 0;
+};
+
+/// Each cloth as an export surface: a mesh cloth in its file's vertex order with its file's UVs; a
+/// grid in its particle order, with UVs (i / (nu - 1), 1 - j / (nv - 1)).
+std::vector<drape_mesh::Surface> surfacesOf(const drape_scene::Scene& scene, const drape_scene::SceneWorld& built) {
+  std::vector<drape_mesh::Surface> surfaces;
+  for (std::size_t c = 0; c < scene.cloths.size(); ++c) {
+    const drape_scene::NamedCloth& cloth = scene.cloths[c];
+    const drape::ClothView view = built.world.cloth(built.cloths[c]);
+    drape_mesh::Surface& surface = surfaces.emplace_back();
+    surface.name = cloth.name;
+    surface.vertexCount = static_cast<std::uint32_t>(view.vertexParticle.size());
+    if (cloth.mesh) {
+      surface.triangles = cloth.mesh->def.triangles;
+      surface.cornerUvs = cloth.mesh->cornerUvs;
+      continue;
+    }
+    surface.triangles.assign(view.triangles.begin(), view.triangles.end());
+    const auto nu = static_cast<std::uint32_t>(view.resolutionU);
+    for (std::uint32_t v : surface.triangles) {
+      surface.cornerUvs.push_back(static_cast<float>(v % nu) / static_cast<float>(view.resolutionU - 1));
+      surface.cornerUvs.push_back(1.0f - static_cast<float>(v / nu) / static_cast<float>(view.resolutionV - 1));
+    }
+  }
+  return surfaces;
+}
+
+/// Where every cloth's vertices are now; a vertex the library left out stays where it was defined.
+drape_mesh::Frame frameOf(const drape_scene::Scene& scene, const drape_scene::SceneWorld& built) {
+  drape_mesh::Frame frame;
+  for (std::size_t c = 0; c < scene.cloths.size(); ++c) {
+    const drape::ClothView view = built.world.cloth(built.cloths[c]);
+    std::vector<float>& positions = frame.emplace_back();
+    for (std::size_t v = 0; v < view.vertexParticle.size(); ++v) {
+      const std::uint32_t k = view.vertexParticle[v];
+      if (k == drape::kNoParticle) {
+        const drape::Vec3 rest = scene.cloths[c].mesh->def.positions[v];
+        positions.insert(positions.end(), {rest.x, rest.y, rest.z});
+      } else {
+        positions.insert(positions.end(), {view.x[k], view.y[k], view.z[k]});
+      }
+    }
+  }
+  return frame;
+}
+
+/// A progress bar on stderr, drawn only when stderr is a terminal.
+class Progress {
+ public:
+  explicit Progress(std::int64_t total) : total_(total), shown_(isatty(STDERR_FILENO) == 1) {}
+  void update(std::int64_t done) {
+    if (!shown_) return;
+    const int percent = static_cast<int>(100 * done / std::max<std::int64_t>(1, total_));
+    if (percent == last_) return;
+    last_ = percent;
+    constexpr int kWidth = 40;
+    const int filled = percent * kWidth / 100;
+    std::fprintf(stderr, "\rexport: [%s%s] %3d%%", std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                 std::string(static_cast<std::size_t>(kWidth - filled), ' ').c_str(), percent);
+    if (done >= total_) std::fputc('\n', stderr);
+  }
+
+ private:
+  std::int64_t total_;
+  bool shown_;
+  int last_ = -1;
+};
+
+/// "DIR/name_0042.obj" for frame 42 of DIR/name.obj.
+std::string sequencePath(const std::filesystem::path& out, std::int64_t frame) {
+  char number[32];
+  std::snprintf(number, sizeof number, "_%04lld", static_cast<long long>(frame));
+  return (out.parent_path() / (out.stem().string() + number + out.extension().string())).string();
+}
+
+int writeFiles(const ExportOptions& options, ExportFormat format, const std::vector<drape_mesh::Surface>& surfaces,
+               const std::vector<drape_mesh::Frame>& frames, std::int64_t firstFrame, double fps) {
+  auto write = [](const std::string& path, const std::string& bytes) {
+    const std::string error = drape_scene::writeFileAtomically(path, bytes);
+    if (!error.empty()) printError(error);
+    return error.empty();
+  };
+  const std::filesystem::path out(options.outPath);
+  char rate[32];
+  std::snprintf(rate, sizeof rate, "%g", fps);
+  if (format == ExportFormat::PointCache) {
+    const std::string rest = (out.parent_path() / (out.stem().string() + ".obj")).string();
+    if (!write(rest, drape_mesh::objText(surfaces, frames.front(),
+                                         "rest mesh of " + out.filename().string() + " (drape export)")) ||
+        !write(options.outPath, drape_mesh::pc2Bytes(frames, static_cast<float>(firstFrame))))
+      return kExitRunFailed;
+    std::printf("export: %zu frames at %s fps to %s and %s\n", frames.size(), rate, options.outPath.c_str(),
+                rest.c_str());
+    return kExitOk;
+  }
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const std::int64_t frame = firstFrame + static_cast<std::int64_t>(k);
+    const std::string comment = "frame " + std::to_string(frame) + " at " + rate + " fps (drape export)";
+    if (!write(sequencePath(out, frame), drape_mesh::objText(surfaces, frames[k], comment))) return kExitRunFailed;
+  }
+  std::printf("export: %zu frames at %s fps to %s .. %s\n", frames.size(), rate, sequencePath(out, firstFrame).c_str(),
+              sequencePath(out, firstFrame + static_cast<std::int64_t>(frames.size()) - 1).c_str());
+  return kExitOk;
+}
+
+int exportScene(const ExportOptions& options) {
+  const std::string extension = std::filesystem::path(options.outPath).extension().string();
+  if (extension != ".obj" && extension != ".pc2") {
+    printError("--out: expected a file ending in .obj (one file per frame) or .pc2 (a point cache), got " +
+               options.outPath);
+    return kExitBadInput;
+  }
+  const ExportFormat format = extension == ".obj" ? ExportFormat::ObjSequence : ExportFormat::PointCache;
+  const drape_scene::SceneResult loaded = drape_scene::loadSceneFile(options.scenePath);
+  if (!loaded.ok()) {
+    printError(loaded.error);
+    return kExitBadInput;
+  }
+  const drape_scene::Scene& scene = *loaded.scene;
+  if (scene.cloths.empty()) {
+    printError(options.scenePath + ": the scene has no cloth to export");
+    return kExitBadInput;
+  }
+  if (!outputPathUsable("--out", options.outPath)) return kExitBadInput;
+  const double timestep = scene.world.timestep;
+  const std::int64_t steps = options.steps > 0 ? options.steps
+                             : options.seconds > 0
+                                 ? static_cast<std::int64_t>(std::ceil(options.seconds / timestep - 1e-6))
+                                 : kDefaultSteps;
+  const double fps = options.fps > 0.0 ? options.fps : 1.0 / timestep;
+  const double end = options.to >= 0.0 ? options.to : static_cast<double>(steps) * timestep;
+  if (end < options.from) {
+    printError("--to: expected a time >= --from");
+    return kExitBadInput;
+  }
+  // Frame k is the state at the first step at or after time k / fps (frame 0: the start).
+  const auto firstFrame = static_cast<std::int64_t>(std::ceil(options.from * fps - 1e-9));
+  const auto lastFrame =
+      static_cast<std::int64_t>(std::floor(std::min(end, static_cast<double>(steps) * timestep) * fps + 1e-9));
+  if (lastFrame < firstFrame) {
+    printError("--from: no frame falls between --from and the end of the run");
+    return kExitBadInput;
+  }
+  if (lastFrame - firstFrame + 1 > kMaxFrames) {
+    printError("--fps: more than " + std::to_string(kMaxFrames) + " frames; export fewer, or a shorter range");
+    return kExitBadInput;
+  }
+  drape_scene::SceneWorld built = drape_scene::buildWorld(scene);
+  built.world.setThreads(options.threads);
+  const std::vector<drape_mesh::Surface> surfaces = surfacesOf(scene, built);
+  std::vector<drape_mesh::Frame> frames;
+  std::int64_t next = firstFrame;
+  Progress progress(steps);
+  for (std::int64_t step = 0; step <= steps && next <= lastFrame; ++step) {
+    if (step > 0 && (built.world.step().flags & drape::kStepNonFinite) != 0) {
+      printError("step " + std::to_string(step) + ": the simulation state became non-finite; nothing written");
+      return kExitRunFailed;
+    }
+    const double now = static_cast<double>(step) * timestep;
+    while (next <= lastFrame && static_cast<double>(next) / fps <= now + 1e-9 * std::max(1.0, now)) {
+      frames.push_back(frameOf(scene, built));
+      ++next;
+    }
+    progress.update(step);
+  }
+  progress.update(steps);
+  return writeFiles(options, format, surfaces, frames, firstFrame, fps);
+}
+
+}  // namespace
+
+Command addExportCommand(CLI::App& program) {
+  auto options = std::make_shared<ExportOptions>();
+  CLI::App* parser = program.add_subcommand(
+      "export", "Simulate a scene and write its cloths' animation: FILE.obj (a file per frame) or FILE.pc2");
+  parser->add_option("scene", options->scenePath, "Scene file (JSON) or mesh file")->required();
+  parser
+      ->add_option("--out", options->outPath,
+                   "FILE.obj: FILE_0000.obj, FILE_0001.obj, ...; FILE.pc2: FILE.pc2 and FILE.obj")
+      ->required();
+  CLI::Option* steps = parser->add_option("--steps", options->steps, "Steps to simulate (default 600)")
+                           ->check(wholeNumberValidator(kMaxSteps, "COUNT"));
+  CLI::Option* seconds =
+      parser->add_option("--seconds", options->seconds, "Seconds to simulate")->check(secondsValidator());
+  steps->excludes(seconds);
+  parser->add_option("--fps", options->fps, "Frames per second (default: one per step)")
+      ->check(CLI::Validator(
+          [](const std::string& text) -> std::string {
+            char* end = nullptr;
+            const double value = std::strtod(text.c_str(), &end);
+            const bool whole = end != text.c_str() && *end == '\0';
+            return whole && std::isfinite(value) && value > 0.0 && value <= 1e6
+                       ? ""
+                       : "expected a frame rate from 0 (excluded) to 1e6 frames per second, got '" + text + "'";
+          },
+          "FPS"));
+  parser->add_option("--from", options->from, "First time exported, seconds (default 0)")->check(CLI::Range(0.0, 1e9));
+  parser->add_option("--to", options->to, "Last time exported, seconds (default: the end)")
+      ->check(CLI::Range(0.0, 1e9));
+  parser
+      ->add_option("--threads", options->threads,
+                   "Threads that step the world (default 0: all cores); results are identical for every count")
+      ->check(wholeNumberValidator(drape::kMaxThreads, "T", 0));
+  return {parser, [options] { return exportScene(*options); }};
+}
+
+}  // namespace drape_cli
