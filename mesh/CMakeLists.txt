@@ -11,6 +11,7 @@ add_library(drape_mesh STATIC
   src/obj_file.cpp
   src/gltf_file.cpp
   src/animation_export.cpp
+  src/gltf_export.cpp
 )
 target_include_directories(drape_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(drape_mesh

@@ -7,11 +7,14 @@
 #     cases of the same tests cover). This is also the clang 14 build: both of Debian's compilers.
 #  3. clang 14 with the thread sanitizer: the tests that step a cloth split between threads, or
 #     drive the thread pool (wavefront, threaded worlds, the determinism hash on 1 to 3 threads).
-#  4. each libFuzzer target (scene loader, load-then-step, command line) for 60 s under address and undefined-behaviour sanitizers.
+#  4. each libFuzzer target (scene loader, load-then-step, command line, mesh files) for 60 s under address and
+#     undefined-behaviour sanitizers.
 # Any failure, sanitizer report or fuzzer finding fails the run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
+# JavaScript tools of the tests (the Khronos glTF validator), pinned by tools/package-lock.json.
+(cd tools && npm ci --no-audit --no-fund --loglevel=error)
 
 cmake --preset ci >/dev/null
 cmake --build --preset ci

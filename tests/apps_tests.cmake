@@ -19,7 +19,14 @@ drape_add_test(drape_cli_tests SOURCES
   export_cli_test.cpp
   LIBS drape_mesh nlohmann_json::nlohmann_json
 )
+find_package(TinyGLTF REQUIRED)
+target_link_libraries(drape_cli_tests PRIVATE TinyGLTF::TinyGLTF)  # reads the glTF export back
 target_compile_definitions(drape_cli_tests PRIVATE DRAPE_CLI_PATH="$<TARGET_FILE:drape_cli>")
 add_dependencies(drape_cli_tests drape_cli)
 include(${CMAKE_CURRENT_SOURCE_DIR}/demo_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/render_tests.cmake)
+
+# The glTF export against the Khronos validator (a shell script: it runs the program and node).
+add_test(NAME GltfExport.KhronosValidatorFindsNoError
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gltf_validator_test.sh $<TARGET_FILE:drape_cli> ${PROJECT_SOURCE_DIR})
+set_tests_properties(GltfExport.KhronosValidatorFindsNoError PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

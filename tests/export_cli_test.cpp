@@ -4,8 +4,10 @@
 // options exit with 2 and write nothing.
 
 #include <gtest/gtest.h>
+#include <tiny_gltf.h>
 
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -80,6 +82,38 @@ TEST_F(Export, AnObjSequenceAndAPointCacheReadBackAsTheDumpOfTheSameRun) {
     expectSamePositions(cache.samples.back(), dumped, std::string(scene) + " PC2");
     // The rest mesh is the first sample, and has the cache's vertex count.
     expectSamePositions(objPositions(path("anim.obj")), cache.samples.front(), std::string(scene) + " rest mesh");
+  }
+}
+
+TEST_F(Export, AGltfFileHoldsEveryFrameAsAMorphTargetOfTheFirst) {
+  // Frame k of a cloth is its base positions plus target k - 1; the last is the dump of the same run.
+  for (const char* scene : {"hanging.json", "tablecloth.json"}) {
+    const std::string file = kSceneDirectory + "/" + scene;
+    const std::vector<float> dumped = dumpPositions(file, 30);
+    const ProgramRun run = drape("export " + quoted(file) + " --steps 30 --fps 60 --out " + quoted(path("anim.glb")));
+    ASSERT_EQ(run.status, 0) << run.error;
+    tinygltf::Model model;
+    tinygltf::TinyGLTF loader;
+    std::string error, warning;
+    ASSERT_TRUE(loader.LoadBinaryFromFile(&model, &error, &warning, path("anim.glb"))) << error;
+    auto floats = [&](int accessorIndex) {
+      const tinygltf::Accessor& accessor = model.accessors[static_cast<std::size_t>(accessorIndex)];
+      const tinygltf::BufferView& view = model.bufferViews[static_cast<std::size_t>(accessor.bufferView)];
+      const unsigned char* data = model.buffers[0].data.data() + view.byteOffset + accessor.byteOffset;
+      std::vector<float> values(accessor.count * 3);
+      std::memcpy(values.data(), data, values.size() * sizeof(float));
+      return values;
+    };
+    std::vector<float> last;
+    for (const tinygltf::Mesh& mesh : model.meshes) {
+      if (mesh.primitives[0].targets.empty()) continue;   // the sphere and the ground
+      ASSERT_EQ(mesh.primitives[0].targets.size(), 30u);  // frames 1 .. 30
+      const std::vector<float> base = floats(mesh.primitives[0].attributes.at("POSITION"));
+      const std::vector<float> delta = floats(mesh.primitives[0].targets.back().at("POSITION"));
+      for (std::size_t k = 0; k < base.size(); ++k) last.push_back(base[k] + delta[k]);
+    }
+    expectSamePositions(last, dumped, std::string(scene) + " glTF");
+    ASSERT_EQ(model.animations.size(), 1u);
   }
 }
 

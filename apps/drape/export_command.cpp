@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,7 +32,7 @@ constexpr std::int64_t kMaxSteps = std::int64_t{1} << 32;
 /// failed run leaves nothing half-written).
 constexpr std::int64_t kMaxFrames = 100000;
 
-enum class ExportFormat { ObjSequence, PointCache };
+enum class ExportFormat { ObjSequence, PointCache, Gltf };
 
 struct ExportOptions {
   std::string scenePath;
@@ -42,6 +43,46 @@ struct ExportOptions {
   double from = 0.0;       // seconds
   double to = -1.0;        // seconds; < 0: the end
   int threads = 0;
+  bool stepped = false;  // glTF: hold each frame instead of blending to the next
+};
+
+/// The spheres' paths, frame by frame (for glTF): a track per sphere that was ever live.
+class SphereTracks {
+ public:
+  void record(const drape::World& world, std::size_t frame) {
+    live_.resize(static_cast<std::size_t>(world.liveSphereCount()));
+    live_.resize(static_cast<std::size_t>(world.liveSpheres(live_)));
+    for (const drape::SphereId id : live_) {
+      const std::uint64_t key = (std::uint64_t{id.index} << 32) | id.generation;
+      auto [it, added] = trackOf_.emplace(key, tracks_.size());
+      const drape::SphereState state = world.sphere(id);
+      if (added) {
+        drape_mesh::SphereTrack& track = tracks_.emplace_back();
+        track.radius = state.radius;
+        for (std::size_t k = 0; k < frame; ++k) {  // hidden where it will appear
+          track.positions.insert(track.positions.end(), {state.position.x, state.position.y, state.position.z});
+          track.present.push_back(0);
+        }
+      }
+      drape_mesh::SphereTrack& track = tracks_[it->second];
+      track.positions.insert(track.positions.end(), {state.position.x, state.position.y, state.position.z});
+      track.present.push_back(1);
+    }
+    // A track not live now stays hidden where it was last.
+    for (drape_mesh::SphereTrack& track : tracks_) {
+      if (track.present.size() == frame + 1) continue;
+      const std::size_t last = track.positions.size() - 3;
+      track.positions.insert(track.positions.end(),
+                             {track.positions[last], track.positions[last + 1], track.positions[last + 2]});
+      track.present.push_back(0);
+    }
+  }
+  std::vector<drape_mesh::SphereTrack> tracks() && { return std::move(tracks_); }
+
+ private:
+  std::vector<drape::SphereId> live_;
+  std::map<std::uint64_t, std::size_t> trackOf_;
+  std::vector<drape_mesh::SphereTrack> tracks_;
 };
 
 /// Each cloth as an export surface: a mesh cloth in its file's vertex order with its file's UVs; a
@@ -117,8 +158,10 @@ std::string sequencePath(const std::filesystem::path& out, std::int64_t frame) {
   return (out.parent_path() / (out.stem().string() + number + out.extension().string())).string();
 }
 
-int writeFiles(const ExportOptions& options, ExportFormat format, const std::vector<drape_mesh::Surface>& surfaces,
-               const std::vector<drape_mesh::Frame>& frames, std::int64_t firstFrame, double fps) {
+int writeFiles(const ExportOptions& options, ExportFormat format, drape_mesh::AnimationScene& animation,
+               std::int64_t firstFrame, double fps) {
+  const std::vector<drape_mesh::Surface>& surfaces = animation.surfaces;
+  const std::vector<drape_mesh::Frame>& frames = animation.frames;
   auto write = [](const std::string& path, const std::string& bytes) {
     const std::string error = drape_scene::writeFileAtomically(path, bytes);
     if (!error.empty()) printError(error);
@@ -127,6 +170,12 @@ int writeFiles(const ExportOptions& options, ExportFormat format, const std::vec
   const std::filesystem::path out(options.outPath);
   char rate[32];
   std::snprintf(rate, sizeof rate, "%g", fps);
+  if (format == ExportFormat::Gltf) {
+    if (!write(options.outPath, drape_mesh::glbBytes(animation))) return kExitRunFailed;
+    std::printf("export: %zu frames at %s fps, %zu spheres, to %s\n", frames.size(), rate, animation.spheres.size(),
+                options.outPath.c_str());
+    return kExitOk;
+  }
   if (format == ExportFormat::PointCache) {
     const std::string rest = (out.parent_path() / (out.stem().string() + ".obj")).string();
     if (!write(rest, drape_mesh::objText(surfaces, frames.front(),
@@ -149,12 +198,14 @@ int writeFiles(const ExportOptions& options, ExportFormat format, const std::vec
 
 int exportScene(const ExportOptions& options) {
   const std::string extension = std::filesystem::path(options.outPath).extension().string();
-  if (extension != ".obj" && extension != ".pc2") {
-    printError("--out: expected a file ending in .obj (one file per frame) or .pc2 (a point cache), got " +
+  if (extension != ".obj" && extension != ".pc2" && extension != ".glb") {
+    printError("--out: expected a file ending in .obj (one file per frame), .pc2 (a point cache) or .glb (glTF), got " +
                options.outPath);
     return kExitBadInput;
   }
-  const ExportFormat format = extension == ".obj" ? ExportFormat::ObjSequence : ExportFormat::PointCache;
+  const ExportFormat format = extension == ".obj"   ? ExportFormat::ObjSequence
+                              : extension == ".pc2" ? ExportFormat::PointCache
+                                                    : ExportFormat::Gltf;
   const drape_scene::SceneResult loaded = drape_scene::loadSceneFile(options.scenePath);
   if (!loaded.ok()) {
     printError(loaded.error);
@@ -191,8 +242,13 @@ int exportScene(const ExportOptions& options) {
   }
   drape_scene::SceneWorld built = drape_scene::buildWorld(scene);
   built.world.setThreads(options.threads);
-  const std::vector<drape_mesh::Surface> surfaces = surfacesOf(scene, built);
-  std::vector<drape_mesh::Frame> frames;
+  drape_mesh::AnimationScene animation;
+  animation.surfaces = surfacesOf(scene, built);
+  animation.hasGround = scene.world.ground.has_value();
+  if (scene.world.ground) animation.groundHeight = scene.world.ground->height;
+  animation.stepped = options.stepped;
+  std::vector<drape_mesh::Frame>& frames = animation.frames;
+  SphereTracks spheres;
   std::int64_t next = firstFrame;
   Progress progress(steps);
   for (std::int64_t step = 0; step <= steps && next <= lastFrame; ++step) {
@@ -203,12 +259,15 @@ int exportScene(const ExportOptions& options) {
     const double now = static_cast<double>(step) * timestep;
     while (next <= lastFrame && static_cast<double>(next) / fps <= now + 1e-9 * std::max(1.0, now)) {
       frames.push_back(frameOf(scene, built));
+      animation.times.push_back(static_cast<float>(static_cast<double>(next) / fps));
+      if (format == ExportFormat::Gltf) spheres.record(built.world, frames.size() - 1);
       ++next;
     }
     progress.update(step);
   }
   progress.update(steps);
-  return writeFiles(options, format, surfaces, frames, firstFrame, fps);
+  animation.spheres = std::move(spheres).tracks();
+  return writeFiles(options, format, animation, firstFrame, fps);
 }
 
 }  // namespace
@@ -216,7 +275,7 @@ int exportScene(const ExportOptions& options) {
 Command addExportCommand(CLI::App& program) {
   auto options = std::make_shared<ExportOptions>();
   CLI::App* parser = program.add_subcommand(
-      "export", "Simulate a scene and write its cloths' animation: FILE.obj (a file per frame) or FILE.pc2");
+      "export", "Simulate a scene and write its animation: FILE.obj (a file per frame), FILE.pc2 or FILE.glb");
   parser->add_option("scene", options->scenePath, "Scene file (JSON) or mesh file")->required();
   parser
       ->add_option("--out", options->outPath,
@@ -245,6 +304,8 @@ Command addExportCommand(CLI::App& program) {
       ->add_option("--threads", options->threads,
                    "Threads that step the world (default 0: all cores); results are identical for every count")
       ->check(wholeNumberValidator(drape::kMaxThreads, "T", 0));
+  parser->add_flag("--stepped", options->stepped,
+                   "glTF: hold each frame until the next (STEP) instead of blending them (LINEAR)");
   return {parser, [options] { return exportScene(*options); }};
 }
 

@@ -42,3 +42,31 @@ struct PointCache {
 PointCache readPc2(const std::string& bytes);
 
 }  // namespace drape_mesh
+
+namespace drape_mesh {
+
+/// A sphere's path through the frames of an export.
+struct SphereTrack {
+  float radius = 0.0f;
+  std::vector<float> positions;       ///< 3 per frame
+  std::vector<std::uint8_t> present;  ///< 1 per frame: live (shown) or not yet fired / culled (hidden)
+};
+
+/// What a glTF export shows.
+struct AnimationScene {
+  std::vector<Surface> surfaces;     ///< the cloths
+  std::vector<Frame> frames;         ///< at least one
+  std::vector<float> times;          ///< seconds of each frame
+  std::vector<SphereTrack> spheres;  ///< the projectiles and placed spheres
+  bool hasGround = false;
+  float groundHeight = 0.0f;
+  bool stepped = false;  ///< frames held until the next (STEP) instead of blended (LINEAR)
+};
+
+/// A binary glTF 2.0 file (.glb): each cloth a mesh whose morph target k is frame k + 1 (as
+/// displacements from frame 0), animated by weights that pick frame after frame; each sphere a node
+/// of one shared unit sphere, moved (translation, linear) and shown or hidden (scale, stepped); the
+/// ground a 100 m square. UVs are left out: glTF has one per vertex, and a seam has two.
+std::string glbBytes(const AnimationScene& scene);
+
+}  // namespace drape_mesh
