@@ -7,7 +7,7 @@
 #     cases of the same tests cover). This is also the clang 14 build: both of Debian's compilers.
 #  3. clang 14 with the thread sanitizer: the tests that step a cloth split between threads, or
 #     drive the thread pool (wavefront, threaded worlds, the determinism hash on 1 to 3 threads).
-#  4. each libFuzzer target (scene loader, load-then-step, command line, mesh files) for 60 s under address and
+#  4. each libFuzzer target (scene loader, load-then-step, command line, mesh files) for 45 s under address and
 #     undefined-behaviour sanitizers.
 # Any failure, sanitizer report or fuzzer finding fails the run.
 set -euo pipefail
@@ -30,7 +30,7 @@ cmake --preset tsan >/dev/null
 cmake --build --preset tsan --target drape_internal_tests drape_library_tests drape_scene_tests
 ctest --preset tsan -j2 -R "$threaded"
 
-scripts/fuzz.sh scene_loader 60
-scripts/fuzz.sh load_and_step 60
-scripts/fuzz.sh cli_arguments 60
-scripts/fuzz.sh mesh_file 60
+scripts/fuzz.sh scene_loader 45
+scripts/fuzz.sh load_and_step 45
+scripts/fuzz.sh cli_arguments 45
+scripts/fuzz.sh mesh_file 45

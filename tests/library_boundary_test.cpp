@@ -69,6 +69,16 @@ TEST_F(LibraryBoundary, WorldFunctionsRefuseBadValues) {
   badCloth = test::makeCurtain(8, 1.0f, 1.0f, PinPattern::None);
   badCloth.axisU = {1e20f, 0.0f, 0.0f};  // its squared length overflows: normalised, it was zero
   EXPECT_REFUSED(world.addCloth(badCloth), "axisU");
+  MeshClothDef badMesh;
+  badMesh.positions = {{0.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}};
+  badMesh.triangles = {0, 1, 7};
+  EXPECT_REFUSED(world.addCloth(badMesh), "triangles");
+  badMesh.triangles = {0, 1, 2};
+  badMesh.positions[1].y = kNaN;
+  EXPECT_REFUSED(world.addCloth(badMesh), "positions");
+  badMesh.positions[1].y = 0.0f;
+  badMesh.pinned = {3};
+  EXPECT_REFUSED(world.addCloth(badMesh), "pinned");
   EXPECT_REFUSED(world.addSphere({{kNaN, 1.0f, 0.0f}, {}, 0.1f, 1.0f}), "position");
   EXPECT_REFUSED(world.addSphere({{0.0f, 1.0f, 0.0f}, {0.0f, kInfinity, 0.0f}, 0.1f, 1.0f}), "speed");
   EXPECT_REFUSED(world.addCannon(cannonAt({0.0f, 1.0f, 0.0f}, {0.0f, 0.0f, 0.0f})), "direction");

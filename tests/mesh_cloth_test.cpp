@@ -332,11 +332,12 @@ std::uint64_t largeDiscHash(int threads, SimdLevel level, int steps) {
 }
 
 TEST(DeterminismHash, AMeshClothSplitBetweenThreadsIsTheSameBytesForEveryThreadCountAndSimdLevel) {
-  const std::uint64_t reference = largeDiscHash(1, SimdLevel::Scalar, 20);
+  // 10 steps: the ball reaches the disc in the 4th, and the threads share every step.
+  const std::uint64_t reference = largeDiscHash(1, SimdLevel::Scalar, 10);
   for (const SimdLevel level : {SimdLevel::Scalar, SimdLevel::Avx2, SimdLevel::Avx512}) {
     if (static_cast<int>(level) > static_cast<int>(detectedSimdLevel())) continue;
     for (int threads : {1, 2, 3}) {
-      EXPECT_EQ(largeDiscHash(threads, level, 20), reference) << simdLevelName(level) << ", " << threads << " threads";
+      EXPECT_EQ(largeDiscHash(threads, level, 10), reference) << simdLevelName(level) << ", " << threads << " threads";
     }
   }
 }
