@@ -148,6 +148,7 @@ TEST_F(Export, BadOptionsExitWithTwoAndWriteNothing) {
        {"export " + quoted(scene) + " --out " + quoted(path("x.stl")),
         "export " + quoted(scene) + " --out " + quoted(path("missing/x.obj")),
         "export " + quoted(scene) + " --fps 0 --out " + quoted(path("x.obj")),
+        "export " + quoted(scene) + " --seconds 1e12 --out " + quoted(path("x.obj")),
         "export " + quoted(scene) + " --from 2 --to 1 --out " + quoted(path("x.obj")),
         "export " + quoted(scene) + " --steps 10 --from 5 --out " + quoted(path("x.obj")),
         "export " + quoted(path("none.json")) + " --out " + quoted(path("x.obj"))}) {

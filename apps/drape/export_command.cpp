@@ -218,10 +218,13 @@ int exportScene(const ExportOptions& options) {
   }
   if (!outputPathUsable("--out", options.outPath)) return kExitBadInput;
   const double timestep = scene.world.timestep;
-  const std::int64_t steps = options.steps > 0 ? options.steps
-                             : options.seconds > 0
-                                 ? static_cast<std::int64_t>(std::ceil(options.seconds / timestep - 1e-6))
-                                 : kDefaultSteps;
+  const std::int64_t steps = options.steps > 0     ? options.steps
+                             : options.seconds > 0 ? stepsForSeconds(options.seconds, timestep, kMaxSteps)
+                                                   : kDefaultSteps;
+  if (steps > kMaxSteps) {
+    printError("--seconds: more than " + std::to_string(kMaxSteps) + " steps");
+    return kExitBadInput;
+  }
   const double fps = options.fps > 0.0 ? options.fps : 1.0 / timestep;
   const double end = options.to >= 0.0 ? options.to : static_cast<double>(steps) * timestep;
   if (end < options.from) {

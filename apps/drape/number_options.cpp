@@ -3,6 +3,7 @@
 
 #include "number_options.h"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <string>
@@ -42,6 +43,13 @@ CLI::Validator secondsValidator() {
         return "";
       },
       "SECONDS");
+}
+
+std::int64_t stepsForSeconds(double seconds, double timestep, std::int64_t most) {
+  const double exact = seconds / timestep;
+  const double nearest = std::round(exact);
+  const double steps = std::fabs(exact - nearest) <= 1e-6 * std::max(1.0, exact) ? nearest : std::ceil(exact);
+  return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::min(steps, double(most) + 1.0)));
 }
 
 }  // namespace drape_cli

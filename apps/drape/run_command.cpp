@@ -69,18 +69,9 @@ struct CapacityWarnings {
   }
 };
 
-/// Whole steps that cover the seconds, without adding a step for rounding noise (1.0 / (1/60) is
-/// 60, not 61).
-std::int64_t stepsForSeconds(double seconds, double timestep) {
-  const double exact = seconds / timestep;
-  const double nearest = std::round(exact);
-  const double steps = std::fabs(exact - nearest) <= 1e-6 * std::max(1.0, exact) ? nearest : std::ceil(exact);
-  return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::min(steps, double(kMaxSteps) + 1.0)));
-}
-
 std::int64_t stepsToRun(const RunOptions& options, const drape_scene::Scene& scene) {
   if (options.steps > 0) return options.steps;
-  if (options.seconds > 0.0) return stepsForSeconds(options.seconds, double{scene.world.timestep});
+  if (options.seconds > 0.0) return stepsForSeconds(options.seconds, double{scene.world.timestep}, kMaxSteps);
   return kDefaultSteps;
 }
 

@@ -590,10 +590,10 @@ void checkWithLibrary(const Scene& scene) {
     if (*problem != '\0') fail(path, std::string("rejected by the library: ") + problem);
   };
   check(drape::checkWorldDef(scene.world), "");
+  // A mesh cloth was checked by the library already (readMeshCloth, the only check that can tell
+  // whether anything is left of the mesh once it is cleaned); checking it again would weld it again.
   for (std::size_t i = 0; i < scene.cloths.size(); ++i) {
-    const NamedCloth& cloth = scene.cloths[i];
-    check(cloth.mesh ? drape::checkMeshClothDef(cloth.mesh->def) : drape::checkClothDef(cloth.cloth),
-          elementPath("cloths", i));
+    if (!scene.cloths[i].mesh) check(drape::checkClothDef(scene.cloths[i].cloth), elementPath("cloths", i));
   }
   for (std::size_t i = 0; i < scene.spheres.size(); ++i)
     check(drape::checkSphereDef(scene.spheres[i].sphere), elementPath("spheres", i));
