@@ -25,7 +25,7 @@ cmake --preset sanitize >/dev/null
 cmake --build --preset sanitize
 ctest --preset sanitize -j2 -E "$heavy"
 
-threaded='^Wavefront\.|^World\.|DeterminismHash|^SplitGovernor\.'
+threaded='^Wavefront\.|^World\.|DeterminismHash|^SplitGovernor\.|^InterleavedSweep\.'
 cmake --preset tsan >/dev/null
 cmake --build --preset tsan --target drape_internal_tests drape_library_tests drape_scene_tests
 ctest --preset tsan -j2 -R "$threaded"

@@ -26,6 +26,7 @@ void finishCloth(Cloth& cloth) {
   cloth.anchorZ = AlignedArray<float>(tethers);
   updateTetherAnchors(cloth);
   updateClothBounds(cloth);
+  cloth.interleaved = AlignedArray<float>(cloth.topology->interleavedSweep ? 4 * cloth.particles.size() : 0);
 }
 
 }  // namespace
@@ -87,6 +88,13 @@ Cloth makeCloth(const MeshClothDef& def) {
   cloth.topology = std::make_shared<const ClothTopology>(std::move(mesh.topology));
   finishCloth(cloth);
   return cloth;
+}
+
+void setInterleavedSweep(Cloth& cloth, bool interleaved) {
+  auto topology = std::make_shared<ClothTopology>(*cloth.topology);
+  topology->interleavedSweep = interleaved;
+  cloth.topology = std::move(topology);
+  cloth.interleaved = AlignedArray<float>(interleaved ? 4 * cloth.particles.size() : 0);
 }
 
 void updateTetherAnchors(Cloth& cloth) {
@@ -204,7 +212,8 @@ std::size_t clothMemoryBytes(const Cloth& cloth) {
   std::size_t bytes = 0;
   for (const AlignedArray<float>* array :
        {&p.x, &p.y, &p.z, &p.previousX, &p.previousY, &p.previousZ, &p.carryX, &p.carryY, &p.carryZ, &p.inverseMass,
-        &p.baseInverseMass, &cloth.lambda, &cloth.anchorX, &cloth.anchorY, &cloth.anchorZ, &t.tetherLength})
+        &p.baseInverseMass, &cloth.lambda, &cloth.anchorX, &cloth.anchorY, &cloth.anchorZ, &t.tetherLength,
+        &cloth.interleaved})
     bytes += bytesOf(*array);
   bytes += bytesOf(t.first) + bytesOf(t.second) + bytesOf(t.triangles) + bytesOf(t.tetherAnchor);
   bytes += bytesOf(t.batches) + bytesOf(t.runs) + bytesOf(t.tileRuns) + bytesOf(t.batchKinds) + bytesOf(t.batchRest) +

@@ -34,6 +34,10 @@ struct Cloth {
   // positions change only through World::setParticle; keeping a copy beside the particles lets the
   // tether sweep read them with contiguous loads instead of gathers.
   AlignedArray<float> anchorX, anchorY, anchorZ;
+  // Where a sweep on interleaved particles works (topology.interleavedSweep): x, y, z and inverse
+  // mass of particle k at 4k .. 4k + 3, filled and emptied tile by tile within the sweep; empty
+  // for cloths that sweep the particle arrays themselves.
+  AlignedArray<float> interleaved;
 
   // Particles with inverse mass 0 (pinned or drag-pinned): counted by makeCloth, kept by World::setParticle.
   std::size_t pinnedCount = 0;
@@ -50,6 +54,10 @@ struct Cloth {
 Cloth makeCloth(const ClothDef& def);
 // Builds a cloth from a definition that passed checkMeshClothDef.
 Cloth makeCloth(const MeshClothDef& def);
+
+// Makes the cloth sweep on interleaved particles or not, whatever its topology chose (the results
+// are the same bytes; tests and benchmarks compare the two). Gives the cloth a topology of its own.
+void setInterleavedSweep(Cloth& cloth, bool interleaved);
 
 // Copies the anchor positions of the tethers from the particles (after a pinned particle moved).
 void updateTetherAnchors(Cloth& cloth);

@@ -86,7 +86,10 @@ struct ClothTopology {
   int tileRows = 0;  // grids only
   std::uint32_t tileCount = 0;
   std::vector<std::uint32_t> tileStart;
-  std::vector<ConstraintRun> runs;        // every batch cut into strided runs, tile by tile, in constraint order
+  std::vector<ConstraintRun> runs;  // every batch cut into strided runs, tile by tile, in constraint order
+  // The sweep works on interleaved particles (interleaved_simd.h): chosen for meshes whose links are
+  // mostly irregular (runs of stride 0), which gather their ends; the bytes are the same either way.
+  bool interleavedSweep = false;
   std::vector<std::uint32_t> tileRuns;    // batch b's runs in tile t: [tileRuns[b * tileCount + t], ... + 1)
   AlignedArray<std::uint32_t> triangles;  // three particle indices per triangle, two per cell
   std::vector<ClothPatch> patches;

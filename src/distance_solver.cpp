@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "distance_simd.h"
+#include "interleaved_simd.h"
 #include "tether_lens.h"
 #include "wavefront.h"
 
@@ -71,8 +72,14 @@ float solveClothConstraints(Cloth& cloth, float dt, bool sqrtApproximation, Thre
   ParticleArrays& p = cloth.particles;
   const auto batches = static_cast<std::uint32_t>(topology.batches.size());
   const bool tethered = topology.tetherAnchor.size() > 0;
-  const std::uint32_t stages = batches + (tethered ? 1 : 0);
-  if (stages == 0) return 0.0f;
+  if (batches == 0 && !tethered) return 0.0f;
+  // A sweep on interleaved particles fills a tile's share before the first batch reaches it and
+  // empties it after the last: two more stages, each touching its own tile only, so the wavefront's
+  // order (wavefront.h) holds for them as for the batches.
+  const bool interleaved = topology.interleavedSweep;
+  const std::uint32_t firstBatch = interleaved ? 1 : 0;
+  const std::uint32_t lastStage = firstBatch + batches;  // empties the tile (interleaved), then its tethers
+  const std::uint32_t stages = lastStage + (tethered || interleaved ? 1 : 0);
 
   // Each family's law and arrays; a stage fills in its batch's rest length.
   std::array<LinkLaw, kConstraintKindCount> laws{};
@@ -100,17 +107,30 @@ float solveClothConstraints(Cloth& cloth, float dt, bool sqrtApproximation, Thre
   // violation of a distance constraint met (a tether's overshoot is not a violation: it is only ever
   // pulled back, never pushed out).
   auto stage = [&](std::uint32_t k, std::uint32_t tile) -> float {
-    if (k == batches) {
-      projectTetherRange(cloth, topology.tileStart[tile], topology.tileStart[tile + 1]);
+    const std::uint32_t begin = topology.tileStart[tile], end = topology.tileStart[tile + 1];
+    if (k < firstBatch) {
+      interleaveParticles(p, cloth.interleaved.data(), begin, end);
       return 0.0f;
     }
-    const std::uint32_t* tileRuns = topology.tileRuns.data() + k * topology.tileCount + tile;
+    if (k == lastStage) {
+      if (interleaved) deinterleavePositions(cloth.interleaved.data(), p, begin, end);
+      if (tethered) projectTetherRange(cloth, begin, end);
+      return 0.0f;
+    }
+    const std::uint32_t b = k - firstBatch;
+    const std::uint32_t* tileRuns = topology.tileRuns.data() + b * topology.tileCount + tile;
     const ConstraintRun* runs = topology.runs.data() + tileRuns[0];
     const std::uint32_t count = tileRuns[1] - tileRuns[0];
     if (count == 0) return 0.0f;
-    const int kind = topology.batchKinds[k];
+    const int kind = topology.batchKinds[b];
     LinkArrays batch = links[kind];
-    if (batch.restOf == nullptr) batch.rest = topology.batchRest[k];
+    if (interleaved) {
+      // The tile's runs are consecutive constraints of the batch: one range, whatever their strides.
+      const ConstraintRun& last = runs[count - 1];
+      return projectInterleavedLinks(batch, cloth.interleaved.data(), laws[kind], runs[0].begin,
+                                     last.begin + last.count);
+    }
+    if (batch.restOf == nullptr) batch.rest = topology.batchRest[b];
     return projectLinkRuns(batch, laws[kind], runs, count);
   };
 

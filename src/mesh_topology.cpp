@@ -388,22 +388,35 @@ class TakenColours {
   std::unordered_map<std::uint32_t, std::vector<bool>> high_;
 };
 
-// Colours one family's links (greedily, the smallest colour free at both ends) in the order of
-// their index offset and first end: links of one direction on a regular part of the mesh are then
-// coloured alike, and a batch holds runs of them with both ends advancing by a fixed stride, which
-// the kernels load without gathers. Appends the batches, each in tile order, to the constraint list.
+// Colours one family's links greedily (the smallest colour free at both ends). A direction that
+// many links share (an index offset: on a regular part of the mesh, the links of one grid direction)
+// is coloured first and on colours of its own, in the order of first ends, so that each of its
+// batches holds long runs with both ends advancing by a fixed stride, which the kernels load
+// without gathers (on a grid mesh: rows of consecutive links, as a grid's own batches). The other
+// links then take the smallest colour free at both ends among all. Appends the batches, each in
+// tile order, to the constraint list.
 void colourFamily(std::vector<Link> links, std::size_t particles, ClothTopology& topology,
                   std::vector<std::uint32_t>& first, std::vector<std::uint32_t>& second, std::vector<float>& rest,
                   const std::vector<Vec3>& positions, ConstraintKind kind) {
-  auto offsetOrder = [](const Link& a, const Link& b) {
-    return std::make_tuple(a.second - a.first, a.first) < std::make_tuple(b.second - b.first, b.first);
+  std::unordered_map<std::uint32_t, std::uint32_t> linksAtOffset;
+  for (const Link& link : links) ++linksAtOffset[link.second - link.first];
+  // A direction has colours of its own when it holds a tenth of the family (at most ten do).
+  const std::size_t regular = std::max<std::size_t>(64, links.size() / 10);
+  auto isRegular = [&](const Link& link) { return linksAtOffset[link.second - link.first] >= regular; };
+  auto colourOrder = [&](const Link& a, const Link& b) {
+    const bool ra = isRegular(a), rb = isRegular(b);
+    return std::make_tuple(!ra, a.second - a.first, a.first) < std::make_tuple(!rb, b.second - b.first, b.first);
   };
-  std::sort(links.begin(), links.end(), offsetOrder);
+  std::sort(links.begin(), links.end(), colourOrder);
   TakenColours taken(particles);
   std::vector<std::uint32_t> colourOf(links.size());
-  std::uint32_t colours = 0;
+  std::uint32_t colours = 0, lowest = 0;  // a regular direction's colours start at `lowest`
   for (std::size_t k = 0; k < links.size(); ++k) {
-    std::uint32_t colour = 0;
+    const bool startsDirection =
+        k > 0 && isRegular(links[k]) && links[k].second - links[k].first != links[k - 1].second - links[k - 1].first;
+    if (startsDirection) lowest = colours;
+    if (!isRegular(links[k])) lowest = 0;
+    std::uint32_t colour = lowest;
     while (taken.taken(links[k].first, colour) || taken.taken(links[k].second, colour)) ++colour;
     taken.take(links[k].first, colour);
     taken.take(links[k].second, colour);
@@ -452,6 +465,10 @@ void buildConstraints(const MeshLinks& meshLinks, const std::vector<Vec3>& posit
   std::copy(second.begin(), second.end(), topology.second.data());
   std::copy(rest.begin(), rest.end(), topology.restLength.data());
   buildTileRuns(topology);
+  std::uint64_t gathered = 0;
+  for (const ConstraintRun& run : topology.runs)
+    if (run.stride == 0) gathered += run.count;
+  topology.interleavedSweep = 2 * gathered > topology.constraintCount();
 }
 
 // Each particle's structural and shear links, both ways (what carries a free cloth along a sphere).

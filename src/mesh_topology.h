@@ -32,10 +32,11 @@ struct MeshCloth {
   double area = 0.0;  // of the kept triangles, m^2
 };
 
-// Particles per tile a mesh aims at. Meshes have more batches than grids (a colour for each link
-// of their busiest particle), so more tiles are in flight in a sweep: half a grid's tile keeps them
-// within one core's L2 as well.
-inline constexpr std::uint32_t kMeshTileParticles = kTileParticles / 2;
+// Particles per tile a mesh aims at: a grid's. Meshes have more batches than grids (a colour for
+// each link of their busiest particle), so more tiles are in flight in a sweep; measured on the
+// 50,000-vertex disc and the 256 x 256 grid mesh, tiles of 2,048 to 16,384 particles cost within
+// 10 % of each other and smaller ones more (each stage of a tile pays its setup and scalar tail).
+inline constexpr std::uint32_t kMeshTileParticles = kTileParticles;
 
 // Builds the cloth of a definition that passed checkMeshClothDef. tileParticles 0 takes
 // kMeshTileParticles; any value gives the same simulation, only its speed changes.

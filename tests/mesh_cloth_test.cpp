@@ -268,11 +268,19 @@ TEST(MeshCloth, TethersAreMeasuredAlongTheSurfaceSoACurvedClothIsNotPulledFlat) 
     moved = std::max(moved, length(vertexNow(view, v) - def.positions[v]));
   EXPECT_LT(moved, 1e-5f);
   // With gravity it hangs, and the tethers (2 layers: the two ends of the pinned edge are one group)
-  // still keep it from stretching.
-  World falling(makeWorldDef(10, 1));
-  const ClothId fallingId = falling.addCloth(def);
-  for (int s = 0; s < 120; ++s) falling.step();
-  EXPECT_LT(largestEdgeStretch(def, falling.cloth(fallingId)), 0.05f);
+  // still hold its stretch down: without them this strip stretches 17 to 18 % at 10 sweeps, with
+  // them it stays within 7 % (how close depends on the order of the constraints, which the
+  // colouring sets), so 8 % tells the two apart.
+  auto hungStretch = [&](bool tethers) {
+    MeshClothDef hung = def;
+    hung.tethers = tethers;
+    World falling(makeWorldDef(10, 1));
+    const ClothId fallingId = falling.addCloth(hung);
+    for (int s = 0; s < 120; ++s) falling.step();
+    return largestEdgeStretch(hung, falling.cloth(fallingId));
+  };
+  EXPECT_LT(hungStretch(true), 0.08f);
+  EXPECT_GT(hungStretch(false), 0.12f);
 }
 
 TEST(MeshCloth, ADiscPinnedAtItsRimHoldsABallDroppedOnIt) {
