@@ -14,6 +14,7 @@ add_library(drape_render STATIC
   src/render_target.cpp
   src/gl_program.cpp
   src/meshes.cpp
+  src/cloth_drawing.cpp
   src/shaders.cpp
   src/renderer.cpp
 )

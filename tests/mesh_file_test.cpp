@@ -180,6 +180,22 @@ TEST_F(MeshScene, ShippedMeshScenesLoadAndPinWhatTheySay) {
   }
 }
 
+TEST_F(MeshScene, AMeshWithUvsTakesACheckerFromTheSceneOrWhenOpenedAlone) {
+  write("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4\n");
+  write("bare.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+  auto squaresOf = [](const drape_scene::SceneResult& result) {
+    EXPECT_TRUE(result.ok()) << result.error;
+    return result.ok() ? result.scene->cloths[0].checkerSquares : -1;
+  };
+  EXPECT_EQ(squaresOf(load({{"name", "c"}, {"mesh", "quad.obj"}})), 0) << "plain unless the scene says";
+  EXPECT_EQ(squaresOf(load({{"name", "c"}, {"mesh", "quad.obj"}, {"pattern", "checker"}})), 8);
+  EXPECT_EQ(squaresOf(load({{"name", "c"}, {"mesh", "quad.obj"}, {"pattern", "checker"}, {"checker_squares", 2}})), 2);
+  EXPECT_EQ(squaresOf(drape_scene::loadSceneFile(path("quad.obj"))), 8) << "drape demo quad.obj shows its UVs";
+  EXPECT_EQ(squaresOf(drape_scene::loadSceneFile(path("bare.obj"))), 0) << "no UVs: plain";
+  for (const char* name : {"flag", "cape", "tablecloth"})
+    EXPECT_EQ(squaresOf(drape_scene::loadSceneFile(kSceneDirectory + "/" + name + ".json")), 8) << name;
+}
+
 TEST_F(MeshScene, MistakesAreNamedByTheirField) {
   write("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
   const std::string scene = path("scene.json");
@@ -204,6 +220,10 @@ TEST_F(MeshScene, MistakesAreNamedByTheirField) {
   EXPECT_NE(errorOf(with("transform", {{"scale", 0}})).find("cloths[0].transform.scale"), std::string::npos);
   EXPECT_NE(errorOf(with("transform", {{"scale", 1e30}})).find("kMaxClothSize"), std::string::npos);
   EXPECT_NE(errorOf(with("weld_distance", -1)).find("cloths[0].weld_distance"), std::string::npos);
+  EXPECT_NE(errorOf(with("pattern", "checker"))
+                .find(R"(cloths[0].pattern: expected "plain": a checker is drawn over UVs, and )" + path("quad.obj") +
+                      " has none"),
+            std::string::npos);
   write("flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n");
   EXPECT_NE(errorOf(with("mesh", "flat.obj")).find("none is left"), std::string::npos);
 }

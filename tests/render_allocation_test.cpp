@@ -47,4 +47,35 @@ TEST(RenderAllocation, DrawingFramesOfABusySceneAllocatesNothing) {
   EXPECT_EQ(during, 0);
 }
 
+// A checkered mesh cloth: its drawn vertices (split at UV seams) are gathered from its particles'
+// every frame into arrays made with the buffers.
+TEST(RenderAllocation, DrawingACheckeredMeshClothAllocatesNothing) {
+  const drape_scene::SceneResult loaded =
+      drape_scene::loadSceneFile(std::string(DRAPE_SOURCE_DIR) + "/scenes/flag.json");
+  ASSERT_TRUE(loaded.ok()) << loaded.error;
+  const drape_scene::NamedCloth& cloth = loaded.scene->cloths[0];
+  ASSERT_TRUE(cloth.mesh && cloth.checkerSquares > 0);
+  drape_render::OffscreenTarget target(160, 90);
+  ASSERT_EQ(target.error(), "");
+  drape_render::Renderer renderer;
+  ASSERT_EQ(renderer.error(), "");
+  renderer.setClothSurfaces({{cloth.checkerSquares, cloth.mesh->def.triangles, cloth.mesh->cornerUvs}});
+  drape_scene::SceneWorld sceneWorld = drape_scene::buildWorld(*loaded.scene);
+  drape::World& world = sceneWorld.world;
+  const drape_render::Camera camera{loaded.scene->camera->position, loaded.scene->camera->target,
+                                    loaded.scene->camera->fov};
+  for (int frame = 0; frame < 20; ++frame) {
+    world.step();
+    renderer.draw(world, camera, 160, 90);
+  }
+  long during = 0;
+  for (int frame = 0; frame < 60; ++frame) {
+    world.step();
+    const long before = drape::test::allocationCount.load();
+    renderer.draw(world, camera, 160, 90);
+    during += drape::test::allocationCount.load() - before;
+  }
+  EXPECT_EQ(during, 0);
+}
+
 }  // namespace

@@ -124,4 +124,39 @@ TEST_F(RenderCli, SceneWithoutCameraIsFramedAutomatically) {
   EXPECT_EQ(run.status, 0) << run.error;
 }
 
+TEST_F(RenderCli, ACheckerPatternIsDrawnOverTheClothAndABadOneExitsWithTwo) {
+  // A crimson curtain filling most of the picture, plain and with a 4 x 4 checker.
+  const std::string cloth = R"("name": "c", "origin": [-1, 2.5, 0], "size": [2, 2], "resolution": [9, 9])";
+  const std::string camera = R"("camera": {"position": [0, 1.5, -3.5], "target": [0, 1.5, 0]})";
+  const std::string plain = writeScene("plain.json", "{" + camera + R"(, "cloths": [{)" + cloth + "}]}");
+  const std::string checker =
+      writeScene("checker.json", "{" + camera + R"(, "cloths": [{)" + cloth + R"(, "pattern": "checker",
+      "checker_squares": 4}]})");
+  auto paleShare = [&](const std::string& scene, const std::string& out) {
+    const ProgramRun run = render(quoted(scene) + " --frames 1 --size 96x96 --out " + quoted(path(out)));
+    EXPECT_EQ(run.status, 0) << run.error;
+    drape_render::Image image;
+    std::string error;
+    EXPECT_TRUE(drape_render::readImageFile(path(out), image, error)) << error;
+    int pale = 0;
+    for (int y = 0; y < image.height; ++y) {
+      for (int x = 0; x < image.width; ++x) {
+        // Crimson paled towards cream: red high, green at least half of it, blue below red (not sky).
+        const std::uint8_t* p = image.at(x, y);
+        pale += p[0] > 100 && p[1] > 0.5 * p[0] && p[2] < 0.9 * p[0];
+      }
+    }
+    return double(pale) / (image.width * image.height);
+  };
+  EXPECT_LT(paleShare(plain, "plain.png"), 0.01);
+  EXPECT_GT(paleShare(checker, "checker.png"), 0.15) << "half the cloth's squares are pale";
+  const std::string bad = writeScene("bad.json", R"({"cloths": [{)" + cloth + R"(, "pattern": "checkers"}]})");
+  const ProgramRun run = render(quoted(bad) + " --out " + quoted(path("x.png")));
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.error.find(R"(bad.json: cloths[0].pattern: expected "plain" or "checker", got "checkers")"),
+            std::string::npos)
+      << run.error;
+  EXPECT_FALSE(fs::exists(path("x.png")));
+}
+
 }  // namespace

@@ -3,12 +3,17 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
+#include <vector>
 
+#include "cloth_surfaces.h"
 #include "drape/drape.h"
 #include "drape_render/camera.h"
 #include "drape_render/image.h"
@@ -121,6 +126,15 @@ class Offscreen : public ::testing::Test {
     renderer_->draw(world, camera, kWidth, kHeight, options);
     Image image;
     target_->read(image);
+    return image;
+  }
+
+  /// The world drawn with these cloth surfaces; the renderer is left with none, for the other tests.
+  static Image render(const drape::World& world, const Camera& camera,
+                      std::vector<drape_render::ClothSurface> surfaces) {
+    renderer_->setClothSurfaces(std::move(surfaces));
+    Image image = render(world, camera);
+    renderer_->setClothSurfaces({});
     return image;
   }
 
@@ -381,6 +395,272 @@ TEST_F(Offscreen, RenderingDoesNotChangeTheSimulation) {
     ASSERT_EQ(a.x[k], b.x[k]);
     ASSERT_EQ(a.y[k], b.y[k]);
     ASSERT_EQ(a.z[k], b.z[k]);
+  }
+}
+
+// --- checkered cloths (UVs from the caller) ---
+
+namespace {
+
+/// A flat square mesh cloth in the plane z = 0 facing +z, x from -1 to 1 and y from 0.5 to 2.5, of
+/// cells x cells quads; the UV of vertex (i, j) is uv(i / cells, j / cells), so a mirror or a rotation
+/// of the UVs is a change of that function.
+struct FlatMesh {
+  drape::MeshClothDef def;
+  std::vector<float> cornerUvs;
+};
+
+template <class Uv>
+FlatMesh flatMesh(int cells, Uv uv) {
+  FlatMesh mesh;
+  const int n = cells + 1;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      mesh.def.positions.push_back(
+          {-1.0f + 2.0f * float(i) / float(cells), 0.5f + 2.0f * float(j) / float(cells), 0.0f});
+  for (int j = 0; j < cells; ++j) {
+    for (int i = 0; i < cells; ++i) {
+      const int corners[6][2] = {{i, j}, {i + 1, j}, {i + 1, j + 1}, {i, j}, {i + 1, j + 1}, {i, j + 1}};
+      for (const auto& c : corners) {
+        mesh.def.triangles.push_back(std::uint32_t(c[1] * n + c[0]));
+        const std::array<float, 2> t = uv(float(c[0]) / float(cells), float(c[1]) / float(cells));
+        mesh.cornerUvs.insert(mesh.cornerUvs.end(), {t[0], t[1]});
+      }
+    }
+  }
+  return mesh;
+}
+
+drape::WorldDef weightless() {
+  drape::WorldDef def = drape::test::makeWorldDef();
+  def.gravity = {};
+  return def;
+}
+
+drape_render::ClothSurface checker(const FlatMesh& mesh, int squares) {
+  return {squares, mesh.def.triangles, mesh.cornerUvs};
+}
+
+const Camera kFacingCamera{{0.0f, 1.5f, 4.0f}, {0.0f, 1.5f, 0.0f}, 45.0f};
+
+/// Green over red of a pixel: about 0.15 for the crimson cloth, 0.7 for its checker's pale tone
+/// (crimson paled towards cream); light and highlights move both, but not across the middle.
+double greenShare(const std::uint8_t* p) { return double(p[1]) / std::max<double>(p[0], 1.0); }
+
+/// The tones of the flat mesh (x -1..1, y 0.5..2.5) cut into columns x rows squares, sampled at
+/// their centres, by square (a, b) at a + columns * b: true for the saturated tone, false for the
+/// pale. The tones are told apart by the midpoint of the green shares seen, so the test fails
+/// (spread) unless there are two clearly different tones.
+struct Board {
+  std::vector<bool> saturated;
+  double spread = 0.0;  ///< largest green share minus the smallest
+  double midpoint = 0.0;
+};
+
+Board board(const Image& image, int columns, int rows) {
+  std::vector<double> shares;
+  for (int b = 0; b < rows; ++b) {
+    for (int a = 0; a < columns; ++a) {
+      const Vec3 centre{-1.0f + 2.0f * (float(a) + 0.5f) / float(columns),
+                        0.5f + 2.0f * (float(b) + 0.5f) / float(rows), 0.0f};
+      const Pixel p = project(kFacingCamera, centre);
+      shares.push_back(greenShare(image.at(int(p.x), int(p.y))));
+    }
+  }
+  const auto [low, high] = std::minmax_element(shares.begin(), shares.end());
+  Board result{{}, *high - *low, 0.5 * (*low + *high)};
+  for (const double share : shares) result.saturated.push_back(share < result.midpoint);
+  return result;
+}
+
+}  // namespace
+
+TEST_F(Offscreen, CheckeredMeshClothShowsItsUvSquaresInAlternatingTones) {
+  const FlatMesh mesh = flatMesh(8, [](float u, float v) { return std::array<float, 2>{u, v}; });
+  drape::World world(weightless());
+  world.addCloth(mesh.def);
+  const Image image = render(world, kFacingCamera, {checker(mesh, 4)});
+  const Board squares = board(image, 4, 4);
+  EXPECT_GT(squares.spread, 0.3) << "two tones";
+  // The square from UV (0, 0) has the cloth's own colour; its neighbours the pale tone, and so on.
+  for (int b = 0; b < 4; ++b)
+    for (int a = 0; a < 4; ++a) EXPECT_EQ(squares.saturated[std::size_t(a + 4 * b)], (a + b) % 2 == 0) << a << "," << b;
+  // Along the middle of the second row the tone changes at each of the 3 inner edges, and only there.
+  int changes = 0;
+  const Pixel left = project(kFacingCamera, {-0.98f, 1.25f, 0.0f}),
+              right = project(kFacingCamera, {0.98f, 1.25f, 0.0f});
+  bool last = greenShare(image.at(int(left.x), int(left.y))) < squares.midpoint;
+  for (int x = int(left.x) + 1; x < int(right.x); ++x) {
+    const bool tone = greenShare(image.at(x, int(left.y))) < squares.midpoint;
+    changes += tone != last;
+    last = tone;
+  }
+  EXPECT_EQ(changes, 3);
+  const Image plain = render(world, kFacingCamera);
+  const Pixel middle = project(kFacingCamera, {0.0f, 1.5f, 0.0f});
+  for (int x = int(left.x) + 1; x < int(right.x); ++x)  // a row through the highlight
+    ASSERT_LT(greenShare(plain.at(x, int(middle.y))), squares.midpoint)
+        << "without a surface: the cloth's colour alone";
+  if (HasFailure()) keepForInspection(image, "checkered_mesh");
+}
+
+TEST_F(Offscreen, MirroredOrTurnedUvsTurnTheCheckerWithThem) {
+  // Mirrored in u, 4 squares: every square changes tone. Turned a quarter turn (u, v) -> (v, 1 - u):
+  // square (a, b) shows square (b, 3 - a), of the other tone too (a + b and b + 3 - a differ by an odd number).
+  const FlatMesh mirrored = flatMesh(8, [](float u, float v) { return std::array<float, 2>{1.0f - u, v}; });
+  const FlatMesh turned = flatMesh(8, [](float u, float v) { return std::array<float, 2>{v, 1.0f - u}; });
+  for (const FlatMesh* mesh : {&mirrored, &turned}) {
+    drape::World world(weightless());
+    world.addCloth(mesh->def);
+    const Board squares = board(render(world, kFacingCamera, {checker(*mesh, 4)}), 4, 4);
+    EXPECT_GT(squares.spread, 0.3) << "two tones";
+    for (int b = 0; b < 4; ++b)
+      for (int a = 0; a < 4; ++a)
+        EXPECT_EQ(squares.saturated[std::size_t(a + 4 * b)], (a + b) % 2 == 1)
+            << a << "," << b << (mesh == &turned ? " turned" : " mirrored");
+  }
+  // A UV range of 2 (u from 0 to 2) with 2 squares per unit: 4 squares across, 2 up.
+  const FlatMesh stretched = flatMesh(8, [](float u, float v) { return std::array<float, 2>{2.0f * u, v}; });
+  drape::World world(weightless());
+  world.addCloth(stretched.def);
+  const Board squares = board(render(world, kFacingCamera, {checker(stretched, 2)}), 4, 2);
+  EXPECT_GT(squares.spread, 0.3) << "two tones";
+  for (int b = 0; b < 2; ++b)
+    for (int a = 0; a < 4; ++a)
+      EXPECT_EQ(squares.saturated[std::size_t(a + 4 * b)], (a + b) % 2 == 0) << a << "," << b << " stretched";
+}
+
+TEST_F(Offscreen, CheckeredGridClothTakesItsUvsFromItsParticleGrid) {
+  drape::World world(weightless());
+  world.addCloth(drape::test::makeCurtain(9, 2.0f, 2.5f, drape::PinPattern::None));  // x -1..1, y 2.5..0.5
+  const Image image = render(world, kFacingCamera, {{4, {}, {}}});
+  // Particle (i, j) at x = -1 + 2i/8, y = 2.5 - 2j/8 has UV (i/8, j/8): UV square (a, b) counts b from
+  // the top, the board's rows from the bottom. Seen from +z the curtain shows its back (it faces -z),
+  // in the back's paler tones, the same pattern.
+  const Board squares = board(image, 4, 4);
+  EXPECT_GT(squares.spread, 0.15) << "two tones";
+  for (int row = 0; row < 4; ++row)
+    for (int a = 0; a < 4; ++a)
+      EXPECT_EQ(squares.saturated[std::size_t(a + 4 * row)], (a + (3 - row)) % 2 == 0) << a << "," << 3 - row;
+  if (HasFailure()) keepForInspection(image, "checkered_grid");
+}
+
+namespace {
+
+/// A roof: two planes meeting at a ridge along z at x = 0, y = 1.2, sloping down 35 degrees to each
+/// side, 2 x cells quads across and cells along. With seam, the ridge's vertices are repeated for
+/// the right-hand side, whose UVs are shifted by a whole period of the checker (2 / squares): the
+/// same picture, but every ridge vertex has two UVs and is drawn twice. The copies are 0.1 mm below
+/// the originals: welded (weld distance 1 mm) they are one particle, not welded (1 micrometre) two.
+FlatMesh roof(int cells, bool seam, int squares) {
+  FlatMesh mesh;
+  const int n = cells + 1;
+  const float slope = 35.0f * 3.14159265f / 180.0f;
+  auto add = [&](int i, int k, float drop) {  // i from -cells to cells across, k along
+    const float s = float(i) / float(cells);
+    mesh.def.positions.push_back(
+        {0.9f * s, 1.2f - drop - 0.9f * std::abs(s) * std::tan(slope), -0.8f + 1.6f * float(k) / float(cells)});
+  };
+  for (int k = 0; k < n; ++k)
+    for (int i = -cells; i <= cells; ++i) add(i, k, 0.0f);
+  const int row = 2 * cells + 1;
+  std::vector<std::uint32_t> ridgeCopy(std::size_t(n), 0);
+  for (int k = 0; k < n && seam; ++k) {
+    ridgeCopy[std::size_t(k)] = std::uint32_t(mesh.def.positions.size());
+    add(0, k, 1e-4f);
+  }
+  auto index = [&](int i, int k) { return std::uint32_t(k * row + (i + cells)); };
+  for (int k = 0; k < cells; ++k) {
+    for (int i = -cells; i < cells; ++i) {
+      const int corners[6][2] = {{i, k}, {i, k + 1}, {i + 1, k + 1}, {i, k}, {i + 1, k + 1}, {i + 1, k}};
+      const bool right = i >= 0;  // the quad's cells lie on the right-hand side
+      for (const auto& c : corners) {
+        std::uint32_t v = index(c[0], c[1]);
+        if (seam && right && c[0] == 0) v = ridgeCopy[std::size_t(c[1])];
+        mesh.def.triangles.push_back(v);
+        const float shift = seam && right ? 2.0f / float(squares) : 0.0f;
+        mesh.cornerUvs.insert(mesh.cornerUvs.end(),
+                              {0.5f + 0.5f * float(c[0]) / float(cells) + shift, float(c[1]) / float(cells)});
+      }
+    }
+  }
+  return mesh;
+}
+
+int differingPixels(const Image& a, const Image& b, int threshold) {
+  int count = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); i += 3) {
+    int largest = 0;
+    for (int c = 0; c < 3; ++c) largest = std::max(largest, std::abs(int(a.pixels[i + c]) - int(b.pixels[i + c])));
+    count += largest > threshold;
+  }
+  return count;
+}
+
+}  // namespace
+
+TEST_F(Offscreen, AUvSeamLeavesNoSeamInTheLighting) {
+  const Camera camera{{1.2f, 2.6f, 2.6f}, {0.0f, 1.0f, 0.0f}, 45.0f};
+  const int squares = 4;
+  const FlatMesh whole = roof(6, /*seam=*/false, squares), seamed = roof(6, /*seam=*/true, squares);
+  auto picture = [&](const FlatMesh& mesh, float weldDistance, int* particles) {
+    drape::World world(weightless());
+    drape::MeshClothDef def = mesh.def;
+    def.weldDistance = weldDistance;
+    const drape::ClothId id = world.addCloth(def);
+    *particles = int(world.cloth(id).x.size());
+    return render(world, camera, {checker(mesh, squares)});
+  };
+  int wholeParticles = 0, weldedParticles = 0, apartParticles = 0;
+  const Image reference = picture(whole, 1e-6f, &wholeParticles);
+  const Image welded = picture(seamed, 1e-3f, &weldedParticles);  // the repeated ridge vertices become one particle
+  ASSERT_EQ(weldedParticles, wholeParticles);
+  EXPECT_LT(differingPixels(reference, welded, 6), 20) << "the seam shows in neither checker nor light";
+  // Control: not welded, the ridge is two rows of particles, each lit by its own side only, and
+  // that shows; so the comparison above can see a lighting seam.
+  const Image apart = picture(seamed, 1e-6f, &apartParticles);
+  ASSERT_GT(apartParticles, wholeParticles) << "a weld distance of 1 micrometre keeps the copies apart";
+  EXPECT_GT(differingPixels(reference, apart, 6), 200);
+  if (HasFailure()) {
+    keepForInspection(reference, "roof_whole");
+    keepForInspection(welded, "roof_welded");
+    keepForInspection(apart, "roof_apart");
+  }
+}
+
+namespace {
+
+/// Share of the cloth's pixels in rect (reddish in plain, the same picture without a checker) that
+/// image shows much paler (green well up towards red): the checker's pale squares.
+double paleShare(const Image& image, const Image& plain, const Rect& rect) {
+  auto reddish = [](const std::uint8_t* p) { return p[0] > 60 && p[0] > 1.15 * p[1] && p[0] > 1.15 * p[2]; };
+  auto greenShare = [](const std::uint8_t* p) { return double(p[1]) / std::max<double>(p[0], 1.0); };
+  int pale = 0, cloth = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      if (!rect.contains(x, y) || !reddish(plain.at(x, y))) continue;
+      ++cloth;
+      pale += greenShare(image.at(x, y)) > greenShare(plain.at(x, y)) + 0.15;
+    }
+  }
+  return cloth == 0 ? 0.0 : double(pale) / cloth;
+}
+
+}  // namespace
+
+TEST_F(Offscreen, MeshScenesAreDrawnWithTheCheckerTheirScenesAskFor) {
+  for (const char* name : {"flag.json", "tablecloth.json", "cape.json"}) {
+    const drape_scene::Scene scene = loadScene(name);
+    drape_scene::SceneWorld sceneWorld = drape_scene::buildWorld(scene);
+    steps(sceneWorld.world, 30);
+    const Camera camera = sceneCamera(scene);
+    const Rect rect = clothRect(sceneWorld.world, 0, camera);
+    const Image checkered = render(sceneWorld.world, camera, drape_demo::clothSurfaces(scene));
+    const Image plain = render(sceneWorld.world, camera);
+    const double share = paleShare(checkered, plain, rect);
+    EXPECT_GT(share, 0.25) << name << ": about half the cloth is pale squares";
+    EXPECT_LT(share, 0.75) << name << ": and about half is not";
+    if (HasFailure()) keepForInspection(checkered, std::string("checkered_") + name);
   }
 }
 

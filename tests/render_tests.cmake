@@ -1,9 +1,10 @@
 # Tests of the renderer (render/): camera math and picking, and images of the seed scenes rendered
 # offscreen through EGL (Mesa's surfaceless platform, so no display is needed). Included from
 # apps_tests.cmake.
+# drape_demo gives the scene's cloth surfaces (cloth_surfaces.h), as the demo and drape render use them.
 drape_add_test(drape_render_tests SOURCES
   render_test.cpp
-  LIBS drape_render drape_scene
+  LIBS drape_render drape_scene drape_demo
 )
 
 # `drape render` run as a program.

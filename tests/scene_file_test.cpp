@@ -197,6 +197,44 @@ TEST(SceneFile, OptionalWorldAndClothFieldsAreRead) {
   EXPECT_FLOAT_EQ(cloth.bend.stiffness, 0.5f);
 }
 
+TEST(SceneFile, PatternIsPlainByDefaultAndACheckerHasEightSquaresUnlessTold) {
+  json scene = validScene();
+  SceneResult result = parse(scene);
+  ASSERT_TRUE(result.ok()) << result.error;
+  EXPECT_EQ(result.scene->cloths[0].checkerSquares, 0) << "plain";
+  scene["cloths"][0]["pattern"] = "checker";
+  result = parse(scene);
+  ASSERT_TRUE(result.ok()) << result.error;
+  EXPECT_EQ(result.scene->cloths[0].checkerSquares, 8);
+  scene["cloths"][0]["checker_squares"] = 3;
+  result = parse(scene);
+  ASSERT_TRUE(result.ok()) << result.error;
+  EXPECT_EQ(result.scene->cloths[0].checkerSquares, 3);
+  scene["cloths"][0]["pattern"] = "plain";
+  scene["cloths"][0].erase("checker_squares");
+  result = parse(scene);
+  ASSERT_TRUE(result.ok()) << result.error;
+  EXPECT_EQ(result.scene->cloths[0].checkerSquares, 0);
+}
+
+TEST(SceneFileErrors, PatternAndCheckerSquaresAreChecked) {
+  json scene = validScene();
+  scene["cloths"][0]["pattern"] = "stripes";
+  EXPECT_TRUE(failsAt(scene, "cloths[0].pattern", R"(expected "plain" or "checker", got "stripes")"));
+  scene["cloths"][0]["pattern"] = 8;
+  EXPECT_TRUE(failsAt(scene, "cloths[0].pattern", R"(expected "plain" or "checker", got 8)"));
+  scene["cloths"][0]["pattern"] = "checker";
+  for (const json& bad : {json(0), json(1025), json(2.5), json("8")}) {
+    scene["cloths"][0]["checker_squares"] = bad;
+    EXPECT_TRUE(failsAt(scene, "cloths[0].checker_squares", "expected an integer from 1 to 1024")) << bad;
+  }
+  scene = validScene();
+  scene["cloths"][0]["checker_squares"] = 4;
+  EXPECT_TRUE(failsAt(scene, "cloths[0].checker_squares", R"(without "pattern": "checker")"));
+  scene["cloths"][0]["pattern"] = "plain";
+  EXPECT_TRUE(failsAt(scene, "cloths[0].checker_squares", R"(without "pattern": "checker")"));
+}
+
 TEST(SceneFile, PinnedPatternsAndListsPickTheDocumentedParticles) {
   json scene = validScene();
   const auto pinnedFor = [&](const json& pinned) {

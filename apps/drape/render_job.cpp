@@ -17,6 +17,7 @@
 #include <string>
 #include <system_error>
 
+#include "cloth_surfaces.h"
 #include "command.h"
 #include "drape/world.h"
 #include "drape_render/camera.h"
@@ -225,6 +226,7 @@ int renderFrames(const RenderJob& job, const drape_scene::Scene& scene, FrameSin
     printError("cannot render: " + renderer.error());
     return kExitRunFailed;
   }
+  renderer.setClothSurfaces(drape_demo::clothSurfaces(scene));
   drape_scene::SceneWorld sceneWorld = drape_scene::buildWorld(scene);
   drape::World& world = sceneWorld.world;
   const drape_render::Camera camera =

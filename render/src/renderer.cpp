@@ -12,6 +12,7 @@
 #include <numbers>
 #include <vector>
 
+#include "cloth_drawing.h"
 #include "drape/world.h"
 #include "gl_program.h"
 #include "meshes.h"
@@ -155,51 +156,70 @@ struct GpuMesh {
   }
 };
 
-/// One cloth's GL buffers and the CPU copy of its vertices (positions and normals) streamed per frame.
+/// One cloth's GL buffers and the CPU copies of its vertices streamed per frame: positions and normals
+/// per particle, and per drawn vertex when a checker splits them at UV seams (cloth_drawing.h).
 struct ClothMesh {
-  GLuint vao = 0, vbo = 0, ebo = 0;
+  GLuint vao = 0, vbo = 0, uvVbo = 0, ebo = 0;
   GLsizei indexCount = 0;
-  const std::uint32_t* triangles = nullptr;  // the topology the buffers were made for
-  std::vector<float> vertices;               // 6 floats per particle
+  int checkerSquares = 0;
+  const std::uint32_t* triangles = nullptr;   // the topology the buffers were made for
+  std::vector<float> particleVertices;        // 6 floats per particle: position, normal
+  std::vector<std::uint32_t> vertexParticle;  // the particle of each drawn vertex; empty: the same index
+  std::vector<float> vertices;                // 6 floats per drawn vertex, when they are split
 
-  void create(const drape::ClothView& cloth) {
-    vertices.assign(cloth.x.size() * 6, 0.0f);
+  void create(const drape::ClothView& cloth, const ClothSurface* surface) {
+    const ClothDrawing drawing = clothDrawing(cloth, surface);
+    particleVertices.assign(cloth.x.size() * 6, 0.0f);
+    vertexParticle = drawing.vertexParticle;
+    vertices.assign(vertexParticle.size() * 6, 0.0f);
+    checkerSquares = drawing.checkerSquares;
     triangles = cloth.triangles.data();
     glGenVertexArrays(1, &vao);
     glBindVertexArray(vao);
     glGenBuffers(1, &vbo);
     glBindBuffer(GL_ARRAY_BUFFER, vbo);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(float)), nullptr, GL_STREAM_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(streamed().size() * sizeof(float)), nullptr, GL_STREAM_DRAW);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
                           reinterpret_cast<const void*>(3 * sizeof(float)));
+    if (!drawing.uvs.empty()) {
+      glGenBuffers(1, &uvVbo);
+      glBindBuffer(GL_ARRAY_BUFFER, uvVbo);
+      glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(drawing.uvs.size() * sizeof(float)), drawing.uvs.data(), GL_STATIC_DRAW);
+      glEnableVertexAttribArray(4);
+      glVertexAttribPointer(4, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+    }
     glGenBuffers(1, &ebo);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(cloth.triangles.size_bytes()), cloth.triangles.data(),
-                 GL_STATIC_DRAW);
-    indexCount = GLsizei(cloth.triangles.size());
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(drawing.triangles.size() * sizeof(std::uint32_t)),
+                 drawing.triangles.data(), GL_STATIC_DRAW);
+    indexCount = GLsizei(drawing.triangles.size());
     glBindVertexArray(0);
   }
 
   void destroy() {
     glDeleteVertexArrays(1, &vao);
     glDeleteBuffers(1, &vbo);
+    glDeleteBuffers(1, &uvVbo);
     glDeleteBuffers(1, &ebo);
-    vao = vbo = ebo = 0;
+    vao = vbo = uvVbo = ebo = 0;
   }
 
   bool fits(const drape::ClothView& cloth) const {
-    return triangles == cloth.triangles.data() && indexCount == GLsizei(cloth.triangles.size()) &&
-           vertices.size() == cloth.x.size() * 6;
+    return triangles == cloth.triangles.data() && particleVertices.size() == cloth.x.size() * 6;
   }
 
-  /// Copies positions and recomputes smooth normals (area-weighted face normals), then uploads.
+  /// What the vertex buffer holds: the particles' vertices, or the drawn vertices split from them.
+  const std::vector<float>& streamed() const { return vertexParticle.empty() ? particleVertices : vertices; }
+
+  /// Copies positions and recomputes smooth normals (area-weighted face normals, per particle, so a
+  /// UV seam has none in the lighting), then uploads.
   void stream(const drape::ClothView& cloth, Bounds& bounds) {
     const std::size_t count = cloth.x.size();
     for (std::size_t p = 0; p < count; ++p) {
-      float* v = &vertices[p * 6];
+      float* v = &particleVertices[p * 6];
       v[0] = cloth.x[p];
       v[1] = cloth.y[p];
       v[2] = cloth.z[p];
@@ -207,9 +227,9 @@ struct ClothMesh {
       bounds.include({v[0], v[1], v[2]});
     }
     for (std::size_t t = 0; t + 2 < cloth.triangles.size(); t += 3) {
-      float* a = &vertices[cloth.triangles[t] * 6];
-      float* b = &vertices[cloth.triangles[t + 1] * 6];
-      float* c = &vertices[cloth.triangles[t + 2] * 6];
+      float* a = &particleVertices[cloth.triangles[t] * 6];
+      float* b = &particleVertices[cloth.triangles[t + 1] * 6];
+      float* c = &particleVertices[cloth.triangles[t + 2] * 6];
       const Vec3 n =
           drape::cross(Vec3{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, Vec3{c[0] - a[0], c[1] - a[1], c[2] - a[2]});
       for (float* v : {a, b, c}) {
@@ -219,7 +239,7 @@ struct ClothMesh {
       }
     }
     for (std::size_t p = 0; p < count; ++p) {
-      float* v = &vertices[p * 6 + 3];
+      float* v = &particleVertices[p * 6 + 3];
       const float length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
       if (length > 1e-12f) {
         v[0] /= length;
@@ -230,8 +250,10 @@ struct ClothMesh {
         v[1] = 1.0f;
       }
     }
+    for (std::size_t k = 0; k < vertexParticle.size(); ++k)
+      std::copy_n(&particleVertices[std::size_t(vertexParticle[k]) * 6], 6, &vertices[k * 6]);
     glBindBuffer(GL_ARRAY_BUFFER, vbo);
-    glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(vertices.size() * sizeof(float)), vertices.data());
+    glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(streamed().size() * sizeof(float)), streamed().data());
   }
 };
 
@@ -278,7 +300,7 @@ void createGrid(int n, GLuint& vao, GLuint& vbo, GLsizei& vertexCount) {
 
 struct Renderer::State {
   std::string error;
-  GlProgram lit, depth, ground, groundUnshadowed, sky;
+  GlProgram lit, checker, depth, ground, groundUnshadowed, sky;
   GpuMesh sphere, cylinder, box;
   GLuint sphereVao = 0;  // the sphere mesh plus per-instance attributes 2 and 3
   GLuint instanceBuffer = 0;
@@ -290,9 +312,11 @@ struct Renderer::State {
   GLsizei groundVertices = 0, patchVertices = 0, skyVertices = 0;
   GLuint shadowFramebuffer = 0, shadowTexture = 0;
   std::vector<ClothMesh> cloths;
-  std::vector<Part> parts;  // cannon parts of this frame, capacity kept
-  Bounds sceneBounds;       // cloths and cannons of this frame, for the shadow map
-  Bounds shadowPatch;       // where on the ground (x, z) their shadows can fall
+  std::vector<ClothSurface> surfaces;  // by cloth index, from setClothSurfaces
+  bool surfacesChanged = false;        // the cloths' buffers are rebuilt on the next frame
+  std::vector<Part> parts;             // cannon parts of this frame, capacity kept
+  Bounds sceneBounds;                  // cloths and cannons of this frame, for the shadow map
+  Bounds shadowPatch;                  // where on the ground (x, z) their shadows can fall
   Mat4 viewProjection, lightViewProjection;
 
   bool build();
@@ -309,7 +333,7 @@ struct Renderer::State {
   void addStand(const Mat4& frame, float height);
   void computeLight();
 
-  void drawCasters(const GlProgram& program, bool wireframe);
+  void drawCasters(const GlProgram& program, const GlProgram* checkerProgram, bool wireframe);
   void drawShadowMap(bool wireframe);
   void drawSky(const Camera& camera, float aspect);
   void drawGround(const drape::World& world, const Camera& camera, bool shadows);
@@ -332,6 +356,7 @@ bool Renderer::State::build() {
     const char* fragment;
   } programs[] = {
       {&lit, "lit shader", shaders::kLitVertex, shaders::kLitFragment},
+      {&checker, "checker shader", shaders::kCheckerVertex, shaders::kCheckerFragment},
       {&depth, "shadow shader", shaders::kDepthVertex, shaders::kDepthFragment},
       {&ground, "ground shader", shaders::kGroundVertex, shaders::kGroundFragment},
       {&groundUnshadowed, "unshadowed ground shader", shaders::kGroundVertex, shaders::kGroundUnshadowedFragment},
@@ -418,12 +443,14 @@ void Renderer::State::destroy() {
 /// Rebuilds the cloth buffers when the world's cloths are not those of the last frame (a new world,
 /// another scene). The only allocation of a frame, and only then.
 void Renderer::State::syncCloths(const drape::World& world) {
-  bool same = int(cloths.size()) == world.clothCount();
+  bool same = !surfacesChanged && int(cloths.size()) == world.clothCount();
   for (int i = 0; same && i < world.clothCount(); ++i) same = cloths[i].fits(world.cloth(world.clothId(i)));
   if (same) return;
   for (ClothMesh& cloth : cloths) cloth.destroy();
   cloths.resize(std::size_t(world.clothCount()));
-  for (int i = 0; i < world.clothCount(); ++i) cloths[i].create(world.cloth(world.clothId(i)));
+  for (std::size_t i = 0; i < cloths.size(); ++i)
+    cloths[i].create(world.cloth(world.clothId(int(i))), i < surfaces.size() ? &surfaces[i] : nullptr);
+  surfacesChanged = false;
 }
 
 void Renderer::State::streamCloths(const drape::World& world) {
@@ -570,21 +597,32 @@ void Renderer::State::findShadowPatch(float groundHeight) {
   shadowPatch.max += Vec3{0.5f, 0.0f, 0.5f};
 }
 
-void Renderer::State::drawCasters(const GlProgram& program, bool wireframe) {
-  program.set("uModel", Mat4{});
+/// The cloths, spheres and cannons with program; checkered cloths with checkerProgram instead when it
+/// is given (the lit pass; the shadow pass draws everything with its depth program).
+void Renderer::State::drawCasters(const GlProgram& program, const GlProgram* checkerProgram, bool wireframe) {
   glVertexAttrib4f(2, 0.0f, 0.0f, 0.0f, 1.0f);
-  program.set("uTwoSided", 1);
-  program.set("uShininess", 12.0f);
   glDisable(GL_CULL_FACE);
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-  for (std::size_t i = 0; i < cloths.size(); ++i) {
-    const Vec3 front = kClothColours[i % std::size(kClothColours)];
-    glVertexAttrib3f(3, front.x, front.y, front.z);
-    program.set("uBackColour", backColour(front));
-    glBindVertexArray(cloths[i].vao);
-    glDrawElements(GL_TRIANGLES, cloths[i].indexCount, GL_UNSIGNED_INT, nullptr);
+  for (const bool checkered : {false, true}) {
+    const GlProgram& clothProgram = checkered && checkerProgram != nullptr ? *checkerProgram : program;
+    clothProgram.use();
+    clothProgram.set("uModel", Mat4{});
+    clothProgram.set("uTwoSided", 1);
+    clothProgram.set("uShininess", 12.0f);
+    for (std::size_t i = 0; i < cloths.size(); ++i) {
+      if ((cloths[i].checkerSquares > 0) != checkered) continue;
+      const Vec3 front = kClothColours[i % std::size(kClothColours)];
+      glVertexAttrib3f(3, front.x, front.y, front.z);
+      clothProgram.set("uFrontColour", front);
+      clothProgram.set("uBackColour", backColour(front));
+      clothProgram.set("uSquares", float(cloths[i].checkerSquares));
+      glBindVertexArray(cloths[i].vao);
+      glDrawElements(GL_TRIANGLES, cloths[i].indexCount, GL_UNSIGNED_INT, nullptr);
+    }
   }
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  program.use();
+  program.set("uModel", Mat4{});
   program.set("uTwoSided", 0);
   program.set("uShininess", 48.0f);
   glEnable(GL_CULL_FACE);
@@ -613,7 +651,7 @@ void Renderer::State::drawShadowMap(bool wireframe) {
   glPolygonOffset(1.5f, 2.0f);
   depth.use();
   depth.set("uLightViewProjection", lightViewProjection);
-  drawCasters(depth, wireframe);
+  drawCasters(depth, nullptr, wireframe);
   glDisable(GL_POLYGON_OFFSET_FILL);
   glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
   glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
@@ -677,15 +715,17 @@ void Renderer::State::drawGroundPart(const GlProgram& program, float height, std
 }
 
 void Renderer::State::drawLit(const Camera& camera, bool shadows, bool wireframe) {
-  lit.use();
-  lit.set("uViewProjection", viewProjection);
-  lit.set("uLightViewProjection", lightViewProjection);
-  lit.set("uSunDirection", kSunDirection);
-  lit.set("uEye", camera.position);
-  lit.set("uShadowMap", 0);
-  lit.set("uShadows", shadows ? 1 : 0);
-  lit.set("uShadowTexel", 1.0f / kShadowMapSize);
-  drawCasters(lit, wireframe);
+  for (const GlProgram* program : {&checker, &lit}) {
+    program->use();
+    program->set("uViewProjection", viewProjection);
+    program->set("uLightViewProjection", lightViewProjection);
+    program->set("uSunDirection", kSunDirection);
+    program->set("uEye", camera.position);
+    program->set("uShadowMap", 0);
+    program->set("uShadows", shadows ? 1 : 0);
+    program->set("uShadowTexel", 1.0f / kShadowMapSize);
+  }
+  drawCasters(lit, &checker, wireframe);
 }
 
 Renderer::Renderer() : state_(std::make_unique<State>()) { state_->build(); }  // failures land in error()
@@ -695,6 +735,11 @@ Renderer::~Renderer() {
 }
 
 const std::string& Renderer::error() const { return state_->error; }
+
+void Renderer::setClothSurfaces(std::vector<ClothSurface> surfaces) {
+  state_->surfaces = std::move(surfaces);
+  state_->surfacesChanged = true;
+}
 
 FrameStats Renderer::draw(const drape::World& world, const Camera& camera, int width, int height,
                           const RenderOptions& options) {

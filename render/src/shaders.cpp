@@ -45,28 +45,36 @@ namespace {
   "uniform mat4 uModel;\n"                    \
   "vec4 worldPosition() { return uModel * vec4(aPosition * aInstance.w + aInstance.xyz, 1.0); }\n"
 
+// Light on a lit vertex of normal n: the light it receives (sky ambient and the sun, shadowed) and
+// its specular highlight. Colours are given in display space and light adds up in linear space
+// (gamma 2): a colour c shows as sqrt(c * c * diffuse + specular).
+#define DRAPE_GLSL_LIGHT_TERMS                                                                   \
+  "uniform float uShininess;\n"                                                                  \
+  "void lightTerms(vec3 n, vec3 world, vec4 lightClip, out vec3 diffuse, out vec3 specular) {\n" \
+  "  float facing = dot(n, uSunDirection);\n"                                                    \
+  "  float lit = facing > 0.0 ? sunlight(lightClip, 1.0 - facing, 4) : 0.0;\n"                   \
+  "  vec3 h = normalize(uSunDirection + normalize(uEye - world));\n"                             \
+  "  specular = kSunColour * (pow(max(dot(n, h), 0.0), uShininess) * 0.35 * lit);\n"             \
+  "  diffuse = ambient(n) + kSunColour * max(facing, 0.0) * lit;\n"                              \
+  "}\n"
+
 }  // namespace
 
 // Lit surfaces are shaded per vertex (Gouraud), both faces at once, and the fragment stage only picks
 // the face: in a software rasteriser most of a small triangle's cost is its fragment shader, run on
 // whole 4x4 blocks of pixels, and the cloth is thousands of small triangles. The cloth's vertices are
 // about 7 cm apart, which keeps the shading smooth and gives ball shadows on it a soft edge.
-const char* const kLitVertex = DRAPE_GLSL_VERSION DRAPE_GLSL_LIT_INPUTS DRAPE_GLSL_LIGHTING
+const char* const kLitVertex = DRAPE_GLSL_VERSION DRAPE_GLSL_LIT_INPUTS DRAPE_GLSL_LIGHTING DRAPE_GLSL_LIGHT_TERMS
     "uniform mat4 uViewProjection;\n"
     "uniform mat4 uLightViewProjection;\n"
     "uniform int uTwoSided;\n"  // cloth: the back face has its own colour and the flipped normal
     "uniform vec3 uBackColour;\n"
-    "uniform float uShininess;\n"
     "out vec3 vFront;\n"
     "out vec3 vBack;\n"
-    // Colours are given in display space; light adds up in linear space (gamma 2: squared, then sqrt).
     "vec3 shade(vec3 colour, vec3 n, vec3 world, vec4 lightClip) {\n"
-    "  colour *= colour;\n"
-    "  float facing = dot(n, uSunDirection);\n"
-    "  float lit = facing > 0.0 ? sunlight(lightClip, 1.0 - facing, 4) : 0.0;\n"
-    "  vec3 h = normalize(uSunDirection + normalize(uEye - world));\n"
-    "  float specular = pow(max(dot(n, h), 0.0), uShininess) * 0.35 * lit;\n"
-    "  return sqrt(colour * (ambient(n) + kSunColour * max(facing, 0.0) * lit) + kSunColour * specular);\n"
+    "  vec3 diffuse, specular;\n"
+    "  lightTerms(n, world, lightClip, diffuse, specular);\n"
+    "  return sqrt(colour * colour * diffuse + specular);\n"
     "}\n"
     "void main() {\n"
     "  vec4 world = worldPosition();\n"
@@ -82,6 +90,54 @@ const char* const kLitFragment = DRAPE_GLSL_VERSION
     "in vec3 vBack;\n"
     "out vec4 fragColour;\n"
     "void main() { fragColour = vec4(gl_FrontFacing ? vFront : vBack, 1.0); }\n";
+
+// A checkered cloth: the light of both faces per vertex as for kLitVertex, and the colour per pixel,
+// since the checker's squares are smaller than the cloth's triangles may be.
+const char* const kCheckerVertex = DRAPE_GLSL_VERSION DRAPE_GLSL_LIT_INPUTS DRAPE_GLSL_LIGHTING DRAPE_GLSL_LIGHT_TERMS
+    "layout(location = 4) in vec2 aUv;\n"
+    "uniform mat4 uViewProjection;\n"
+    "uniform mat4 uLightViewProjection;\n"
+    "out vec3 vFrontDiffuse;\n"
+    "out vec3 vFrontSpecular;\n"
+    "out vec3 vBackDiffuse;\n"
+    "out vec3 vBackSpecular;\n"
+    "out vec2 vUv;\n"
+    "void main() {\n"
+    "  vec4 world = worldPosition();\n"
+    "  vec3 n = normalize(mat3(uModel) * aNormal);\n"
+    "  vec4 lightClip = uLightViewProjection * world;\n"
+    "  lightTerms(n, world.xyz, lightClip, vFrontDiffuse, vFrontSpecular);\n"
+    "  lightTerms(-n, world.xyz, lightClip, vBackDiffuse, vBackSpecular);\n"
+    "  vUv = aUv;\n"
+    "  gl_Position = uViewProjection * world;\n"
+    "}\n";
+
+// Squares of uSquares per UV unit, alternately the face's colour and that colour paled towards cream,
+// their edges smoothed over a pixel (fwidth) and faded to the mean where they get smaller than one.
+// t = uv * squares / 2 + 1/4 puts the square edges on whole multiples of 1 / squares: square (0, 0),
+// from UV (0, 0), has the face's own colour.
+const char* const kCheckerFragment = DRAPE_GLSL_VERSION
+    "uniform vec3 uFrontColour;\n"
+    "uniform vec3 uBackColour;\n"
+    "uniform float uSquares;\n"
+    "in vec3 vFrontDiffuse;\n"
+    "in vec3 vFrontSpecular;\n"
+    "in vec3 vBackDiffuse;\n"
+    "in vec3 vBackSpecular;\n"
+    "in vec2 vUv;\n"
+    "out vec4 fragColour;\n"
+    "const vec3 kPale = vec3(0.96, 0.94, 0.86);\n"
+    "void main() {\n"
+    "  vec2 t = vUv * (0.5 * uSquares) + 0.25;\n"
+    "  vec2 width = max(fwidth(t), vec2(1e-4));\n"
+    "  vec2 edge = clamp((abs(fract(t) - 0.5) - 0.25) / width + 0.5, 0.0, 1.0);\n"
+    "  float checker = mix(edge.x, 1.0 - edge.x, edge.y);\n"
+    "  checker = mix(checker, 0.5, clamp(max(width.x, width.y) * 2.0 - 1.0, 0.0, 1.0));\n"
+    "  vec3 colour = mix(gl_FrontFacing ? uFrontColour : uBackColour, kPale, 0.6 * checker);\n"
+    "  colour *= colour;\n"
+    "  vec3 shade = gl_FrontFacing ? colour * vFrontDiffuse + vFrontSpecular : colour * vBackDiffuse + vBackSpecular;\n"
+    "  fragColour = vec4(sqrt(shade), 1.0);\n"
+    "}\n";
 
 const char* const kDepthVertex = DRAPE_GLSL_VERSION DRAPE_GLSL_LIT_INPUTS
     "uniform mat4 uLightViewProjection;\n"

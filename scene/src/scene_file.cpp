@@ -398,6 +398,33 @@ void checkAxesNotParallel(const ObjectReader& reader, const drape::ClothDef& clo
   }
 }
 
+/// Default squares of a checker along each side of the UV square, and the most accepted.
+constexpr int kDefaultCheckerSquares = 8;
+constexpr int kMostCheckerSquares = 1024;
+
+/// "pattern" and "checker_squares" of a cloth: how a renderer paints it (NamedCloth::checkerSquares).
+/// A checker needs UVs: a grid has its own; a mesh cloth needs them from its file (meshFile, hasUvs).
+int readPattern(const ObjectReader& reader, bool hasUvs, const std::string& meshFile) {
+  bool checker = false;
+  if (const Json* pattern = reader.find("pattern")) {
+    constexpr const char* kExpected = R"(expected "plain" or "checker")";
+    if (!pattern->is_string()) failWithValue(reader.path("pattern"), kExpected, *pattern);
+    const std::string name = pattern->get<std::string>();
+    if (name != "plain" && name != "checker") failWithValue(reader.path("pattern"), kExpected, *pattern);
+    checker = name == "checker";
+    if (checker && !hasUvs)
+      fail(reader.path("pattern"), "expected \"plain\": a checker is drawn over UVs, and " + meshFile + " has none");
+  }
+  int squares = kDefaultCheckerSquares;
+  if (const Json* value = reader.find("checker_squares")) {
+    if (!checker)
+      failWithValue(reader.path("checker_squares"), "expected no checker_squares without \"pattern\": \"checker\"",
+                    *value);
+    squares = readInt(*value, reader.path("checker_squares"), 1, kMostCheckerSquares);
+  }
+  return checker ? squares : 0;
+}
+
 // ----- mesh cloths -----
 
 constexpr NumberRule kPositive{"expected a number > 0", [](float v) { return v > 0.0f; }};
@@ -500,6 +527,7 @@ NamedCloth readMeshCloth(const ObjectReader& reader, NameRegistry& names, const 
   readConstraintParams(reader, "shear", def.shear);
   readConstraintParams(reader, "bend", def.bend);
   reader.boolean("tethers", def.tethers);
+  named.checkerSquares = readPattern(reader, !mesh->cornerUvs.empty(), mesh->file);
   // What only the whole mesh can tell (its extent, whether any triangle has an area, its size).
   if (const char* problem = drape::checkMeshClothDef(def); *problem != '\0')
     fail(reader.path("mesh"), mesh->file + ": " + problem);
@@ -512,12 +540,13 @@ NamedCloth readCloth(const Json& value, const std::string& path, NameRegistry& n
   if (value.is_object() && value.contains("mesh")) {
     const ObjectReader reader(value, path,
                               {"name", "mesh", "transform", "pinned", "mass", "thickness", "friction", "weld_distance",
-                               "structural", "shear", "bend", "tethers"});
+                               "structural", "shear", "bend", "tethers", "pattern", "checker_squares"});
     return readMeshCloth(reader, names, folder);
   }
-  const ObjectReader reader(value, path,
-                            {"name", "origin", "axis_u", "axis_v", "size", "resolution", "mass", "thickness",
-                             "friction", "pinned", "structural", "shear", "bend", "tethers"});
+  const ObjectReader reader(
+      value, path,
+      {"name", "origin", "axis_u", "axis_v", "size", "resolution", "mass", "thickness", "friction", "pinned",
+       "structural", "shear", "bend", "tethers", "pattern", "checker_squares"});
   NamedCloth named;
   named.name = names.claim(reader);
   drape::ClothDef& cloth = named.cloth;
@@ -535,6 +564,7 @@ NamedCloth readCloth(const Json& value, const std::string& path, NameRegistry& n
   readConstraintParams(reader, "shear", cloth.shear);
   readConstraintParams(reader, "bend", cloth.bend);
   reader.boolean("tethers", cloth.tethers);
+  named.checkerSquares = readPattern(reader, /*hasUvs=*/true, "");
   return named;
 }
 
@@ -774,6 +804,8 @@ SceneResult meshScene(const std::string& path) {
   NamedCloth cloth;
   cloth.name = std::filesystem::path(path).stem().string();
   if (cloth.name.empty() || cloth.name.find('#') != std::string::npos) cloth.name = "mesh";
+  // Drawn with a checker over its UVs when the file has them, so that their layout shows.
+  if (!mesh->cornerUvs.empty()) cloth.checkerSquares = kDefaultCheckerSquares;
   cloth.mesh = std::move(mesh);
   scene.cloths.push_back(std::move(cloth));
   return SceneResult{std::move(scene), {}};

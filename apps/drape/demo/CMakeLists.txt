@@ -5,6 +5,7 @@ find_package(glfw3 REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 add_library(drape_demo STATIC
+  cloth_surfaces.cpp
   demo_app.cpp
   demo_input.cpp
   demo_panel.cpp

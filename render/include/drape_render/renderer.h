@@ -4,13 +4,18 @@
 /// normals recomputed every frame, two-sided lighting), spheres (instanced), cannons (base and barrel
 /// turned to their aim), a soft shadow map from the sun, MSAA from the target it draws into.
 ///
-/// It reads the world only through its const views. It needs a current OpenGL 3.3 core context (from
+/// It reads the world only through its const views. The world has no UVs: a caller that has them (the
+/// demo and `drape render`, from the scene) gives them with setClothSurfaces, and a cloth with a
+/// checker is drawn with its vertices split where its UVs have seams, lit by normals averaged over each
+/// particle (no seam in the lighting). It needs a current OpenGL 3.3 core context (from
 /// GLFW or an OffscreenTarget) for its whole life, and loads GL through libepoxy. Buffers are sized when
 /// a world is first drawn or changes shape; drawing a frame allocates nothing and streams the vertices
 /// into those buffers.
 
+#include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "drape/ids.h"
 #include "drape_render/camera.h"
@@ -28,6 +33,18 @@ struct RenderOptions {
   /// A cloth particle to mark (the one being dragged); none when cloth is invalid.
   drape::ClothId highlightCloth;
   int highlightParticle = -1;  ///< index in highlightCloth
+};
+
+/// How one cloth's surface is painted: its colour alone, or a checker of its colour and a paler tone
+/// over its UVs.
+struct ClothSurface {
+  /// Squares of the checker along each side of the UV square [0, 1]^2; 0: plain colour.
+  int checkerSquares = 0;
+  /// A mesh cloth's triangles as its definition has them (MeshClothDef::triangles: vertex indices of
+  /// the definition, which ClothView::vertexParticle maps to particles), with two UVs per corner of
+  /// them in cornerUvs. Both empty for a grid cloth, whose UVs are (i / (nu - 1), j / (nv - 1)).
+  std::vector<std::uint32_t> triangles;
+  std::vector<float> cornerUvs;  ///< u, v per corner of triangles (six per triangle)
 };
 
 /// Counts of what the last frame drew.
@@ -54,6 +71,11 @@ class Renderer {
   /// pixels (clears it first). Allocates only when the world's cloths changed since the last frame.
   FrameStats draw(const drape::World& world, const Camera& camera, int width, int height,
                   const RenderOptions& options = {});
+
+  /// The surfaces of the world's cloths from the next frame on, by cloth index (World::clothId(i)),
+  /// kept for later worlds until the next call. A cloth beyond the list is plain, and so is a mesh
+  /// cloth whose triangles are not the surface's (another mesh) or whose surface has no UVs.
+  void setClothSurfaces(std::vector<ClothSurface> surfaces);
 
   /// "llvmpipe (LLVM 15.0.6, 256 bits)": GL_RENDERER of the current context.
   static std::string rendererName();

@@ -33,6 +33,10 @@ struct NamedCloth {
   std::string name;                       ///< unique in the scene, non-empty, without '#'
   drape::ClothDef cloth;                  ///< what the library builds, for a grid cloth
   std::shared_ptr<const ClothMesh> mesh;  ///< a mesh cloth (shared: scenes are copied); null for a grid
+  /// Squares of a checker drawn over the cloth's UVs, along each side of the UV square [0, 1]^2
+  /// ("pattern": "checker"); 0 for a plain cloth. Only a renderer reads it. A grid's UVs are
+  /// (i / (nu - 1), j / (nv - 1)); a mesh cloth with a checker has UVs (ClothMesh::cornerUvs).
+  int checkerSquares = 0;
 
   /// The parameters of one family, of whichever form the cloth has.
   const drape::ConstraintParams& params(drape::ConstraintKind kind) const;
