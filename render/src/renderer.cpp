@@ -163,6 +163,7 @@ struct ClothMesh {
   GLsizei indexCount = 0;
   int checkerSquares = 0;
   const std::uint32_t* triangles = nullptr;   // the topology the buffers were made for
+  std::size_t triangleCorners = 0;            // and its size
   std::vector<float> particleVertices;        // 6 floats per particle: position, normal
   std::vector<std::uint32_t> vertexParticle;  // the particle of each drawn vertex; empty: the same index
   std::vector<float> vertices;                // 6 floats per drawn vertex, when they are split
@@ -174,6 +175,7 @@ struct ClothMesh {
     vertices.assign(vertexParticle.size() * 6, 0.0f);
     checkerSquares = drawing.checkerSquares;
     triangles = cloth.triangles.data();
+    triangleCorners = cloth.triangles.size();
     glGenVertexArrays(1, &vao);
     glBindVertexArray(vao);
     glGenBuffers(1, &vbo);
@@ -208,7 +210,8 @@ struct ClothMesh {
   }
 
   bool fits(const drape::ClothView& cloth) const {
-    return triangles == cloth.triangles.data() && particleVertices.size() == cloth.x.size() * 6;
+    return triangles == cloth.triangles.data() && triangleCorners == cloth.triangles.size() &&
+           particleVertices.size() == cloth.x.size() * 6;
   }
 
   /// What the vertex buffer holds: the particles' vertices, or the drawn vertices split from them.
