@@ -10,6 +10,7 @@ add_library(drape
   distance_solver.cpp
   distance_simd.cpp
   interleaved_simd.cpp
+  dihedral_bend.cpp
   tether_lens.cpp
   sphere_grid.cpp
   contacts.cpp

@@ -203,7 +203,7 @@ std::size_t bytesOf(const Array& array) {
 
 void allocateMultipliersIfCompliant(Cloth& cloth) {
   if (cloth.isCompliant() && cloth.lambda.size() == 0)
-    cloth.lambda = AlignedArray<float>(cloth.topology->constraintCount());
+    cloth.lambda = AlignedArray<float>(cloth.topology->constraintCount() + cloth.topology->hingeCount());
 }
 
 std::size_t clothMemoryBytes(const Cloth& cloth) {
@@ -219,7 +219,8 @@ std::size_t clothMemoryBytes(const Cloth& cloth) {
   bytes += bytesOf(t.batches) + bytesOf(t.runs) + bytesOf(t.tileRuns) + bytesOf(t.batchKinds) + bytesOf(t.batchRest) +
            bytesOf(t.patches) + bytesOf(cloth.patchBounds) + bytesOf(t.restLength) + bytesOf(t.tileStart) +
            bytesOf(t.patchCorners) + bytesOf(t.linkStart) + bytesOf(t.linkOther) + bytesOf(t.linkRest) +
-           bytesOf(t.linkKind) + bytesOf(t.vertexParticle);
+           bytesOf(t.linkKind) + bytesOf(t.vertexParticle) + bytesOf(t.hingeCorners) + bytesOf(t.hingeRest) +
+           bytesOf(t.hingeTiles);
   return bytes;
 }
 

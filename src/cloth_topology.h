@@ -87,6 +87,14 @@ struct ClothTopology {
   std::uint32_t tileCount = 0;
   std::vector<std::uint32_t> tileStart;
   std::vector<ConstraintRun> runs;  // every batch cut into strided runs, tile by tile, in constraint order
+  // Meshes with dihedral bending (BendModel::Dihedral, dihedral_bend.h): hinges of four particles
+  // (the shared edge's ends a, b, then the opposite corners c, d), coloured into batches that share
+  // no particle and ordered by tile (of the hinge's lowest particle; its others are in that tile or
+  // the next, as a link's): batch h's hinges in tile t are [hingeTiles[h * tileCount + t], ... + 1).
+  AlignedArray<std::uint32_t> hingeCorners;  // four per hinge
+  AlignedArray<float> hingeRest;             // rest angle of each hinge, radians
+  std::uint32_t hingeBatches = 0;
+  std::vector<std::uint32_t> hingeTiles;  // hingeBatches * tileCount + 1 entries
   // The sweep works on interleaved particles (interleaved_simd.h): chosen for meshes whose links are
   // mostly irregular (runs of stride 0), which gather their ends; the bytes are the same either way.
   bool interleavedSweep = false;
@@ -114,6 +122,7 @@ struct ClothTopology {
 
   std::uint32_t constraintCount() const { return static_cast<std::uint32_t>(first.size()); }
   std::uint32_t triangleCount() const { return static_cast<std::uint32_t>(triangles.size() / 3); }
+  std::uint32_t hingeCount() const { return static_cast<std::uint32_t>(hingeRest.size()); }
   std::uint32_t particleIndex(int i, int j) const { return static_cast<std::uint32_t>(j * resolutionU + i); }
   bool isGrid() const { return resolutionU > 0; }
 };

@@ -91,6 +91,8 @@ const char* checkMeshClothDef(const MeshClothDef& def) {
     if (v >= def.positions.size()) return "triangles: a vertex index is out of range";
   for (std::uint32_t v : def.pinned)
     if (v >= def.positions.size()) return "pinned: a vertex index is out of range";
+  if (def.bendModel != BendModel::Links && def.bendModel != BendModel::Dihedral)
+    return "bendModel: must be BendModel::Links or BendModel::Dihedral";
   if (def.vertexMasses.empty()) {
     if (!isMass(def.mass)) return "mass must be from kMinMass to kMaxMass";
   } else {

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "dihedral_bend.h"
 #include "distance_simd.h"
 #include "interleaved_simd.h"
 #include "tether_lens.h"
@@ -72,13 +73,16 @@ float solveClothConstraints(Cloth& cloth, float dt, bool sqrtApproximation, Thre
   ParticleArrays& p = cloth.particles;
   const auto batches = static_cast<std::uint32_t>(topology.batches.size());
   const bool tethered = topology.tetherAnchor.size() > 0;
-  if (batches == 0 && !tethered) return 0.0f;
+  const std::uint32_t hingeBatches = topology.hingeBatches;
+  if (batches == 0 && hingeBatches == 0 && !tethered) return 0.0f;
   // A sweep on interleaved particles fills a tile's share before the first batch reaches it and
   // empties it after the last: two more stages, each touching its own tile only, so the wavefront's
-  // order (wavefront.h) holds for them as for the batches.
+  // order (wavefront.h) holds for them as for the batches. Hinge batches (dihedral bending) follow
+  // the link batches; a hinge reaches one tile down at most, as a link does.
   const bool interleaved = topology.interleavedSweep;
   const std::uint32_t firstBatch = interleaved ? 1 : 0;
-  const std::uint32_t lastStage = firstBatch + batches;  // empties the tile (interleaved), then its tethers
+  const std::uint32_t firstHinges = firstBatch + batches;
+  const std::uint32_t lastStage = firstHinges + hingeBatches;  // empties the tile (interleaved), then its tethers
   const std::uint32_t stages = lastStage + (tethered || interleaved ? 1 : 0);
 
   // Each family's law and arrays; a stage fills in its batch's rest length.
@@ -102,6 +106,18 @@ float solveClothConstraints(Cloth& cloth, float dt, bool sqrtApproximation, Thre
                    params.compliance / (dt * dt)};
   }
 
+  const ConstraintParams& bend = cloth.params[static_cast<int>(ConstraintKind::Bend)];
+  const HingeArrays hinges{p.x.data(),
+                           p.y.data(),
+                           p.z.data(),
+                           p.inverseMass.data(),
+                           interleaved ? cloth.interleaved.data() : nullptr,
+                           topology.hingeCorners.data(),
+                           topology.hingeRest.data(),
+                           cloth.lambda.size() > 0 ? cloth.lambda.data() + topology.constraintCount() : nullptr,
+                           bend.stiffness,
+                           bend.compliance / (dt * dt)};
+
   const auto particles = static_cast<std::uint32_t>(p.size());
   // Stage k < batches is batch k; the last stage is the tethers. Returns the largest relative
   // violation of a distance constraint met (a tether's overshoot is not a violation: it is only ever
@@ -115,6 +131,11 @@ float solveClothConstraints(Cloth& cloth, float dt, bool sqrtApproximation, Thre
     if (k == lastStage) {
       if (interleaved) deinterleavePositions(cloth.interleaved.data(), p, begin, end);
       if (tethered) projectTetherRange(cloth, begin, end);
+      return 0.0f;
+    }
+    if (k >= firstHinges) {
+      const std::uint32_t* range = topology.hingeTiles.data() + (k - firstHinges) * topology.tileCount + tile;
+      projectHinges(hinges, range[0], range[1]);
       return 0.0f;
     }
     const std::uint32_t b = k - firstBatch;

@@ -10,6 +10,7 @@
 #include <tuple>
 #include <unordered_map>
 
+#include "dihedral_bend.h"
 #include "drape/assert.h"
 
 namespace drape {
@@ -318,11 +319,15 @@ struct MeshLinks {
   // along which tethers are measured and pins grouped.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
   std::vector<std::tuple<std::uint32_t, std::uint32_t, double>> acrossPairs;
+  // With dihedral bending, every pair of triangles on an edge: a, b (the edge), c, d (opposite).
+  std::vector<std::array<std::uint32_t, 4>> hinges;
 };
 
 MeshLinks buildLinks(const std::vector<Vec3>& rest, const std::vector<std::uint32_t>& triangles,
                      const MeshClothDef& def) {
   MeshLinks result;
+  // Dihedral bending takes the place of the bend links (never both: each resists the same folding).
+  const bool dihedral = def.bendModel == BendModel::Dihedral && def.bend.enabled;
   const std::vector<EdgeSide> sides = edgeSides(triangles);
   std::vector<Link> across;
   for (std::size_t begin = 0; begin < sides.size();) {
@@ -338,6 +343,7 @@ MeshLinks buildLinks(const std::vector<Vec3>& rest, const std::vector<std::uint3
         const bool quad = isLongestSide(rest[a], rest[b], rest[c]) && isLongestSide(rest[a], rest[b], rest[d]);
         across.push_back(makeLink(c, d, quad ? ConstraintKind::Shear : ConstraintKind::Bend));
         result.acrossPairs.emplace_back(c, d, unfoldedDistance(rest[a], rest[b], rest[c], rest[d]));
+        if (dihedral) result.hinges.push_back({a, b, c, d});
       }
     }
     begin = end;
@@ -356,7 +362,9 @@ MeshLinks buildLinks(const std::vector<Vec3>& rest, const std::vector<std::uint3
   }
   const ConstraintParams* params[kConstraintKindCount] = {&def.structural, &def.shear, &def.bend};
   for (int kind = 0; kind < kConstraintKindCount; ++kind) {
-    if (params[kind]->enabled) result.links.insert(result.links.end(), families[kind].begin(), families[kind].end());
+    const bool bendLinks = kind != static_cast<int>(ConstraintKind::Bend) || !dihedral;
+    if (params[kind]->enabled && bendLinks)
+      result.links.insert(result.links.end(), families[kind].begin(), families[kind].end());
   }
   return result;
 }
@@ -685,6 +693,53 @@ std::vector<float> particleMasses(const MeshClothDef& def, const CleanedMesh& me
 
 }  // namespace
 
+// Colours the hinges greedily (the smallest colour free at all four corners, in the order of
+// their lowest corner) and orders each batch by tile, with the rest angles of the rest shape.
+void buildHinges(const std::vector<std::array<std::uint32_t, 4>>& hinges, const std::vector<Vec3>& positions,
+                 ClothTopology& topology) {
+  if (hinges.empty()) return;
+  auto lowest = [](const std::array<std::uint32_t, 4>& h) { return std::min({h[0], h[1], h[2], h[3]}); };
+  std::vector<std::uint32_t> order(hinges.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::uint32_t p, std::uint32_t q) { return lowest(hinges[p]) < lowest(hinges[q]); });
+  TakenColours taken(positions.size());
+  std::vector<std::vector<std::uint32_t>> batches;
+  for (std::uint32_t h : order) {
+    std::uint32_t colour = 0;
+    auto free = [&](std::uint32_t c) {
+      for (std::uint32_t corner : hinges[h])
+        if (taken.taken(corner, c)) return false;
+      return true;
+    };
+    while (!free(colour)) ++colour;
+    for (std::uint32_t corner : hinges[h]) taken.take(corner, colour);
+    if (batches.size() <= colour) batches.resize(colour + 1);
+    batches[colour].push_back(h);  // in lowest-corner order, so in tile order
+  }
+  topology.hingeBatches = static_cast<std::uint32_t>(batches.size());
+  topology.hingeCorners = AlignedArray<std::uint32_t>(4 * hinges.size());
+  topology.hingeRest = AlignedArray<float>(hinges.size());
+  topology.hingeTiles.assign(std::size_t{topology.hingeBatches} * topology.tileCount + 1, 0);
+  std::uint32_t next = 0;
+  for (std::uint32_t b = 0; b < topology.hingeBatches; ++b) {
+    std::uint32_t tile = 0;
+    topology.hingeTiles[std::size_t{b} * topology.tileCount] = next;
+    for (std::uint32_t h : batches[b]) {
+      const std::uint32_t t = tileOf(topology, lowest(hinges[h]));
+      for (; tile < t; ++tile) topology.hingeTiles[std::size_t{b} * topology.tileCount + tile + 1] = next;
+      const std::array<std::uint32_t, 4>& c = hinges[h];
+      std::copy(c.begin(), c.end(), topology.hingeCorners.data() + 4 * std::size_t{next});
+      topology.hingeRest[next] =
+          static_cast<float>(hingeAngle(positions[c[0]], positions[c[1]], positions[c[2]], positions[c[3]]));
+      ++next;
+    }
+    for (; tile + 1 < topology.tileCount; ++tile)
+      topology.hingeTiles[std::size_t{b} * topology.tileCount + tile + 1] = next;
+  }
+  topology.hingeTiles.back() = next;
+}
+
 MeshCloth buildMeshCloth(const MeshClothDef& def, std::uint32_t tileParticles) {
   CleanedMesh mesh;
   const char* error = cleanMesh(def, mesh);
@@ -705,12 +760,21 @@ MeshCloth buildMeshCloth(const MeshClothDef& def, std::uint32_t tileParticles) {
   std::int64_t span = 1;
   for (const auto& [a, b] : links.edges) span = std::max(span, order.row[b] - order.row[a]);
   for (const Link& link : links.links) span = std::max(span, order.row[link.second] - order.row[link.first]);
+  for (const std::array<std::uint32_t, 4>& hinge : links.hinges) {
+    std::int64_t low = order.row[hinge[0]], high = low;
+    for (std::uint32_t corner : hinge) {
+      low = std::min(low, order.row[corner]);
+      high = std::max(high, order.row[corner]);
+    }
+    span = std::max(span, high - low);
+  }
   buildTiles(order.row, span, tileParticles > 0 ? tileParticles : kMeshTileParticles, topology);
   buildConstraints(links, cloth.positions, topology);
   for (std::uint32_t c = 0; c < topology.constraintCount(); ++c) {
     DRAPE_ASSERT(tileOf(topology, topology.second[c]) <= tileOf(topology, topology.first[c]) + 1,
                  "a link reaches at most into the next tile");
   }
+  buildHinges(links.hinges, cloth.positions, topology);
   buildParticleLinks(topology, cloth.positions.size());
 
   cloth.mass = particleMasses(def, mesh, order, cloth.positions, triangles, cloth.area);

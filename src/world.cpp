@@ -464,6 +464,8 @@ ClothCounts World::clothCounts(ClothId cloth) const {
   counts.particles = static_cast<int>(c.particles.size());
   for (int kind = 0; kind < kConstraintKindCount; ++kind) {
     counts.constraints[kind] = static_cast<int>(c.topology->ranges[kind].size());
+    if (kind == static_cast<int>(ConstraintKind::Bend))
+      counts.constraints[kind] += static_cast<int>(c.topology->hingeCount());
   }
   counts.bytes = clothMemoryBytes(c);
   return counts;

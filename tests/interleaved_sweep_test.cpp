@@ -139,7 +139,9 @@ TEST(InterleavedSweep, TheKernelMatchesTheScalarKernelOnEveryRangeLength) {
           projectInterleavedLinks(links, cloth.interleaved.data(), LinkLaw::Rigid, begin, begin + count);
       results[level].assign(cloth.interleaved.data(), cloth.interleaved.data() + cloth.interleaved.size());
       results[level].push_back(largest);
-      if (level > 0) EXPECT_TRUE(sameBytes(results[level], results[0])) << count << " links, level " << level;
+      if (level > 0) {
+        EXPECT_TRUE(sameBytes(results[level], results[0])) << count << " links, level " << level;
+      }
     }
   }
   setSimdLevel(detected);

@@ -79,6 +79,9 @@ TEST_F(LibraryBoundary, WorldFunctionsRefuseBadValues) {
   badMesh.positions[1].y = 0.0f;
   badMesh.pinned = {3};
   EXPECT_REFUSED(world.addCloth(badMesh), "pinned");
+  badMesh.pinned.clear();
+  badMesh.bendModel = static_cast<BendModel>(7);
+  EXPECT_REFUSED(world.addCloth(badMesh), "bendModel");
   EXPECT_REFUSED(world.addSphere({{kNaN, 1.0f, 0.0f}, {}, 0.1f, 1.0f}), "position");
   EXPECT_REFUSED(world.addSphere({{0.0f, 1.0f, 0.0f}, {0.0f, kInfinity, 0.0f}, 0.1f, 1.0f}), "speed");
   EXPECT_REFUSED(world.addCannon(cannonAt({0.0f, 1.0f, 0.0f}, {0.0f, 0.0f, 0.0f})), "direction");

@@ -350,6 +350,107 @@ TEST(DeterminismHash, AMeshClothSplitBetweenThreadsIsTheSameBytesForEveryThreadC
   }
 }
 
+// A horizontal strip of `columns` x 5 vertices 5 cm apart, along x from x = 0, at height 1, clamped
+// by its first two columns: a cantilever.
+constexpr int kStripRows = 5;
+MeshClothDef cantilever(int columns) {
+  MeshClothDef def;
+  for (int j = 0; j < kStripRows; ++j)
+    for (int i = 0; i < columns; ++i)
+      def.positions.push_back({0.05f * static_cast<float>(i), 1.0f, 0.05f * static_cast<float>(j)});
+  for (int j = 0; j + 1 < kStripRows; ++j) {
+    for (int i = 0; i + 1 < columns; ++i) {
+      const auto p = static_cast<std::uint32_t>(j * columns + i), q = p + static_cast<std::uint32_t>(columns);
+      def.triangles.insert(def.triangles.end(), {p, p + 1, q + 1, p, q + 1, q});
+    }
+  }
+  for (int j = 0; j < kStripRows; ++j)
+    for (int i = 0; i < 2; ++i) def.pinned.push_back(static_cast<std::uint32_t>(j * columns + i));
+  def.mass = 0.1f;
+  return def;
+}
+
+// How far the free end of a cantilever sags below its clamp once settled, metres.
+float cantileverSag(const MeshClothDef& def, int columns) {
+  WorldDef worldDef = makeWorldDef(10, 2);
+  worldDef.damping = 4.0f;  // so that it settles
+  World world(worldDef);
+  const ClothId id = world.addCloth(def);
+  for (int s = 0; s < 240; ++s) world.step();
+  const ClothView view = world.cloth(id);
+  float sag = 0.0f;
+  for (int j = 0; j < kStripRows; ++j)
+    sag = std::max(sag, 1.0f - vertexNow(view, static_cast<std::uint32_t>(j * columns + columns - 1)).y);
+  return sag;
+}
+
+TEST(MeshCloth, DihedralBendingHoldsACantileverOutAsItsComplianceAllows) {
+  // A 25 cm strip, 20 cm free: the sweeps pass the clamp's moment along one hinge at a time, so at 10
+  // sweeps a strip of a few hinges is held as its angles' stiffness says (a 1 m one, of 19, sags to
+  // 0.84 m, against 0.95 m limp: it would need more sweeps).
+  constexpr int kColumns = 6;
+  MeshClothDef limp = cantilever(kColumns);
+  limp.bend.enabled = false;
+  MeshClothDef links = cantilever(kColumns), stiff = limp, soft = limp;
+  stiff.bendModel = soft.bendModel = BendModel::Dihedral;
+  stiff.bend = {true, 1.0f, 1e-5f};
+  soft.bend = {true, 1.0f, 10.0f};  // radians per newton-metre: the strip's torques are ~0.01 N m
+  const float limpSag = cantileverSag(limp, kColumns), stiffSag = cantileverSag(stiff, kColumns);
+  const float softSag = cantileverSag(soft, kColumns), linksSag = cantileverSag(links, kColumns);
+  EXPECT_GT(limpSag, 0.18f);  // without bending it hangs from its clamp: 0.2 m down
+  EXPECT_LT(stiffSag, 0.1f * limpSag);
+  EXPECT_GT(softSag, 3.0f * stiffSag);
+  EXPECT_LT(softSag, 0.6f * limpSag);
+  // Bend links across the edges resist folding far less (they are nearly aligned with the strip).
+  EXPECT_GT(linksSag, 5.0f * stiffSag);
+}
+
+TEST(MeshCloth, ACompliantDihedralHingeTurnsByComplianceTimesTorque) {
+  // Two triangles on a hinge along the z axis, one wing pinned, the other's free corner (1 kg) 1 m
+  // from the axis. Gravity turns that wing down by phi until the hinge's angle, XPBD's
+  // C = compliance * torque, balances gravity's torque m g r cos(phi): phi = compliance m g cos(phi).
+  MeshClothDef def;
+  def.positions = {{0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 1.0f}, {-1.0f, 0.0f, 0.5f}, {1.0f, 0.0f, 0.5f}};
+  def.triangles = {0, 1, 2, 1, 0, 3};
+  def.pinned = {0, 1, 2};
+  def.vertexMasses = {1.0f, 1.0f, 1.0f, 1.0f};
+  def.tethers = false;
+  def.bendModel = BendModel::Dihedral;
+  for (const float compliance : {0.02f, 0.05f, 0.1f}) {
+    def.bend = {true, 1.0f, compliance};
+    WorldDef worldDef = makeWorldDef(20, 4);
+    worldDef.damping = 3.0f;
+    World world(worldDef);
+    const ClothId id = world.addCloth(def);
+    for (int s = 0; s < 600; ++s) world.step();
+    const Vec3 tip = vertexNow(world.cloth(id), 3);
+    const double turned = std::atan2(-tip.y, tip.x);
+    double expected = 0.0;
+    for (int k = 0; k < 50; ++k) expected = compliance * 9.81 * std::cos(expected);  // a contraction: converges
+    EXPECT_NEAR(turned, expected, 0.01 * expected) << "compliance " << compliance;
+    EXPECT_NEAR(std::hypot(tip.x, tip.y), 1.0f, 1e-4f);  // the wing keeps its shape
+  }
+}
+
+TEST(MeshCloth, DihedralBendingAddsNothingInThePlaneOfAFlatCloth) {
+  // A curtain hanging in its own plane never folds: every hinge stays at its rest angle, so the
+  // cloth moves exactly as without bending, and the hinges are counted as its bend constraints.
+  MeshClothDef none = gridMesh(16, 1.0f, 2.0f);
+  none.bend.enabled = false;
+  MeshClothDef dihedral = none;
+  dihedral.bend.enabled = true;
+  dihedral.bendModel = BendModel::Dihedral;
+  World a(makeWorldDef(10, 1)), b(makeWorldDef(10, 1));
+  const ClothId ia = a.addCloth(none), ib = b.addCloth(dihedral);
+  for (int s = 0; s < 60; ++s) {
+    a.step();
+    b.step();
+  }
+  EXPECT_EQ(vertexPositions(a, ia), vertexPositions(b, ib));
+  // 15 x 15 cells of two triangles: every interior edge is one hinge.
+  EXPECT_EQ(b.clothCounts(ib).constraints[static_cast<int>(ConstraintKind::Bend)], 3 * 15 * 15 - 2 * 15);
+}
+
 TEST(MeshCloth, CheckRefusesWhatHasNoMeaningNamingTheField) {
   const MeshClothDef good = gridMesh(3, 1.0f, 1.0f);
   EXPECT_STREQ(checkMeshClothDef(good), "");

@@ -166,6 +166,18 @@ TEST_F(MeshScene, AMeshClothIsFoundBesideTheSceneTransformedAndPinnedByABox) {
   EXPECT_LT(view.y[view.vertexParticle[0]], 2.5f);  // hangs below its pins
 }
 
+TEST_F(MeshScene, BendModelChoosesLinksOrDihedralAngles) {
+  write("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+  const auto links = load({{"name", "c"}, {"mesh", "quad.obj"}});
+  const auto dihedral = load({{"name", "c"}, {"mesh", "quad.obj"}, {"bend_model", "dihedral"}});
+  ASSERT_TRUE(links.ok() && dihedral.ok()) << links.error << dihedral.error;
+  EXPECT_EQ(links.scene->cloths[0].mesh->def.bendModel, BendModel::Links);
+  EXPECT_EQ(dihedral.scene->cloths[0].mesh->def.bendModel, BendModel::Dihedral);
+  // The quad's one shared edge (its diagonal) is one hinge.
+  drape_scene::SceneWorld built = drape_scene::buildWorld(*dihedral.scene);
+  EXPECT_EQ(built.world.clothCounts(built.cloths[0]).constraints[static_cast<int>(ConstraintKind::Bend)], 1);
+}
+
 TEST_F(MeshScene, ShippedMeshScenesLoadAndPinWhatTheySay) {
   const auto table = drape_scene::loadSceneFile(kSceneDirectory + "/tablecloth.json");
   ASSERT_TRUE(table.ok()) << table.error;
@@ -220,6 +232,8 @@ TEST_F(MeshScene, MistakesAreNamedByTheirField) {
   EXPECT_NE(errorOf(with("transform", {{"scale", 0}})).find("cloths[0].transform.scale"), std::string::npos);
   EXPECT_NE(errorOf(with("transform", {{"scale", 1e30}})).find("kMaxClothSize"), std::string::npos);
   EXPECT_NE(errorOf(with("weld_distance", -1)).find("cloths[0].weld_distance"), std::string::npos);
+  EXPECT_NE(errorOf(with("bend_model", "hinges")).find(R"(cloths[0].bend_model: expected "links" or "dihedral")"),
+            std::string::npos);
   EXPECT_NE(errorOf(with("pattern", "checker"))
                 .find(R"(cloths[0].pattern: expected "plain": a checker is drawn over UVs, and )" + path("quad.obj") +
                       " has none"),

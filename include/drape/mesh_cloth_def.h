@@ -19,6 +19,18 @@ namespace drape {
 /// Vertex index meaning "no particle" (a vertex that is in no triangle, or a dropped one).
 inline constexpr std::uint32_t kNoParticle = 0xFFFFFFFFu;
 
+/// How a mesh cloth's bend family resists folding across its edges.
+enum class BendModel : std::uint8_t {
+  /// A distance link between the two vertices opposite each shared edge that is not a quad's
+  /// diagonal, as a grid's bend links: it also resists stretching across the edge.
+  Links,
+  /// The angle between the two triangles of every shared edge kept at its rest angle (Mueller et
+  /// al. 2007, "Position Based Dynamics", in its XPBD form): it resists folding only, never
+  /// stretching, and keeps a mesh modelled curved (a cape's drape, a sleeve) curved. The bend
+  /// family's stiffness and compliance (radians per newton-metre) apply to the angles.
+  Dihedral,
+};
+
 /// Definition of a cloth from a triangle mesh, in world space.
 ///
 /// The mesh is cleaned before it is simulated, never refused for its shape: vertices closer than
@@ -37,13 +49,14 @@ struct MeshClothDef {
   /// Optional: the mass of each vertex, kilograms (kMinVertexMass to kMaxMass each); welded vertices
   /// add theirs up. When given, `mass` is not used. Empty: `mass` spread by area.
   std::vector<float> vertexMasses;
-  std::vector<std::uint32_t> pinned;  ///< vertices with infinite mass (they never move)
-  float weldDistance = 1e-6f;         ///< vertices closer than this are one particle, metres (>= 0)
-  float thickness = 0.01f;            ///< collision thickness against spheres and the ground, metres (>= 0)
-  float friction = 0.5f;              ///< Coulomb coefficient against spheres held on the cloth (as ClothDef)
-  ConstraintParams structural;        ///< links along the edges
-  ConstraintParams shear;             ///< links across quad diagonals
-  ConstraintParams bend;              ///< links across the other shared edges
+  std::vector<std::uint32_t> pinned;       ///< vertices with infinite mass (they never move)
+  float weldDistance = 1e-6f;              ///< vertices closer than this are one particle, metres (>= 0)
+  float thickness = 0.01f;                 ///< collision thickness against spheres and the ground, metres (>= 0)
+  float friction = 0.5f;                   ///< Coulomb coefficient against spheres held on the cloth (as ClothDef)
+  ConstraintParams structural;             ///< links along the edges
+  ConstraintParams shear;                  ///< links across quad diagonals
+  ConstraintParams bend;                   ///< links across the other shared edges, or the dihedral angles
+  BendModel bendModel = BendModel::Links;  ///< what the bend family is
   /// Long-range attachments to the pins, as ClothDef::tethers, with lengths measured along the
   /// surface (through the mesh, not through the air), so a curved cape is not pulled flat.
   bool tethers = true;

@@ -96,8 +96,9 @@ struct ClothView {
 
 /// Per-cloth constraint counts.
 struct ClothCounts {
-  int particles = 0;                           ///< number of particles
-  int constraints[kConstraintKindCount] = {};  ///< distance constraints per ConstraintKind
+  int particles = 0;  ///< number of particles
+  int constraints[kConstraintKindCount] =
+      {};  ///< constraints per ConstraintKind (a mesh's dihedral hinges are its bend ones)
   /// Memory the cloth holds, bytes: particle state, constraints (indices, rest lengths, shares, XPBD
   /// multipliers, batches and runs), tethers, triangles and broad-phase patches.
   std::size_t bytes = 0;

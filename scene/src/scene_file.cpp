@@ -427,6 +427,18 @@ int readPattern(const ObjectReader& reader, bool hasUvs, const std::string& mesh
 
 // ----- mesh cloths -----
 
+// "bend_model": "links" (the default) or "dihedral" (BendModel).
+drape::BendModel readBendModel(const ObjectReader& reader) {
+  const Json* value = reader.find("bend_model");
+  if (value == nullptr) return drape::BendModel::Links;
+  constexpr const char* kExpected = R"(expected "links" or "dihedral")";
+  if (!value->is_string()) failWithValue(reader.path("bend_model"), kExpected, *value);
+  const std::string name = value->get<std::string>();
+  if (name == "links") return drape::BendModel::Links;
+  if (name == "dihedral") return drape::BendModel::Dihedral;
+  failWithValue(reader.path("bend_model"), kExpected, *value);
+}
+
 constexpr NumberRule kPositive{"expected a number > 0", [](float v) { return v > 0.0f; }};
 constexpr NumberRule kWeldDistance{"expected a distance in metres from 0 to 10000",
                                    [](float v) { return v >= 0.0f && v <= drape::kMaxClothSize; }};
@@ -526,6 +538,7 @@ NamedCloth readMeshCloth(const ObjectReader& reader, NameRegistry& names, const 
   readConstraintParams(reader, "structural", def.structural);
   readConstraintParams(reader, "shear", def.shear);
   readConstraintParams(reader, "bend", def.bend);
+  def.bendModel = readBendModel(reader);
   reader.boolean("tethers", def.tethers);
   named.checkerSquares = readPattern(reader, !mesh->cornerUvs.empty(), mesh->file);
   // What only the whole mesh can tell (its extent, whether any triangle has an area, its size).
@@ -540,7 +553,7 @@ NamedCloth readCloth(const Json& value, const std::string& path, NameRegistry& n
   if (value.is_object() && value.contains("mesh")) {
     const ObjectReader reader(value, path,
                               {"name", "mesh", "transform", "pinned", "mass", "thickness", "friction", "weld_distance",
-                               "structural", "shear", "bend", "tethers", "pattern", "checker_squares"});
+                               "structural", "shear", "bend", "bend_model", "tethers", "pattern", "checker_squares"});
     return readMeshCloth(reader, names, folder);
   }
   const ObjectReader reader(
