@@ -9,6 +9,16 @@
                     round table top of radius 0.45 m and 0 elsewhere: the scene pins by "weights"
 
 Run from anywhere: python3 scripts/make_meshes.py. The output is the same bytes every time.
+
+python3 scripts/make_meshes.py --bench OUTDIR writes the benchmark meshes instead (the bench build runs
+it into its build folder, so that drape_curtain_bench and drape_peers read the same files):
+
+  disc_50k.obj      an irregular disc, 2 m across, horizontal at y = 2 m: 129 jittered concentric rings
+                    triangulated as the tablecloth (valences 4 to 8), 50,311 vertices, the outer ring
+                    (774 vertices, at exactly 1 m from the centre) unjittered so that it can be pinned
+  grid_256.obj      the 256 x 256 curtain of bench/curtain.h as a mesh: 2 m x 2 m in the plane z = 0,
+                    top edge at y = 2 m, vertex (i, j) = j * 256 + i, two triangles per cell with the
+                    diagonals alternating like a checkerboard, as the library triangulates its grids
 """
 
 import base64
@@ -17,6 +27,7 @@ import math
 import os
 import random
 import struct
+import sys
 
 OUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scenes", "meshes")
 
@@ -36,6 +47,7 @@ def grid_triangles(nu, nv):
 
 
 def write_obj(path, comment, positions, uvs, triangles):
+    """An OBJ file; without UVs the faces name vertices only."""
     with open(path, "w", newline="\n") as f:
         f.write("# %s\n# written by scripts/make_meshes.py\n" % comment)
         for x, y, z in positions:
@@ -43,7 +55,10 @@ def write_obj(path, comment, positions, uvs, triangles):
         for u, v in uvs:
             f.write("vt %.6f %.6f\n" % (u, v))
         for a, b, c in triangles:
-            f.write("f %d/%d %d/%d %d/%d\n" % (a + 1, a + 1, b + 1, b + 1, c + 1, c + 1))
+            if uvs:
+                f.write("f %d/%d %d/%d %d/%d\n" % (a + 1, a + 1, b + 1, b + 1, c + 1, c + 1))
+            else:
+                f.write("f %d %d %d\n" % (a + 1, b + 1, c + 1))
 
 
 def flag():
@@ -150,8 +165,31 @@ def tablecloth():
         f.write("\n")
 
 
+def bench_disc(out):
+    """The irregular disc of the benchmarks: 1 + 3 * 129 * 130 = 50,311 vertices."""
+    flat, triangles = disc(129, 1.0, 11)
+    write_obj(os.path.join(out, "disc_50k.obj"),
+              "an irregular disc, 2 m across at y = 2, 129 rings, 50311 vertices; the rim is the outer ring",
+              [(x, 2.0, z) for x, z in flat], [], triangles)
+
+
+def bench_grid(out):
+    """The 256 x 256 curtain as a mesh, vertex (i, j) at (-1 + 2 i / 255, 2 - 2 j / 255, 0)."""
+    n, size, top = 256, 2.0, 2.0
+    positions = [(-0.5 * size + size * i / (n - 1), top - size * j / (n - 1), 0.0) for j in range(n) for i in range(n)]
+    write_obj(os.path.join(out, "grid_256.obj"), "the 256 x 256 curtain, 2 m x 2 m, top edge at y = 2, z = 0",
+              positions, [], grid_triangles(n, n))
+
+
 if __name__ == "__main__":
-    os.makedirs(OUT, exist_ok=True)
-    flag()
-    cape()
-    tablecloth()
+    if len(sys.argv) == 3 and sys.argv[1] == "--bench":
+        os.makedirs(sys.argv[2], exist_ok=True)
+        bench_disc(sys.argv[2])
+        bench_grid(sys.argv[2])
+    elif len(sys.argv) == 1:
+        os.makedirs(OUT, exist_ok=True)
+        flag()
+        cape()
+        tablecloth()
+    else:
+        sys.exit("usage: make_meshes.py [--bench OUTDIR]")
