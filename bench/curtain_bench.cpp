@@ -25,11 +25,15 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "benchmark_main.h"
+#if defined(DRAPE_BENCH_MESH_DIR)
+#include "drape_mesh/mesh_file.h"
+#endif
 #include "curtain.h"
 #include "drape/drape.h"
 #include "mesh_shapes.h"
@@ -92,21 +96,51 @@ void curtainBenchmark(benchmark::State& state, int n, int threads, bool bend) {
   clothBenchmark(state, curtain::clothDef(n, bend), threads);
 }
 
-// The curtain as a triangle mesh (the grid triangulated as the library triangulates its own, what
-// an OBJ export of it holds): the same particles, pins and size, the mesh's three families.
-void curtainMeshBenchmark(benchmark::State& state, int n, int threads) {
-  clothBenchmark(state, mesh_shapes::gridMesh(n, curtain::kSize, curtain::kTop), threads);
-}
-
-// An irregular mesh: a disc of 50,311 vertices in concentric rings (tests/mesh_shapes.h), 2 m
-// across, pinned along its rim, sagging under gravity.
-void discMeshBenchmark(benchmark::State& state, int threads) {
-  constexpr int kRings = 129;
-  drape::MeshClothDef def = mesh_shapes::discMesh(kRings, 0.5f * curtain::kSize, curtain::kTop);
-  def.pinned = mesh_shapes::discRim(kRings);
+#if defined(DRAPE_BENCH_MESH_DIR)
+// A mesh file of scripts/make_meshes.py --bench (written into the build tree), read as any OBJ file
+// is: the same file drape_peers gives every engine. Fails the benchmark if it cannot be read.
+std::optional<drape::MeshClothDef> benchMesh(benchmark::State& state, const char* file) {
+  const drape_mesh::MeshLoad load = drape_mesh::loadMeshFile(std::string(DRAPE_BENCH_MESH_DIR) + "/" + file);
+  if (!load.ok()) {
+    state.SkipWithError(load.error.c_str());
+    return std::nullopt;
+  }
+  drape::MeshClothDef def;
+  def.positions = load.mesh->positions;
+  def.triangles = load.mesh->triangles;
   def.mass = curtain::kMass;
+  return def;
+}
+#endif
+
+// The curtain as a triangle mesh (the grid triangulated as the library triangulates its own, what
+// an OBJ export of it holds): the same particles, pins and size, the mesh's three families. N = 256
+// is read from grid_256.obj where the bench meshes are built, other sizes are made in memory.
+void curtainMeshBenchmark(benchmark::State& state, int n, int threads) {
+  drape::MeshClothDef def = mesh_shapes::gridMesh(n, curtain::kSize, curtain::kTop);
+#if defined(DRAPE_BENCH_MESH_DIR)
+  if (n == 256) {
+    std::optional<drape::MeshClothDef> file = benchMesh(state, "grid_256.obj");
+    if (!file) return;
+    file->pinned = def.pinned;  // the file's vertices are the grid's, in its order: (0, 0) and (N-1, 0)
+    def = std::move(*file);
+  }
+#endif
   clothBenchmark(state, def, threads);
 }
+
+#if defined(DRAPE_BENCH_MESH_DIR)
+// An irregular mesh: disc_50k.obj, 50,311 vertices in 129 jittered concentric rings, 2 m across at
+// y = 2, pinned along its rim (the last 774 vertices of the file, its outer ring), sagging under
+// gravity; the mesh's default families.
+void discMeshBenchmark(benchmark::State& state, int threads) {
+  constexpr int kRings = 129;
+  std::optional<drape::MeshClothDef> def = benchMesh(state, "disc_50k.obj");
+  if (!def) return;
+  def->pinned = mesh_shapes::discRim(kRings);
+  clothBenchmark(state, *def, threads);
+}
+#endif
 
 void busyCurtainBenchmark(benchmark::State& state, int n, int threads) {
   const BusyCores busy;
@@ -135,6 +169,7 @@ void registerCurtains() {
           ->Unit(benchmark::kMillisecond);
     }
   }
+#if defined(DRAPE_BENCH_MESH_DIR)
   for (const int threads : kThreadCounts) {
     const std::string name = "disc_mesh/vertices:50311/threads:" + std::to_string(threads);
     benchmark::RegisterBenchmark(name.c_str(), discMeshBenchmark, threads)
@@ -142,6 +177,7 @@ void registerCurtains() {
         ->UseRealTime()
         ->Unit(benchmark::kMillisecond);
   }
+#endif
   for (const int n : {256, 1024}) {
     for (const int threads : kThreadCounts) {
       const std::string name = "curtain_busy/n:" + std::to_string(n) + "/threads:" + std::to_string(threads);
