@@ -59,7 +59,11 @@ PeerCloth curtainCloth(int n);
 /// x). Empty with a message on stderr if the file cannot be read.
 std::optional<PeerCloth> meshCloth(const std::string& name, const std::string& path, const std::string& pins);
 
-/// Largest relative stretch |l - r| / r of the cloth's structural links at the given positions.
+/// Largest relative stretch |l - r| / r of the cloth's structural links at the given positions;
+/// infinite if a position is not finite.
 float worstStretch(const PeerCloth& cloth, const std::vector<drape::Vec3>& positions);
+/// Fraction of the structural links whose relative stretch exceeds limit (the worst link alone can
+/// be one pulled corner; this says whether the cloth as a whole holds).
+float fractionStretchedOver(const PeerCloth& cloth, const std::vector<drape::Vec3>& positions, float limit);
 
 }  // namespace peers

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <tuple>
 
 #include "peers/peer_cloth.h"
@@ -197,9 +198,20 @@ std::optional<PeerCloth> meshCloth(const std::string& name, const std::string& p
 float worstStretch(const PeerCloth& cloth, const std::vector<drape::Vec3>& positions) {
   float worst = 0.0f;
   for (const Link& link : cloth.structural) {
-    worst = std::max(worst, std::fabs(distance(positions[link.a], positions[link.b]) - link.rest) / link.rest);
+    const float stretch = std::fabs(distance(positions[link.a], positions[link.b]) - link.rest) / link.rest;
+    if (!std::isfinite(stretch)) return std::numeric_limits<float>::infinity();  // a cloth that blew up
+    worst = std::max(worst, stretch);
   }
   return worst;
+}
+
+float fractionStretchedOver(const PeerCloth& cloth, const std::vector<drape::Vec3>& positions, float limit) {
+  std::size_t over = 0;
+  for (const Link& link : cloth.structural) {
+    const float stretch = std::fabs(distance(positions[link.a], positions[link.b]) - link.rest) / link.rest;
+    if (!(stretch <= limit)) ++over;  // non-finite counts as over
+  }
+  return cloth.structural.empty() ? 0.0f : static_cast<float>(over) / static_cast<float>(cloth.structural.size());
 }
 
 }  // namespace peers

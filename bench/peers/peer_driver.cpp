@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -64,6 +65,8 @@ struct Run {
   std::int64_t timedSteps = 0;
   double msPerStep = 0.0;  // median block
   float stretch = 0.0f;
+  float over10 = 0.0f;  // fraction of the structural links stretched more than 10 %
+  bool finite = true;   // every final position finite
   curtain::Box box;
   std::string note;
   double nsPerConstraintIteration() const { return 1e6 * msPerStep / (double{1} * constraints * peers::kIterations); }
@@ -123,8 +126,12 @@ Run runEngine(PeerEngine& engine, const PeerCloth& cloth) {
   run.msPerStep = timeSteps(run.timedSteps, engine);
   std::vector<drape::Vec3> positions;
   engine.positions(positions);
-  for (const drape::Vec3& p : positions) run.box.add(p.x, p.y, p.z);
+  for (const drape::Vec3& p : positions) {
+    run.finite = run.finite && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+    run.box.add(p.x, p.y, p.z);
+  }
   run.stretch = peers::worstStretch(cloth, positions);
+  run.over10 = peers::fractionStretchedOver(cloth, positions, 0.1f);
   run.note = engine.note();
   return run;
 }
@@ -137,9 +144,10 @@ std::string boxText(const curtain::Box& box) {
 }
 
 void printRun(const PeerCloth& cloth, const Run& run) {
-  std::printf("%-14s %-8s %2d  %9d  %11d  %10.3f  %8.2f  %9.2e  %s\n", cloth.name.c_str(), run.engine.c_str(),
+  std::printf("%-14s %-8s %2d  %9d  %11d  %10.3f  %8.2f  %9.2e  %5.1f %%  %s\n", cloth.name.c_str(), run.engine.c_str(),
               run.threads, run.particles, run.constraints, run.msPerStep, run.nsPerConstraintIteration(),
-              static_cast<double>(run.stretch), boxText(run.box).c_str());
+              static_cast<double>(run.stretch), 100.0 * double{run.over10},
+              run.finite ? boxText(run.box).c_str() : "(positions not finite: the cloth blew up)");
 }
 
 void writeCsvRow(std::ofstream& csv, const PeerCloth& cloth, const Run& run) {
@@ -247,7 +255,8 @@ int main(int argc, char** argv) {
       return 2;
     }
     csv << "cloth,engine,threads,particles,constraints,iterations,settle_steps,timed_steps,ms_per_step,"
-           "ns_per_constraint_iteration,worst_stretch,box_min_x,box_max_x,box_min_y,box_max_y,box_min_z,box_max_z,"
+           "ns_per_constraint_iteration,worst_stretch,fraction_over_10_percent,finite,box_min_x,box_max_x,box_min_y,"
+           "box_max_y,box_min_z,box_max_z,"
            "note\n";
   }
   std::printf(
@@ -257,8 +266,8 @@ int main(int argc, char** argv) {
       drape::simdLevelName(drape::simdLevel()));
   std::printf("settle %d steps, then time T steps in %d blocks (median); box and stretch after %d + T steps\n\n",
               curtain::kSettleSteps, kBlocks, curtain::kSettleSteps);
-  std::printf("%-14s %-8s %2s  %9s  %11s  %10s  %8s  %9s  %s\n", "cloth", "engine", "th", "particles", "constraints",
-              "ms/step", "ns/c-it", "stretch", "bounding box after the run (m)");
+  std::printf("%-14s %-8s %2s  %9s  %11s  %10s  %8s  %9s  %7s  %s\n", "cloth", "engine", "th", "particles",
+              "constraints", "ms/step", "ns/c-it", "stretch", ">10%", "bounding box after the run (m)");
   std::map<std::string, std::string> notes;
   for (const PeerCloth& cloth : clothsOf(options)) {
     std::vector<Run> runs;
