@@ -39,14 +39,13 @@ class DrapeEngine final : public PeerEngine {
     }
     const drape::ClothCounts counts = world_.clothCounts(*id_);
     constraints_ = curtain::constraintCount(counts);
-    // The links drape built must be the ones the other engines are given.
+    // The links drape built must be the ones the other engines are given (its grid counts both
+    // diagonals as shear, as the peer curtain does; a mesh, the other diagonal of every quad).
     const int structural = counts.constraints[static_cast<int>(drape::ConstraintKind::Structural)];
     const int shear = counts.constraints[static_cast<int>(drape::ConstraintKind::Shear)];
-    const bool grid = cloth.gridN > 0;  // drape's grid counts the diagonals as shear, the peer cloth too
     if (structural != static_cast<int>(cloth.structural.size()) || shear != static_cast<int>(cloth.shear.size())) {
-      std::fprintf(
-          stderr, "drape_peers: %s: drape built %d structural and %d shear links, the peers get %zu and %zu%s\n",
-          cloth.name.c_str(), structural, shear, cloth.structural.size(), cloth.shear.size(), grid ? " (grid)" : "");
+      std::fprintf(stderr, "drape_peers: %s: drape built %d structural and %d shear links, the peers get %zu and %zu\n",
+                   cloth.name.c_str(), structural, shear, cloth.structural.size(), cloth.shear.size());
     }
   }
 
