@@ -563,9 +563,36 @@ void buildPatches(const std::vector<Vec3>& positions, double spacing, ClothTopol
 struct SurfaceGraph {
   std::vector<std::uint32_t> start, other;
   std::vector<double> length;
+  // The triangles at each particle: particle k's are entries [cornerStart[k], cornerStart[k + 1])
+  // of cornerOf, each a triangle's first corner index into `triangles`.
+  std::vector<std::uint32_t> cornerStart, cornerOf;
+  const std::vector<Vec3>* positions = nullptr;
+  const std::uint32_t* triangles = nullptr;
 };
 
-SurfaceGraph surfaceGraph(const MeshLinks& links, const std::vector<Vec3>& positions) {
+// The distance to a source through triangle (p, q, r) when p and q are d_p and d_q from it: the
+// source unfolded into the triangle's plane, on the far side of edge pq from r, at those distances
+// from p and q (the update of the fast marching method on triangle meshes, Kimmel and Sethian
+// 1998). Valid only when the straight way from there to r crosses edge pq; otherwise, or when no
+// point has those distances, infinity (the ways along edges then give r its distance).
+double unfoldedSourceDistance(Vec3 p, Vec3 q, Vec3 r, double dp, double dq) {
+  const double e[3] = {double{q.x} - p.x, double{q.y} - p.y, double{q.z} - p.z};
+  const double f[3] = {double{r.x} - p.x, double{r.y} - p.y, double{r.z} - p.z};
+  const double edge = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+  if (!(edge > 0.0)) return std::numeric_limits<double>::infinity();
+  const double rx = (f[0] * e[0] + f[1] * e[1] + f[2] * e[2]) / edge;  // r in the plane: along pq,
+  const double ry = std::sqrt(std::max(0.0, f[0] * f[0] + f[1] * f[1] + f[2] * f[2] - rx * rx));  // and off it
+  const double sx = (dp * dp - dq * dq + edge * edge) / (2.0 * edge);
+  const double sySq = dp * dp - sx * sx;
+  if (!(sySq > 0.0) || !(ry > 0.0)) return std::numeric_limits<double>::infinity();
+  const double sy = -std::sqrt(sySq);
+  const double crossing = sx + (rx - sx) * (-sy / (ry - sy));  // where the way meets the line of pq
+  if (crossing < 0.0 || crossing > edge) return std::numeric_limits<double>::infinity();
+  return std::hypot(rx - sx, ry - sy);
+}
+
+SurfaceGraph surfaceGraph(const MeshLinks& links, const std::vector<Vec3>& positions,
+                          const AlignedArray<std::uint32_t>& triangles) {
   std::vector<std::tuple<std::uint32_t, std::uint32_t, double>> ways;
   for (const auto& [a, b] : links.edges) ways.emplace_back(a, b, distanceOf(positions[a], positions[b]));
   for (const auto& way : links.acrossPairs)
@@ -586,6 +613,15 @@ SurfaceGraph surfaceGraph(const MeshLinks& links, const std::vector<Vec3>& posit
     graph.other[next[b]] = a;
     graph.length[next[b]++] = d;
   }
+  graph.positions = &positions;
+  graph.triangles = triangles.data();
+  graph.cornerStart.assign(positions.size() + 1, 0);
+  for (std::size_t c = 0; c < triangles.size(); ++c) ++graph.cornerStart[triangles[c] + 1];
+  for (std::size_t k = 0; k < positions.size(); ++k) graph.cornerStart[k + 1] += graph.cornerStart[k];
+  graph.cornerOf.resize(triangles.size());
+  std::vector<std::uint32_t> nextCorner(graph.cornerStart.begin(), graph.cornerStart.end() - 1);
+  for (std::size_t c = 0; c < triangles.size(); ++c)
+    graph.cornerOf[nextCorner[triangles[c]]++] = static_cast<std::uint32_t>(c - c % 3);
   return graph;
 }
 
@@ -627,13 +663,28 @@ void nearestPinsAlongSurface(const SurfaceGraph& graph, const std::vector<std::u
     const auto [d, k] = frontier.top();
     frontier.pop();
     if (d > distance[k]) continue;
-    for (std::uint32_t e = graph.start[k]; e < graph.start[k + 1]; ++e) {
-      const std::uint32_t n = graph.other[e];
-      const double through = d + graph.length[e];
+    auto reach = [&](std::uint32_t n, double through) {
       if (through < distance[n] || (through == distance[n] && anchor[k] < anchor[n])) {
         distance[n] = through;
         anchor[n] = anchor[k];
         frontier.push({through, n});
+      }
+    };
+    for (std::uint32_t e = graph.start[k]; e < graph.start[k + 1]; ++e) reach(graph.other[e], d + graph.length[e]);
+    // Straight ways across triangles from a corner reached from the same pin: on a flat part of
+    // the cloth they give the distance in a straight line, where the edges zigzag (up to 8 % longer
+    // on a grid, which would leave a curtain's tethers slack).
+    const std::vector<Vec3>& x = *graph.positions;
+    for (std::uint32_t c = graph.cornerStart[k]; c < graph.cornerStart[k + 1]; ++c) {
+      const std::uint32_t* t = graph.triangles + graph.cornerOf[c];
+      for (int side = 0; side < 3; ++side) {
+        const std::uint32_t n = t[side], m = t[(side + 1) % 3];
+        if (n == k || m == k) continue;
+        for (const auto& [known, far] : {std::pair{n, m}, std::pair{m, n}}) {
+          if (anchor[known] != anchor[k] || !(distance[known] < std::numeric_limits<double>::infinity())) continue;
+          const double through = unfoldedSourceDistance(x[k], x[known], x[far], d, distance[known]);
+          if (through < distance[far]) reach(far, through);
+        }
       }
     }
   }
@@ -651,7 +702,7 @@ void buildTethers(const MeshLinks& links, const std::vector<Vec3>& positions, co
     std::sort(all.begin(), all.end());
     groups.assign(1, all);
   }
-  const SurfaceGraph graph = surfaceGraph(links, positions);
+  const SurfaceGraph graph = surfaceGraph(links, positions, topology.triangles);
   std::vector<std::vector<std::uint32_t>> anchors(groups.size());
   std::vector<std::vector<float>> distances(groups.size());
   for (std::size_t g = 0; g < groups.size(); ++g) nearestPinsAlongSurface(graph, groups[g], anchors[g], distances[g]);

@@ -283,6 +283,39 @@ TEST(MeshCloth, TethersAreMeasuredAlongTheSurfaceSoACurvedClothIsNotPulledFlat) 
   EXPECT_GT(hungStretch(false), 0.12f);
 }
 
+TEST(MeshCloth, AGridMeshHungByItsCornersIsHeldByItsTethersAsTheBuiltInGridIs) {
+  // Tethers measured along edges zigzag (up to 8 % longer than the straight way on a flat grid),
+  // which left a 256 x 256 mesh curtain stretching 400 % at 10 sweeps where the built-in grid
+  // stretches 0.1 %; measured straight across triangles (the source unfolded into each triangle's
+  // plane) they are as tight as the grid's.
+  constexpr int kN = 96;
+  WorldDef worldDef = makeWorldDef(10, 1);
+  World grid(worldDef), mesh(worldDef);
+  ClothDef gridDef = test::makeCurtain(kN, 2.0f, 2.0f, PinPattern::FirstRowEnds);
+  gridDef.bend.enabled = false;
+  MeshClothDef meshDef = gridMesh(kN, 2.0f, 2.0f);
+  meshDef.bend.enabled = false;
+  const ClothId gridId = grid.addCloth(gridDef), meshId = mesh.addCloth(meshDef);
+  for (int s = 0; s < 120; ++s) {
+    grid.step();
+    mesh.step();
+  }
+  // The built-in grid, vertex j * kN + i at particle j * kN + i, measured as a mesh.
+  const ClothView gridView = grid.cloth(gridId);
+  float gridStretch = 0.0f;
+  for (std::size_t t = 0; t < meshDef.triangles.size(); t += 3) {
+    for (int e = 0; e < 3; ++e) {
+      const std::uint32_t a = meshDef.triangles[t + e], b = meshDef.triangles[t + (e + 1) % 3];
+      const float rest = length(meshDef.positions[b] - meshDef.positions[a]);
+      gridStretch =
+          std::max(gridStretch, std::fabs(length(particle(gridView, b) - particle(gridView, a)) - rest) / rest);
+    }
+  }
+  const float meshStretch = largestEdgeStretch(meshDef, mesh.cloth(meshId));
+  EXPECT_LT(gridStretch, 1e-3f);
+  EXPECT_LT(meshStretch, 3.0f * gridStretch + 1e-4f);
+}
+
 TEST(MeshCloth, ADiscPinnedAtItsRimHoldsABallDroppedOnIt) {
   MeshClothDef def = discMesh(16, 1.0f, 1.0f);
   def.pinned = discRim(16);
