@@ -114,9 +114,11 @@ std::optional<drape::MeshClothDef> benchMesh(benchmark::State& state, const char
 #endif
 
 // The curtain as a triangle mesh (the grid triangulated as the library triangulates its own, what
-// an OBJ export of it holds): the same particles, pins and size, the mesh's three families. N = 256
-// is read from grid_256.obj where the bench meshes are built, other sizes are made in memory.
-void curtainMeshBenchmark(benchmark::State& state, int n, int threads) {
+// an OBJ export of it holds): the same particles, pins and size, the mesh's three families, or
+// without bend (curtain_mesh_links: then exactly the built-in curtain's links, its edges and both
+// diagonals of every cell, so only the representation differs). N = 256 is read from grid_256.obj
+// where the bench meshes are built, other sizes are made in memory.
+void curtainMeshBenchmark(benchmark::State& state, int n, int threads, bool bend) {
   drape::MeshClothDef def = mesh_shapes::gridMesh(n, curtain::kSize, curtain::kTop);
 #if defined(DRAPE_BENCH_MESH_DIR)
   if (n == 256) {
@@ -126,6 +128,7 @@ void curtainMeshBenchmark(benchmark::State& state, int n, int threads) {
     def = std::move(*file);
   }
 #endif
+  def.bend.enabled = bend;
   clothBenchmark(state, def, threads);
 }
 
@@ -160,13 +163,16 @@ void registerCurtains() {
       }
     }
   }
-  for (const int n : {30, 256}) {
-    for (const int threads : kThreadCounts) {
-      const std::string name = "curtain_mesh/n:" + std::to_string(n) + "/threads:" + std::to_string(threads);
-      benchmark::RegisterBenchmark(name.c_str(), curtainMeshBenchmark, n, threads)
-          ->Iterations(timedSteps(n))
-          ->UseRealTime()
-          ->Unit(benchmark::kMillisecond);
+  for (const bool bend : {true, false}) {
+    for (const int n : {30, 256}) {
+      for (const int threads : kThreadCounts) {
+        const std::string name = std::string(bend ? "curtain_mesh" : "curtain_mesh_links") + "/n:" + std::to_string(n) +
+                                 "/threads:" + std::to_string(threads);
+        benchmark::RegisterBenchmark(name.c_str(), curtainMeshBenchmark, n, threads, bend)
+            ->Iterations(timedSteps(n))
+            ->UseRealTime()
+            ->Unit(benchmark::kMillisecond);
+      }
     }
   }
 #if defined(DRAPE_BENCH_MESH_DIR)

@@ -14,9 +14,10 @@ namespace {
 
 class DrapeEngine final : public PeerEngine {
  public:
-  DrapeEngine(int threads, bool tethers) : world_(curtain::worldDef(threads)), tethers_(tethers) {}
+  DrapeEngine(int threads, bool tethers, bool substeps)
+      : world_(worldDef(threads, substeps)), tethers_(tethers), substeps_(substeps) {}
 
-  std::string name() const override { return "drape"; }
+  std::string name() const override { return substeps_ ? "drape-sub" : "drape"; }
   int threads() const override { return world_.threadCount(); }
 
   void build(const PeerCloth& cloth) override {
@@ -63,13 +64,25 @@ class DrapeEngine final : public PeerEngine {
   int constraints() const override { return constraints_; }
 
   std::string note() const override {
-    return tethers_ ? "1 integration + 10 Gauss-Seidel sweeps in colour batches, tethers on"
-                    : "1 integration + 10 Gauss-Seidel sweeps in colour batches, no tethers";
+    const std::string solve = substeps_ ? "10 substeps (integrate 1/600 s + 1 sweep), as NvCloth and Jolt"
+                                        : "1 integration + 10 Gauss-Seidel sweeps";
+    return solve + " in colour batches" + (tethers_ ? ", tethers on" : ", no tethers");
   }
 
  private:
+  // The curtain's settings (curtain.h), or the same 10 sweeps as 10 substeps of one sweep each.
+  static drape::WorldDef worldDef(int threads, bool substeps) {
+    drape::WorldDef def = curtain::worldDef(threads);
+    if (substeps) {
+      def.solver.substeps = kIterations;
+      def.solver.iterations = 1;
+    }
+    return def;
+  }
+
   drape::World world_;
   bool tethers_;
+  bool substeps_;
   std::optional<drape::ClothId> id_;
   std::size_t vertices_ = 0;
   int constraints_ = 0;
@@ -77,8 +90,8 @@ class DrapeEngine final : public PeerEngine {
 
 }  // namespace
 
-std::unique_ptr<PeerEngine> makeDrapeEngine(int threads, bool tethers) {
-  return std::make_unique<DrapeEngine>(threads, tethers);
+std::unique_ptr<PeerEngine> makeDrapeEngine(int threads, bool tethers, bool substeps) {
+  return std::make_unique<DrapeEngine>(threads, tethers, substeps);
 }
 
 }  // namespace peers

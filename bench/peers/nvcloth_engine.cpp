@@ -4,7 +4,9 @@
 // of vertices two edges apart (its bending phases), and we want every engine to solve the same
 // links. Like the cooker, it splits the links into sets that share no particle (NvCloth solves a
 // set four links at a time) and makes each set a phase; every phase is rigid (stiffness 1, no
-// stretch or compression limit). No tethers, no collision shapes, no wind, drag or lift, no damping.
+// stretch or compression limit). With tethers (drape_peers' default, as drape's), NvCloth's own
+// tether constraints to the nearest pin of each group (PeerCloth::tethers), stiffness 1. No
+// collision shapes, no wind, drag or lift, no damping.
 //
 // NvCloth's "iterations" are substeps: at solver frequency 600 Hz a 1/60 s step is 10 iterations,
 // each integrating over 1/600 s and then sweeping every phase once. Its indices are 16-bit, so a
@@ -115,7 +117,7 @@ nv::cloth::Range<const T> rangeOf(const std::vector<T>& values) {
 
 class NvClothEngine final : public PeerEngine {
  public:
-  NvClothEngine() {
+  explicit NvClothEngine(bool tethers) : tethers_(tethers) {
     initializeNvCloth();
     factory_ = NvClothCreateFactoryCPU();
   }
@@ -145,10 +147,12 @@ class NvClothEngine final : public PeerEngine {
     std::vector<std::uint32_t> phases(sets.setEnds.size());
     for (std::uint32_t p = 0; p < phases.size(); ++p) phases[p] = p;  // one phase per set
     const auto particles = static_cast<std::uint32_t>(cloth.positions.size());
+    std::vector<std::uint32_t> anchors;
+    std::vector<float> tetherLengths;
+    if (tethers_) cloth.tethers(anchors, tetherLengths);
     fabric_ = factory_->createFabric(particles, rangeOf(phases), rangeOf(sets.setEnds), rangeOf(sets.rest),
-                                     nv::cloth::Range<const float>(), rangeOf(sets.indices),
-                                     nv::cloth::Range<const std::uint32_t>(), nv::cloth::Range<const float>(),
-                                     rangeOf(cloth.triangles));
+                                     nv::cloth::Range<const float>(), rangeOf(sets.indices), rangeOf(anchors),
+                                     rangeOf(tetherLengths), rangeOf(cloth.triangles));
     std::vector<physx::PxVec4> start;
     const std::vector<bool> pinned = cloth.pinMask();
     for (std::size_t v = 0; v < cloth.positions.size(); ++v) {
@@ -173,7 +177,9 @@ class NvClothEngine final : public PeerEngine {
     cloth_->setAngularDrag(physx::PxVec3(0.0f, 0.0f, 0.0f));
     cloth_->setDragCoefficient(0.0f);
     cloth_->setLiftCoefficient(0.0f);
-    cloth_->setTetherConstraintStiffness(0.0f);
+    // Tethers as drape's (unilateral: a particle is only pulled back within its length).
+    cloth_->setTetherConstraintStiffness(tethers_ ? 1.0f : 0.0f);
+    cloth_->setTetherConstraintScale(1.0f);
     cloth_->setSleepAfterCount(0xFFFFFFFFu);  // never asleep while timed
     solver_ = factory_->createSolver();
     solver_->addCloth(cloth_);
@@ -198,7 +204,7 @@ class NvClothEngine final : public PeerEngine {
 
   std::string note() const override {
     return "10 iterations = 10 substeps (integrate 1/600 s + 1 sweep), " + std::to_string(phases_) +
-           " phases of independent links (SSE2 kernel)";
+           " phases of independent links (SSE2 kernel)" + (tethers_ ? ", tethers on" : ", no tethers");
   }
 
  private:
@@ -206,12 +212,13 @@ class NvClothEngine final : public PeerEngine {
   nv::cloth::Fabric* fabric_ = nullptr;
   nv::cloth::Cloth* cloth_ = nullptr;
   nv::cloth::Solver* solver_ = nullptr;
+  bool tethers_ = true;
   int constraints_ = 0;
   int phases_ = 0;
 };
 
 }  // namespace
 
-std::unique_ptr<PeerEngine> makeNvClothEngine() { return std::make_unique<NvClothEngine>(); }
+std::unique_ptr<PeerEngine> makeNvClothEngine(bool tethers) { return std::make_unique<NvClothEngine>(tethers); }
 
 }  // namespace peers

@@ -50,6 +50,12 @@ struct PeerCloth {
   std::vector<Link> links() const;
   /// True for a pinned vertex.
   std::vector<bool> pinMask() const;
+  /// Long-range attachments as drape makes them: each vertex tethered to the nearest pin of each
+  /// group of pins joined by links (the curtain's two corners are two groups, the disc's rim one),
+  /// layer after layer (tether l of vertex v is entry l * vertices + v), the length its straight
+  /// distance at rest (these cloths are flat, so that is the distance along the surface). A pin is
+  /// tethered to itself with length 0.
+  void tethers(std::vector<std::uint32_t>& anchors, std::vector<float>& lengths) const;
 };
 
 /// The N x N curtain of bench/curtain.h.

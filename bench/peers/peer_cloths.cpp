@@ -114,6 +114,52 @@ std::vector<bool> PeerCloth::pinMask() const {
   return mask;
 }
 
+void PeerCloth::tethers(std::vector<std::uint32_t>& anchors, std::vector<float>& lengths) const {
+  // Groups: pins joined by links, each named by its smallest pin.
+  std::vector<std::uint32_t> root(positions.size());
+  for (std::uint32_t v = 0; v < root.size(); ++v) root[v] = v;
+  auto find = [&](std::uint32_t v) {
+    while (root[v] != v) v = root[v] = root[root[v]];
+    return v;
+  };
+  const std::vector<bool> mask = pinMask();
+  for (const Link& link : links()) {
+    if (!mask[link.a] || !mask[link.b]) continue;
+    const std::uint32_t a = find(link.a), b = find(link.b);
+    root[std::max(a, b)] = std::min(a, b);
+  }
+  std::vector<std::vector<std::uint32_t>> groups;
+  std::vector<int> groupOf(positions.size(), -1);
+  std::vector<std::uint32_t> sorted = pinned;
+  std::sort(sorted.begin(), sorted.end());
+  for (const std::uint32_t v : sorted) {
+    const std::uint32_t r = find(v);
+    if (groupOf[r] < 0) {
+      groupOf[r] = static_cast<int>(groups.size());
+      groups.emplace_back();
+    }
+    groups[static_cast<std::size_t>(groupOf[r])].push_back(v);
+  }
+  const std::size_t count = positions.size();
+  anchors.assign(groups.size() * count, 0);
+  lengths.assign(groups.size() * count, 0.0f);
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    for (std::uint32_t v = 0; v < count; ++v) {
+      std::uint32_t nearest = v;
+      float best = 0.0f;
+      if (!mask[v]) {
+        best = std::numeric_limits<float>::infinity();
+        for (const std::uint32_t pin : groups[g]) {
+          const float d = length(positions[pin] - positions[v]);
+          if (d < best) best = d, nearest = pin;
+        }
+      }
+      anchors[g * count + v] = nearest;
+      lengths[g * count + v] = best;
+    }
+  }
+}
+
 PeerCloth curtainCloth(int n) {
   // As curtain.h: particle (i, j) = j N + i at (-1 + 2 i / (N-1), 2 - 2 j / (N-1), 0).
   PeerCloth cloth;

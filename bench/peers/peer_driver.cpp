@@ -1,23 +1,25 @@
 // drape_peers: drape, Bullet, NvCloth and Jolt on the same cloths in one process run, side by side
 // (issue 11, "Peers side by side"). For each cloth -- the curtain of bench/curtain.h at several N, the
 // irregular 50,311-vertex disc and the 256 x 256 grid from scripts/make_meshes.py --bench -- every
-// engine in turn builds it from the same particles, pins, masses and links (peer_cloth.h), settles
-// it for 60 steps (1 s, untimed), then is timed over the same number of steps in 5 blocks, of which
-// the median is reported. Then the bounding box and the worst relative stretch of the cloth's edges
-// are printed from the engine's final positions, after the same simulated time: no engine may be
-// fast because it does less. Each engine's own way of solving (iterations or substeps, order, law)
-// is noted under the table; bench/README.md and docs/performance.md say what differs.
+// engine builds it from the same particles, pins, masses and links (peer_cloth.h) and settles it for
+// 60 steps (1 s, untimed); then the engines are timed over the same number of steps in 5 blocks
+// taken in turns (block 1 of every engine, then block 2, ...), and each one's median is reported.
+// Then the bounding box and the worst relative stretch of the cloth's edges are printed from the
+// engine's final positions, after the same simulated time: no engine may be fast because it does
+// less. Each engine's own way of solving (iterations or substeps, order, law) is noted under the
+// table; bench/README.md and docs/performance.md say what differs.
 //
 // Usage: drape_peers [--sizes=30,64,128,255] [--no-meshes] [--engines=drape,bullet,nvcloth,jolt]
 //                    [--jolt-compliance=C] [--jolt-own-constraints] [--no-tethers] [--csv FILE]
 //   --sizes: the curtains' N (2 .. 2048); NvCloth takes at most 65,532 particles (N = 255).
 //   --no-meshes: the curtains only.
 //   --engines: a subset, in the order given; drape is drape on 1 thread, drape2 on 2 (the ratios
-//     are against both).
+//     are against both), drape-sub drape on 1 thread with its 10 sweeps as 10 substeps of one sweep
+//     (NvCloth's and Jolt's way).
 //   --jolt-compliance: Jolt's edge compliance, m/N (default 0, rigid as the others).
 //   --jolt-own-constraints: Jolt gets the edges of its own CreateConstraints (EBendType::None) from
 //     the triangles instead of the cloth's links (on the grid: skip-one links too).
-//   --no-tethers: drape without its tethers (the other engines have none).
+//   --no-tethers: drape and NvCloth without their tethers (Bullet and Jolt have none here).
 //   --csv FILE: also one row per cloth and engine.
 // Engines this build lacks (Bullet not installed, DRAPE_PEERS_DIR not set) are listed and skipped.
 
@@ -49,7 +51,7 @@ constexpr int kBlocks = 5;
 struct Options {
   std::vector<int> sizes{30, 64, 128, 255};
   bool meshes = true;
-  std::vector<std::string> engines{"drape", "drape2", "bullet", "nvcloth", "jolt"};
+  std::vector<std::string> engines{"drape", "drape2", "drape-sub", "bullet", "nvcloth", "jolt"};
   float joltCompliance = 0.0f;
   bool joltOwnConstraints = false;
   bool tethers = true;
@@ -79,18 +81,11 @@ std::int64_t timedSteps(std::size_t particles) {
   return steps / kBlocks * kBlocks;
 }
 
-// Median over kBlocks equal blocks of milliseconds per step: a block disturbed by the host does not
-// move it.
-double timeSteps(std::int64_t steps, PeerEngine& engine) {
-  std::array<double, kBlocks> blockMs{};
-  const std::int64_t perBlock = steps / kBlocks;
-  for (double& ms : blockMs) {
-    const double start = curtain::nowSeconds();
-    for (std::int64_t k = 0; k < perBlock; ++k) engine.step();
-    ms = 1e3 * (curtain::nowSeconds() - start) / static_cast<double>(perBlock);
-  }
-  std::sort(blockMs.begin(), blockMs.end());
-  return blockMs[kBlocks / 2];
+// Milliseconds per step of one block of `steps` steps.
+double timeBlock(std::int64_t steps, PeerEngine& engine) {
+  const double start = curtain::nowSeconds();
+  for (std::int64_t k = 0; k < steps; ++k) engine.step();
+  return 1e3 * (curtain::nowSeconds() - start) / static_cast<double>(steps);
 }
 
 // The engines of this build, by name, each a maker of a fresh engine. "drape" is drape on 1 thread,
@@ -99,11 +94,12 @@ std::map<std::string, std::function<std::unique_ptr<PeerEngine>()>> engineMakers
   std::map<std::string, std::function<std::unique_ptr<PeerEngine>()>> makers;
   makers["drape"] = [tethers = options.tethers] { return peers::makeDrapeEngine(1, tethers); };
   makers["drape2"] = [tethers = options.tethers] { return peers::makeDrapeEngine(2, tethers); };
+  makers["drape-sub"] = [tethers = options.tethers] { return peers::makeDrapeEngine(1, tethers, true); };
 #if defined(DRAPE_PEER_BULLET)
   makers["bullet"] = [] { return peers::makeBulletEngine(); };
 #endif
 #if defined(DRAPE_PEER_NVCLOTH)
-  makers["nvcloth"] = [] { return peers::makeNvClothEngine(); };
+  makers["nvcloth"] = [tethers = options.tethers] { return peers::makeNvClothEngine(tethers); };
 #endif
 #if defined(DRAPE_PEER_JOLT)
   makers["jolt"] = [compliance = options.joltCompliance, own = options.joltOwnConstraints] {
@@ -114,26 +110,42 @@ std::map<std::string, std::function<std::unique_ptr<PeerEngine>()>> engineMakers
   return makers;
 }
 
-Run runEngine(PeerEngine& engine, const PeerCloth& cloth) {
-  engine.build(cloth);
-  for (int settle = 0; settle < curtain::kSettleSteps; ++settle) engine.step();
-  Run run;
-  run.engine = engine.name();
-  run.threads = engine.threads();
-  run.particles = static_cast<int>(cloth.positions.size());
-  run.constraints = engine.constraints();
-  run.timedSteps = timedSteps(cloth.positions.size());
-  run.msPerStep = timeSteps(run.timedSteps, engine);
-  std::vector<drape::Vec3> positions;
-  engine.positions(positions);
-  for (const drape::Vec3& p : positions) {
-    run.finite = run.finite && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-    run.box.add(p.x, p.y, p.z);
+// Every engine on one cloth: each built and settled, then timed in turns, block k of every engine
+// before block k + 1 of any, so that a host busier in one minute than in the next slows every
+// engine alike (the ratios are what the table is for); each engine's figure is the median of its
+// kBlocks blocks, so that a block disturbed by the host does not move it.
+std::vector<Run> runEngines(const std::vector<std::unique_ptr<PeerEngine>>& engines, const PeerCloth& cloth) {
+  for (const std::unique_ptr<PeerEngine>& engine : engines) {
+    engine->build(cloth);
+    for (int settle = 0; settle < curtain::kSettleSteps; ++settle) engine->step();
   }
-  run.stretch = peers::worstStretch(cloth, positions);
-  run.over10 = peers::fractionStretchedOver(cloth, positions, 0.1f);
-  run.note = engine.note();
-  return run;
+  const std::int64_t steps = timedSteps(cloth.positions.size());
+  std::vector<std::array<double, kBlocks>> blockMs(engines.size());
+  for (int block = 0; block < kBlocks; ++block)
+    for (std::size_t e = 0; e < engines.size(); ++e) blockMs[e][block] = timeBlock(steps / kBlocks, *engines[e]);
+  std::vector<Run> runs;
+  for (std::size_t e = 0; e < engines.size(); ++e) {
+    PeerEngine& engine = *engines[e];
+    Run run;
+    run.engine = engine.name();
+    run.threads = engine.threads();
+    run.particles = static_cast<int>(cloth.positions.size());
+    run.constraints = engine.constraints();
+    run.timedSteps = steps;
+    std::sort(blockMs[e].begin(), blockMs[e].end());
+    run.msPerStep = blockMs[e][kBlocks / 2];
+    std::vector<drape::Vec3> positions;
+    engine.positions(positions);
+    for (const drape::Vec3& p : positions) {
+      run.finite = run.finite && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+      run.box.add(p.x, p.y, p.z);
+    }
+    run.stretch = peers::worstStretch(cloth, positions);
+    run.over10 = peers::fractionStretchedOver(cloth, positions, 0.1f);
+    run.note = engine.note();
+    runs.push_back(run);
+  }
+  return runs;
 }
 
 std::string boxText(const curtain::Box& box) {
@@ -144,7 +156,7 @@ std::string boxText(const curtain::Box& box) {
 }
 
 void printRun(const PeerCloth& cloth, const Run& run) {
-  std::printf("%-14s %-8s %2d  %9d  %11d  %10.3f  %8.2f  %9.2e  %5.1f %%  %s\n", cloth.name.c_str(), run.engine.c_str(),
+  std::printf("%-14s %-9s %2d  %9d  %11d  %10.3f  %8.2f  %9.2e  %5.1f %%  %s\n", cloth.name.c_str(), run.engine.c_str(),
               run.threads, run.particles, run.constraints, run.msPerStep, run.nsPerConstraintIteration(),
               static_cast<double>(run.stretch), 100.0 * double{run.over10},
               run.finite ? boxText(run.box).c_str() : "(positions not finite: the cloth blew up)");
@@ -161,7 +173,7 @@ void writeCsvRow(std::ofstream& csv, const PeerCloth& cloth, const Run& run) {
 [[noreturn]] void usage(std::string_view bad) {
   std::fprintf(stderr,
                "drape_peers: bad argument '%.*s'\nusage: drape_peers [--sizes=30,64,...] [--no-meshes] "
-               "[--engines=drape,drape2,bullet,nvcloth,jolt] [--jolt-compliance=C] [--jolt-own-constraints] "
+               "[--engines=drape,drape2,drape-sub,bullet,nvcloth,jolt] [--jolt-compliance=C] [--jolt-own-constraints] "
                "[--no-tethers] [--csv FILE]\n",
                static_cast<int>(bad.size()), bad.data());
   std::exit(2);
@@ -239,7 +251,8 @@ int main(int argc, char** argv) {
   for (const std::string& name : options.engines) {
     if (makers.count(name) != 0) {
       engines.push_back(name);
-    } else if (name == "drape" || name == "drape2" || name == "bullet" || name == "nvcloth" || name == "jolt") {
+    } else if (name == "drape" || name == "drape2" || name == "drape-sub" || name == "bullet" || name == "nvcloth" ||
+               name == "jolt") {
       std::printf(
           "(%s is not in this build: %s)\n", name.c_str(),
           name == "bullet" ? "Bullet was not found" : "configure with -DDRAPE_PEERS_DIR=... (the peers preset)");
@@ -260,30 +273,34 @@ int main(int argc, char** argv) {
            "note\n";
   }
   std::printf(
-      "drape_peers: %d iterations per 1/60 s step, gravity %.2f, 1 kg cloths, rigid links, drape tethers %s, "
+      "drape_peers: %d iterations per 1/60 s step, gravity %.2f, 1 kg cloths, rigid links, drape and NvCloth tethers "
+      "%s, "
       "drape simd %s\n",
       peers::kIterations, double{peers::kGravity}, options.tethers ? "on" : "off",
       drape::simdLevelName(drape::simdLevel()));
   std::printf("settle %d steps, then time T steps in %d blocks (median); box and stretch after %d + T steps\n\n",
               curtain::kSettleSteps, kBlocks, curtain::kSettleSteps);
-  std::printf("%-14s %-8s %2s  %9s  %11s  %10s  %8s  %9s  %7s  %s\n", "cloth", "engine", "th", "particles",
+  std::printf("%-14s %-9s %2s  %9s  %11s  %10s  %8s  %9s  %7s  %s\n", "cloth", "engine", "th", "particles",
               "constraints", "ms/step", "ns/c-it", "stretch", ">10%", "bounding box after the run (m)");
   std::map<std::string, std::string> notes;
   for (const PeerCloth& cloth : clothsOf(options)) {
-    std::vector<Run> runs;
+    std::vector<std::unique_ptr<PeerEngine>> present;
     for (const std::string& name : engines) {
-      const std::unique_ptr<PeerEngine> engine = makers.at(name)();
+      std::unique_ptr<PeerEngine> engine = makers.at(name)();
       const std::string reason = engine->cannotSimulate(cloth);
       if (!reason.empty()) {
-        std::printf("%-14s %-8s skipped: %s\n", cloth.name.c_str(), engine->name().c_str(), reason.c_str());
+        std::printf("%-14s %-9s skipped: %s\n", cloth.name.c_str(), engine->name().c_str(), reason.c_str());
         continue;
       }
-      runs.push_back(runEngine(*engine, cloth));
-      printRun(cloth, runs.back());
-      if (csv) writeCsvRow(csv, cloth, runs.back());
-      notes[runs.back().engine] = runs.back().note;
-      std::fflush(stdout);
+      present.push_back(std::move(engine));
     }
+    const std::vector<Run> runs = runEngines(present, cloth);
+    for (const Run& run : runs) {
+      printRun(cloth, run);
+      if (csv) writeCsvRow(csv, cloth, run);
+      notes[run.engine] = run.note;
+    }
+    std::fflush(stdout);
     // How many times longer each peer's step is than drape's on 1 thread (and 2, where it ran).
     const Run* one = nullptr;
     const Run* two = nullptr;
@@ -303,6 +320,6 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   }
   std::printf("\n");
-  for (const auto& [engine, note] : notes) std::printf("%-8s %s\n", engine.c_str(), note.c_str());
+  for (const auto& [engine, note] : notes) std::printf("%-9s %s\n", engine.c_str(), note.c_str());
   return 0;
 }

@@ -42,15 +42,16 @@ class PeerEngine {
   virtual std::string note() const { return {}; }
 };
 
-/// drape on `threads` threads; tethers as the library's default unless `tethers` is false.
-std::unique_ptr<PeerEngine> makeDrapeEngine(int threads, bool tethers);
+/// drape on `threads` threads; tethers as the library's default unless `tethers` is false; with
+/// `substeps`, its 10 sweeps a step as 10 substeps of one sweep (NvCloth's and Jolt's way).
+std::unique_ptr<PeerEngine> makeDrapeEngine(int threads, bool tethers, bool substeps = false);
 #if defined(DRAPE_PEER_BULLET)
 /// Bullet's btSoftBody in a btSoftRigidDynamicsWorld (one thread).
 std::unique_ptr<PeerEngine> makeBulletEngine();
 #endif
 #if defined(DRAPE_PEER_NVCLOTH)
-/// NvCloth's CPU solver (its Factory, Fabric, Cloth and Solver), one thread.
-std::unique_ptr<PeerEngine> makeNvClothEngine();
+/// NvCloth's CPU solver (its Factory, Fabric, Cloth and Solver), one thread; with tethers as drape's or none.
+std::unique_ptr<PeerEngine> makeNvClothEngine(bool tethers);
 #endif
 #if defined(DRAPE_PEER_JOLT)
 /// Jolt's soft body in a PhysicsSystem with its single-threaded job system; `compliance` (m/N) on
