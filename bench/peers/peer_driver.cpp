@@ -165,7 +165,7 @@ void printRun(const PeerCloth& cloth, const Run& run) {
 void writeCsvRow(std::ofstream& csv, const PeerCloth& cloth, const Run& run) {
   csv << cloth.name << ',' << run.engine << ',' << run.threads << ',' << run.particles << ',' << run.constraints << ','
       << peers::kIterations << ',' << curtain::kSettleSteps << ',' << run.timedSteps << ',' << run.msPerStep << ','
-      << run.nsPerConstraintIteration() << ',' << run.stretch;
+      << run.nsPerConstraintIteration() << ',' << run.stretch << ',' << run.over10 << ',' << (run.finite ? 1 : 0);
   for (int axis = 0; axis < 3; ++axis) csv << ',' << run.box.min[axis] << ',' << run.box.max[axis];
   csv << ",\"" << run.note << "\"\n";
 }
