@@ -16,6 +16,15 @@
 namespace drape {
 namespace {
 
+// The ends of a link in separate position arrays.
+struct SeparateEnds {
+  float* x[3];
+  std::uint32_t first, second;
+  float wa, wb;
+  float& a(int axis) const { return x[axis][first]; }
+  float& b(int axis) const { return x[axis][second]; }
+};
+
 // One link law, one constraint at a time: the portable level, and what the vector kernels leave
 // (LinkArrays has the formula, which every vector kernel follows operation by operation). Returns
 // the largest relative violation of a constraint that can move.
@@ -27,37 +36,9 @@ float projectLinksScalarWith(const LinkArrays& r, std::uint32_t begin, std::uint
   for (std::uint32_t c = begin; c < end; ++c) {
     const float rest = perLink ? r.restOf[c] : batchRest;
     const float restSq = perLink ? rest * rest : batchRestSq;
-    const std::uint32_t a = r.first[c];
-    const std::uint32_t b = r.second[c];
-    const float dx = r.x[b] - r.x[a];
-    const float dy = r.y[b] - r.y[a];
-    const float dz = r.z[b] - r.z[a];
-    const float lengthSq = dx * dx + dy * dy + dz * dz;
-    float scale = 0.0f, violation = 0.0f;
-    if constexpr (law == LinkLaw::SqrtApproximation) {
-      scale = lengthSq + restSq;
-      violation = lengthSq - restSq;
-    } else {
-      scale = std::sqrt(lengthSq);
-      violation = scale - rest;
-    }
-    const float wa = r.inverseMass[a], wb = r.inverseMass[b];
-    float weight = wa + wb;
-    if constexpr (law == LinkLaw::Compliant) weight = weight + r.alphaTilde;
-    const float denominator = scale * weight;
-    if (!(denominator > 0.0f)) continue;  // coincident ends (no direction) or both ends pinned
-    const float reciprocal = 1.0f / denominator;
-    maxViolation = std::max(maxViolation, std::fabs(violation) * reciprocal * weight);
-    float numerator = violation;
-    if constexpr (law == LinkLaw::Compliant) numerator = violation + r.alphaTilde * r.lambda[c];
-    const float k = numerator * r.stiffness * reciprocal;
-    if constexpr (law == LinkLaw::Compliant) r.lambda[c] = r.lambda[c] - k * scale;
-    r.x[a] += wa * k * dx;
-    r.y[a] += wa * k * dy;
-    r.z[a] += wa * k * dz;
-    r.x[b] -= wb * k * dx;
-    r.y[b] -= wb * k * dy;
-    r.z[b] -= wb * k * dz;
+    const std::uint32_t a = r.first[c], b = r.second[c];
+    const SeparateEnds ends{{r.x, r.y, r.z}, a, b, r.inverseMass[a], r.inverseMass[b]};
+    lanes::projectLink<law>(r, c, rest, restSq, ends, maxViolation);
   }
   return maxViolation;
 }

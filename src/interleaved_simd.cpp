@@ -36,45 +36,25 @@ void deinterleavePositions(const float* interleaved, ParticleArrays& particles, 
 
 namespace {
 
-// One constraint at a time: distance_simd.cpp's scalar kernel with a rest length per constraint,
-// operation by operation, reading each end as one particle of four floats.
+// The ends of a link among interleaved particles.
+struct InterleavedEnds {
+  float* pa;
+  float* pb;
+  float wa, wb;
+  float& a(int axis) const { return pa[axis]; }
+  float& b(int axis) const { return pb[axis]; }
+};
+
+// One constraint at a time, with a rest length each (lanes::projectLink, as the separate arrays'
+// scalar kernel), reading each end as one particle of four floats.
 template <LinkLaw law>
 float projectScalar(const LinkArrays& r, float* particles, std::uint32_t begin, std::uint32_t end) {
   float maxViolation = 0.0f;
   for (std::uint32_t c = begin; c < end; ++c) {
     const float rest = r.restOf[c];
-    const float restSq = rest * rest;
     float* a = particles + 4 * std::size_t{r.first[c]};
     float* b = particles + 4 * std::size_t{r.second[c]};
-    const float dx = b[0] - a[0];
-    const float dy = b[1] - a[1];
-    const float dz = b[2] - a[2];
-    const float lengthSq = dx * dx + dy * dy + dz * dz;
-    float scale = 0.0f, violation = 0.0f;
-    if constexpr (law == LinkLaw::SqrtApproximation) {
-      scale = lengthSq + restSq;
-      violation = lengthSq - restSq;
-    } else {
-      scale = std::sqrt(lengthSq);
-      violation = scale - rest;
-    }
-    const float wa = a[3], wb = b[3];
-    float weight = wa + wb;
-    if constexpr (law == LinkLaw::Compliant) weight = weight + r.alphaTilde;
-    const float denominator = scale * weight;
-    if (!(denominator > 0.0f)) continue;  // coincident ends (no direction) or both ends pinned
-    const float reciprocal = 1.0f / denominator;
-    maxViolation = std::max(maxViolation, std::fabs(violation) * reciprocal * weight);
-    float numerator = violation;
-    if constexpr (law == LinkLaw::Compliant) numerator = violation + r.alphaTilde * r.lambda[c];
-    const float k = numerator * r.stiffness * reciprocal;
-    if constexpr (law == LinkLaw::Compliant) r.lambda[c] = r.lambda[c] - k * scale;
-    a[0] += wa * k * dx;
-    a[1] += wa * k * dy;
-    a[2] += wa * k * dz;
-    b[0] -= wb * k * dx;
-    b[1] -= wb * k * dy;
-    b[2] -= wb * k * dz;
+    lanes::projectLink<law>(r, c, rest, rest * rest, InterleavedEnds{a, b, a[3], b[3]}, maxViolation);
   }
   return maxViolation;
 }

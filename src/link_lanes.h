@@ -1,17 +1,60 @@
 #pragma once
-// The arithmetic of one link law on vector lanes, shared by the kernels on separate position arrays
-// (distance_simd.cpp) and on interleaved particles (interleaved_simd.cpp): however the ends of a
-// vector of links are loaded, they are projected by the same operations in the same order as the
-// scalar kernel, so every layout and SIMD level gives the same bytes.
-
-#if defined(__x86_64__) || defined(_M_X64)
-#include <immintrin.h>
+// The arithmetic of one link law, shared by the kernels on separate position arrays
+// (distance_simd.cpp) and on interleaved particles (interleaved_simd.cpp): one link at a time, and on
+// vector lanes. However the ends of a link are stored and loaded, they are projected by the same
+// operations in the same order, so every layout and SIMD level gives the same bytes.
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <iterator>
 
 #include "distance_simd.h"
+
+namespace drape::lanes {
+
+// One link, constraint c of r, whose ends `ends` reads and moves: ends.a(axis) and ends.b(axis)
+// are references to the ends' coordinates, ends.wa and ends.wb their inverse masses. rest and
+// restSq are the link's rest length and its square. Raises maxViolation to the link's relative
+// violation, unless it cannot move (coincident ends, or both pinned). The formula is LinkArrays'.
+template <LinkLaw law, class Ends>
+inline void projectLink(const LinkArrays& r, std::uint32_t c, float rest, float restSq, const Ends& ends,
+                        float& maxViolation) {
+  const float dx = ends.b(0) - ends.a(0);
+  const float dy = ends.b(1) - ends.a(1);
+  const float dz = ends.b(2) - ends.a(2);
+  const float lengthSq = dx * dx + dy * dy + dz * dz;
+  float scale = 0.0f, violation = 0.0f;
+  if constexpr (law == LinkLaw::SqrtApproximation) {
+    scale = lengthSq + restSq;
+    violation = lengthSq - restSq;
+  } else {
+    scale = std::sqrt(lengthSq);
+    violation = scale - rest;
+  }
+  const float wa = ends.wa, wb = ends.wb;
+  float weight = wa + wb;
+  if constexpr (law == LinkLaw::Compliant) weight = weight + r.alphaTilde;
+  const float denominator = scale * weight;
+  if (!(denominator > 0.0f)) return;  // coincident ends (no direction) or both ends pinned
+  const float reciprocal = 1.0f / denominator;
+  maxViolation = std::max(maxViolation, std::fabs(violation) * reciprocal * weight);
+  float numerator = violation;
+  if constexpr (law == LinkLaw::Compliant) numerator = violation + r.alphaTilde * r.lambda[c];
+  const float k = numerator * r.stiffness * reciprocal;
+  if constexpr (law == LinkLaw::Compliant) r.lambda[c] = r.lambda[c] - k * scale;
+  ends.a(0) += wa * k * dx;
+  ends.a(1) += wa * k * dy;
+  ends.a(2) += wa * k * dz;
+  ends.b(0) -= wb * k * dx;
+  ends.b(1) -= wb * k * dy;
+  ends.b(2) -= wb * k * dz;
+}
+
+}  // namespace drape::lanes
+
+#if defined(__x86_64__) || defined(_M_X64)
+#include <immintrin.h>
 
 namespace drape::lanes {
 

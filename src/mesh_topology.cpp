@@ -660,7 +660,8 @@ void nearestPinsAlongSurface(const SurfaceGraph& graph, const std::vector<std::u
     frontier.push({0.0, k});
   }
   while (!frontier.empty()) {
-    const auto [d, k] = frontier.top();
+    const double d = frontier.top().first;  // not a structured binding: the lambda below captures it
+    const std::uint32_t k = frontier.top().second;
     frontier.pop();
     if (d > distance[k]) continue;
     auto reach = [&](std::uint32_t n, double through) {

@@ -21,6 +21,9 @@
 namespace drape {
 namespace {
 
+float& component(Vec3& v, int axis) { return axis == 0 ? v.x : axis == 1 ? v.y : v.z; }
+float component(const Vec3& v, int axis) { return axis == 0 ? v.x : axis == 1 ? v.y : v.z; }
+
 TEST(DihedralBend, GradientsAreThoseOfTheAngleAndAddUpToZero) {
   std::mt19937 random(3);
   std::uniform_real_distribution<float> jitter(-0.3f, 0.3f);
@@ -40,12 +43,12 @@ TEST(DihedralBend, GradientsAreThoseOfTheAngleAndAddUpToZero) {
         constexpr float h = 1e-3f;
         Vec3 plus[4] = {corners[0], corners[1], corners[2], corners[3]};
         Vec3 minus[4] = {corners[0], corners[1], corners[2], corners[3]};
-        (&plus[k].x)[axis] += h;
-        (&minus[k].x)[axis] -= h;
+        component(plus[k], axis) += h;
+        component(minus[k], axis) -= h;
         const double numeric =
             (hingeAngle(plus[0], plus[1], plus[2], plus[3]) - hingeAngle(minus[0], minus[1], minus[2], minus[3])) /
             (2.0 * h);
-        EXPECT_NEAR((&gradient[k].x)[axis], numeric, 2e-3 * (1.0 + std::fabs(numeric)))
+        EXPECT_NEAR(component(gradient[k], axis), numeric, 2e-3 * (1.0 + std::fabs(numeric)))
             << "corner " << k << ", axis " << axis << ", trial " << trial;
       }
     }
