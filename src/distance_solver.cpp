@@ -119,9 +119,10 @@ float solveClothConstraints(Cloth& cloth, float dt, bool sqrtApproximation, Thre
                            bend.compliance / (dt * dt)};
 
   const auto particles = static_cast<std::uint32_t>(p.size());
-  // Stage k < batches is batch k; the last stage is the tethers. Returns the largest relative
-  // violation of a distance constraint met (a tether's overshoot is not a violation: it is only ever
-  // pulled back, never pushed out).
+  // The stages, in order: filling the interleaved copy (interleaved sweeps only), the link batches
+  // [firstBatch, firstHinges), the hinge batches [firstHinges, lastStage), then lastStage: emptying
+  // the copy and the tethers. Returns the largest relative violation of a distance constraint met
+  // (a tether's overshoot is not a violation: it is only ever pulled back, never pushed out).
   auto stage = [&](std::uint32_t k, std::uint32_t tile) -> float {
     const std::uint32_t begin = topology.tileStart[tile], end = topology.tileStart[tile + 1];
     if (k < firstBatch) {
