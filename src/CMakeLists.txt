@@ -18,6 +18,15 @@ add_library(drape
   world.cpp
   thread_pool.cpp
   split_governor.cpp
+  colliders/collider.cpp
+  colliders/collider_contacts.cpp
+  colliders/triangle_bvh.cpp
+  # One file per collider shape (collider_geometry.h says what a shape answers).
+  colliders/plane_shape.cpp
+  colliders/sphere_shape.cpp
+  colliders/capsule_shape.cpp
+  colliders/box_shape.cpp
+  colliders/triangle_mesh_shape.cpp
 )
 add_library(drape::drape ALIAS drape)
 target_include_directories(drape PUBLIC

@@ -220,7 +220,7 @@ std::size_t clothMemoryBytes(const Cloth& cloth) {
            bytesOf(t.patches) + bytesOf(cloth.patchBounds) + bytesOf(t.restLength) + bytesOf(t.tileStart) +
            bytesOf(t.patchCorners) + bytesOf(t.linkStart) + bytesOf(t.linkOther) + bytesOf(t.linkRest) +
            bytesOf(t.linkKind) + bytesOf(t.vertexParticle) + bytesOf(t.hingeCorners) + bytesOf(t.hingeRest) +
-           bytesOf(t.hingeTiles);
+           bytesOf(t.hingeTiles) + bytesOf(cloth.colliderContacts.contacts);
   return bytes;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cloth_topology.h"
+#include "colliders/collider_contact.h"
 #include "drape/cloth_def.h"
 #include "drape/math.h"
 #include "drape/mesh_cloth_def.h"
@@ -38,6 +39,9 @@ struct Cloth {
   // mass of particle k at 4k .. 4k + 3, filled and emptied tile by tile within the sweep; empty
   // for cloths that sweep the particle arrays themselves.
   AlignedArray<float> interleaved;
+  // Its particles' contact planes with colliders in this substep (colliders/collider_contacts.h):
+  // room for kMostPlanesPerParticle a particle once the world has a collider, none before.
+  ColliderContactList colliderContacts;
 
   // Particles with inverse mass 0 (pinned or drag-pinned): counted by makeCloth, kept by World::setParticle.
   std::size_t pinnedCount = 0;

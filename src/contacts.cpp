@@ -178,18 +178,6 @@ bool touchesAnySphere(const Cloth& cloth, const BroadPhase& broadPhase) {
   return false;
 }
 
-// Moves a body that the ground pushed up by `depth` back towards where it was, in the ground's
-// plane, by at most friction * depth (position-based Coulomb friction, Mueller et al. 2014).
-void applyGroundFriction(float& x, float& z, float previousX, float previousZ, float depth, float friction) {
-  const float slideX = x - previousX;
-  const float slideZ = z - previousZ;
-  const float slide = std::sqrt(slideX * slideX + slideZ * slideZ);
-  if (slide <= 0.0f) return;
-  const float removed = std::min(1.0f, friction * depth / slide);
-  x -= slideX * removed;
-  z -= slideZ * removed;
-}
-
 }  // namespace
 
 Aabb sweptBox(Vec3 from, Vec3 to, float reach) {
@@ -238,33 +226,6 @@ void gatherContacts(std::span<Cloth> cloths, const SpherePool& spheres, BroadPha
     }
   }
   groupClothContactsBySphere(spheres.slotsInUse, contacts);
-}
-
-bool isNearGround(const Cloth& cloth, const GroundDef& ground, float maxSphereTravel) {
-  // Relaxation moves a particle by at most what pushes it: its links (bounded by the cloth's own
-  // motion, inside the bounds) and spheres (bounded by their travel). 0.1 m covers the rest.
-  return cloth.bounds.min.y <= ground.height + cloth.thickness + maxSphereTravel + 0.1f;
-}
-
-void solveGroundForCloth(Cloth& cloth, const GroundDef& ground) {
-  ParticleArrays& p = cloth.particles;
-  const float floor = ground.height + cloth.thickness;
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    if (p.y[k] >= floor || p.inverseMass[k] == 0.0f) continue;
-    const float depth = floor - p.y[k];
-    p.y[k] = floor;
-    applyGroundFriction(p.x[k], p.z[k], p.previousX[k], p.previousZ[k], depth, ground.friction);
-  }
-}
-
-void solveGroundForSpheres(SpherePool& spheres, std::span<const std::uint32_t> live, const GroundDef& ground) {
-  for (std::uint32_t k : live) {
-    const float floor = ground.height + spheres.radius[k];
-    if (spheres.y[k] >= floor) continue;
-    const float depth = floor - spheres.y[k];
-    spheres.y[k] = floor;
-    applyGroundFriction(spheres.x[k], spheres.z[k], spheres.previousX[k], spheres.previousZ[k], depth, ground.friction);
-  }
 }
 
 float solveSpherePairs(SpherePool& spheres, const ContactSet& contacts) {

@@ -1,7 +1,8 @@
 #pragma once
-// Collisions, as constraints projected inside the relaxation (as in the seed): ground, sphere-sphere
-// and sphere-cloth. Candidates are gathered once per substep from the swept boxes of the spheres
-// (so a fast sphere finds what lies along its path) and then projected every iteration.
+// Collisions, as constraints projected inside the relaxation (as in the seed): sphere-sphere and
+// sphere-cloth (the ground and the other colliders: colliders/collider_contacts.h). Candidates are gathered once per
+// substep from the swept boxes of the spheres (so a fast sphere finds what lies along its path) and then projected
+// every iteration.
 //
 // Sphere-cloth contacts are against the cloth's triangles, two-way, with a contact plane fixed at the
 // start of each substep (sphere_cloth.h).
@@ -76,13 +77,6 @@ Aabb sweptBox(Vec3 from, Vec3 to, float reach);
 // Expects cloth bounds to be fresh (updateClothBounds after integration).
 void gatherContacts(std::span<Cloth> cloths, const SpherePool& spheres, BroadPhase& broadPhase, ContactSet& contacts);
 
-// True when the ground may touch this cloth during this substep.
-bool isNearGround(const Cloth& cloth, const GroundDef& ground, float maxSphereTravel);
-
-// Pushes cloth particles above the ground (plus thickness), with Coulomb friction.
-void solveGroundForCloth(Cloth& cloth, const GroundDef& ground);
-// Pushes spheres above the ground, with Coulomb friction.
-void solveGroundForSpheres(SpherePool& spheres, std::span<const std::uint32_t> live, const GroundDef& ground);
 // Separates overlapping spheres, sharing the correction by inverse mass. Returns the deepest overlap
 // met, relative to the sum of radii.
 float solveSpherePairs(SpherePool& spheres, const ContactSet& contacts);

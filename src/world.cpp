@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cloth.h"
+#include "colliders/collider_contacts.h"
 #include "contacts.h"
 #include "denormals.h"
 #include "distance_solver.h"
@@ -35,6 +36,13 @@ struct World::State {
   std::vector<CannonState> cannons;
   BroadPhase broadPhase;
   ContactSet contacts;
+  // The colliders: the ground first when the world has one (a plane, static), then the user's in the
+  // order added (ColliderId::index + colliderBase()). Where each is over the current substep, the
+  // spheres' contact planes with them, and scratch of the gathers, all sized when one is added.
+  std::vector<Collider> colliders;
+  std::vector<ColliderSubstep> placedColliders;
+  std::vector<std::uint32_t> nearColliders;
+  ColliderContactList sphereColliderContacts;
   std::vector<SphereEvent> events;          // reserved: a step never grows it past 2 x maxSpheres
   std::size_t eventsBeforeLastStepEnd = 0;  // events already reported by the previous step
   std::int64_t steps = 0;
@@ -45,6 +53,9 @@ struct World::State {
     const Vec3 carry{spheres.carryX[k], spheres.carryY[k], spheres.carryZ[k]};
     return (spheres.position(k) - spheres.previousPosition(k) + carry) / substepSeconds();
   }
+  std::uint32_t colliderBase() const { return def.ground ? 1u : 0u; }
+  void addColliderState(const ColliderDef& collider);
+  void sizeColliderContacts(Cloth& cloth) const;
   SphereId spawnSphere(Vec3 position, Vec3 velocity, float radius, float mass, CannonId cannon, int shot);
   SphereId fireCannon(CannonId id);
   void cull(std::uint32_t k, CullReason reason);
@@ -53,6 +64,7 @@ struct World::State {
   std::uint32_t fireScheduledCannons();
   SubstepPlan planSubsteps() const;
   void integrate(float dt);
+  void gatherColliderContacts(float from, float to);
   void relax(float dt, int iterations, StepResult& result);
   float relaxationSweep(float dt, float& maxViolation, bool closing);
   bool isStateFinite() const;
@@ -171,6 +183,34 @@ std::uint32_t World::State::fireScheduledCannons() {
   return flags;
 }
 
+// The contact planes of every cloth and sphere with the colliders, for the substep from `from` to `to`
+// seconds into the step. After gatherContacts: a cloth near a sphere may be pushed by its travel.
+void World::State::gatherColliderContacts(float from, float to) {
+  if (colliders.empty()) return;
+  placeColliders(colliders, from, to, placedColliders);
+  for (Cloth& cloth : cloths) {
+    const float pushed = cloth.nearSpheres ? broadPhase.maxSphereTravel : 0.0f;
+    gatherClothColliderContacts(cloth, colliders, placedColliders, pushed, nearColliders);
+  }
+  gatherSphereColliderContacts(spheres, broadPhase.live(), colliders, placedColliders, sphereColliderContacts,
+                               nearColliders);
+}
+
+void World::State::addColliderState(const ColliderDef& collider) {
+  colliders.push_back(makeCollider(collider));
+  placedColliders.resize(colliders.size());
+  nearColliders.resize(colliders.size());
+  if (colliders.size() > 1) return;
+  // The first collider: room for contact planes, for the cloths and spheres already there.
+  for (Cloth& cloth : cloths) sizeColliderContacts(cloth);
+  sphereColliderContacts = ColliderContactList(kMostPlanesPerSphere * static_cast<std::size_t>(def.maxSpheres));
+}
+
+void World::State::sizeColliderContacts(Cloth& cloth) const {
+  if (colliders.empty()) return;
+  cloth.colliderContacts = ColliderContactList(kMostPlanesPerParticle * cloth.particles.size());
+}
+
 void World::State::integrate(float dt) {
   const float keep = std::max(0.0f, 1.0f - def.damping * dt);
   for (Cloth& cloth : cloths) {
@@ -189,19 +229,15 @@ float World::State::relaxationSweep(float dt, float& maxViolation, bool closing)
     maxViolation = std::max(maxViolation, solveClothConstraints(cloth, dt, def.solver.sqrtApproximation, pool));
   }
   carryFreeCloth(cloths, spheres, contacts);
-  const GroundDef* ground = def.ground ? &*def.ground : nullptr;
-  if (ground != nullptr) {
-    for (Cloth& cloth : cloths) {
-      if (isNearGround(cloth, *ground, broadPhase.maxSphereTravel)) solveGroundForCloth(cloth, *ground);
-    }
-    solveGroundForSpheres(spheres, broadPhase.live(), *ground);
-  }
+  for (Cloth& cloth : cloths) solveClothColliderContacts(cloth, colliders);
+  solveSphereColliderContacts(spheres, sphereColliderContacts, colliders);
   const float pairDepth = solveSpherePairs(spheres, contacts);
+  const GroundDef* ground = def.ground ? &*def.ground : nullptr;
   const float clothDepth = solveSphereCloth(cloths, spheres, contacts, ground, closing);
   // The closing sweep pushes a sphere out of cloth that pins hold by the whole depth at once, which
   // could press it into the ground under a hanging cloth (0.18 mm, tests/extreme_parameters_test.cpp):
-  // the ground does not give way either, so it has the last word.
-  if (closing && ground != nullptr) solveGroundForSpheres(spheres, broadPhase.live(), *ground);
+  // the colliders do not give way either, so they have the last word.
+  if (closing) solveSphereColliderContacts(spheres, sphereColliderContacts, colliders);
   return std::max(pairDepth, clothDepth);
 }
 
@@ -277,6 +313,14 @@ World::World(const WorldDef& def) : state_(std::make_unique<State>()) {
   state().contacts = ContactSet(def.maxContacts, def.maxSpheres);
   state().events.reserve(2 * static_cast<std::size_t>(def.maxSpheres) + 16);
   setThreads(def.threads);
+  // The ground is the first collider: the half-space below height, static.
+  if (def.ground) {
+    ColliderDef ground;
+    ground.shape = PlaneShape{};
+    ground.transform.position = {0.0f, def.ground->height, 0.0f};
+    ground.friction = def.ground->friction;
+    state().addColliderState(ground);
+  }
 }
 
 World::~World() = default;
@@ -287,6 +331,7 @@ ClothId World::addCloth(const ClothDef& def) {
   const char* error = checkClothDef(def);
   DRAPE_ASSERT(*error == '\0', error);
   state().cloths.push_back(makeCloth(def));
+  state().sizeColliderContacts(state().cloths.back());
   return {static_cast<std::uint32_t>(state().cloths.size() - 1), 0};
 }
 
@@ -294,6 +339,7 @@ ClothId World::addCloth(const MeshClothDef& def) {
   const char* error = checkMeshClothDef(def);
   DRAPE_ASSERT(*error == '\0', error);
   state().cloths.push_back(makeCloth(def));
+  state().sizeColliderContacts(state().cloths.back());
   return {static_cast<std::uint32_t>(state().cloths.size() - 1), 0};
 }
 
@@ -301,6 +347,57 @@ SphereId World::addSphere(const SphereDef& def) {
   const char* error = checkSphereDef(def);
   DRAPE_ASSERT(*error == '\0', error);
   return state().spawnSphere(def.position, def.velocity, def.radius, def.mass, CannonId{}, -1);
+}
+
+ColliderId World::addCollider(const ColliderDef& def) {
+  const char* error = checkColliderDef(def);
+  DRAPE_ASSERT(*error == '\0', error);
+  state().addColliderState(def);
+  return {static_cast<std::uint32_t>(state().colliders.size() - 1 - state().colliderBase())};
+}
+
+namespace {
+Collider& userCollider(std::vector<Collider>& colliders, std::uint32_t base, ColliderId id) {
+  DRAPE_ASSERT(id.isValid() && id.index + base < colliders.size(), "no such collider");
+  return colliders[id.index + base];
+}
+}  // namespace
+
+void World::moveCollider(ColliderId collider, const Transform& target) {
+  DRAPE_ASSERT(isFinite(target.position) && isUnitQuat(target.rotation),
+               "target must be finite, its rotation a unit quaternion");
+  State& s = state();
+  Collider& c = userCollider(s.colliders, s.colliderBase(), collider);
+  const float seconds = s.def.timestep;
+  const Vec3 linear = (target.position - c.pose.position) / seconds;
+  const Vec3 angular = rotationVectorOf(normalize(target.rotation) * conjugate(c.pose.rotation)) / seconds;
+  DRAPE_ASSERT(length(linear) <= kMaxSpeed && length(angular) <= kMaxAngularSpeed,
+               "moveCollider: the motion over one step is faster than kMaxSpeed or kMaxAngularSpeed");
+  c.linearVelocity = linear;
+  c.angularVelocity = angular;
+}
+
+void World::setColliderVelocity(ColliderId collider, Vec3 linear, Vec3 angular) {
+  DRAPE_ASSERT(isFinite(linear) && length(linear) <= kMaxSpeed, "linear velocity must be at most kMaxSpeed");
+  DRAPE_ASSERT(isFinite(angular) && length(angular) <= kMaxAngularSpeed,
+               "angular velocity must be at most kMaxAngularSpeed");
+  Collider& c = userCollider(state().colliders, state().colliderBase(), collider);
+  c.linearVelocity = linear;
+  c.angularVelocity = angular;
+}
+
+void World::setColliderTransform(ColliderId collider, const Transform& transform) {
+  DRAPE_ASSERT(isFinite(transform.position) && isUnitQuat(transform.rotation),
+               "transform must be finite, its rotation a unit quaternion");
+  userCollider(state().colliders, state().colliderBase(), collider).pose = {transform.position,
+                                                                            normalize(transform.rotation)};
+}
+
+int World::colliderCount() const { return static_cast<int>(state().colliders.size() - state().colliderBase()); }
+
+ColliderState World::collider(ColliderId collider) const {
+  const Collider& c = userCollider(state().colliders, state().colliderBase(), collider);
+  return {c.pose, c.linearVelocity, c.angularVelocity};
 }
 
 CannonId World::addCannon(const CannonDef& def) {
@@ -349,11 +446,13 @@ StepResult World::step() {
   for (int substep = 0; substep < plan.substeps; ++substep) {
     s.integrate(dt);
     gatherContacts(s.cloths, s.spheres, s.broadPhase, s.contacts);
+    s.gatherColliderContacts(static_cast<float>(substep) * dt, static_cast<float>(substep + 1) * dt);
     s.relax(dt, plan.iterations, result);
     if (s.contacts.overflowed) result.flags |= kStepContactCapacity;
   }
   // Between steps, x - x_prev is always over the settings' substep (World::substepSeconds()).
   if (plan.substeps != s.def.solver.substeps) rescaleSubstepVelocities(s.cloths, s.spheres, 1.0f / ratio);
+  for (Collider& collider : s.colliders) collider.pose = collider.poseAfter(s.def.timestep);
   result.substeps = plan.substeps;
   result.contacts = static_cast<int>(s.contacts.pairCount + s.contacts.clothContactCount);
   if (!s.isStateFinite()) result.flags |= kStepNonFinite;

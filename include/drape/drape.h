@@ -4,6 +4,7 @@
 
 #include "drape/assert.h"
 #include "drape/cloth_def.h"
+#include "drape/collider_def.h"
 #include "drape/ids.h"
 #include "drape/limits.h"
 #include "drape/math.h"

@@ -34,4 +34,12 @@ struct CannonId {
   friend constexpr bool operator==(CannonId, CannonId) = default;
 };
 
+/// Handle to a collider in a World. Colliders are never removed, so the index alone is enough.
+struct ColliderId {
+  std::uint32_t index = UINT32_MAX;  ///< collider index; UINT32_MAX for "no collider"
+  /// True for a handle that names a collider.
+  constexpr bool isValid() const { return index != UINT32_MAX; }
+  friend constexpr bool operator==(ColliderId, ColliderId) = default;
+};
+
 }  // namespace drape

@@ -26,6 +26,10 @@ inline constexpr float kMaxCompliance = 1e3f;       ///< softest link, m/N
 inline constexpr float kMaxRadius = 100.0f;         ///< largest sphere or shot, m
 inline constexpr float kMaxSpeed = 1e4f;            ///< fastest sphere or shot, m/s
 inline constexpr float kMaxClothSize = 1e4f;        ///< longest side of a cloth, m
+inline constexpr float kMaxColliderSize = 1e4f;     ///< largest radius, half-extent or coordinate of a collider, m
+inline constexpr float kMaxAngularSpeed = 1e3f;     ///< fastest turning collider, rad/s
+inline constexpr float kMaxFriction = 100.0f;       ///< largest Coulomb coefficient
+inline constexpr int kMaxColliderTriangles = 1 << 22;  ///< most triangles of a mesh collider
 inline constexpr int kMaxSpheresLimit = 1 << 20;    ///< largest WorldDef::maxSpheres (buffers are sized up front)
 inline constexpr int kMaxContactsLimit = 1 << 24;   ///< largest WorldDef::maxContacts
 

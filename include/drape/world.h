@@ -20,6 +20,7 @@
 #include <span>
 
 #include "drape/cloth_def.h"
+#include "drape/collider_def.h"
 #include "drape/ids.h"
 #include "drape/math.h"
 #include "drape/mesh_cloth_def.h"
@@ -78,6 +79,13 @@ struct SphereState {
   int shot = -1;        ///< shot number of that cannon; -1 for placed spheres
 };
 
+/// Where a collider is and how it moves.
+struct ColliderState {
+  Transform transform;   ///< its placement now
+  Vec3 linearVelocity;   ///< m/s, of its origin
+  Vec3 angularVelocity;  ///< rad/s, about its origin
+};
+
 /// Read-only view of a cloth's particles, valid until the world changes shape (an object is added).
 struct ClothView {
   int resolutionU = 0;             ///< particles along axis_u (0 for a mesh cloth)
@@ -124,6 +132,18 @@ class World {
   SphereId addSphere(const SphereDef& def);
   /// Adds a cannon; def must pass checkCannonDef.
   CannonId addCannon(const CannonDef& def);
+  /// Adds a collider; def must pass checkColliderDef. (WorldDef::ground is a collider of its own,
+  /// not counted here.)
+  ColliderId addCollider(const ColliderDef& def);
+
+  /// Sets a collider's velocities so that it reaches `target` at the end of the next step (the way
+  /// to move a kinematic collider every step: what touches it feels its velocity). The velocities
+  /// are kept after that step until changed.
+  void moveCollider(ColliderId collider, const Transform& target);
+  /// Sets a collider's velocities (m/s of its origin, rad/s about it), kept from step to step.
+  void setColliderVelocity(ColliderId collider, Vec3 linear, Vec3 angular);
+  /// Puts a collider somewhere at once, with no velocity felt by what touches it (a teleport).
+  void setColliderTransform(ColliderId collider, const Transform& transform);
 
   /// Fires a cannon now: a projectile at its muzzle with its launch parameters. Returns an invalid id
   /// when maxSpheres are live.
@@ -186,6 +206,10 @@ class World {
   int liveSphereCount() const;
   /// Handles of the live spheres, in slot order, written to out; returns how many were written.
   int liveSpheres(std::span<SphereId> out) const;
+  /// Number of colliders added; collider i has id ColliderId{i}.
+  int colliderCount() const;
+  /// Where a collider is and how it moves.
+  ColliderState collider(ColliderId collider) const;
   /// Number of cannons; cannon i has id CannonId{i}.
   int cannonCount() const;
   /// A cannon's current definition (aim and launch parameters as changed since).

@@ -1,0 +1,28 @@
+#pragma once
+// One contact plane of a body (a cloth particle or a sphere) with a collider, and a body's list of
+// them for one substep (collider_contacts.h makes and projects them).
+
+#include <cstdint>
+
+#include "../aligned_array.h"
+#include "drape/math.h"
+
+namespace drape {
+
+struct ColliderContact {
+  std::uint32_t body = 0;      // particle index, or sphere slot
+  std::uint32_t collider = 0;  // index into the world's colliders
+  Vec3 normal;                 // unit, out of the collider, at the end of the substep
+  float offset = 0.0f;         // the body keeps dot(normal, x) >= offset (its radius included)
+  Vec3 surfaceMotion;          // how far the surface point moves over the substep (friction is relative to it)
+};
+
+// A body's contacts with colliders in one substep, in a buffer sized when the body was added.
+struct ColliderContactList {
+  ColliderContactList() = default;
+  explicit ColliderContactList(std::size_t capacity) : contacts(capacity, Unfilled{}) {}
+  AlignedArray<ColliderContact> contacts;
+  std::uint32_t count = 0;
+};
+
+}  // namespace drape
