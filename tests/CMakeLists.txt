@@ -24,6 +24,7 @@ set(library_test_sources
   extreme_parameters_test.cpp
   library_boundary_test.cpp
   mesh_cloth_test.cpp
+  collider_test.cpp
 )
 if(DRAPE_COUNT_ALLOCATIONS)
   list(APPEND library_test_sources allocation_test.cpp)
@@ -32,7 +33,8 @@ drape_add_test(drape_library_tests SOURCES ${library_test_sources})
 
 # White-box tests of internal parts (src/ headers).
 drape_add_test(drape_internal_tests SOURCES wavefront_test.cpp tether_lens_test.cpp closest_point_test.cpp
-  sphere_grid_test.cpp split_governor_test.cpp interleaved_sweep_test.cpp dihedral_bend_test.cpp)
+  sphere_grid_test.cpp split_governor_test.cpp interleaved_sweep_test.cpp dihedral_bend_test.cpp
+  collider_geometry_test.cpp)
 target_include_directories(drape_internal_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 # --- scene loader and CLI tests (scene/, apps/) ---

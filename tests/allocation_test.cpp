@@ -64,5 +64,40 @@ TEST(Allocation, AStepCutByAFastHitAllocatesNothing) {
   EXPECT_GT(mostSubsteps, 1);
 }
 
+// Colliders of every shape, one of them moved every step by moveCollider, with cloth draped on them
+// and balls rolling over them: their contact planes, the mesh's BVH queries and the moves allocate
+// nothing.
+TEST(Allocation, SteppingClothOnMovingCollidersAllocatesNothing) {
+  WorldDef def = test::makeWorldDef(4, 2);
+  def.ground = GroundDef{};
+  World world(def);
+  ColliderDef table;
+  table.shape = BoxShape{{0.5f, 0.4f, 0.5f}};
+  table.transform.position = {0.0f, 0.4f, 0.0f};
+  const ColliderId moving = world.addCollider(table);
+  ColliderDef pole;
+  pole.shape = CapsuleShape{0.1f, 0.5f};
+  pole.transform.position = {0.6f, 0.5f, 0.0f};
+  pole.angularVelocity = {0.0f, 1.0f, 0.0f};
+  world.addCollider(pole);
+  ColliderDef ball;
+  ball.shape = SphereShape{0.2f};
+  ball.transform.position = {-0.6f, 0.6f, 0.0f};
+  world.addCollider(ball);
+  ColliderDef plate;
+  plate.shape = TriangleMeshShape{{{-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}}, {0, 1, 2, 0, 2, 3}, 0.01f};
+  plate.transform.position = {0.0f, 0.9f, 0.8f};
+  world.addCollider(plate);
+  world.addCloth(test::makeSheet(40, 2.0f, 1.0f, PinPattern::None));
+  for (int k = 0; k < 4; ++k) world.addSphere({{0.3f * static_cast<float>(k) - 0.5f, 1.5f, 0.8f}, {}, 0.1f, 1.0f});
+  world.step();
+  const long before = test::allocationCount.load();
+  for (int step = 0; step < 60; ++step) {
+    world.moveCollider(moving, {{0.002f * static_cast<float>(step), 0.4f, 0.0f}, {}});
+    world.step();
+  }
+  EXPECT_EQ(test::allocationCount.load() - before, 0);
+}
+
 }  // namespace
 }  // namespace drape
