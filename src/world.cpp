@@ -29,6 +29,16 @@ struct SubstepPlan {
   int iterations = 1;
 };
 
+// Cloth particles held by a moving frame: a collider's, or one of their own moved by moveAttachment.
+struct Attachment {
+  std::uint32_t cloth = 0;
+  std::vector<std::uint32_t> particles;
+  std::vector<Vec3> local;              // each particle where it is in the frame
+  std::uint32_t collider = UINT32_MAX;  // index into colliders, or UINT32_MAX for its own frame
+  Collider frame;                       // its own frame: pose and velocities (no geometry)
+  bool active = true;
+};
+
 struct World::State {
   WorldDef def;
   std::vector<Cloth> cloths;
@@ -43,6 +53,7 @@ struct World::State {
   std::vector<ColliderSubstep> placedColliders;
   std::vector<std::uint32_t> nearColliders;
   ColliderContactList sphereColliderContacts;
+  std::vector<Attachment> attachments;
   std::vector<SphereEvent> events;          // reserved: a step never grows it past 2 x maxSpheres
   std::size_t eventsBeforeLastStepEnd = 0;  // events already reported by the previous step
   std::int64_t steps = 0;
@@ -63,7 +74,8 @@ struct World::State {
   // The stages of one step, in order.
   std::uint32_t fireScheduledCannons();
   SubstepPlan planSubsteps() const;
-  void integrate(float dt);
+  void integrate(float dt, float from, float to);
+  void moveAttachedParticles(std::uint32_t cloth, float from, float to);
   void gatherColliderContacts(float from, float to);
   void relax(float dt, int iterations, StepResult& result);
   float relaxationSweep(float dt, float& maxViolation, bool closing);
@@ -211,10 +223,36 @@ void World::State::sizeColliderContacts(Cloth& cloth) const {
   cloth.colliderContacts = ColliderContactList(kMostPlanesPerParticle * cloth.particles.size());
 }
 
-void World::State::integrate(float dt) {
+// Puts the attached particles of a cloth where their frames are at the end of the substep from `from`
+// to `to` seconds into the step, having come from where the frames were at its start (so they move
+// with the frame's velocity), and takes the tethers' anchors along.
+void World::State::moveAttachedParticles(std::uint32_t clothIndex, float from, float to) {
+  Cloth& cloth = cloths[clothIndex];
+  ParticleArrays& p = cloth.particles;
+  bool moved = false;
+  for (const Attachment& attachment : attachments) {
+    if (!attachment.active || attachment.cloth != clothIndex) continue;
+    const Collider& frame = attachment.collider == UINT32_MAX ? attachment.frame : colliders[attachment.collider];
+    const Transform start = frame.poseAfter(from), end = frame.poseAfter(to);
+    for (std::size_t i = 0; i < attachment.particles.size(); ++i) {
+      const std::uint32_t k = attachment.particles[i];
+      const Vec3 before = start.apply(attachment.local[i]), after = end.apply(attachment.local[i]);
+      p.x[k] = after.x, p.y[k] = after.y, p.z[k] = after.z;
+      setDisplacement(after.x, after.x - before.x, p.previousX[k], p.carryX[k]);
+      setDisplacement(after.y, after.y - before.y, p.previousY[k], p.carryY[k]);
+      setDisplacement(after.z, after.z - before.z, p.previousZ[k], p.carryZ[k]);
+    }
+    moved = true;
+  }
+  if (moved) updateTetherAnchors(cloth);
+}
+
+void World::State::integrate(float dt, float from, float to) {
   const float keep = std::max(0.0f, 1.0f - def.damping * dt);
-  for (Cloth& cloth : cloths) {
+  for (std::uint32_t c = 0; c < cloths.size(); ++c) {
+    Cloth& cloth = cloths[c];
     integrateCloth(cloth, def.gravity + def.wind * cloth.windPerPressure, dt, keep, pool);
+    if (!attachments.empty()) moveAttachedParticles(c, from, to);
     updateClothBounds(cloth, &pool);
     if (cloth.isCompliant()) resetMultipliers(cloth);
   }
@@ -393,6 +431,89 @@ void World::setColliderTransform(ColliderId collider, const Transform& transform
                                                                             normalize(transform.rotation)};
 }
 
+namespace {
+
+void checkAttachedParticles(const Cloth& cloth, std::span<const int> particles) {
+  DRAPE_ASSERT(!particles.empty(), "attach needs some particles");
+  for (int k : particles) {
+    DRAPE_ASSERT(k >= 0 && static_cast<std::size_t>(k) < cloth.particles.size(),
+                 "attached particle index out of range");
+  }
+}
+
+}  // namespace
+
+AttachmentId World::attach(ClothId cloth, std::span<const int> particles, ColliderId collider) {
+  State& s = state();
+  userCollider(s.colliders, s.colliderBase(), collider);
+  const AttachmentId id = attach(cloth, particles, s.colliders[collider.index + s.colliderBase()].pose);
+  s.attachments.back().collider = collider.index + s.colliderBase();
+  return id;
+}
+
+AttachmentId World::attach(ClothId cloth, std::span<const int> particles, const Transform& frame) {
+  State& s = state();
+  DRAPE_ASSERT(cloth.index < s.cloths.size(), "no such cloth");
+  DRAPE_ASSERT(isFinite(frame.position) && isUnitQuat(frame.rotation),
+               "frame must be finite, its rotation a unit quaternion");
+  Cloth& target = s.cloths[cloth.index];
+  checkAttachedParticles(target, particles);
+  Attachment attachment;
+  attachment.cloth = cloth.index;
+  attachment.frame.pose = {frame.position, normalize(frame.rotation)};
+  ParticleArrays& p = target.particles;
+  for (int index : particles) {
+    const auto k = static_cast<std::uint32_t>(index);
+    attachment.particles.push_back(k);
+    attachment.local.push_back(attachment.frame.pose.applyInverse({p.x[k], p.y[k], p.z[k]}));
+    if (p.inverseMass[k] != 0.0f) ++target.pinnedCount;
+    p.inverseMass[k] = 0.0f;
+  }
+  s.attachments.push_back(std::move(attachment));
+  return {static_cast<std::uint32_t>(s.attachments.size() - 1)};
+}
+
+namespace {
+Attachment& attachmentOf(std::vector<Attachment>& attachments, AttachmentId id) {
+  DRAPE_ASSERT(id.isValid() && id.index < attachments.size(), "no such attachment");
+  return attachments[id.index];
+}
+}  // namespace
+
+void World::moveAttachment(AttachmentId attachment, const Transform& target) {
+  DRAPE_ASSERT(isFinite(target.position) && isUnitQuat(target.rotation),
+               "target must be finite, its rotation a unit quaternion");
+  Attachment& a = attachmentOf(state().attachments, attachment);
+  DRAPE_ASSERT(a.collider == UINT32_MAX, "an attachment to a collider moves with the collider (moveCollider)");
+  const float seconds = state().def.timestep;
+  a.frame.linearVelocity = (target.position - a.frame.pose.position) / seconds;
+  a.frame.angularVelocity = rotationVectorOf(normalize(target.rotation) * conjugate(a.frame.pose.rotation)) / seconds;
+}
+
+Transform World::attachmentTransform(AttachmentId attachment) const {
+  const Attachment& a = attachmentOf(state().attachments, attachment);
+  return a.collider == UINT32_MAX ? a.frame.pose : state().colliders[a.collider].pose;
+}
+
+void World::detach(AttachmentId attachment) {
+  Attachment& a = attachmentOf(state().attachments, attachment);
+  if (!a.active) return;
+  a.active = false;
+  Cloth& cloth = state().cloths[a.cloth];
+  ParticleArrays& p = cloth.particles;
+  for (std::uint32_t k : a.particles) {
+    // A particle another attachment still holds stays held.
+    const bool heldElsewhere =
+        std::any_of(state().attachments.begin(), state().attachments.end(), [&](const Attachment& other) {
+          return other.active && other.cloth == a.cloth &&
+                 std::find(other.particles.begin(), other.particles.end(), k) != other.particles.end();
+        });
+    if (heldElsewhere) continue;
+    if (p.inverseMass[k] == 0.0f && p.baseInverseMass[k] != 0.0f) --cloth.pinnedCount;
+    p.inverseMass[k] = p.baseInverseMass[k];
+  }
+}
+
 int World::colliderCount() const { return static_cast<int>(state().colliders.size() - state().colliderBase()); }
 
 ColliderState World::collider(ColliderId collider) const {
@@ -444,15 +565,17 @@ StepResult World::step() {
   if (plan.substeps != s.def.solver.substeps) rescaleSubstepVelocities(s.cloths, s.spheres, ratio);
   const float dt = s.def.timestep / static_cast<float>(plan.substeps);
   for (int substep = 0; substep < plan.substeps; ++substep) {
-    s.integrate(dt);
+    const float from = static_cast<float>(substep) * dt, to = static_cast<float>(substep + 1) * dt;
+    s.integrate(dt, from, to);
     gatherContacts(s.cloths, s.spheres, s.broadPhase, s.contacts);
-    s.gatherColliderContacts(static_cast<float>(substep) * dt, static_cast<float>(substep + 1) * dt);
+    s.gatherColliderContacts(from, to);
     s.relax(dt, plan.iterations, result);
     if (s.contacts.overflowed) result.flags |= kStepContactCapacity;
   }
   // Between steps, x - x_prev is always over the settings' substep (World::substepSeconds()).
   if (plan.substeps != s.def.solver.substeps) rescaleSubstepVelocities(s.cloths, s.spheres, 1.0f / ratio);
   for (Collider& collider : s.colliders) collider.pose = collider.poseAfter(s.def.timestep);
+  for (Attachment& attachment : s.attachments) attachment.frame.pose = attachment.frame.poseAfter(s.def.timestep);
   result.substeps = plan.substeps;
   result.contacts = static_cast<int>(s.contacts.pairCount + s.contacts.clothContactCount);
   if (!s.isStateFinite()) result.flags |= kStepNonFinite;

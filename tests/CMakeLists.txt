@@ -25,6 +25,7 @@ set(library_test_sources
   library_boundary_test.cpp
   mesh_cloth_test.cpp
   collider_test.cpp
+  attachment_test.cpp
 )
 if(DRAPE_COUNT_ALLOCATIONS)
   list(APPEND library_test_sources allocation_test.cpp)

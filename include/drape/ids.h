@@ -42,4 +42,12 @@ struct ColliderId {
   friend constexpr bool operator==(ColliderId, ColliderId) = default;
 };
 
+/// Handle to an attachment of cloth particles to a moving frame or collider (World::attach).
+struct AttachmentId {
+  std::uint32_t index = UINT32_MAX;  ///< attachment index; UINT32_MAX for "no attachment"
+  /// True for a handle that names an attachment.
+  constexpr bool isValid() const { return index != UINT32_MAX; }
+  friend constexpr bool operator==(AttachmentId, AttachmentId) = default;
+};
+
 }  // namespace drape

@@ -175,6 +175,23 @@ class World {
   /// Threads that step the world now (WorldDef::threads with 0 resolved to the hardware's count).
   int threadCount() const;
 
+  /// Attaches cloth particles to a collider: from now on they are held (inverse mass 0) where they
+  /// are in the collider's frame, and move with it in every substep, with its velocity. Attach a
+  /// cloth's pinned particles (ClothDef::pinned, MeshClothDef::pinned) and its tethers follow them:
+  /// a cape on a moving capsule, a flag on a swinging pole. Indices as ClothView's.
+  AttachmentId attach(ClothId cloth, std::span<const int> particles, ColliderId collider);
+  /// Attaches cloth particles to a frame of their own, placed at `frame` now and moved only by
+  /// moveAttachment (a curtain rail, a hand dragging a corner).
+  AttachmentId attach(ClothId cloth, std::span<const int> particles, const Transform& frame);
+  /// Sets an attachment's frame moving so that it reaches `target` at the end of the next step (its
+  /// particles move with it through the step's substeps); it keeps that velocity until changed. For
+  /// attachments to a frame; one to a collider follows the collider.
+  void moveAttachment(AttachmentId attachment, const Transform& target);
+  /// Where an attachment's frame is now (for one to a collider, the collider's transform).
+  Transform attachmentTransform(AttachmentId attachment) const;
+  /// Lets an attachment's particles go, to their original masses, moving as the frame moved them.
+  void detach(AttachmentId attachment);
+
   /// Moves one cloth particle to a position and holds it there for the next step if pinned is true
   /// (for dragging with the mouse); its velocity is set to zero. Passing pinned = false releases it
   /// to its original mass.
