@@ -18,6 +18,7 @@ add_library(drape
   world.cpp
   thread_pool.cpp
   split_governor.cpp
+  restitution.cpp
   colliders/collider.cpp
   colliders/collider_contacts.cpp
   colliders/triangle_bvh.cpp

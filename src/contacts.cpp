@@ -201,6 +201,7 @@ void gatherContacts(std::span<Cloth> cloths, const SpherePool& spheres, BroadPha
     const float margin = 0.25f * spheres.radius[k] + thickest + 0.005f;
     broadPhase.sphereBoxes[k] = sweptBox(spheres.previousPosition(k), spheres.position(k), spheres.radius[k] + margin);
     broadPhase.liveSpheres[broadPhase.liveCount++] = k;
+    contacts.predicted[k] = spheres.position(k);
     broadPhase.maxSphereTravel =
         std::max(broadPhase.maxSphereTravel, length(spheres.position(k) - spheres.previousPosition(k)));
     cellSize = std::max(cellSize, largestSide(broadPhase.sphereBoxes[k]));

@@ -35,7 +35,8 @@ struct ContactSet {
         bySphere(static_cast<std::size_t>(capacity), Unfilled{}),
         sphereFirst(static_cast<std::size_t>(sphereCapacity) + 1),
         scratch(2 * static_cast<std::size_t>(capacity), Unfilled{}),
-        corners(3 * static_cast<std::size_t>(capacity), Unfilled{}) {}
+        corners(3 * static_cast<std::size_t>(capacity), Unfilled{}),
+        predicted(static_cast<std::size_t>(sphereCapacity), Unfilled{}) {}
 
   AlignedArray<SpherePairContact> pairs;
   AlignedArray<SphereClothContact> clothContacts;
@@ -50,6 +51,9 @@ struct ContactSet {
   // two floats and three corner keys per contact.
   AlignedArray<float> scratch;
   AlignedArray<std::uint64_t> corners;
+  // Where integration put each live sphere this substep (its position when the contacts were
+  // gathered): the velocity it came into its contacts with (restitution.h).
+  AlignedArray<Vec3> predicted;
   std::span<const std::uint32_t> clothContactsOf(std::uint32_t sphere) const {
     return {bySphere.data() + sphereFirst[sphere], sphereFirst[sphere + 1] - sphereFirst[sphere]};
   }

@@ -120,6 +120,7 @@ const char* checkSphereDef(const SphereDef& def) {
   if (!isFinite(def.velocity) || !(length(def.velocity) <= kMaxSpeed)) return "speed must be at most kMaxSpeed";
   if (!(isPositiveFinite(def.radius) && def.radius <= kMaxRadius)) return "radius must be in (0, kMaxRadius]";
   if (!isMass(def.mass)) return "mass must be from kMinMass to kMaxMass";
+  if (!isWithin(def.restitution, 0.0f, 1.0f)) return "restitution must be from 0 to 1";
   return "";
 }
 
@@ -130,6 +131,7 @@ const char* checkCannonDef(const CannonDef& def) {
   if (!(isPositiveFinite(def.launch.radius) && def.launch.radius <= kMaxRadius))
     return "radius must be in (0, kMaxRadius]";
   if (!isMass(def.launch.mass)) return "mass must be from kMinMass to kMaxMass";
+  if (!isWithin(def.launch.restitution, 0.0f, 1.0f)) return "restitution must be from 0 to 1";
   float previous = 0.0f;
   for (float t : def.fireTimes) {
     if (!(std::isfinite(t) && t >= previous)) return "fire times must be finite, >= 0 and ascending";
@@ -154,6 +156,7 @@ const char* checkWorldDef(const WorldDef& def) {
   if (def.ground &&
       !(std::isfinite(def.ground->height) && std::isfinite(def.ground->friction) && def.ground->friction >= 0.0f))
     return "ground height must be finite and friction >= 0";
+  if (def.ground && !isWithin(def.ground->restitution, 0.0f, 1.0f)) return "ground restitution must be from 0 to 1";
   if (!isFinite(def.bounds.min) || !isFinite(def.bounds.max) || def.bounds.min.x > def.bounds.max.x ||
       def.bounds.min.y > def.bounds.max.y || def.bounds.min.z > def.bounds.max.z)
     return "bounds must be a finite box with min <= max";

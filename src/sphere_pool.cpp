@@ -16,6 +16,7 @@ SpherePool::SpherePool(int capacity)
       carryZ(capacity),
       radius(capacity),
       inverseMass(capacity),
+      restitution(capacity),
       restSeconds(capacity),
       live(capacity),
       generation(capacity),
@@ -24,8 +25,8 @@ SpherePool::SpherePool(int capacity)
   freeSlots.reserve(static_cast<std::size_t>(capacity));
 }
 
-SphereId SpherePool::spawn(Vec3 position, Vec3 displacement, float sphereRadius, float mass, CannonId from,
-                           int shotIndex) {
+SphereId SpherePool::spawn(Vec3 position, Vec3 displacement, float sphereRadius, float mass, float bounce,
+                           CannonId from, int shotIndex) {
   std::uint32_t k = 0;
   if (!freeSlots.empty()) {
     k = freeSlots.back();
@@ -43,6 +44,7 @@ SphereId SpherePool::spawn(Vec3 position, Vec3 displacement, float sphereRadius,
   setDisplacement(z[k], displacement.z, previousZ[k], carryZ[k]);
   radius[k] = sphereRadius;
   inverseMass[k] = 1.0f / mass;
+  restitution[k] = bounce;
   restSeconds[k] = 0.0f;
   live[k] = 1;
   cannon[k] = from.index;

@@ -29,7 +29,8 @@ struct SpherePool {
 
   // Takes a free slot (the most recently freed first); returns an invalid id when all are live.
   // displacement: how far it moved over the substep before (velocity * dt, as displacementFor).
-  SphereId spawn(Vec3 position, Vec3 displacement, float radius, float mass, CannonId cannon, int shot);
+  SphereId spawn(Vec3 position, Vec3 displacement, float radius, float mass, float restitution, CannonId cannon,
+                 int shot);
   void release(std::uint32_t k);
 
   AlignedArray<float> x, y, z;
@@ -37,6 +38,7 @@ struct SpherePool {
   AlignedArray<float> carryX, carryY, carryZ;  // as ParticleArrays: displacement below the rounding
   AlignedArray<float> radius;                  // metres
   AlignedArray<float> inverseMass;             // 1/kg
+  AlignedArray<float> restitution;             // coefficient of restitution, 0 to 1
   AlignedArray<float> restSeconds;             // how long it has lain still on the ground
   AlignedArray<std::uint8_t> live;
   AlignedArray<std::uint32_t> generation;

@@ -12,6 +12,7 @@
 #include "distance_solver.h"
 #include "drape/assert.h"
 #include "integrate.h"
+#include "restitution.h"
 #include "sphere_pool.h"
 #include "thread_pool.h"
 
@@ -67,7 +68,8 @@ struct World::State {
   std::uint32_t colliderBase() const { return def.ground ? 1u : 0u; }
   void addColliderState(const ColliderDef& collider);
   void sizeColliderContacts(Cloth& cloth) const;
-  SphereId spawnSphere(Vec3 position, Vec3 velocity, float radius, float mass, CannonId cannon, int shot);
+  SphereId spawnSphere(Vec3 position, Vec3 velocity, float radius, float mass, float restitution, CannonId cannon,
+                       int shot);
   SphereId fireCannon(CannonId id);
   void cull(std::uint32_t k, CullReason reason);
 
@@ -153,9 +155,10 @@ SubstepPlan World::State::planSubsteps() const {
   return {substeps, std::max(least, (sweeps + substeps - 1) / substeps)};
 }
 
-SphereId World::State::spawnSphere(Vec3 position, Vec3 velocity, float radius, float mass, CannonId cannon, int shot) {
+SphereId World::State::spawnSphere(Vec3 position, Vec3 velocity, float radius, float mass, float restitution,
+                                   CannonId cannon, int shot) {
   const Vec3 displacement = displacementFor(velocity, def.gravity, substepSeconds());
-  const SphereId id = spheres.spawn(position, displacement, radius, mass, cannon, shot);
+  const SphereId id = spheres.spawn(position, displacement, radius, mass, restitution, cannon, shot);
   if (id.isValid()) {
     events.push_back({SphereEvent::Kind::Spawned, id, cannon, shot, CullReason::Resting, position, velocity});
   }
@@ -166,7 +169,8 @@ SphereId World::State::fireCannon(CannonId id) {
   CannonState& cannon = cannons[id.index];
   const LaunchParams& launch = cannon.def.launch;
   const Vec3 velocity = normalize(cannon.def.direction) * launch.speed;
-  const SphereId sphere = spawnSphere(cannon.def.position, velocity, launch.radius, launch.mass, id, cannon.shotsFired);
+  const SphereId sphere =
+      spawnSphere(cannon.def.position, velocity, launch.radius, launch.mass, launch.restitution, id, cannon.shotsFired);
   if (sphere.isValid()) ++cannon.shotsFired;
   return sphere;
 }
@@ -357,6 +361,7 @@ World::World(const WorldDef& def) : state_(std::make_unique<State>()) {
     ground.shape = PlaneShape{};
     ground.transform.position = {0.0f, def.ground->height, 0.0f};
     ground.friction = def.ground->friction;
+    ground.restitution = def.ground->restitution;
     state().addColliderState(ground);
   }
 }
@@ -384,7 +389,7 @@ ClothId World::addCloth(const MeshClothDef& def) {
 SphereId World::addSphere(const SphereDef& def) {
   const char* error = checkSphereDef(def);
   DRAPE_ASSERT(*error == '\0', error);
-  return state().spawnSphere(def.position, def.velocity, def.radius, def.mass, CannonId{}, -1);
+  return state().spawnSphere(def.position, def.velocity, def.radius, def.mass, def.restitution, CannonId{}, -1);
 }
 
 ColliderId World::addCollider(const ColliderDef& def) {
@@ -570,6 +575,7 @@ StepResult World::step() {
     gatherContacts(s.cloths, s.spheres, s.broadPhase, s.contacts);
     s.gatherColliderContacts(from, to);
     s.relax(dt, plan.iterations, result);
+    bounceSpheres(s.spheres, s.contacts, s.sphereColliderContacts, s.colliders, s.def.gravity, dt);
     if (s.contacts.overflowed) result.flags |= kStepContactCapacity;
   }
   // Between steps, x - x_prev is always over the settings' substep (World::substepSeconds()).

@@ -26,6 +26,7 @@ set(library_test_sources
   mesh_cloth_test.cpp
   collider_test.cpp
   attachment_test.cpp
+  restitution_test.cpp
 )
 if(DRAPE_COUNT_ALLOCATIONS)
   list(APPEND library_test_sources allocation_test.cpp)

@@ -59,6 +59,9 @@ struct ColliderDef {
   /// Coulomb coefficient of static friction (>= 0): what touches it does not slide while the
   /// tangential push is below this times the normal one. Negative: the same as friction.
   float staticFriction = -1.0f;
+  /// Coefficient of restitution (0 to 1) of spheres bouncing on it (the larger of the collider's
+  /// and the sphere's applies).
+  float restitution = 0.0f;
 };
 
 /// Empty string when def is usable, otherwise what is wrong with it.

@@ -17,20 +17,20 @@ inline constexpr int kMaxSolverCount = 1000;  ///< most substeps, and most itera
 /// its size, so below this a fast body's path and the pull of gravity on it are lost to rounding
 /// (docs/physics.md, "Integration"); an impact may still cut one step finer (World::step).
 inline constexpr float kMinSubstep = 1e-6f;
-inline constexpr float kMaxAcceleration = 1000.0f;  ///< largest |gravity|, m/s^2
-inline constexpr float kMaxWindPressure = 1e4f;     ///< largest |wind|, N/m^2
-inline constexpr float kMaxDamping = 1000.0f;       ///< largest damping rate, 1/s
-inline constexpr float kMinMass = 1e-6f;            ///< lightest cloth, sphere or shot, kg
-inline constexpr float kMaxMass = 1e6f;             ///< heaviest cloth, sphere or shot, kg
-inline constexpr float kMaxCompliance = 1e3f;       ///< softest link, m/N
-inline constexpr float kMaxRadius = 100.0f;         ///< largest sphere or shot, m
-inline constexpr float kMaxSpeed = 1e4f;            ///< fastest sphere or shot, m/s
-inline constexpr float kMaxClothSize = 1e4f;        ///< longest side of a cloth, m
-inline constexpr float kMaxColliderSize = 1e4f;     ///< largest radius, half-extent or coordinate of a collider, m
-inline constexpr float kMaxAngularSpeed = 1e3f;     ///< fastest turning collider, rad/s
-inline constexpr float kMaxFriction = 100.0f;       ///< largest Coulomb coefficient
+inline constexpr float kMaxAcceleration = 1000.0f;     ///< largest |gravity|, m/s^2
+inline constexpr float kMaxWindPressure = 1e4f;        ///< largest |wind|, N/m^2
+inline constexpr float kMaxDamping = 1000.0f;          ///< largest damping rate, 1/s
+inline constexpr float kMinMass = 1e-6f;               ///< lightest cloth, sphere or shot, kg
+inline constexpr float kMaxMass = 1e6f;                ///< heaviest cloth, sphere or shot, kg
+inline constexpr float kMaxCompliance = 1e3f;          ///< softest link, m/N
+inline constexpr float kMaxRadius = 100.0f;            ///< largest sphere or shot, m
+inline constexpr float kMaxSpeed = 1e4f;               ///< fastest sphere or shot, m/s
+inline constexpr float kMaxClothSize = 1e4f;           ///< longest side of a cloth, m
+inline constexpr float kMaxColliderSize = 1e4f;        ///< largest radius, half-extent or coordinate of a collider, m
+inline constexpr float kMaxAngularSpeed = 1e3f;        ///< fastest turning collider, rad/s
+inline constexpr float kMaxFriction = 100.0f;          ///< largest Coulomb coefficient
 inline constexpr int kMaxColliderTriangles = 1 << 22;  ///< most triangles of a mesh collider
-inline constexpr int kMaxSpheresLimit = 1 << 20;    ///< largest WorldDef::maxSpheres (buffers are sized up front)
-inline constexpr int kMaxContactsLimit = 1 << 24;   ///< largest WorldDef::maxContacts
+inline constexpr int kMaxSpheresLimit = 1 << 20;       ///< largest WorldDef::maxSpheres (buffers are sized up front)
+inline constexpr int kMaxContactsLimit = 1 << 24;      ///< largest WorldDef::maxContacts
 
 }  // namespace drape

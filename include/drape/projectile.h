@@ -16,13 +16,17 @@ struct SphereDef {
   Vec3 velocity;        ///< initial velocity, metres per second (at most kMaxSpeed, limits.h)
   float radius = 0.1f;  ///< metres (> 0, <= kMaxRadius)
   float mass = 1.0f;    ///< kilograms (kMinMass to kMaxMass)
+  /// Coefficient of restitution (0 to 1) against colliders, the ground and other spheres: the
+  /// share of the normal speed of an impact it leaves with (the larger of the two bodies' applies).
+  float restitution = 0.0f;
 };
 
 /// What a cannon shot looks like: how fast and how big the projectile is.
 struct LaunchParams {
-  float speed = 10.0f;  ///< muzzle speed, metres per second (0 to kMaxSpeed)
-  float radius = 0.1f;  ///< projectile radius, metres (> 0, <= kMaxRadius)
-  float mass = 1.0f;    ///< projectile mass, kilograms (kMinMass to kMaxMass)
+  float speed = 10.0f;       ///< muzzle speed, metres per second (0 to kMaxSpeed)
+  float radius = 0.1f;       ///< projectile radius, metres (> 0, <= kMaxRadius)
+  float mass = 1.0f;         ///< projectile mass, kilograms (kMinMass to kMaxMass)
+  float restitution = 0.0f;  ///< projectile coefficient of restitution, 0 to 1 (SphereDef::restitution)
 };
 
 /// A cannon: a position, an aim and launch parameters. Shots are fired by World::fire, and also at the

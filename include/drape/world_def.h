@@ -25,8 +25,9 @@ struct SolverSettings {
 
 /// An infinite horizontal ground plane y = height.
 struct GroundDef {
-  float height = 0.0f;    ///< metres
-  float friction = 0.5f;  ///< Coulomb coefficient (>= 0) for spheres and cloth particles touching it
+  float height = 0.0f;       ///< metres
+  float friction = 0.5f;     ///< Coulomb coefficient (>= 0) for spheres and cloth particles touching it
+  float restitution = 0.0f;  ///< coefficient of restitution (0 to 1) of spheres bouncing on it
 };
 
 /// Everything a World needs before objects are added.

@@ -22,6 +22,7 @@ Collider makeCollider(const ColliderDef& def) {
   collider.angularVelocity = def.angularVelocity;
   collider.friction = def.friction;
   collider.staticFriction = def.staticFriction < 0.0f ? def.friction : def.staticFriction;
+  collider.restitution = def.restitution;
   return collider;
 }
 
@@ -54,6 +55,7 @@ const char* checkColliderDef(const ColliderDef& def) {
     return "collider friction must be from 0 to kMaxFriction";
   if (!(def.staticFriction <= kMaxFriction) || std::isnan(def.staticFriction))
     return "collider staticFriction must be at most kMaxFriction (negative: the same as friction)";
+  if (!(def.restitution >= 0.0f && def.restitution <= 1.0f)) return "collider restitution must be from 0 to 1";
   return "";
 }
 

@@ -14,7 +14,7 @@ struct Collider {
   Aabb localBounds;  // geometry->bounds(), kept
   Transform pose;    // now: at the start of the next step
   Vec3 linearVelocity, angularVelocity;
-  float friction = 0.0f, staticFriction = 0.0f;
+  float friction = 0.0f, staticFriction = 0.0f, restitution = 0.0f;
 
   // Where it is `seconds` after pose, moving with its velocities: the origin along a line, the
   // frame turning at a constant rate about it.
