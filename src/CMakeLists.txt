@@ -7,6 +7,8 @@ add_library(drape
   cloth.cpp
   sphere_pool.cpp
   integrate.cpp
+  aerodynamics.cpp
+  gust_noise.cpp
   distance_solver.cpp
   distance_simd.cpp
   interleaved_simd.cpp

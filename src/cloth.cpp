@@ -215,6 +215,9 @@ std::size_t clothMemoryBytes(const Cloth& cloth) {
         &p.baseInverseMass, &cloth.lambda, &cloth.anchorX, &cloth.anchorY, &cloth.anchorZ, &t.tetherLength,
         &cloth.interleaved})
     bytes += bytesOf(*array);
+  const ClothAirflow& air = cloth.airflow;
+  bytes += bytesOf(air.triangleStart) + bytesOf(air.triangleOf) + bytesOf(air.forceX) + bytesOf(air.forceY) +
+           bytesOf(air.forceZ) + bytesOf(air.accelerationX) + bytesOf(air.accelerationY) + bytesOf(air.accelerationZ);
   bytes += bytesOf(t.first) + bytesOf(t.second) + bytesOf(t.triangles) + bytesOf(t.tetherAnchor);
   bytes += bytesOf(t.batches) + bytesOf(t.runs) + bytesOf(t.tileRuns) + bytesOf(t.batchKinds) + bytesOf(t.batchRest) +
            bytesOf(t.patches) + bytesOf(cloth.patchBounds) + bytesOf(t.restLength) + bytesOf(t.tileStart) +

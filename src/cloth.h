@@ -16,6 +16,18 @@ namespace drape {
 
 class ThreadPool;
 
+// What aerodynamics (aerodynamics.h) needs of a cloth, made once when the world has air: each
+// particle's triangles in ascending order (triangles of particle k: triangleOf[triangleStart[k] ..
+// triangleStart[k + 1])), a third of each triangle's force per substep, and each particle's
+// aerodynamic acceleration. Empty while the world has no air.
+struct ClothAirflow {
+  AlignedArray<std::uint32_t> triangleStart;                        // particles + 1 offsets into triangleOf
+  AlignedArray<std::uint32_t> triangleOf;                           // three entries per triangle
+  AlignedArray<float> forceX, forceY, forceZ;                       // per triangle: a third of its force, N
+  AlignedArray<float> accelerationX, accelerationY, accelerationZ;  // per particle, m/s^2
+  bool isMade() const { return triangleStart.size() > 0; }
+};
+
 struct Cloth {
   std::shared_ptr<const ClothTopology> topology;
   ParticleArrays particles;
@@ -38,6 +50,7 @@ struct Cloth {
   // mass of particle k at 4k .. 4k + 3, filled and emptied tile by tile within the sweep; empty
   // for cloths that sweep the particle arrays themselves.
   AlignedArray<float> interleaved;
+  ClothAirflow airflow;  // empty while the world has no air
 
   // Particles with inverse mass 0 (pinned or drag-pinned): counted by makeCloth, kept by World::setParticle.
   std::size_t pinnedCount = 0;

@@ -17,6 +17,23 @@ bool isPositiveFinite(float v) { return std::isfinite(v) && v > 0.0f; }
 bool isWithin(float v, float low, float high) { return v >= low && v <= high; }
 bool isMass(float v) { return isWithin(v, kMinMass, kMaxMass); }
 
+const char* checkAirDef(const AirDef& air) {
+  if (!isFinite(air.wind) || !(length(air.wind) <= kMaxSpeed))
+    return "air.wind must be a velocity of at most kMaxSpeed";
+  if (!isWithin(air.density, 0.0f, kMaxAirDensity)) return "air.density must be from 0 to kMaxAirDensity";
+  if (!isWithin(air.dragCoefficient, 0.0f, kMaxAeroCoefficient))
+    return "air.dragCoefficient must be from 0 to kMaxAeroCoefficient";
+  if (!isWithin(air.liftCoefficient, 0.0f, kMaxAeroCoefficient))
+    return "air.liftCoefficient must be from 0 to kMaxAeroCoefficient";
+  if (!isWithin(air.gust.amplitude, 0.0f, kMaxGustAmplitude))
+    return "air.gust.amplitude must be from 0 to kMaxGustAmplitude";
+  if (!isWithin(air.gust.lengthScale, kMinGustScale, kMaxGustScale))
+    return "air.gust.lengthScale must be from kMinGustScale to kMaxGustScale";
+  if (!isWithin(air.gust.period, kMinGustScale, kMaxGustScale))
+    return "air.gust.period must be from kMinGustScale to kMaxGustScale";
+  return "";
+}
+
 }  // namespace
 
 const char* checkConstraintParams(const ConstraintParams& params) {
@@ -150,6 +167,7 @@ const char* checkWorldDef(const WorldDef& def) {
   if (!isFinite(def.gravity) || !(length(def.gravity) <= kMaxAcceleration))
     return "gravity must be at most kMaxAcceleration";
   if (!isFinite(def.wind) || !(length(def.wind) <= kMaxWindPressure)) return "wind must be at most kMaxWindPressure";
+  if (def.air && *checkAirDef(*def.air) != '\0') return checkAirDef(*def.air);
   if (!isWithin(def.damping, 0.0f, kMaxDamping)) return "damping must be from 0 to kMaxDamping";
   if (def.ground &&
       !(std::isfinite(def.ground->height) && std::isfinite(def.ground->friction) && def.ground->friction >= 0.0f))

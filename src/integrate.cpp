@@ -4,12 +4,17 @@ namespace drape {
 namespace {
 
 // One component of every particle; written as a branch-free loop over packed arrays so that it
-// vectorises: a pinned particle (inverse mass 0) takes a zero step and keeps no carry.
-void integrateComponent(float* __restrict x, float* __restrict previous, float* __restrict carry,
-                        const float* __restrict inverseMass, std::size_t count, float step, float keep) {
+// vectorises: a pinned particle (inverse mass 0) takes a zero step and keeps no carry. The step is
+// (acceleration + own[k]) dt^2 with a particle's own acceleration (kOwn), acceleration dt^2 without.
+template <bool kOwn>
+void componentLoop(float* __restrict x, float* __restrict previous, float* __restrict carry,
+                   const float* __restrict inverseMass, const float* __restrict own, std::size_t count,
+                   float acceleration, float dt2, float keep) {
+  const float uniformStep = acceleration * dt2;
   for (std::size_t k = 0; k < count; ++k) {
     const float current = x[k];
     const float movable = inverseMass[k] > 0.0f ? 1.0f : 0.0f;
+    const float step = kOwn ? (acceleration + own[k]) * dt2 : uniformStep;
     // The displacement is (x - x_prev) * keep, a whole number of the position's rounding steps when
     // keep is 1, plus the fine part: it is never rounded to one float, so that the fine part keeps
     // an acceleration far below the rounding step.
@@ -22,21 +27,31 @@ void integrateComponent(float* __restrict x, float* __restrict previous, float* 
   }
 }
 
+void integrateComponent(float* x, float* previous, float* carry, const float* inverseMass, const float* own,
+                        std::size_t count, float acceleration, float dt2, float keep) {
+  if (own == nullptr)
+    componentLoop<false>(x, previous, carry, inverseMass, own, count, acceleration, dt2, keep);
+  else
+    componentLoop<true>(x, previous, carry, inverseMass, own, count, acceleration, dt2, keep);
+}
+
 }  // namespace
 
-void integrateCloth(Cloth& cloth, Vec3 acceleration, float dt, float keep, ThreadPool& pool) {
+void integrateCloth(Cloth& cloth, Vec3 acceleration, ParticleAccelerations perParticle, float dt, float keep,
+                    ThreadPool& pool) {
   ParticleArrays& p = cloth.particles;
   const float dt2 = dt * dt;
+  const auto from = [](const float* own, std::uint32_t begin) { return own == nullptr ? own : own + begin; };
   parallelMaxOverRange(pool, splitsNow(cloth, pool), static_cast<std::uint32_t>(p.size()),
                        [&](std::uint32_t begin, std::uint32_t end) {
                          const std::size_t count = end - begin;
                          const float* w = p.inverseMass.data() + begin;
                          integrateComponent(p.x.data() + begin, p.previousX.data() + begin, p.carryX.data() + begin, w,
-                                            count, acceleration.x * dt2, keep);
+                                            from(perParticle.x, begin), count, acceleration.x, dt2, keep);
                          integrateComponent(p.y.data() + begin, p.previousY.data() + begin, p.carryY.data() + begin, w,
-                                            count, acceleration.y * dt2, keep);
+                                            from(perParticle.y, begin), count, acceleration.y, dt2, keep);
                          integrateComponent(p.z.data() + begin, p.previousZ.data() + begin, p.carryZ.data() + begin, w,
-                                            count, acceleration.z * dt2, keep);
+                                            from(perParticle.z, begin), count, acceleration.z, dt2, keep);
                          return 0.0f;
                        });
 }
@@ -47,12 +62,12 @@ void integrateSpheres(SpherePool& spheres, Vec3 acceleration, float dt, float ke
   const float dt2 = dt * dt;
   const std::size_t count = spheres.slotsInUse;
   const float* w = spheres.inverseMass.data();
-  integrateComponent(spheres.x.data(), spheres.previousX.data(), spheres.carryX.data(), w, count, acceleration.x * dt2,
-                     keep);
-  integrateComponent(spheres.y.data(), spheres.previousY.data(), spheres.carryY.data(), w, count, acceleration.y * dt2,
-                     keep);
-  integrateComponent(spheres.z.data(), spheres.previousZ.data(), spheres.carryZ.data(), w, count, acceleration.z * dt2,
-                     keep);
+  integrateComponent(spheres.x.data(), spheres.previousX.data(), spheres.carryX.data(), w, nullptr, count,
+                     acceleration.x, dt2, keep);
+  integrateComponent(spheres.y.data(), spheres.previousY.data(), spheres.carryY.data(), w, nullptr, count,
+                     acceleration.y, dt2, keep);
+  integrateComponent(spheres.z.data(), spheres.previousZ.data(), spheres.carryZ.data(), w, nullptr, count,
+                     acceleration.z, dt2, keep);
 }
 
 Vec3 displacementFor(Vec3 velocity, Vec3 acceleration, float dt) {

@@ -20,8 +20,17 @@
 
 namespace drape {
 
-// Particles are split between the pool's threads (each particle's step is independent).
-void integrateCloth(Cloth& cloth, Vec3 acceleration, float dt, float keep, ThreadPool& pool);
+// Accelerations of each particle, m/s^2, one array per component (x == nullptr: none).
+struct ParticleAccelerations {
+  const float* x = nullptr;
+  const float* y = nullptr;
+  const float* z = nullptr;
+};
+
+// Particles are split between the pool's threads (each particle's step is independent). Every
+// particle takes `acceleration` plus its own from perParticle (aerodynamics); pinned ones neither.
+void integrateCloth(Cloth& cloth, Vec3 acceleration, ParticleAccelerations perParticle, float dt, float keep,
+                    ThreadPool& pool);
 void integrateSpheres(SpherePool& spheres, Vec3 acceleration, float dt, float keep);
 
 // The displacement over the last substep that makes a body move with `velocity` now and then

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "aerodynamics.h"
 #include "cloth.h"
 #include "contacts.h"
 #include "denormals.h"
@@ -45,6 +46,7 @@ struct World::State {
     const Vec3 carry{spheres.carryX[k], spheres.carryY[k], spheres.carryZ[k]};
     return (spheres.position(k) - spheres.previousPosition(k) + carry) / substepSeconds();
   }
+  ClothId addCloth(Cloth&& cloth);
   SphereId spawnSphere(Vec3 position, Vec3 velocity, float radius, float mass, CannonId cannon, int shot);
   SphereId fireCannon(CannonId id);
   void cull(std::uint32_t k, CullReason reason);
@@ -52,7 +54,7 @@ struct World::State {
   // The stages of one step, in order.
   std::uint32_t fireScheduledCannons();
   SubstepPlan planSubsteps() const;
-  void integrate(float dt);
+  void integrate(float dt, double seconds);
   void relax(float dt, int iterations, StepResult& result);
   float relaxationSweep(float dt, float& maxViolation, bool closing);
   bool isStateFinite() const;
@@ -129,6 +131,12 @@ SubstepPlan World::State::planSubsteps() const {
   return {substeps, std::max(least, (sweeps + substeps - 1) / substeps)};
 }
 
+ClothId World::State::addCloth(Cloth&& cloth) {
+  if (def.air) makeAirflow(cloth);  // a world without air spends no memory on it
+  cloths.push_back(std::move(cloth));
+  return {static_cast<std::uint32_t>(cloths.size() - 1), 0};
+}
+
 SphereId World::State::spawnSphere(Vec3 position, Vec3 velocity, float radius, float mass, CannonId cannon, int shot) {
   const Vec3 displacement = displacementFor(velocity, def.gravity, substepSeconds());
   const SphereId id = spheres.spawn(position, displacement, radius, mass, cannon, shot);
@@ -171,10 +179,17 @@ std::uint32_t World::State::fireScheduledCannons() {
   return flags;
 }
 
-void World::State::integrate(float dt) {
+// seconds: the time at the start of the substep (the gusts').
+void World::State::integrate(float dt, double seconds) {
   const float keep = std::max(0.0f, 1.0f - def.damping * dt);
   for (Cloth& cloth : cloths) {
-    integrateCloth(cloth, def.gravity + def.wind * cloth.windPerPressure, dt, keep, pool);
+    ParticleAccelerations aerodynamic;  // none without air: the step then spends nothing on it
+    if (def.air) {
+      applyAerodynamics(cloth, *def.air, seconds, dt, pool);
+      aerodynamic = {cloth.airflow.accelerationX.data(), cloth.airflow.accelerationY.data(),
+                     cloth.airflow.accelerationZ.data()};
+    }
+    integrateCloth(cloth, def.gravity + def.wind * cloth.windPerPressure, aerodynamic, dt, keep, pool);
     updateClothBounds(cloth, &pool);
     if (cloth.isCompliant()) resetMultipliers(cloth);
   }
@@ -286,15 +301,13 @@ World& World::operator=(World&&) noexcept = default;
 ClothId World::addCloth(const ClothDef& def) {
   const char* error = checkClothDef(def);
   DRAPE_ASSERT(*error == '\0', error);
-  state().cloths.push_back(makeCloth(def));
-  return {static_cast<std::uint32_t>(state().cloths.size() - 1), 0};
+  return state().addCloth(makeCloth(def));
 }
 
 ClothId World::addCloth(const MeshClothDef& def) {
   const char* error = checkMeshClothDef(def);
   DRAPE_ASSERT(*error == '\0', error);
-  state().cloths.push_back(makeCloth(def));
-  return {static_cast<std::uint32_t>(state().cloths.size() - 1), 0};
+  return state().addCloth(makeCloth(def));
 }
 
 SphereId World::addSphere(const SphereDef& def) {
@@ -347,7 +360,7 @@ StepResult World::step() {
   if (plan.substeps != s.def.solver.substeps) rescaleSubstepVelocities(s.cloths, s.spheres, ratio);
   const float dt = s.def.timestep / static_cast<float>(plan.substeps);
   for (int substep = 0; substep < plan.substeps; ++substep) {
-    s.integrate(dt);
+    s.integrate(dt, static_cast<double>(s.steps) * s.def.timestep + static_cast<double>(substep) * dt);
     gatherContacts(s.cloths, s.spheres, s.broadPhase, s.contacts);
     s.relax(dt, plan.iterations, result);
     if (s.contacts.overflowed) result.flags |= kStepContactCapacity;
@@ -395,6 +408,14 @@ void World::setGravity(Vec3 gravity) {
 void World::setWind(Vec3 wind) {
   checkChangedDef(state().def, [&](WorldDef& def) { def.wind = wind; });
   state().def.wind = wind;
+}
+
+void World::setAir(const std::optional<AirDef>& air) {
+  checkChangedDef(state().def, [&](WorldDef& def) { def.air = air; });
+  if (air) {
+    for (Cloth& cloth : state().cloths) makeAirflow(cloth);
+  }
+  state().def.air = air;
 }
 
 void World::setDamping(float damping) {

@@ -24,6 +24,7 @@ set(library_test_sources
   extreme_parameters_test.cpp
   library_boundary_test.cpp
   mesh_cloth_test.cpp
+  aerodynamics_test.cpp
 )
 if(DRAPE_COUNT_ALLOCATIONS)
   list(APPEND library_test_sources allocation_test.cpp)

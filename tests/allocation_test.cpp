@@ -50,6 +50,31 @@ TEST(Allocation, SteppingALargeClothOnTwoThreadsAllocatesNothing) {
   EXPECT_EQ(test::allocationCount.load() - before, 0);
 }
 
+// Aerodynamics in gusting wind on a cloth split between two threads, with a cloth added after the
+// air and air given to a world after its cloth: their buffers are made when the cloth or the air is
+// added, never in a step.
+TEST(Allocation, SteppingClothInGustingAirAllocatesNothing) {
+  WorldDef def = test::makeWorldDef(4, 2);
+  def.threads = 2;
+  AirDef air;
+  air.wind = {0.0f, 0.0f, 6.0f};
+  air.gust = {0.5f, 1.0f, 0.5f, 9};
+  def.air = air;
+  World world(def);
+  world.addCloth(test::makeCurtain(200, 4.0f, 4.2f, PinPattern::FirstRow));
+  World later(test::makeWorldDef(4, 2));
+  later.addCloth(test::makeCurtain(30, 2.0f, 2.0f, PinPattern::FirstRow));
+  later.setAir(air);
+  world.step();
+  later.step();
+  const long before = test::allocationCount.load();
+  for (int step = 0; step < 20; ++step) {
+    world.step();
+    later.step();
+  }
+  EXPECT_EQ(test::allocationCount.load() - before, 0);
+}
+
 // A 300 m/s shot cuts its steps into impact substeps (World's planSubsteps): the cut, the velocity
 // rescaling and the extra substeps allocate nothing either.
 TEST(Allocation, AStepCutByAFastHitAllocatesNothing) {

@@ -29,4 +29,12 @@ inline constexpr float kMaxClothSize = 1e4f;        ///< longest side of a cloth
 inline constexpr int kMaxSpheresLimit = 1 << 20;    ///< largest WorldDef::maxSpheres (buffers are sized up front)
 inline constexpr int kMaxContactsLimit = 1 << 24;   ///< largest WorldDef::maxContacts
 
+// Air (AirDef). Its force is limited per substep to what stops a triangle relative to the wind
+// (docs/physics.md, "Aerodynamics"), so these bound only the arithmetic before that limit.
+inline constexpr float kMaxAirDensity = 1e4f;         ///< densest AirDef::density, kg/m^3 (water is 1000)
+inline constexpr float kMaxAeroCoefficient = 100.0f;  ///< largest drag or lift coefficient
+inline constexpr float kMaxGustAmplitude = 10.0f;     ///< largest GustDef::amplitude, a fraction of the mean speed
+inline constexpr float kMinGustScale = 1e-3f;         ///< shortest GustDef::lengthScale (m) and period (s)
+inline constexpr float kMaxGustScale = 1e6f;          ///< longest GustDef::lengthScale (m) and period (s)
+
 }  // namespace drape

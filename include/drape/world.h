@@ -7,7 +7,8 @@
 ///  1. fire the cannons whose scripted time has come, and plan the substeps: a step in which a
 ///     sphere would travel more than 3 of a cloth's links per substep is cut into more (at most 64),
 ///     the settings' sweeps shared between them (at least 2 each) -- StepResult::substeps;
-///  2. per substep: integrate (Verlet, gravity, wind, damping), gather contacts (sphere-sphere and
+///  2. per substep: aerodynamics (drag and lift of the air on every cloth triangle, when the world
+///     has air), integrate (Verlet, gravity, wind, damping), gather contacts (sphere-sphere and
 ///     sphere-cloth candidates from a uniform grid), relax (distance constraints and tethers, then
 ///     ground, sphere-sphere and sphere-cloth contacts, repeated to the tolerance or the iteration cap);
 ///  3. finish: check for non-finite state, cull resting or escaped spheres, count.
@@ -17,6 +18,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 
 #include "drape/cloth_def.h"
@@ -146,8 +148,12 @@ class World {
   void setConstraintParams(ClothId cloth, ConstraintKind kind, const ConstraintParams& params);
   /// Changes gravity, m/s^2.
   void setGravity(Vec3 gravity);
-  /// Changes the wind pressure, N/m^2.
+  /// Changes the wind pressure, N/m^2 (WorldDef::wind).
   void setWind(Vec3 wind);
+  /// Changes the air (WorldDef::air: wind velocity, density, drag and lift, gusts), or removes it
+  /// (std::nullopt). The first air a world gets makes each cloth's aerodynamic buffers (here, not
+  /// in a step).
+  void setAir(const std::optional<AirDef>& air);
   /// Changes the damping rate, 1/s.
   void setDamping(float damping);
   /// Changes how many threads step the world (as WorldDef::threads: 0 = all hardware threads).

@@ -2,6 +2,7 @@
 /// \file world_def.h
 /// Settings of a World: time step, solver, forces, ground, bounds and capacities.
 
+#include <cstdint>
 #include <optional>
 
 #include "drape/limits.h"
@@ -29,14 +30,48 @@ struct GroundDef {
   float friction = 0.5f;  ///< Coulomb coefficient (>= 0) for spheres and cloth particles touching it
 };
 
+/// Gusts: a deterministic deviation of the wind from its mean, smooth in space and time. Each
+/// component of the deviation is value noise over (position / lengthScale, time / period): values
+/// drawn from the seed at the points of a lattice of that spacing, uniform in [-1, 1], blended with
+/// smoothstep weights, so two places lengthScale apart, or two moments period apart, blow
+/// independently. The same seed gives the same gusts on every machine.
+struct GustDef {
+  /// Largest deviation of each component of the wind from the mean wind, as a fraction of the mean
+  /// speed (0 to kMaxGustAmplitude; 0: a steady wind). A still mean wind has no gusts.
+  float amplitude = 0.0f;
+  float lengthScale = 4.0f;  ///< metres between independent gusts (kMinGustScale to kMaxGustScale)
+  float period = 2.0f;       ///< seconds between independent gusts (kMinGustScale to kMaxGustScale)
+  std::uint32_t seed = 0;    ///< which gusts
+};
+
+/// Air that moves cloth by aerodynamic drag and lift on every triangle, from the velocity of the
+/// wind relative to the triangle (docs/physics.md, "Aerodynamics"): the drag
+/// 1/2 rho |v|^2 A Cd cos(theta) along v and the lift 1/2 rho |v|^2 A Cl cos(theta) sin(theta) across
+/// it, theta the angle between the triangle's normal and v. A cloth moving through still air is
+/// slowed by it, and a cloth moving with the wind feels none.
+struct AirDef {
+  Vec3 wind;                     ///< mean wind velocity, m/s (length at most kMaxSpeed)
+  float density = 1.2f;          ///< kg/m^3: air at sea level and 20 C (0 to kMaxAirDensity)
+  float dragCoefficient = 1.2f;  ///< Cd: 1.2 is a flat plate across the flow (0 to kMaxAeroCoefficient)
+  float liftCoefficient = 1.0f;  ///< Cl (0 to kMaxAeroCoefficient)
+  GustDef gust;                  ///< gusts around the mean wind
+};
+
+/// The wind's velocity at a point and time, m/s: air.wind plus its gusts there and then.
+Vec3 windVelocityAt(const AirDef& air, Vec3 position, double seconds);
+
 /// Everything a World needs before objects are added.
 struct WorldDef {
   float timestep = 1.0f / 60.0f;     ///< seconds per step (kMinTimestep to kMaxTimestep, limits.h)
   SolverSettings solver;             ///< relaxation settings
   Vec3 gravity{0.0f, -9.81f, 0.0f};  ///< acceleration of every particle and sphere, m/s^2 (<= kMaxAcceleration)
-  /// Wind pressure on cloth, newtons per square metre of cloth, spread over its particles (a constant
-  /// force vector; spheres feel no wind).
+  /// Wind pressure on cloth, newtons per square metre of cloth, spread over its particles: a constant
+  /// force vector, whatever the cloth's shape, orientation or motion (spheres feel no wind). For
+  /// wind that depends on how the cloth meets it, see air; the two add up.
   Vec3 wind;
+  /// Aerodynamic drag and lift on cloth triangles from a wind velocity (with gusts); absent: none,
+  /// and the step spends nothing on it. Spheres feel no air.
+  std::optional<AirDef> air;
   /// Velocity damping rate, 1/s: each substep keeps a fraction max(0, 1 - damping*dt) of the velocity.
   float damping = 0.0f;
   std::optional<GroundDef> ground;  ///< absent: no ground
