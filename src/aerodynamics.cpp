@@ -15,16 +15,36 @@ Vec3 displacementOf(const ParticleArrays& p, std::uint32_t k) {
           (p.z[k] - p.previousZ[k]) + p.carryZ[k]};
 }
 
-// What the step's integration can take of a triangle's force: drag is explicit here, and a force
-// that would change the triangle's velocity by more than the relative wind in one substep overshoots
-// (quadratic drag, linearised, is stable while F dt / m < |v|; beyond it the cloth would swing
-// round the wind's velocity ever wider). The triangle's mass is its area times the cloth's mean
-// mass per area. Reached only by light cloth in fast, dense air: a drag of F dt / m = 1/2 rho |v| Cd
-// dt / (mass per area) is 0.15 |v| for a 0.2 kg/m^2 cloth in a 10 m/s wind at 240 substeps a second.
-Vec3 limitedForce(Vec3 force, Vec3 relative, float area, float dt, float areaPerMass) {
-  const float change = length(force) * dt * areaPerMass;  // |F| dt / m, times the area
-  const float most = length(relative) * area;
-  return change > most ? force * (most / change) : force;
+// The air's force on a triangle (triangleAirForce), and, when the step cannot take it whole, what it
+// can: drag is explicit here, and a force that would change the triangle's velocity by more than the
+// relative wind in one substep overshoots (quadratic drag, linearised, is stable while F dt / m <
+// |v|; beyond it the cloth would swing round the wind's velocity ever wider). The triangle's mass is
+// its area over areaPerMass, the cloth's mean. Reached only by light cloth in fast, dense air: a
+// drag of F dt / m = 1/2 rho |v| Cd dt / (mass per area) is 0.15 |v| for a 0.2 kg/m^2 cloth in a
+// 10 m/s wind at 240 substeps a second. limit = dt x areaPerMass; 0: no limit.
+// Written for the loop over every triangle: two square roots and one division, and a third only
+// where the limit acts.
+[[gnu::always_inline]] inline Vec3 airForce(Vec3 e1, Vec3 e2, Vec3 relative, const AirDef& air, float limit) {
+  // With N = e1 x e2 (|N| = 2A, N / |N| = n), s = |v| and c = cos(theta) signed:
+  //   drag = 1/2 rho s^2 A Cd |c| v / s
+  //   lift = 1/2 rho s^2 A Cl c (n - c v / s)      (|n - c v / s| = sin(theta), across v)
+  // so F = 1/2 rho s ((Cd |c| - Cl c^2) A v + Cl c s N / 2). The lift's sign follows c: it is along
+  // the side of the normal the air flows towards, whichever side of the cloth that is (two-sided).
+  const Vec3 normal = cross(e1, e2);
+  const float speed = std::sqrt(dot(relative, relative));
+  const float doubleArea = std::sqrt(dot(normal, normal));
+  const float product = doubleArea * speed;
+  if (!(product > 0.0f)) return {};
+  const float c = dot(normal, relative) / product;
+  const float area = 0.5f * doubleArea;
+  const float along = (air.dragCoefficient * std::fabs(c) - air.liftCoefficient * c * c) * area;
+  const float across = air.liftCoefficient * c * speed * 0.5f;
+  const Vec3 force = (relative * along + normal * across) * (0.5f * air.density * speed);
+  // |F| dt / m against |v|, both times the area, squared.
+  const float most = speed * area;
+  const float change2 = dot(force, force) * (limit * limit);
+  if (!(change2 > most * most)) return force;
+  return force * (most / std::sqrt(change2));
 }
 
 // Forces of triangles [begin, end): a third of each, for each of its corners.
@@ -34,17 +54,14 @@ void triangleForces(Cloth& cloth, const AirDef& air, const WindField& wind, floa
   const std::uint32_t* corners = cloth.topology->triangles.data();
   ClothAirflow& airflow = cloth.airflow;
   const float toVelocity = 1.0f / (3.0f * dt);  // the mean of three displacements, per second
-  GustCell cell;
+  const float limit = dt * cloth.windPerPressure;
+  GustCells cells;
   for (std::uint32_t t = begin; t < end; ++t) {
     const std::uint32_t a = corners[3 * t], b = corners[3 * t + 1], c = corners[3 * t + 2];
     const Vec3 xa = positionOf(p, a), xb = positionOf(p, b), xc = positionOf(p, c);
     const Vec3 velocity = (displacementOf(p, a) + displacementOf(p, b) + displacementOf(p, c)) * toVelocity;
-    const Vec3 here = wind.isSteady() ? wind.mean() : wind.at((xa + xb + xc) * (1.0f / 3.0f), cell);
-    const Vec3 relative = here - velocity;
-    const Vec3 e1 = xb - xa, e2 = xc - xa;
-    const float area = 0.5f * length(cross(e1, e2));
-    const Vec3 force = limitedForce(triangleAirForce(e1, e2, relative, air), relative, area, dt, cloth.windPerPressure);
-    const Vec3 share = force * (1.0f / 3.0f);
+    const Vec3 here = wind.isSteady() ? wind.mean() : wind.at((xa + xb + xc) * (1.0f / 3.0f), cells);
+    const Vec3 share = airForce(xb - xa, xc - xa, here - velocity, air, limit) * (1.0f / 3.0f);
     airflow.forceX[t] = share.x;
     airflow.forceY[t] = share.y;
     airflow.forceZ[t] = share.z;
@@ -96,21 +113,7 @@ void makeAirflow(Cloth& cloth) {
 }
 
 Vec3 triangleAirForce(Vec3 e1, Vec3 e2, Vec3 relative, const AirDef& air) {
-  // With N = e1 x e2 (|N| = 2A, N / |N| = n), s = |v| and c = cos(theta) signed:
-  //   drag = 1/2 rho s^2 A Cd |c| v / s
-  //   lift = 1/2 rho s^2 A Cl c (n - c v / s)      (|n - c v / s| = sin(theta), across v)
-  // so F = 1/2 rho s ((Cd |c| - Cl c^2) A v + Cl c s N / 2). The lift's sign follows c: it is along
-  // the side of the normal the air flows towards, whichever side of the cloth that is (two-sided).
-  const Vec3 normal = cross(e1, e2);
-  const float speed = length(relative);
-  const float doubleArea = length(normal);
-  const float product = doubleArea * speed;
-  if (!(product > 0.0f)) return {};
-  const float c = dot(normal, relative) / product;
-  const float area = 0.5f * doubleArea;
-  const float along = (air.dragCoefficient * std::fabs(c) - air.liftCoefficient * c * c) * area;
-  const float across = air.liftCoefficient * c * speed * 0.5f;
-  return (relative * along + normal * across) * (0.5f * air.density * speed);
+  return airForce(e1, e2, relative, air, 0.0f);
 }
 
 void applyAerodynamics(Cloth& cloth, const AirDef& air, double seconds, float dt, ThreadPool& pool) {

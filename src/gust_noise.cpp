@@ -31,12 +31,15 @@ float smoothstep(float t) { return t * t * (3.0f - 2.0f * t); }
 
 // The lattice cell of one coordinate (already divided by the spacing) and the smoothstep weight of
 // the far side. A coordinate beyond what a cell index holds (a state gone non-finite, which the step
-// flags) is taken as 0 rather than converted with undefined behaviour.
+// flags) is taken as 0 rather than converted with undefined behaviour. The floor by truncation
+// (exact below 2^63) instead of std::floor, which without SSE 4.1 is a call into libm, three per
+// triangle.
 std::int64_t cellOf(float coordinate, float& weight) {
   if (!(std::fabs(coordinate) < 1e15f)) coordinate = 0.0f;
-  const float cell = std::floor(coordinate);
-  weight = smoothstep(coordinate - cell);
-  return static_cast<std::int64_t>(cell);
+  std::int64_t cell = static_cast<std::int64_t>(coordinate);
+  if (static_cast<float>(cell) > coordinate) --cell;
+  weight = smoothstep(coordinate - static_cast<float>(cell));
+  return cell;
 }
 
 Vec3 blend(Vec3 a, Vec3 b, float weight) { return a + (b - a) * weight; }
@@ -67,12 +70,13 @@ void WindField::fill(GustCell& cell, std::int64_t i, std::int64_t j, std::int64_
   cell.k = k;
 }
 
-Vec3 WindField::at(Vec3 position, GustCell& cell) const {
+Vec3 WindField::at(Vec3 position, GustCells& cells) const {
   if (isSteady()) return mean_;
   float wx = 0.0f, wy = 0.0f, wz = 0.0f;
   const std::int64_t i = cellOf(position.x * inverseLength_, wx);
   const std::int64_t j = cellOf(position.y * inverseLength_, wy);
   const std::int64_t k = cellOf(position.z * inverseLength_, wz);
+  GustCell& cell = cells.slot[(i & 1) + 2 * (j & 1) + 4 * (k & 1)];
   if (!cell.filled || cell.i != i || cell.j != j || cell.k != k) fill(cell, i, j, k);
   const Vec3* c = cell.corner;
   const Vec3 low = blend(blend(c[0], c[1], wx), blend(c[2], c[3], wx), wy);
@@ -81,8 +85,8 @@ Vec3 WindField::at(Vec3 position, GustCell& cell) const {
 }
 
 Vec3 windVelocityAt(const AirDef& air, Vec3 position, double seconds) {
-  GustCell cell;
-  return WindField(air, seconds).at(position, cell);
+  GustCells cells;
+  return WindField(air, seconds).at(position, cells);
 }
 
 }  // namespace drape

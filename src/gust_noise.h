@@ -7,8 +7,10 @@
 // the same bytes on every machine and for every thread count.
 //
 // A wind field is evaluated at a triangle's centre for every triangle of every substep, so the field
-// is built once per substep (the time blend is then fixed) and each evaluation remembers the lattice
-// cell it last blended (GustCell): neighbouring triangles lie in one cell, and reuse its corners.
+// is built once per substep (the time blend is then fixed) and the evaluations of one thread remember
+// the lattice cells they blended (GustCells): neighbouring triangles lie in a few cells and reuse
+// their corners. A cloth rippling across a cell boundary goes back and forth between two cells, so
+// one remembered cell was not enough (the wind cost more than the rest of the aerodynamics).
 
 #include <cstdint>
 
@@ -17,12 +19,17 @@
 
 namespace drape {
 
-// The eight corners of one lattice cell, blended to one moment. A cache: reusing it gives exactly
-// the values of blending them again.
+// The eight corners of one lattice cell, blended to one moment.
 struct GustCell {
   bool filled = false;
   std::int64_t i = 0, j = 0, k = 0;
   Vec3 corner[8];  // corner (di, dj, dk) at index di + 2 dj + 4 dk
+};
+
+// Cells blended so far, each in the slot of its index's parity: the 2 x 2 x 2 cells around any
+// point have slots of their own. A cache: reusing a cell gives exactly the values of blending it again.
+struct GustCells {
+  GustCell slot[8];
 };
 
 // The wind of an AirDef at one moment.
@@ -33,8 +40,8 @@ class WindField {
   // Whether the wind is the same everywhere (no gusts): then at() is the mean wind.
   bool isSteady() const { return scale_ == 0.0f; }
   Vec3 mean() const { return mean_; }
-  // The wind at a point, m/s; cell remembers the lattice cell around it for the next call.
-  Vec3 at(Vec3 position, GustCell& cell) const;
+  // The wind at a point, m/s; cells remembers the lattice cell around it for the next calls.
+  Vec3 at(Vec3 position, GustCells& cells) const;
 
  private:
   void fill(GustCell& cell, std::int64_t i, std::int64_t j, std::int64_t k) const;
