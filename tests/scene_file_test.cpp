@@ -128,6 +128,7 @@ TEST(SceneFile, AbsentFieldsTakeTheLibraryDefaults) {
   EXPECT_EQ(scene.world.solver.sqrtApproximation, world.solver.sqrtApproximation);
   EXPECT_EQ(scene.world.gravity, world.gravity);
   EXPECT_EQ(scene.world.wind, world.wind);
+  EXPECT_FALSE(scene.world.air.has_value());
   EXPECT_EQ(scene.world.damping, world.damping);
   EXPECT_FALSE(scene.world.ground.has_value());
   EXPECT_EQ(scene.world.bounds.min, world.bounds.min);
@@ -195,6 +196,71 @@ TEST(SceneFile, OptionalWorldAndClothFieldsAreRead) {
   EXPECT_FALSE(cloth.shear.enabled);
   EXPECT_FLOAT_EQ(cloth.bend.compliance, 0.001f);
   EXPECT_FLOAT_EQ(cloth.bend.stiffness, 0.5f);
+}
+
+TEST(SceneFile, AirFieldsAreReadAndAbsentOnesTakeTheLibraryDefaults) {
+  json scene = validScene();
+  scene["air"] = {{"wind", {4, 0, -1}},
+                  {"density", 1.1},
+                  {"drag_coefficient", 0.9},
+                  {"lift_coefficient", 0.4},
+                  {"gust", {{"amplitude", 0.3}, {"length_scale", 2.5}, {"period", 1.5}, {"seed", 4294967295u}}}};
+  SceneResult result = parse(scene);
+  ASSERT_TRUE(result.ok()) << result.error;
+  ASSERT_TRUE(result.scene->world.air.has_value());
+  const drape::AirDef& air = *result.scene->world.air;
+  EXPECT_EQ(air.wind, (drape::Vec3{4.0f, 0.0f, -1.0f}));
+  EXPECT_FLOAT_EQ(air.density, 1.1f);
+  EXPECT_FLOAT_EQ(air.dragCoefficient, 0.9f);
+  EXPECT_FLOAT_EQ(air.liftCoefficient, 0.4f);
+  EXPECT_FLOAT_EQ(air.gust.amplitude, 0.3f);
+  EXPECT_FLOAT_EQ(air.gust.lengthScale, 2.5f);
+  EXPECT_FLOAT_EQ(air.gust.period, 1.5f);
+  EXPECT_EQ(air.gust.seed, 4294967295u);
+
+  scene["air"] = json::object();  // air with every default: still air that drags
+  result = parse(scene);
+  ASSERT_TRUE(result.ok()) << result.error;
+  ASSERT_TRUE(result.scene->world.air.has_value());
+  const drape::AirDef defaults;
+  EXPECT_EQ(result.scene->world.air->wind, defaults.wind);
+  EXPECT_EQ(result.scene->world.air->density, defaults.density);
+  EXPECT_EQ(result.scene->world.air->dragCoefficient, defaults.dragCoefficient);
+  EXPECT_EQ(result.scene->world.air->liftCoefficient, defaults.liftCoefficient);
+  EXPECT_EQ(result.scene->world.air->gust.amplitude, defaults.gust.amplitude);
+  EXPECT_EQ(result.scene->world.air->gust.lengthScale, defaults.gust.lengthScale);
+  EXPECT_EQ(result.scene->world.air->gust.period, defaults.gust.period);
+  EXPECT_EQ(result.scene->world.air->gust.seed, defaults.gust.seed);
+}
+
+TEST(SceneFileErrors, AirFieldsAreChecked) {
+  const auto withAir = [](const json& air) {
+    json scene = validScene();
+    scene["air"] = air;
+    return scene;
+  };
+  EXPECT_TRUE(failsAt(withAir(3), "air", "expected an object, got 3"));
+  EXPECT_TRUE(failsAt(withAir({{"speed", 3}}), "air.speed", "unknown field (expected one of: wind, density,"));
+  EXPECT_TRUE(failsAt(withAir({{"wind", {1, 2}}}), "air.wind", "expected three finite numbers [x, y, z], got [1,2]"));
+  EXPECT_TRUE(failsAt(withAir({{"wind", {20000, 0, 0}}}), "air.wind",
+                      "expected a velocity [x, y, z] of at most 10000 m/s, got [20000,0,0]"));
+  EXPECT_TRUE(
+      failsAt(withAir({{"density", -1}}), "air.density", "expected a density in kg/m^3 from 0 to 10000, got -1"));
+  EXPECT_TRUE(
+      failsAt(withAir({{"drag_coefficient", "x"}}), "air.drag_coefficient", "expected a coefficient from 0 to 100"));
+  EXPECT_TRUE(failsAt(withAir({{"lift_coefficient", 101}}), "air.lift_coefficient",
+                      "expected a coefficient from 0 to 100, got 101"));
+  EXPECT_TRUE(failsAt(withAir({{"gust", {1}}}), "air.gust", "expected an object"));
+  EXPECT_TRUE(failsAt(withAir({{"gust", {{"amplitude", 11}}}}), "air.gust.amplitude",
+                      "expected a fraction of the mean wind speed from 0 to 10, got 11"));
+  EXPECT_TRUE(failsAt(withAir({{"gust", {{"length_scale", 0}}}}), "air.gust.length_scale",
+                      "expected a length in metres from 0.001 to 1e+06, got 0"));
+  EXPECT_TRUE(failsAt(withAir({{"gust", {{"period", 2e6}}}}), "air.gust.period",
+                      "expected a time in seconds from 0.001 to 1e+06, got 2000000.0"));
+  EXPECT_TRUE(failsAt(withAir({{"gust", {{"seed", -1}}}}), "air.gust.seed",
+                      "expected an integer from 0 to 4294967295, got -1"));
+  EXPECT_TRUE(failsAt(withAir({{"gust", {{"seed", 4294967296u}}}}), "air.gust.seed", "from 0 to 4294967295"));
+  EXPECT_TRUE(failsAt(withAir({{"gust", {{"seed", 1.5}}}}), "air.gust.seed", "expected an integer"));
 }
 
 TEST(SceneFile, PatternIsPlainByDefaultAndACheckerHasEightSquaresUnlessTold) {
@@ -659,6 +725,26 @@ TEST(SceneDump, NamesPlacedSpheresAndShotsAndKeepsCulledState) {
   EXPECT_EQ(dump["spheres"][1]["active"], false);
   EXPECT_GT(dump["spheres"][1]["position"][0].get<double>(), 1.9);  // culled where it crossed the bounds
   EXPECT_FLOAT_EQ(dump["spheres"][1]["radius"].get<float>(), 0.1f);
+  EXPECT_FALSE(dump["cloths"][0].contains("wind")) << "a scene without air dumps no wind";
+}
+
+// With air, each cloth's entry carries the wind where the cloth is at the end (gusts included).
+TEST(SceneDump, AClothInAirHasTheWindWhereItIs) {
+  const SceneResult result = parseScene(R"({
+      "air": {"wind": [3, 0, 0], "gust": {"amplitude": 0.5, "seed": 2}},
+      "cloths": [{"name": "sheet", "origin": [-0.5, 1.5, -0.5], "axis_v": [0, 0, 1], "resolution": [4, 3]}]
+    })",
+                                        kFile);
+  ASSERT_TRUE(result.ok()) << result.error;
+  drape_scene::SceneWorld built = drape_scene::buildWorld(*result.scene);
+  drape_scene::SphereHistory history(*result.scene, built);
+  for (int step = 0; step < 10; ++step) built.world.step();
+  const json dump = json::parse(drape_scene::dumpText(*result.scene, built, history));
+  const json& wind = dump["cloths"][0]["wind"];
+  ASSERT_EQ(wind.size(), 3u);
+  const drape::Vec3 dumped{wind[0].get<float>(), wind[1].get<float>(), wind[2].get<float>()};
+  EXPECT_NE(dumped, (drape::Vec3{3.0f, 0.0f, 0.0f})) << "gusts blow";
+  EXPECT_LE(std::fabs(dumped.x - 3.0f), 1.5f + 1e-5f);  // amplitude x mean speed
 }
 
 }  // namespace
@@ -723,6 +809,10 @@ TEST(SceneFileHostile, ValuesBeyondThePhysicalLimitsAreRefusedNamingTheLimit) {
   EXPECT_TRUE(breaks("gravity", json::array({0, -1e30, 0}), "at most 1000 m/s^2"));
   EXPECT_TRUE(breaks("wind", json::array({1e30, 0, 0}), "at most 10000 N/m^2"));
   EXPECT_TRUE(breaks("damping", 1e30, "from 0 to 1000"));
+  EXPECT_TRUE(breaks("air.wind", json::array({0, 1e30, 0}), "at most 10000 m/s"));
+  EXPECT_TRUE(breaks("air.density", 1e30, "from 0 to 10000"));
+  EXPECT_TRUE(breaks("air.gust.amplitude", 1e30, "from 0 to 10"));
+  EXPECT_TRUE(breaks("air.gust.period", 1e-30, "from 0.001 to 1e+06"));
 }
 
 // The words of those messages are the library's limits: a value at a limit loads and one just beyond
@@ -751,6 +841,33 @@ TEST(SceneFileHostile, TheWordsOfTheLimitsAreTheLibrarysLimits) {
   }
   EXPECT_TRUE(loads("damping", drape::kMaxDamping));
   EXPECT_FALSE(loads("damping", drape::kMaxDamping * 1.001));
+  {
+    // Air at every limit loads, and the library takes it; a little beyond any one of them does not.
+    const auto airLoads = [](const json& air) {
+      json scene = validScene();
+      scene["air"] = air;
+      return parse(scene).ok();
+    };
+    const json edge = {{"wind", {drape::kMaxSpeed, 0, 0}},
+                       {"density", drape::kMaxAirDensity},
+                       {"drag_coefficient", drape::kMaxAeroCoefficient},
+                       {"lift_coefficient", drape::kMaxAeroCoefficient},
+                       {"gust",
+                        {{"amplitude", drape::kMaxGustAmplitude},
+                         {"length_scale", drape::kMinGustScale},
+                         {"period", drape::kMaxGustScale}}}};
+    EXPECT_TRUE(airLoads(edge));
+    for (const auto& [pointer, value] :
+         std::vector<std::pair<std::string, double>>{{"/density", drape::kMaxAirDensity * 1.001},
+                                                     {"/drag_coefficient", drape::kMaxAeroCoefficient * 1.001},
+                                                     {"/gust/amplitude", drape::kMaxGustAmplitude * 1.001},
+                                                     {"/gust/length_scale", drape::kMinGustScale * 0.999},
+                                                     {"/gust/period", drape::kMaxGustScale * 1.001}}) {
+      json beyond = edge;
+      beyond[json::json_pointer(pointer)] = value;
+      EXPECT_FALSE(airLoads(beyond)) << pointer;
+    }
+  }
   json scene = validScene();
   scene["spheres"][0]["mass"] = drape::kMaxMass;
   scene["spheres"][0]["radius"] = drape::kMaxRadius;

@@ -1,5 +1,6 @@
 #include "drape_scene/dump.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
@@ -36,6 +37,20 @@ Json clothJson(const NamedCloth& named, const drape::ClothView& view) {
   cloth["name"] = named.name;
   cloth["positions"] = std::move(positions);
   return cloth;
+}
+
+// The wind's velocity where a cloth is now (the mean of its particles), m/s: what the air blows at it,
+// gusts included.
+Json clothWind(const drape::AirDef& air, const drape::ClothView& view, double seconds) {
+  double x = 0.0, y = 0.0, z = 0.0;
+  for (std::size_t k = 0; k < view.x.size(); ++k) {
+    x += view.x[k];
+    y += view.y[k];
+    z += view.z[k];
+  }
+  const double count = static_cast<double>(std::max<std::size_t>(view.x.size(), 1));
+  const drape::Vec3 centre{static_cast<float>(x / count), static_cast<float>(y / count), static_cast<float>(z / count)};
+  return vector(drape::windVelocityAt(air, centre, seconds));
 }
 
 Json sphereJson(const std::string& name, const drape::SphereState& state) {
@@ -123,8 +138,13 @@ std::string dumpText(const Scene& scene, const SceneWorld& sceneWorld, const Sph
   document["time"] = world.time();
   document["steps"] = world.stepCount();
   Json cloths = Json::array();
-  for (std::size_t i = 0; i < scene.cloths.size() && i < sceneWorld.cloths.size(); ++i)
-    cloths.push_back(clothJson(scene.cloths[i], world.cloth(sceneWorld.cloths[i])));
+  for (std::size_t i = 0; i < scene.cloths.size() && i < sceneWorld.cloths.size(); ++i) {
+    const drape::ClothView view = world.cloth(sceneWorld.cloths[i]);
+    Json cloth = clothJson(scene.cloths[i], view);
+    // Only with air, so that the dump of a scene without it is what it always was.
+    if (world.def().air) cloth["wind"] = clothWind(*world.def().air, view, world.time());
+    cloths.push_back(std::move(cloth));
+  }
   document["cloths"] = std::move(cloths);
   Json spheres = Json::array();
   for (const SphereHistory::Entry& entry : history.entries()) {

@@ -89,6 +89,16 @@ constexpr NumberRule kSpeed{"expected a speed in m/s from 0 to 10000",
                             [](float v) { return v >= 0.0f && v <= drape::kMaxSpeed; }};
 constexpr NumberRule kDamping{"expected a rate in 1/s from 0 to 1000",
                               [](float v) { return v >= 0.0f && v <= drape::kMaxDamping; }};
+constexpr NumberRule kAirDensity{"expected a density in kg/m^3 from 0 to 10000",
+                                 [](float v) { return v >= 0.0f && v <= drape::kMaxAirDensity; }};
+constexpr NumberRule kAeroCoefficient{"expected a coefficient from 0 to 100",
+                                      [](float v) { return v >= 0.0f && v <= drape::kMaxAeroCoefficient; }};
+constexpr NumberRule kGustAmplitude{"expected a fraction of the mean wind speed from 0 to 10",
+                                    [](float v) { return v >= 0.0f && v <= drape::kMaxGustAmplitude; }};
+constexpr NumberRule kGustLength{"expected a length in metres from 0.001 to 1e+06",
+                                 [](float v) { return v >= drape::kMinGustScale && v <= drape::kMaxGustScale; }};
+constexpr NumberRule kGustPeriod{"expected a time in seconds from 0.001 to 1e+06",
+                                 [](float v) { return v >= drape::kMinGustScale && v <= drape::kMaxGustScale; }};
 
 /// A JSON number as a finite float. A double beyond the float range (1e39) is rejected rather than
 /// silently becoming infinity.
@@ -279,6 +289,34 @@ drape::Aabb readBounds(const Json& value, const std::string& path) {
   return bounds;
 }
 
+drape::GustDef readGust(const Json& value, const std::string& path) {
+  const ObjectReader reader(value, path, {"amplitude", "length_scale", "period", "seed"});
+  drape::GustDef gust;
+  reader.number("amplitude", gust.amplitude, kGustAmplitude);
+  reader.number("length_scale", gust.lengthScale, kGustLength);
+  reader.number("period", gust.period, kGustPeriod);
+  if (const Json* seed = reader.find("seed")) {
+    constexpr std::int64_t kMostSeed = std::numeric_limits<std::uint32_t>::max();
+    gust.seed = static_cast<std::uint32_t>(
+        readInteger(*seed, reader.path("seed"), 0, kMostSeed, "expected an integer from 0 to 4294967295", *seed));
+  }
+  return gust;
+}
+
+/// "air": the wind's velocity and the air's drag and lift on cloth (drape::AirDef).
+drape::AirDef readAir(const Json& value, const std::string& path) {
+  const ObjectReader reader(value, path, {"wind", "density", "drag_coefficient", "lift_coefficient", "gust"});
+  drape::AirDef air;
+  if (const Json* wind = reader.find("wind"))
+    air.wind = readVec3AtMost(*wind, reader.path("wind"), drape::kMaxSpeed,
+                              "expected a velocity [x, y, z] of at most 10000 m/s");
+  reader.number("density", air.density, kAirDensity);
+  reader.number("drag_coefficient", air.dragCoefficient, kAeroCoefficient);
+  reader.number("lift_coefficient", air.liftCoefficient, kAeroCoefficient);
+  if (const Json* gust = reader.find("gust")) air.gust = readGust(*gust, reader.path("gust"));
+  return air;
+}
+
 // A time in seconds as a short number ("1e-05", "0.016"), for messages.
 std::string secondsText(float seconds) {
   char text[32];
@@ -305,6 +343,7 @@ drape::WorldDef readWorld(const ObjectReader& top) {
   if (const Json* wind = top.find("wind"))
     world.wind = readVec3AtMost(*wind, top.path("wind"), drape::kMaxWindPressure,
                                 "expected a pressure [x, y, z] of at most 10000 N/m^2");
+  if (const Json* air = top.find("air")) world.air = readAir(*air, top.path("air"));
   top.number("damping", world.damping, kDamping);
   if (const Json* ground = top.find("ground")) world.ground = readGround(*ground, top.path("ground"));
   if (const Json* bounds = top.find("bounds")) world.bounds = readBounds(*bounds, top.path("bounds"));
@@ -645,10 +684,12 @@ void checkWithLibrary(const Scene& scene) {
 }
 
 Scene readScene(const Json& document, const std::filesystem::path& folder) {
-  const ObjectReader top(document, "",
-                         {"description", "timestep", "substeps", "iterations", "tolerance", "sqrt_approximation",
-                          "gravity", "wind", "damping", "ground", "bounds", "max_spheres", "max_contacts", "rest_speed",
-                          "cull_rest_seconds", "camera", "cloths", "spheres", "cannons"});
+  const ObjectReader top(
+      document, "",
+      {"description", "timestep",     "substeps",   "iterations",        "tolerance", "sqrt_approximation",
+       "gravity",     "wind",         "air",        "damping",           "ground",    "bounds",
+       "max_spheres", "max_contacts", "rest_speed", "cull_rest_seconds", "camera",    "cloths",
+       "spheres",     "cannons"});
   Scene scene;
   if (const Json* description = top.find("description")) scene.description = readString(*description, "description");
   scene.world = readWorld(top);
