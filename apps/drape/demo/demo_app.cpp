@@ -409,6 +409,8 @@ class DemoApp {
     controls_.solver = def.solver;
     controls_.gravity = def.gravity;
     controls_.wind = def.wind;
+    controls_.windVelocity = def.air ? def.air->wind : drape::Vec3{};
+    controls_.gusts = def.air ? def.air->gust.amplitude : 0.0f;
     controls_.damping = def.damping;
     controls_.cloths.clear();
     for (std::size_t i = 0; i < session_->scene.cloths.size(); ++i) {
@@ -497,6 +499,19 @@ class DemoApp {
       session_->world().aimCannon(selectedCannon(), drape::aimDirection(controls_.aim.yaw, controls_.aim.pitch));
   }
 
+  /// The panel's wind drives the air: the scene's air with the panel's wind and gusts, or, in a
+  /// scene without air, the library's default air once the panel asks for some wind (a scene
+  /// without air stays without it, and as fast, until then).
+  void applyAir() {
+    drape::World& world = session_->world();
+    const bool wanted = controls_.windVelocity != drape::Vec3{} || controls_.gusts > 0.0f;
+    if (!world.def().air && !wanted) return;
+    drape::AirDef air = world.def().air.value_or(drape::AirDef{});
+    air.wind = controls_.windVelocity;
+    air.gust.amplitude = controls_.gusts;
+    world.setAir(air);
+  }
+
   void applyLaunchParams() {
     if (hasCannon()) session_->world().setLaunchParams(selectedCannon(), controls_.launch);
   }
@@ -509,6 +524,7 @@ class DemoApp {
     if (result.changes & kChangedForces) {
       world.setGravity(controls_.gravity);
       world.setWind(controls_.wind);
+      applyAir();
       world.setDamping(controls_.damping);
     }
     if (result.changes & kChangedConstraints) applyConstraintParams();

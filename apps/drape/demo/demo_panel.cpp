@@ -94,7 +94,10 @@ void drawSolverControls(Controls& controls, PanelResult& result) {
 void drawForceControls(Controls& controls, PanelResult& result) {
   if (!ImGui::CollapsingHeader("forces", ImGuiTreeNodeFlags_DefaultOpen)) return;
   bool changed = ImGui::DragFloat3("gravity m/s^2", &controls.gravity.x, 0.05f, -50.0f, 50.0f, "%.2f");
-  changed |= ImGui::DragFloat3("wind N/m^2", &controls.wind.x, 0.02f, -20.0f, 20.0f, "%.2f");
+  changed |= ImGui::DragFloat3("wind m/s", &controls.windVelocity.x, 0.05f, -40.0f, 40.0f, "%.2f");
+  changed |= ImGui::SliderFloat("gusts", &controls.gusts, 0.0f, 1.0f, "%.2f");
+  changed |= ImGui::DragFloat3("pressure N/m^2", &controls.wind.x, 0.02f, -20.0f, 20.0f, "%.2f");
+  controls.gusts = std::clamp(controls.gusts, 0.0f, drape::kMaxGustAmplitude);
   changed |= ImGui::SliderFloat("damping 1/s", &controls.damping, 0.0f, 5.0f, "%.3f");
   controls.damping = std::max(0.0f, controls.damping);
   note(result, changed, kChangedForces);

@@ -30,7 +30,9 @@ struct ClothControls {
 struct Controls {
   drape::SolverSettings solver;       ///< iterations, substeps, tolerance
   drape::Vec3 gravity;                ///< m/s^2
-  drape::Vec3 wind;                   ///< N/m^2
+  drape::Vec3 wind;                   ///< pressure, N/m^2 (WorldDef::wind)
+  drape::Vec3 windVelocity;           ///< the air's mean wind, m/s (WorldDef::air)
+  float gusts = 0.0f;                 ///< the air's gust amplitude, a fraction of the mean wind speed
   float damping = 0.0f;               ///< 1/s
   std::vector<ClothControls> cloths;  ///< in scene order
   int selectedCannon = 0;             ///< index of the cannon the keys and sliders act on
@@ -63,7 +65,7 @@ struct Readout {
 /// Bits of PanelResult::changes.
 enum PanelChange : std::uint32_t {
   kChangedSolver = 1u << 0,       ///< Controls::solver
-  kChangedForces = 1u << 1,       ///< gravity, wind or damping
+  kChangedForces = 1u << 1,       ///< gravity, wind (velocity, gusts or pressure) or damping
   kChangedConstraints = 1u << 2,  ///< some ClothControls::params
   kChangedLaunch = 1u << 3,       ///< Controls::launch
   kChangedAim = 1u << 4,          ///< Controls::aim
