@@ -74,10 +74,13 @@ class BusyCores {
 };
 
 // Times the steps of a world with one cloth, built by addCloth, after it has settled for a second:
-// the counters of step_counters.h, with the heap bytes the cloth added.
+// the counters of step_counters.h, with the heap bytes the cloth added. air: the world's, if any.
 template <class Def>
-void clothBenchmark(benchmark::State& state, const Def& def, int threads) {
-  drape::World world(curtain::worldDef(threads));
+void clothBenchmark(benchmark::State& state, const Def& def, int threads,
+                    const std::optional<drape::AirDef>& air = std::nullopt) {
+  drape::WorldDef worldDef = curtain::worldDef(threads);
+  worldDef.air = air;
+  drape::World world(worldDef);
   const std::int64_t heapBefore = curtain::heapBytesInUse();
   const drape::ClothId id = world.addCloth(def);
   for (int step = 0; step < curtain::kSettleSteps; ++step) world.step();
@@ -145,6 +148,16 @@ void discMeshBenchmark(benchmark::State& state, int threads) {
 }
 #endif
 
+// The curtain in a 5 m/s wind blowing through it (along z) with gusts of 30 % of it, a metre and a
+// second apart: drag and lift on every triangle, every substep. Against curtain/n:N in the same run,
+// the cost of the air.
+void airCurtainBenchmark(benchmark::State& state, int n, int threads) {
+  drape::AirDef air;
+  air.wind = {0.0f, 0.0f, 5.0f};
+  air.gust = {0.3f, 1.0f, 1.0f, 1};
+  clothBenchmark(state, curtain::clothDef(n, false), threads, air);
+}
+
 void busyCurtainBenchmark(benchmark::State& state, int n, int threads) {
   const BusyCores busy;
   curtainBenchmark(state, n, threads, false);
@@ -184,6 +197,15 @@ void registerCurtains() {
         ->Unit(benchmark::kMillisecond);
   }
 #endif
+  for (const int n : {30, 256}) {
+    for (const int threads : kThreadCounts) {
+      const std::string name = "curtain_air/n:" + std::to_string(n) + "/threads:" + std::to_string(threads);
+      benchmark::RegisterBenchmark(name.c_str(), airCurtainBenchmark, n, threads)
+          ->Iterations(timedSteps(n))
+          ->UseRealTime()
+          ->Unit(benchmark::kMillisecond);
+    }
+  }
   for (const int n : {256, 1024}) {
     for (const int threads : kThreadCounts) {
       const std::string name = "curtain_busy/n:" + std::to_string(n) + "/threads:" + std::to_string(threads);
