@@ -122,6 +122,12 @@ TEST_F(LibraryBoundary, WorldFunctionsRefuseBadValues) {
   EXPECT_REFUSED(world.setConstraintParams(cloth, ConstraintKind::Shear, {true, 1.0f, 1e30f}), "kMaxCompliance");
   EXPECT_REFUSED(world.setGravity({0.0f, kNaN, 0.0f}), "gravity");
   EXPECT_REFUSED(world.setWind({kInfinity, 0.0f, 0.0f}), "wind");
+  AirDef air;
+  air.density = kNaN;
+  EXPECT_REFUSED(world.setAir(air), "air.density");
+  air = {};
+  air.gust.period = 0.0f;
+  EXPECT_REFUSED(world.setAir(air), "air.gust.period");
   EXPECT_REFUSED(world.setDamping(kNaN), "damping");
   EXPECT_REFUSED(world.setDamping(-1.0f), "damping");
   EXPECT_REFUSED(world.setThreads(-1), "threads");
