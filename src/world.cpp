@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "aerodynamics.h"
 #include "cloth.h"
 #include "colliders/collider_contacts.h"
 #include "contacts.h"
@@ -68,6 +69,7 @@ struct World::State {
   std::uint32_t colliderBase() const { return def.ground ? 1u : 0u; }
   void addColliderState(const ColliderDef& collider);
   void sizeColliderContacts(Cloth& cloth) const;
+  ClothId addCloth(Cloth&& cloth);
   SphereId spawnSphere(Vec3 position, Vec3 velocity, float radius, float mass, float restitution, CannonId cannon,
                        int shot);
   SphereId fireCannon(CannonId id);
@@ -76,7 +78,7 @@ struct World::State {
   // The stages of one step, in order.
   std::uint32_t fireScheduledCannons();
   SubstepPlan planSubsteps() const;
-  void integrate(float dt, float from, float to);
+  void integrate(float dt, double seconds, float from, float to);
   void moveAttachedParticles(std::uint32_t cloth, float from, float to);
   void gatherColliderContacts(float from, float to);
   void relax(float dt, int iterations, StepResult& result);
@@ -153,6 +155,13 @@ SubstepPlan World::State::planSubsteps() const {
   const int sweeps = base * def.solver.iterations;
   const int least = std::min(def.solver.iterations, 2);
   return {substeps, std::max(least, (sweeps + substeps - 1) / substeps)};
+}
+
+ClothId World::State::addCloth(Cloth&& cloth) {
+  if (def.air) makeAirflow(cloth);  // a world without air spends no memory on it
+  sizeColliderContacts(cloth);
+  cloths.push_back(std::move(cloth));
+  return {static_cast<std::uint32_t>(cloths.size() - 1), 0};
 }
 
 SphereId World::State::spawnSphere(Vec3 position, Vec3 velocity, float radius, float mass, float restitution,
@@ -251,11 +260,19 @@ void World::State::moveAttachedParticles(std::uint32_t clothIndex, float from, f
   if (moved) updateTetherAnchors(cloth);
 }
 
-void World::State::integrate(float dt, float from, float to) {
+// seconds: the time at the start of the substep (the gusts'); from and to: the substep's span
+// within the step (the attachments' frames).
+void World::State::integrate(float dt, double seconds, float from, float to) {
   const float keep = std::max(0.0f, 1.0f - def.damping * dt);
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
     Cloth& cloth = cloths[c];
-    integrateCloth(cloth, def.gravity + def.wind * cloth.windPerPressure, dt, keep, pool);
+    ParticleAccelerations aerodynamic;  // none without air: the step then spends nothing on it
+    if (def.air) {
+      applyAerodynamics(cloth, *def.air, seconds, dt, pool);
+      aerodynamic = {cloth.airflow.accelerationX.data(), cloth.airflow.accelerationY.data(),
+                     cloth.airflow.accelerationZ.data()};
+    }
+    integrateCloth(cloth, def.gravity + def.wind * cloth.windPerPressure, aerodynamic, dt, keep, pool);
     if (!attachments.empty()) moveAttachedParticles(c, from, to);
     updateClothBounds(cloth, &pool);
     if (cloth.isCompliant()) resetMultipliers(cloth);
@@ -373,17 +390,13 @@ World& World::operator=(World&&) noexcept = default;
 ClothId World::addCloth(const ClothDef& def) {
   const char* error = checkClothDef(def);
   DRAPE_ASSERT(*error == '\0', error);
-  state().cloths.push_back(makeCloth(def));
-  state().sizeColliderContacts(state().cloths.back());
-  return {static_cast<std::uint32_t>(state().cloths.size() - 1), 0};
+  return state().addCloth(makeCloth(def));
 }
 
 ClothId World::addCloth(const MeshClothDef& def) {
   const char* error = checkMeshClothDef(def);
   DRAPE_ASSERT(*error == '\0', error);
-  state().cloths.push_back(makeCloth(def));
-  state().sizeColliderContacts(state().cloths.back());
-  return {static_cast<std::uint32_t>(state().cloths.size() - 1), 0};
+  return state().addCloth(makeCloth(def));
 }
 
 SphereId World::addSphere(const SphereDef& def) {
@@ -571,7 +584,7 @@ StepResult World::step() {
   const float dt = s.def.timestep / static_cast<float>(plan.substeps);
   for (int substep = 0; substep < plan.substeps; ++substep) {
     const float from = static_cast<float>(substep) * dt, to = static_cast<float>(substep + 1) * dt;
-    s.integrate(dt, from, to);
+    s.integrate(dt, static_cast<double>(s.steps) * s.def.timestep + static_cast<double>(substep) * dt, from, to);
     gatherContacts(s.cloths, s.spheres, s.broadPhase, s.contacts);
     s.gatherColliderContacts(from, to);
     s.relax(dt, plan.iterations, result);
@@ -623,6 +636,14 @@ void World::setGravity(Vec3 gravity) {
 void World::setWind(Vec3 wind) {
   checkChangedDef(state().def, [&](WorldDef& def) { def.wind = wind; });
   state().def.wind = wind;
+}
+
+void World::setAir(const std::optional<AirDef>& air) {
+  checkChangedDef(state().def, [&](WorldDef& def) { def.air = air; });
+  if (air) {
+    for (Cloth& cloth : state().cloths) makeAirflow(cloth);
+  }
+  state().def.air = air;
 }
 
 void World::setDamping(float damping) {

@@ -27,6 +27,7 @@ set(library_test_sources
   collider_test.cpp
   attachment_test.cpp
   restitution_test.cpp
+  aerodynamics_test.cpp
 )
 if(DRAPE_COUNT_ALLOCATIONS)
   list(APPEND library_test_sources allocation_test.cpp)
