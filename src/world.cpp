@@ -225,15 +225,18 @@ void World::State::addColliderState(const ColliderDef& collider) {
   colliders.push_back(makeCollider(collider));
   placedColliders.resize(colliders.size());
   nearColliders.resize(colliders.size());
-  if (colliders.size() > 1) return;
-  // The first collider: room for contact planes, for the cloths and spheres already there.
   for (Cloth& cloth : cloths) sizeColliderContacts(cloth);
-  sphereColliderContacts = ColliderContactList(kMostPlanesPerSphere * static_cast<std::size_t>(def.maxSpheres));
+  if (colliders.size() > 1) return;
+  // The first collider: room for the spheres' contact planes.
+  sphereColliderContacts = ColliderContactList(kMostPlanesPerSphere * static_cast<std::size_t>(def.maxSpheres), 0);
 }
 
 void World::State::sizeColliderContacts(Cloth& cloth) const {
   if (colliders.empty()) return;
-  cloth.colliderContacts = ColliderContactList(kMostPlanesPerParticle * cloth.particles.size());
+  ColliderContactList& list = cloth.colliderContacts;
+  if (list.contacts.size() == 0)
+    list.contacts = AlignedArray<ColliderContact>(kMostPlanesPerParticle * cloth.particles.size(), Unfilled{});
+  list.halfSpaces = AlignedArray<std::uint32_t>(colliders.size(), Unfilled{});
 }
 
 // Puts the attached particles of a cloth where their frames are at the end of the substep from `from`
@@ -288,7 +291,7 @@ float World::State::relaxationSweep(float dt, float& maxViolation, bool closing)
     maxViolation = std::max(maxViolation, solveClothConstraints(cloth, dt, def.solver.sqrtApproximation, pool));
   }
   carryFreeCloth(cloths, spheres, contacts);
-  for (Cloth& cloth : cloths) solveClothColliderContacts(cloth, colliders);
+  for (Cloth& cloth : cloths) solveClothColliderContacts(cloth, colliders, placedColliders);
   solveSphereColliderContacts(spheres, sphereColliderContacts, colliders);
   const float pairDepth = solveSpherePairs(spheres, contacts);
   const GroundDef* ground = def.ground ? &*def.ground : nullptr;

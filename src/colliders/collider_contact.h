@@ -17,12 +17,18 @@ struct ColliderContact {
   Vec3 surfaceMotion;          // how far the surface point moves over the substep (friction is relative to it)
 };
 
-// A body's contacts with colliders in one substep, in a buffer sized when the body was added.
+// A body's contacts with colliders in one substep, in a buffer sized when the body was added. The
+// half-spaces near a cloth (the ground) are listed apart, as whole planes: every particle is tested
+// against them in every sweep, in one pass over the particle arrays, which costs less than a
+// contact plane per particle of a cloth lying on the ground.
 struct ColliderContactList {
   ColliderContactList() = default;
-  explicit ColliderContactList(std::size_t capacity) : contacts(capacity, Unfilled{}) {}
+  ColliderContactList(std::size_t capacity, std::size_t colliders)
+      : contacts(capacity, Unfilled{}), halfSpaces(colliders, Unfilled{}) {}
   AlignedArray<ColliderContact> contacts;
   std::uint32_t count = 0;
+  AlignedArray<std::uint32_t> halfSpaces;  // indices of the colliders
+  std::uint32_t halfSpaceCount = 0;
 };
 
 }  // namespace drape

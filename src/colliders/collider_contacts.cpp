@@ -25,14 +25,15 @@ struct Candidate {
 
 // The nearest `Most` colliders' surface points to `from` (where the body was at the start of the
 // substep) within reach, nearest first (the lower collider index first at equal distance, so the
-// choice does not depend on anything but the state). Returns how many were found.
+// choice does not depend on anything but the state). With planesApart, half-spaces are left out (a
+// cloth solves them whole). Returns how many were found.
 template <int Most>
 int nearestSurfaces(Vec3 from, float reach, std::span<const Collider> colliders,
-                    std::span<const ColliderSubstep> placed, std::span<const std::uint32_t> near,
+                    std::span<const ColliderSubstep> placed, std::span<const std::uint32_t> near, bool planesApart,
                     Candidate (&found)[Most]) {
   int count = 0;
   for (std::uint32_t c : near) {
-    if (!placed[c].mayReach(from, reach)) continue;
+    if ((planesApart && placed[c].isPlane) || !placed[c].mayReach(from, reach)) continue;
     SurfacePoint surface;
     if (!colliders[c].geometry->nearestSurface(placed[c].start.applyInverse(from), reach, surface)) continue;
     int slot = count < Most ? count++ : Most;
@@ -127,6 +128,7 @@ void gatherClothColliderContacts(Cloth& cloth, std::span<const Collider> collide
                                  std::span<std::uint32_t> near) {
   ColliderContactList& list = cloth.colliderContacts;
   list.count = 0;
+  list.halfSpaceCount = 0;
   if (list.contacts.size() == 0) return;
   // What may bring a particle into contact within the substep besides its own travel: something
   // pushing it, and its links pulling it (a quarter link covers the swing of a relaxed cloth).
@@ -134,13 +136,23 @@ void gatherClothColliderContacts(Cloth& cloth, std::span<const Collider> collide
   const std::uint32_t nearCount = collidersNear(cloth.bounds, margin, placed, near);
   if (nearCount == 0) return;
   const std::span<const std::uint32_t> nearby = near.first(nearCount);
+  list.halfSpaceCount = 0;
+  bool others = false;
+  for (std::uint32_t c : nearby) {
+    if (placed[c].isPlane) {
+      list.halfSpaces[list.halfSpaceCount++] = c;
+    } else {
+      others = true;
+    }
+  }
+  if (!others) return;
   const ParticleArrays& p = cloth.particles;
   for (std::uint32_t k = 0; k < p.size(); ++k) {
     if (p.inverseMass[k] == 0.0f) continue;
     const Vec3 from{p.previousX[k], p.previousY[k], p.previousZ[k]};
     const float reach = margin + length(Vec3{p.x[k], p.y[k], p.z[k]} - from);
     Candidate found[kMostPlanesPerParticle];
-    const int count = nearestSurfaces(from, reach, colliders, placed, nearby, found);
+    const int count = nearestSurfaces(from, reach, colliders, placed, nearby, true, found);
     for (int i = 0; i < count; ++i)
       list.contacts[list.count++] = contactFor(k, found[i], placed[found[i].collider], cloth.thickness);
   }
@@ -158,15 +170,28 @@ void gatherSphereColliderContacts(const SpherePool& spheres, std::span<const std
     const float reach = 1.25f * radius + 0.005f + length(spheres.position(k) - from);
     const std::uint32_t nearCount = collidersNear(Aabb{from, from}, reach, placed, near);
     Candidate found[kMostPlanesPerSphere];
-    const int count = nearestSurfaces(from, reach, colliders, placed, near.first(nearCount), found);
+    const int count = nearestSurfaces(from, reach, colliders, placed, near.first(nearCount), false, found);
     for (int i = 0; i < count; ++i)
       out.contacts[out.count++] = contactFor(k, found[i], placed[found[i].collider], radius);
   }
 }
 
-void solveClothColliderContacts(Cloth& cloth, std::span<const Collider> colliders) {
+void solveClothColliderContacts(Cloth& cloth, std::span<const Collider> colliders,
+                                std::span<const ColliderSubstep> placed) {
   ParticleArrays& p = cloth.particles;
   const ColliderContactList& list = cloth.colliderContacts;
+  for (std::uint32_t h = 0; h < list.halfSpaceCount; ++h) {
+    const std::uint32_t c = list.halfSpaces[h];
+    const ColliderSubstep& plane = placed[c];
+    // The plane as one contact, for every particle: it does not turn, so its points all move alike.
+    ColliderContact contact{0, c, plane.planeNormal, dot(plane.planeNormal, plane.end.position) + cloth.thickness,
+                            plane.end.position - plane.start.position};
+    const Vec3 n = contact.normal;
+    for (std::uint32_t k = 0; k < p.size(); ++k) {
+      if (n.x * p.x[k] + n.y * p.y[k] + n.z * p.z[k] >= contact.offset || p.inverseMass[k] == 0.0f) continue;
+      projectOntoContact(p.x[k], p.y[k], p.z[k], p.previousX[k], p.previousY[k], p.previousZ[k], contact, colliders[c]);
+    }
+  }
   for (std::uint32_t i = 0; i < list.count; ++i) {
     const ColliderContact& contact = list.contacts[i];
     const std::uint32_t k = contact.body;
