@@ -5,6 +5,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(drape_scene STATIC
   src/scene_file.cpp
   src/scene_world.cpp
+  src/scene_motion.cpp
   src/dump.cpp
   src/output_file.cpp
 )

@@ -179,11 +179,18 @@ TEST_F(MeshScene, BendModelChoosesLinksOrDihedralAngles) {
 }
 
 TEST_F(MeshScene, ShippedMeshScenesLoadAndPinWhatTheySay) {
-  const auto table = drape_scene::loadSceneFile(kSceneDirectory + "/tablecloth.json");
-  ASSERT_TRUE(table.ok()) << table.error;
-  const MeshClothDef& def = table.scene->cloths[0].mesh->def;
+  // The shipped tablecloth's weights pin it over a round table top of radius 0.45 m; its scene drops
+  // it onto a table (colliders) instead.
+  const auto pinned =
+      load({{"name", "c"}, {"mesh", kSceneDirectory + "/meshes/tablecloth.gltf"}, {"pinned", "weights"}});
+  ASSERT_TRUE(pinned.ok()) << pinned.error;
+  const MeshClothDef& def = pinned.scene->cloths[0].mesh->def;
   for (std::uint32_t v : def.pinned) EXPECT_LE(std::hypot(def.positions[v].x, def.positions[v].z), 0.45f + 1e-5f);
   EXPECT_GT(def.pinned.size(), 100u);
+  const auto table = drape_scene::loadSceneFile(kSceneDirectory + "/tablecloth.json");
+  ASSERT_TRUE(table.ok()) << table.error;
+  EXPECT_TRUE(table.scene->cloths[0].mesh->def.pinned.empty());
+  EXPECT_FALSE(table.scene->colliders.empty());
   for (const char* name : {"flag", "cape"}) {
     const auto scene = drape_scene::loadSceneFile(kSceneDirectory + "/" + name + ".json");
     ASSERT_TRUE(scene.ok()) << scene.error;

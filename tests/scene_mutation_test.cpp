@@ -93,7 +93,7 @@ void loadAndStep(const std::string& text, Tally& tally) {
   drape_scene::SceneWorld scene = drape_scene::buildWorld(*result.scene);
   ++tally.stepped;
   for (int step = 0; step < 5; ++step) {
-    const drape::StepResult stepped = scene.world.step();
+    const drape::StepResult stepped = drape_scene::stepScene(scene);
     if ((stepped.flags & drape::kStepNonFinite) != 0) return;  // reported, as it must be
     ASSERT_TRUE(isFiniteWorld(scene.world)) << "unflagged non-finite state:\n" << text;
   }
@@ -117,7 +117,7 @@ TEST_P(SceneMutation, EveryMutationLoadsAndStepsOrIsRejectedWithAMessage) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(SeedScenes, SceneMutation, testing::Values("hanging.json", "net.json"),
+INSTANTIATE_TEST_SUITE_P(SeedScenes, SceneMutation, testing::Values("hanging.json", "net.json", "rail.json"),
                          [](const testing::TestParamInfo<const char*>& scene) {
                            return std::string(scene.param).substr(0, std::string(scene.param).find('.'));
                          });

@@ -255,7 +255,7 @@ int exportScene(const ExportOptions& options) {
   std::int64_t next = firstFrame;
   Progress progress(steps);
   for (std::int64_t step = 0; step <= steps && next <= lastFrame; ++step) {
-    if (step > 0 && (built.world.step().flags & drape::kStepNonFinite) != 0) {
+    if (step > 0 && (drape_scene::stepScene(built).flags & drape::kStepNonFinite) != 0) {
       printError("step " + std::to_string(step) + ": the simulation state became non-finite; nothing written");
       return kExitRunFailed;
     }

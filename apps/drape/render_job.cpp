@@ -238,7 +238,7 @@ int renderFrames(const RenderJob& job, const drape_scene::Scene& scene, FrameSin
   for (int index = 0; index < job.frames; ++index) {
     const Clock::time_point start = Clock::now();
     for (int s = 0; s < steps; ++s) {
-      if ((world.step().flags & drape::kStepNonFinite) != 0) {
+      if ((drape_scene::stepScene(sceneWorld).flags & drape::kStepNonFinite) != 0) {
         printError("frame " + std::to_string(index) + ": the simulation state became non-finite; nothing written");
         return kExitRunFailed;
       }

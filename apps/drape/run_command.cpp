@@ -111,7 +111,7 @@ int simulate(const RunOptions& options, const drape_scene::Scene& scene) {
   const Clock::time_point runStart = Clock::now();
   for (std::int64_t step = 1; step <= steps; ++step) {
     const Clock::time_point stepStart = Clock::now();
-    const drape::StepResult result = sceneWorld.world.step();
+    const drape::StepResult result = drape_scene::stepScene(sceneWorld);
     interval.add(result, std::chrono::duration<double>(Clock::now() - stepStart).count());
     if ((result.flags & drape::kStepNonFinite) != 0) {
       std::fflush(stdout);

@@ -49,6 +49,18 @@ Json sphereJson(const std::string& name, const drape::SphereState& state) {
   return sphere;
 }
 
+// Where a collider is and how it moves: the world's state of it, by its scene name.
+Json colliderJson(const NamedCollider& named, const drape::ColliderState& state) {
+  const drape::Quat q = state.transform.rotation;
+  Json collider = Json::object();
+  collider["name"] = named.name;
+  collider["position"] = vector(state.transform.position);
+  collider["rotation"] = Json::array({number(q.x), number(q.y), number(q.z), number(q.w)});
+  collider["velocity"] = vector(state.linearVelocity);
+  collider["angular_velocity"] = vector(state.angularVelocity);
+  return collider;
+}
+
 }  // namespace
 
 SphereHistory::SphereHistory(const Scene& scene, const SceneWorld& sceneWorld)
@@ -137,6 +149,13 @@ std::string dumpText(const Scene& scene, const SceneWorld& sceneWorld, const Sph
     }
   }
   document["spheres"] = std::move(spheres);
+  // Only with colliders, so that the dump of a scene without them is what it always was.
+  if (!scene.colliders.empty()) {
+    Json colliders = Json::array();
+    for (std::size_t i = 0; i < scene.colliders.size() && i < sceneWorld.colliders.size(); ++i)
+      colliders.push_back(colliderJson(scene.colliders[i], world.collider(sceneWorld.colliders[i])));
+    document["colliders"] = std::move(colliders);
+  }
   return document.dump() + "\n";
 }
 

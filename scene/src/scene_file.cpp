@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
+#include <span>
 #include <utility>
 
 #include "drape_mesh/mesh_file.h"
@@ -174,6 +175,10 @@ drape::Vec3 readNonZeroVec3(const Json& value, const std::string& path) {
 class ObjectReader {
  public:
   ObjectReader(const Json& value, std::string path, std::initializer_list<std::string_view> fields)
+      : ObjectReader(value, std::move(path), std::span<const std::string_view>(fields.begin(), fields.size())) {}
+
+  /// The same with a list made at run time (a collider's fields depend on its shape).
+  ObjectReader(const Json& value, std::string path, std::span<const std::string_view> fields)
       : object_(value), path_(std::move(path)) {
     if (!object_.is_object()) {
       if (path_.empty()) fail("", "expected a JSON object at the top level, got " + describe(object_));
@@ -216,7 +221,7 @@ class ObjectReader {
   }
 
  private:
-  void rejectUnknownFields(std::initializer_list<std::string_view> fields) const {
+  void rejectUnknownFields(std::span<const std::string_view> fields) const {
     for (const auto& [key, value] : object_.items()) {
       bool known = false;
       for (std::string_view field : fields) known = known || field == key;
@@ -624,6 +629,207 @@ NamedCannon readCannon(const Json& value, const std::string& path, NameRegistry&
   return named;
 }
 
+// ----- colliders -----
+
+constexpr NumberRule kColliderRadius{"expected a radius in metres in (0, 10000]",
+                                     [](float v) { return v > 0.0f && v <= drape::kMaxColliderSize; }};
+constexpr NumberRule kColliderLength{"expected a length in metres from 0 to 10000",
+                                     [](float v) { return v >= 0.0f && v <= drape::kMaxColliderSize; }};
+constexpr NumberRule kFriction{"expected a Coulomb coefficient from 0 to 100",
+                               [](float v) { return v >= 0.0f && v <= drape::kMaxFriction; }};
+constexpr NumberRule kPeriod{"expected a period in seconds > 0", [](float v) { return v > 0.0f; }};
+
+/// Fields every collider may have, whatever its shape.
+constexpr std::string_view kColliderFields[] = {"name",     "shape",           "position",
+                                                "rotation", "velocity",        "angular_velocity",
+                                                "friction", "static_friction", "oscillation"};
+
+/// A collider's shape names, each with the fields of its own.
+struct ShapeKind {
+  std::string_view name;
+  std::vector<std::string_view> fields;
+};
+
+const std::vector<ShapeKind>& shapeKinds() {
+  static const std::vector<ShapeKind> kinds = {
+      {"plane", {}},
+      {"sphere", {"radius"}},
+      {"capsule", {"radius", "half_height"}},
+      {"box", {"half_extents"}},
+      {"mesh", {"mesh", "scale", "thickness"}},
+  };
+  return kinds;
+}
+
+/// The shape named by a collider's "shape" field, or nullptr when it has none (ObjectReader then
+/// reports it missing). Read before the other fields: which of them are known depends on it.
+const ShapeKind* findShapeKind(const Json& value, const std::string& path) {
+  if (!value.is_object()) failWithValue(path, "expected an object", value);
+  const auto shape = value.find("shape");
+  if (shape == value.end()) return nullptr;
+  constexpr const char* kExpected = R"(expected "plane", "sphere", "capsule", "box" or "mesh")";
+  if (!shape->is_string()) failWithValue(childPath(path, "shape"), kExpected, *shape);
+  for (const ShapeKind& kind : shapeKinds())
+    if (kind.name == shape->get<std::string>()) return &kind;
+  failWithValue(childPath(path, "shape"), kExpected, *shape);
+}
+
+/// A point no farther than kMaxColliderSize from the origin along any axis.
+drape::Vec3 readColliderPoint(const Json& value, const std::string& path) {
+  const drape::Vec3 p = readVec3(value, path);
+  const float most = drape::kMaxColliderSize;
+  if (!(std::fabs(p.x) <= most && std::fabs(p.y) <= most && std::fabs(p.z) <= most))
+    failWithValue(path, "expected a position [x, y, z] with every coordinate from -10000 to 10000 m", value);
+  return p;
+}
+
+/// "rotation": {"axis": [x, y, z], "degrees": a}, or a unit quaternion [x, y, z, w].
+drape::Quat readRotation(const Json& value, const std::string& path) {
+  constexpr const char* kExpected = R"(expected {"axis": [x, y, z], "degrees": a} or a unit quaternion [x, y, z, w])";
+  if (!value.is_array() && !value.is_object()) failWithValue(path, kExpected, value);
+  if (value.is_array()) {
+    if (value.size() != 4) failWithValue(path, kExpected, value);
+    const NumberRule rule{kExpected, kAnyNumber.accepts};
+    const drape::Quat q{readFloat(value[0], path, rule, value), readFloat(value[1], path, rule, value),
+                        readFloat(value[2], path, rule, value), readFloat(value[3], path, rule, value)};
+    if (!drape::isUnitQuat(q)) failWithValue(path, "expected a quaternion [x, y, z, w] of length 1", value);
+    return drape::normalize(q);
+  }
+  const ObjectReader reader(value, path, {"axis", "degrees"});
+  const drape::Vec3 axis = readNonZeroVec3(reader.require("axis"), reader.path("axis"));
+  if (!drape::isDirection(axis))
+    failWithValue(reader.path("axis"), "expected a direction [x, y, z]", *reader.find("axis"));
+  const float degrees = readFloat(reader.require("degrees"), reader.path("degrees"),
+                                  {"expected an angle in degrees", kAnyNumber.accepts});
+  constexpr double kRadians = 3.14159265358979323846 / 180.0;
+  // The angle is reduced in double first: sin and cos of a float angle of thousands of degrees lose digits.
+  return drape::axisAngle(axis, static_cast<float>(std::remainder(double{degrees}, 360.0) * kRadians));
+}
+
+/// Three numbers, each in (0, kMaxColliderSize].
+drape::Vec3 readHalfExtents(const Json& value, const std::string& path) {
+  constexpr const char* kExpected = "expected three half sides [x, y, z] in metres, each in (0, 10000]";
+  if (!value.is_array() || value.size() != 3) failWithValue(path, kExpected, value);
+  const NumberRule rule{kExpected, kColliderRadius.accepts};
+  return {readFloat(value[0], path, rule, value), readFloat(value[1], path, rule, value),
+          readFloat(value[2], path, rule, value)};
+}
+
+/// "scale" of a mesh collider: one number or three, each > 0.
+drape::Vec3 readScale(const Json& value, const std::string& path) {
+  constexpr const char* kExpected = "expected a number > 0 or three numbers [x, y, z] > 0";
+  const NumberRule rule{kExpected, kPositive.accepts};
+  if (value.is_array() && value.size() == 3)
+    return {readFloat(value[0], path, rule, value), readFloat(value[1], path, rule, value),
+            readFloat(value[2], path, rule, value)};
+  const float uniform = readFloat(value, path, rule);
+  return {uniform, uniform, uniform};
+}
+
+/// A mesh collider: the file's triangles, scaled, in the collider's frame.
+drape::TriangleMeshShape readMeshShape(const ObjectReader& reader, const std::filesystem::path& folder,
+                                       std::string& meshFile) {
+  const std::filesystem::path file(readString(reader.require("mesh"), reader.path("mesh")));
+  meshFile = (file.is_absolute() ? file : folder / file).string();
+  const drape_mesh::MeshLoad load = drape_mesh::loadMeshFile(meshFile);
+  if (!load.ok()) fail(reader.path("mesh"), load.error);
+  const std::size_t triangles = load.mesh->triangles.size() / 3;
+  if (triangles == 0) fail(reader.path("mesh"), meshFile + ": expected a mesh with triangles, got none");
+  if (triangles > static_cast<std::size_t>(drape::kMaxColliderTriangles))
+    fail(reader.path("mesh"), meshFile + ": expected at most " + std::to_string(drape::kMaxColliderTriangles) +
+                                  " triangles, got " + std::to_string(triangles));
+  drape::TriangleMeshShape shape;
+  drape::Vec3 scale{1.0f, 1.0f, 1.0f};
+  if (const Json* value = reader.find("scale")) scale = readScale(*value, reader.path("scale"));
+  for (const drape::Vec3& p : load.mesh->positions) {
+    const drape::Vec3 scaled{p.x * scale.x, p.y * scale.y, p.z * scale.z};
+    const float most = drape::kMaxColliderSize;
+    if (!(std::fabs(scaled.x) <= most && std::fabs(scaled.y) <= most && std::fabs(scaled.z) <= most))
+      fail(reader.find("scale") != nullptr ? reader.path("scale") : reader.path("mesh"),
+           "expected every vertex of " + meshFile + " within 10000 m of the collider's origin once scaled");
+    shape.vertices.push_back(scaled);
+  }
+  shape.triangles = load.mesh->triangles;
+  reader.number("thickness", shape.thickness, kColliderLength);
+  return shape;
+}
+
+drape::ColliderShape readShape(const ShapeKind& kind, const ObjectReader& reader, const std::filesystem::path& folder,
+                               std::string& meshFile) {
+  if (kind.name == "sphere")
+    return drape::SphereShape{readFloat(reader.require("radius"), reader.path("radius"), kColliderRadius)};
+  if (kind.name == "capsule")
+    return drape::CapsuleShape{readFloat(reader.require("radius"), reader.path("radius"), kColliderRadius),
+                               readFloat(reader.require("half_height"), reader.path("half_height"), kColliderLength)};
+  if (kind.name == "box")
+    return drape::BoxShape{readHalfExtents(reader.require("half_extents"), reader.path("half_extents"))};
+  if (kind.name == "mesh") return readMeshShape(reader, folder, meshFile);
+  return drape::PlaneShape{};
+}
+
+/// "oscillation": {"amplitude", "period"}, which must keep the collider within the library's reach and
+/// speed (its fastest speed, at the middle of a swing, is |amplitude| 2 pi / period).
+ColliderOscillation readOscillation(const Json& value, const std::string& path, drape::Vec3 position) {
+  const ObjectReader reader(value, path, {"amplitude", "period"});
+  ColliderOscillation oscillation;
+  oscillation.amplitude = readVec3(reader.require("amplitude"), reader.path("amplitude"));
+  oscillation.period = readFloat(reader.require("period"), reader.path("period"), kPeriod);
+  const drape::Vec3 a = oscillation.amplitude;
+  const float most = drape::kMaxColliderSize;
+  if (!(std::fabs(position.x) + std::fabs(a.x) <= most && std::fabs(position.y) + std::fabs(a.y) <= most &&
+        std::fabs(position.z) + std::fabs(a.z) <= most))
+    failWithValue(reader.path("amplitude"),
+                  "expected an amplitude that keeps the collider within 10000 m of the origin along every axis",
+                  *reader.find("amplitude"));
+  const double peakSpeed = double{drape::length(a)} * 2.0 * 3.14159265358979323846 / oscillation.period;
+  if (!(peakSpeed <= double{drape::kMaxSpeed}))
+    fail(reader.path("period"),
+         "expected a period that keeps the fastest speed, |amplitude| * 2 pi / period, at "
+         "most 10000 m/s, got " +
+             secondsText(static_cast<float>(peakSpeed)) + " m/s");
+  return oscillation;
+}
+
+/// The fields of a collider's shape kind after the common ones, for ObjectReader.
+std::vector<std::string_view> colliderFields(const ShapeKind* kind) {
+  std::vector<std::string_view> fields(std::begin(kColliderFields), std::end(kColliderFields));
+  if (kind != nullptr) {
+    fields.insert(fields.end(), kind->fields.begin(), kind->fields.end());
+  } else {  // no shape yet: every shape's fields are known, and the message says the shape is missing
+    for (const ShapeKind& each : shapeKinds()) fields.insert(fields.end(), each.fields.begin(), each.fields.end());
+  }
+  return fields;
+}
+
+NamedCollider readCollider(const Json& value, const std::string& path, NameRegistry& names,
+                           const std::filesystem::path& folder) {
+  const ShapeKind* kind = findShapeKind(value, path);
+  const ObjectReader reader(value, path, colliderFields(kind));
+  NamedCollider named;
+  if (reader.find("name") != nullptr) named.name = names.claim(reader);
+  reader.require("shape");
+  drape::ColliderDef& def = named.collider;
+  def.shape = readShape(*kind, reader, folder, named.meshFile);
+  if (const Json* position = reader.find("position"))
+    def.transform.position = readColliderPoint(*position, reader.path("position"));
+  if (const Json* rotation = reader.find("rotation"))
+    def.transform.rotation = readRotation(*rotation, reader.path("rotation"));
+  if (const Json* velocity = reader.find("velocity"))
+    def.linearVelocity = readVec3AtMost(*velocity, reader.path("velocity"), drape::kMaxSpeed,
+                                        "expected a velocity [x, y, z] of at most 10000 m/s");
+  if (const Json* angular = reader.find("angular_velocity"))
+    def.angularVelocity = readVec3AtMost(*angular, reader.path("angular_velocity"), drape::kMaxAngularSpeed,
+                                         "expected an angular velocity [x, y, z] of at most 1000 rad/s");
+  reader.number("friction", def.friction, kFriction);
+  reader.number("static_friction", def.staticFriction, kFriction);
+  if (const Json* oscillation = reader.find("oscillation")) {
+    if (const Json* velocity = reader.find("velocity"))
+      failWithValue(reader.path("velocity"), "expected no velocity beside an oscillation, which sets it", *velocity);
+    named.oscillation = readOscillation(*oscillation, reader.path("oscillation"), def.transform.position);
+  }
+  return named;
+}
+
 // ----- the document -----
 
 /// The library's own checks, as a safety net: the reader above should already have rejected
@@ -642,13 +848,16 @@ void checkWithLibrary(const Scene& scene) {
     check(drape::checkSphereDef(scene.spheres[i].sphere), elementPath("spheres", i));
   for (std::size_t i = 0; i < scene.cannons.size(); ++i)
     check(drape::checkCannonDef(scene.cannons[i].cannon), elementPath("cannons", i));
+  for (std::size_t i = 0; i < scene.colliders.size(); ++i)
+    check(drape::checkColliderDef(scene.colliders[i].collider), elementPath("colliders", i));
 }
 
 Scene readScene(const Json& document, const std::filesystem::path& folder) {
-  const ObjectReader top(document, "",
-                         {"description", "timestep", "substeps", "iterations", "tolerance", "sqrt_approximation",
-                          "gravity", "wind", "damping", "ground", "bounds", "max_spheres", "max_contacts", "rest_speed",
-                          "cull_rest_seconds", "camera", "cloths", "spheres", "cannons"});
+  const ObjectReader top(
+      document, "", {"description",  "timestep",   "substeps",          "iterations", "tolerance", "sqrt_approximation",
+                     "gravity",      "wind",       "damping",           "ground",     "bounds",    "max_spheres",
+                     "max_contacts", "rest_speed", "cull_rest_seconds", "camera",     "cloths",    "spheres",
+                     "cannons",      "colliders"});
   Scene scene;
   if (const Json* description = top.find("description")) scene.description = readString(*description, "description");
   scene.world = readWorld(top);
@@ -662,6 +871,9 @@ Scene readScene(const Json& document, const std::filesystem::path& folder) {
   });
   forEachElement(top, "cannons", [&](const Json& value, const std::string& path) {
     scene.cannons.push_back(readCannon(value, path, names));
+  });
+  forEachElement(top, "colliders", [&](const Json& value, const std::string& path) {
+    scene.colliders.push_back(readCollider(value, path, names, folder));
   });
   if (scene.spheres.size() > static_cast<std::size_t>(scene.world.maxSpheres))
     fail("spheres", "expected at most max_spheres = " + std::to_string(scene.world.maxSpheres) + " spheres, got " +

@@ -297,7 +297,7 @@ class DemoApp {
     holdGrabbedParticle();
     autofire();
     const Clock::time_point start = Clock::now();
-    const drape::StepResult result = world.step();
+    const drape::StepResult result = drape_scene::stepScene(session_->sceneWorld);
     const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
     totalStepSeconds_ += seconds;
     ++totalSteps_;

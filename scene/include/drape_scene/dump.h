@@ -54,7 +54,9 @@ class SphereHistory {
 
 /// The dump document of the world's current state as JSON text (one line, then a newline):
 /// {"time", "steps", "cloths": [{"name", "positions"}], "spheres": [{"name", "active", "position",
-/// "velocity", "radius", "mass"}]}. Floats are written in their shortest round-trip decimal form.
+/// "velocity", "radius", "mass"}]}, then, when the scene has colliders, "colliders": [{"name",
+/// "position", "rotation", "velocity", "angular_velocity"}]. Floats are written in their shortest
+/// round-trip decimal form.
 std::string dumpText(const Scene& scene, const SceneWorld& sceneWorld, const SphereHistory& history);
 
 }  // namespace drape_scene

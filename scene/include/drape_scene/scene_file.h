@@ -1,7 +1,7 @@
 #pragma once
 /// \file scene_file.h
-/// Scene files: JSON descriptions of a world (settings, cloths, spheres, cannons, a camera), read into
-/// the library's definition structs. Every field is checked; a failure is one message of the form
+/// Scene files: JSON descriptions of a world (settings, cloths, spheres, cannons, colliders, a camera),
+/// read into the library's definition structs. Every field is checked; a failure is one message of the form
 /// "<file>: <field path>: <what is expected>", for example
 /// "scenes/x.json: cloths[0].resolution: expected two integers >= 2, got [1, 30]".
 /// The format is documented in docs/scene-format.md.
@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "drape/cloth_def.h"
+#include "drape/collider_def.h"
 #include "drape/limits.h"
 #include "drape/math.h"
 #include "drape/mesh_cloth_def.h"
@@ -54,6 +55,22 @@ struct NamedCannon {
   drape::CannonDef cannon;  ///< what the library adds
 };
 
+/// Scripted motion of a kinematic collider, which the library does not know: whoever steps the
+/// scene moves the collider to its place before each step (stepScene in scene_motion.h).
+struct ColliderOscillation {
+  /// metres: the collider's origin is at position + amplitude * sin(2 pi t / period) at time t
+  drape::Vec3 amplitude;
+  float period = 1.0f;  ///< seconds of one swing there and back (> 0)
+};
+
+/// A collider of the scene with the name it has in the file (colliders have no required name).
+struct NamedCollider {
+  std::string name;                                ///< unique in the scene when given; empty when not
+  drape::ColliderDef collider;                     ///< what the library adds, placed where it is at t = 0
+  std::optional<ColliderOscillation> oscillation;  ///< absent: it moves by its velocities alone
+  std::string meshFile;  ///< a mesh collider's file, as resolved against the scene file's folder
+};
+
 /// Where a renderer looks from. The simulation ignores it.
 struct SceneCamera {
   drape::Vec3 position;  ///< eye position, metres
@@ -63,13 +80,14 @@ struct SceneCamera {
 
 /// Everything a scene file describes, validated.
 struct Scene {
-  std::string path;                   ///< the file it was read from (as given), used in messages
-  std::string description;            ///< free text; empty when the file has none
-  drape::WorldDef world;              ///< settings of the world
-  std::vector<NamedCloth> cloths;     ///< in file order
-  std::vector<NamedSphere> spheres;   ///< in file order
-  std::vector<NamedCannon> cannons;   ///< in file order
-  std::optional<SceneCamera> camera;  ///< absent when the file has no "camera"
+  std::string path;                      ///< the file it was read from (as given), used in messages
+  std::string description;               ///< free text; empty when the file has none
+  drape::WorldDef world;                 ///< settings of the world
+  std::vector<NamedCloth> cloths;        ///< in file order
+  std::vector<NamedSphere> spheres;      ///< in file order
+  std::vector<NamedCannon> cannons;      ///< in file order
+  std::vector<NamedCollider> colliders;  ///< in file order: the world's ColliderId{i} (not the ground)
+  std::optional<SceneCamera> camera;     ///< absent when the file has no "camera"
 };
 
 /// A scene, or why there is none.
