@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "allocation_counter.h"
+#include "drape/collider_def.h"
 #include "drape_render/offscreen.h"
 #include "drape_render/renderer.h"
 #include "drape_scene/scene_file.h"
@@ -74,6 +75,38 @@ TEST(RenderAllocation, DrawingACheckeredMeshClothAllocatesNothing) {
     const long before = drape::test::allocationCount.load();
     renderer.draw(world, camera, 160, 90);
     during += drape::test::allocationCount.load() - before;
+  }
+  EXPECT_EQ(during, 0);
+}
+
+// Colliders, one of them moving (the rail scene's pole): their meshes are made when their shapes are
+// given, and a frame only places them.
+TEST(RenderAllocation, DrawingMovingCollidersAllocatesNothing) {
+  const drape_scene::SceneResult loaded =
+      drape_scene::loadSceneFile(std::string(DRAPE_SOURCE_DIR) + "/scenes/rail.json");
+  ASSERT_TRUE(loaded.ok()) << loaded.error;
+  ASSERT_FALSE(loaded.scene->colliders.empty());
+  drape_render::OffscreenTarget target(160, 90);
+  ASSERT_EQ(target.error(), "");
+  drape_render::Renderer renderer;
+  ASSERT_EQ(renderer.error(), "");
+  std::vector<drape::ColliderShape> shapes;
+  for (const drape_scene::NamedCollider& collider : loaded.scene->colliders) shapes.push_back(collider.collider.shape);
+  renderer.setColliderShapes(shapes);
+  drape_scene::SceneWorld sceneWorld = drape_scene::buildWorld(*loaded.scene);
+  const drape_render::Camera camera{loaded.scene->camera->position, loaded.scene->camera->target,
+                                    loaded.scene->camera->fov};
+  for (int frame = 0; frame < 20; ++frame) {
+    drape_scene::stepScene(sceneWorld);
+    renderer.draw(sceneWorld.world, camera, 160, 90);
+  }
+  long during = 0;
+  for (int frame = 0; frame < 60; ++frame) {
+    drape_scene::stepScene(sceneWorld);
+    const long before = drape::test::allocationCount.load();
+    const drape_render::FrameStats stats = renderer.draw(sceneWorld.world, camera, 160, 90);
+    during += drape::test::allocationCount.load() - before;
+    ASSERT_EQ(stats.colliders, static_cast<int>(shapes.size()));
   }
   EXPECT_EQ(during, 0);
 }

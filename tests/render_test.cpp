@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
@@ -380,6 +381,112 @@ TEST_F(Offscreen, CannonTurnsWithItsAim) {
   };
   EXPECT_GT(differing(ahead, turned), 300);
   EXPECT_GT(differing(turned, raised), 300);
+}
+
+// --- colliders (their shapes from the caller) ---
+
+namespace {
+
+// The colliders' pale oak: red a little above green, green above blue (the ground's squares have
+// green above red, the sky blue above both, the cloths far more red, green or blue than this).
+bool isColliderColour(const std::uint8_t* p) {
+  return p[0] > 60 && p[0] >= p[1] && p[1] >= p[2] && p[0] - p[2] >= 12 && p[0] < 1.15 * p[1];
+}
+
+/// A world with a ground and a box on it, 1 m on a side and turned by 30 degrees about y.
+struct BoxOnTheGround {
+  drape::World world{[] {
+    drape::WorldDef def = drape::test::makeWorldDef();
+    def.ground = drape::GroundDef{};
+    return def;
+  }()};
+  drape::ColliderDef box;
+  BoxOnTheGround() {
+    box.shape = drape::BoxShape{{0.5f, 0.5f, 0.5f}};
+    box.transform = {{0.0f, 0.5f, 0.0f}, drape::axisAngle({0.0f, 1.0f, 0.0f}, std::numbers::pi_v<float> / 6.0f)};
+    world.addCollider(box);
+  }
+  /// The box's corners on the image, as a rectangle.
+  Rect rect(const Camera& camera) const {
+    Rect rect;
+    for (int k = 0; k < 8; ++k)
+      rect.include(
+          project(camera, box.transform.apply({k & 1 ? 0.5f : -0.5f, k & 2 ? 0.5f : -0.5f, k & 4 ? 0.5f : -0.5f})));
+    return rect;
+  }
+};
+
+double luminance(const std::uint8_t* p) { return 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2]; }
+
+}  // namespace
+
+// The box is drawn where the world has it, in the colliders' colour, over most of the rectangle its
+// corners span (a turned cube fills about two thirds of it) and nowhere else; without its shape it
+// is not drawn at all. And it casts its shadow on the ground on the side away from the sun.
+TEST_F(Offscreen, ABoxColliderIsDrawnWhereItIsAndCastsAShadow) {
+  BoxOnTheGround scene;
+  const drape::ColliderShape shapes[] = {scene.box.shape};
+  const auto views = [&](const Camera& camera) {
+    renderer_->setColliderShapes(shapes);
+    Image drawn = render(scene.world, camera);
+    renderer_->setColliderShapes({});
+    return std::pair{drawn, render(scene.world, camera)};
+  };
+  // From the sun's side, where its faces are lit.
+  const Camera sunny{{2.5f, 2.6f, 3.6f}, {0.0f, 0.4f, 0.0f}, 45.0f};
+  const auto [drawn, bare] = views(sunny);
+  const Rect rect = scene.rect(sunny);
+  const int inside = countPixels(drawn, isColliderColour, &rect);
+  EXPECT_GT(inside, 0.5 * rect.area()) << "of " << rect.area() << " pixels in the box's rectangle";
+  EXPECT_LT(countPixels(drawn, isColliderColour) - inside, 0.02 * rect.area()) << "none outside it";
+  EXPECT_EQ(countPixels(bare, isColliderColour, &rect), 0) << "not drawn without its shape";
+  if (HasFailure()) keepForInspection(drawn, "box_collider");
+  // From the other side: the sun is up along (0.35, 0.85, 0.5), so the shadow of the box's top falls
+  // about 0.5 m beyond its foot towards -x and -z, in front of the box seen from there.
+  const Camera shady{{-2.5f, 2.6f, -3.6f}, {0.0f, 0.4f, 0.0f}, 45.0f};
+  const auto [shadowed, unshadowed] = views(shady);
+  const Pixel shadow = project(shady, {-0.75f, 0.0f, -0.95f});
+  const double shaded = luminance(shadowed.at(int(shadow.x), int(shadow.y)));
+  const double lit = luminance(unshadowed.at(int(shadow.x), int(shadow.y)));
+  EXPECT_LT(shaded, 0.8 * lit) << "the ground in the box's shadow";
+  if (HasFailure()) keepForInspection(shadowed, "box_collider_shadow");
+}
+
+// Every shape is drawn: a sphere, a capsule lying down, a mesh and a plane each cover pixels of the
+// colliders' colour where they are.
+TEST_F(Offscreen, EveryColliderShapeIsDrawn) {
+  drape::WorldDef def = drape::test::makeWorldDef();
+  drape::World world(def);
+  drape::TriangleMeshShape sheet;
+  sheet.vertices = {{-0.4f, -0.4f, 0.0f}, {0.4f, -0.4f, 0.0f}, {0.4f, 0.4f, 0.0f}, {-0.4f, 0.4f, 0.0f}};
+  sheet.triangles = {0, 1, 2, 0, 2, 3};
+  const drape::ColliderShape shapes[] = {drape::SphereShape{0.4f}, drape::CapsuleShape{0.2f, 0.4f}, sheet,
+                                         drape::PlaneShape{}};
+  const Vec3 places[] = {{-1.5f, 1.0f, 0.0f}, {-0.3f, 1.0f, 0.0f}, {1.2f, 1.0f, 0.0f}, {0.0f, -0.2f, 0.0f}};
+  for (std::size_t i = 0; i < std::size(shapes); ++i) {
+    drape::ColliderDef collider;
+    collider.shape = shapes[i];
+    collider.transform.position = places[i];
+    if (i == 1) collider.transform.rotation = drape::axisAngle({0.0f, 0.0f, 1.0f}, std::numbers::pi_v<float> / 2.0f);
+    world.addCollider(collider);
+  }
+  const Camera camera{{0.0f, 1.6f, 4.0f}, {0.0f, 0.8f, 0.0f}, 45.0f};
+  renderer_->setColliderShapes(shapes);
+  const Image image = render(world, camera);
+  renderer_->setColliderShapes({});
+  const auto around = [&](Vec3 centre, float half) {
+    Rect rect;
+    rect.include(project(camera, centre - Vec3{half, half, 0.0f}));
+    rect.include(project(camera, centre + Vec3{half, half, 0.0f}));
+    return rect;
+  };
+  const Rect sphere = around(places[0], 0.25f), capsule = around(places[1], 0.15f), mesh = around(places[2], 0.3f);
+  EXPECT_GT(countPixels(image, isColliderColour, &sphere), 0.9 * sphere.area()) << "sphere";
+  EXPECT_GT(countPixels(image, isColliderColour, &capsule), 0.9 * capsule.area()) << "capsule";
+  EXPECT_GT(countPixels(image, isColliderColour, &mesh), 0.9 * mesh.area()) << "mesh";
+  const Rect below{0.0f, float(kHeight) - 20.0f, float(kWidth), float(kHeight)};
+  EXPECT_GT(countPixels(image, isColliderColour, &below), 0.9 * below.area()) << "the plane under them";
+  if (HasFailure()) keepForInspection(image, "collider_shapes");
 }
 
 TEST_F(Offscreen, RenderingDoesNotChangeTheSimulation) {

@@ -18,6 +18,7 @@
 #include <system_error>
 
 #include "cloth_surfaces.h"
+#include "collider_shapes.h"
 #include "command.h"
 #include "drape/world.h"
 #include "drape_render/camera.h"
@@ -227,6 +228,7 @@ int renderFrames(const RenderJob& job, const drape_scene::Scene& scene, FrameSin
     return kExitRunFailed;
   }
   renderer.setClothSurfaces(drape_demo::clothSurfaces(scene));
+  renderer.setColliderShapes(drape_demo::colliderShapes(scene));
   drape_scene::SceneWorld sceneWorld = drape_scene::buildWorld(scene);
   drape::World& world = sceneWorld.world;
   const drape_render::Camera camera =

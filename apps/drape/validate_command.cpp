@@ -47,6 +47,7 @@ int validateScene(const std::string& path) {
   std::printf("  spheres: %zu\n", scene.spheres.size());
   std::printf("  cannons: %zu (%lld scripted shots)\n", scene.cannons.size(),
               static_cast<long long>(totals.scriptedShots));
+  std::printf("  colliders: %zu (%zu moved by the scene)\n", scene.colliders.size(), sceneWorld.scripted.size());
   return kExitOk;
 }
 

@@ -3,6 +3,7 @@
 
 #include "meshes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -92,6 +93,97 @@ MeshData boxMesh() {
                 0.5f * (f[2] + c[0] * f[5] + c[1] * f[8]), f[0], f[1], f[2]);
     }
     addQuad(mesh, first, first + 1, first + 2, first + 3);
+  }
+  return mesh;
+}
+
+MeshData capsuleMesh(float radius, float halfHeight, int slices, int stacks) {
+  MeshData mesh;
+  const int half = std::max(stacks / 2, 1);
+  // Rows from the top pole to the bottom one; the equator is two rows, one on each half sphere,
+  // and the quads between them are the cylinder (whose normals are the equator's: no crease).
+  for (int row = 0; row <= 2 * half + 1; ++row) {
+    const bool upper = row <= half;
+    const int j = upper ? row : row - 1;
+    const float polar = std::numbers::pi_v<float> * float(j) / float(2 * half);
+    const float offset = upper ? halfHeight : -halfHeight;
+    for (int i = 0; i <= slices; ++i) {
+      const float azimuth = kTwoPi * float(i) / float(slices);
+      const float x = std::sin(polar) * std::cos(azimuth), y = std::cos(polar), z = std::sin(polar) * std::sin(azimuth);
+      addVertex(mesh, radius * x, radius * y + offset, radius * z, x, y, z);
+    }
+  }
+  const std::uint32_t row = static_cast<std::uint32_t>(slices + 1);
+  for (int j = 0; j <= 2 * half; ++j) {
+    for (int i = 0; i < slices; ++i) {
+      const std::uint32_t a = j * row + i;
+      addQuad(mesh, a, a + 1, a + 1 + row, a + row);
+    }
+  }
+  return mesh;
+}
+
+MeshData dividedBoxMesh(drape::Vec3 halfExtents, float cell) {
+  MeshData mesh;
+  const float h[3] = {halfExtents.x, halfExtents.y, halfExtents.z};
+  const auto cellsAlong = [cell](float length) { return std::clamp(int(std::ceil(length / cell)), 1, 64); };
+  // Each face: its normal axis n and sign, and two in-face axes u, v with u x v along the normal.
+  for (int n = 0; n < 3; ++n) {
+    for (const float sign : {1.0f, -1.0f}) {
+      const int u = sign > 0.0f ? (n + 1) % 3 : (n + 2) % 3, v = sign > 0.0f ? (n + 2) % 3 : (n + 1) % 3;
+      const int cu = cellsAlong(2.0f * h[u]), cv = cellsAlong(2.0f * h[v]);
+      const std::uint32_t first = vertexCount(mesh);
+      for (int b = 0; b <= cv; ++b) {
+        for (int a = 0; a <= cu; ++a) {
+          float p[3] = {}, normal[3] = {};
+          p[n] = sign * h[n];
+          p[u] = h[u] * (2.0f * float(a) / float(cu) - 1.0f);
+          p[v] = h[v] * (2.0f * float(b) / float(cv) - 1.0f);
+          normal[n] = sign;
+          addVertex(mesh, p[0], p[1], p[2], normal[0], normal[1], normal[2]);
+        }
+      }
+      const std::uint32_t stride = static_cast<std::uint32_t>(cu + 1);
+      for (int b = 0; b < cv; ++b) {
+        for (int a = 0; a < cu; ++a) {
+          const std::uint32_t corner = first + b * stride + a;
+          addQuad(mesh, corner, corner + 1, corner + 1 + stride, corner + stride);
+        }
+      }
+    }
+  }
+  return mesh;
+}
+
+MeshData planeMesh(float halfSize, int cells) {
+  MeshData mesh;
+  for (int j = 0; j <= cells; ++j) {
+    for (int i = 0; i <= cells; ++i)
+      addVertex(mesh, halfSize * (2.0f * float(i) / float(cells) - 1.0f), 0.0f,
+                halfSize * (2.0f * float(j) / float(cells) - 1.0f), 0.0f, 1.0f, 0.0f);
+  }
+  const std::uint32_t stride = static_cast<std::uint32_t>(cells + 1);
+  for (int j = 0; j < cells; ++j) {
+    for (int i = 0; i < cells; ++i) {
+      const std::uint32_t corner = j * stride + i;
+      addQuad(mesh, corner, corner + stride, corner + stride + 1, corner + 1);  // counter-clockwise from +y
+    }
+  }
+  return mesh;
+}
+
+MeshData facetedMesh(std::span<const drape::Vec3> vertices, std::span<const std::uint32_t> triangles) {
+  MeshData mesh;
+  mesh.vertices.reserve(triangles.size() * 6);
+  mesh.indices.reserve(triangles.size());
+  for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
+    const drape::Vec3 a = vertices[triangles[t]], b = vertices[triangles[t + 1]], c = vertices[triangles[t + 2]];
+    drape::Vec3 normal = drape::normalize(drape::cross(b - a, c - a));
+    if (drape::lengthSquared(normal) == 0.0f) normal = {0.0f, 1.0f, 0.0f};
+    for (const drape::Vec3& p : {a, b, c}) {
+      mesh.indices.push_back(vertexCount(mesh));
+      addVertex(mesh, p.x, p.y, p.z, normal.x, normal.y, normal.z);
+    }
   }
   return mesh;
 }

@@ -1,6 +1,7 @@
 /// \file renderer.cpp
-/// One frame: stream the cloth vertices and sphere instances into their buffers, draw the shadow map
-/// from the sun, then sky, ground, cloth, spheres and cannons from the camera.
+/// One frame: stream the cloth vertices and sphere instances into their buffers, place the colliders,
+/// draw the shadow map from the sun, then cloth, spheres, cannons, colliders, ground and sky from the
+/// camera.
 
 #include "drape_render/renderer.h"
 
@@ -10,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <variant>
 #include <vector>
 
 #include "cloth_drawing.h"
@@ -38,6 +40,13 @@ constexpr float kYokeDepth = 0.2f;            // trunnions to the bottom of the 
 constexpr float kTallestStand = 1.8f;         // higher cannons have no stand to the ground
 constexpr float kShadowedSphereReach = 5.0f;  // metres around the cloths and cannons
 constexpr float kHighlightRadius = 0.045f;
+// Colliders: vertices of a box's faces about this far apart, so that shadows show on them (lighting
+// is per vertex); those with a bounding radius up to the reach are fitted into the shadow map (a
+// floor 100 m across would spread it thin).
+constexpr float kColliderCell = 0.1f;
+constexpr float kShadowedColliderReach = 5.0f;
+constexpr int kPlaneCells = 32;
+constexpr int kCapsuleSlices = 32, kCapsuleStacks = 16;
 const Vec3 kSunDirection = drape::normalize(Vec3{0.35f, 0.85f, 0.5f});
 const Vec3 kHorizonColour{0.78f, 0.82f, 0.86f};
 
@@ -54,6 +63,7 @@ const Vec3 kPlacedSphereColour{0.80f, 0.80f, 0.83f};
 const Vec3 kHighlightColour{1.0f, 0.95f, 0.2f};
 const Vec3 kBarrelColour{0.16f, 0.17f, 0.19f};
 const Vec3 kCarriageColour{0.42f, 0.26f, 0.13f};
+const Vec3 kColliderColour{0.63f, 0.58f, 0.50f};  // pale oak: a neutral tone, no cloth's hue
 
 Vec3 backColour(Vec3 front) { return front + (kBackTint - front) * 0.35f; }
 
@@ -112,6 +122,23 @@ Mat4 orthographic(float halfWidth, float nearPlane, float farPlane) {
 }
 
 Mat4 operator*(const Mat4& a, const Mat4& b) { return multiply(a, b); }
+
+/// The matrix of a rigid placement: its rotated axes as columns, then its position.
+Mat4 placement(const drape::Transform& pose) {
+  Mat4 m;
+  const Vec3 axes[3] = {drape::rotate(pose.rotation, {1.0f, 0.0f, 0.0f}),
+                        drape::rotate(pose.rotation, {0.0f, 1.0f, 0.0f}),
+                        drape::rotate(pose.rotation, {0.0f, 0.0f, 1.0f})};
+  for (int column = 0; column < 3; ++column) {
+    m.m[column * 4 + 0] = axes[column].x;
+    m.m[column * 4 + 1] = axes[column].y;
+    m.m[column * 4 + 2] = axes[column].z;
+  }
+  m.m[12] = pose.position.x;
+  m.m[13] = pose.position.y;
+  m.m[14] = pose.position.z;
+  return m;
+}
 
 /// Growing box; empty until the first point.
 struct Bounds {
@@ -269,6 +296,39 @@ struct Part {
 
 constexpr int kFloatsPerInstance = 7;  // offset xyz, scale, colour rgb
 
+/// A collider's mesh in its own frame, built from its shape.
+struct ColliderMeshOf {
+  MeshData operator()(const drape::PlaneShape&) const { return planeMesh(kGroundExtent, kPlaneCells); }
+  MeshData operator()(const drape::SphereShape& sphere) const {
+    return capsuleMesh(sphere.radius, 0.0f, kCapsuleSlices, kCapsuleStacks);
+  }
+  MeshData operator()(const drape::CapsuleShape& capsule) const {
+    return capsuleMesh(capsule.radius, capsule.halfHeight, kCapsuleSlices, kCapsuleStacks);
+  }
+  MeshData operator()(const drape::BoxShape& box) const { return dividedBoxMesh(box.halfExtents, kColliderCell); }
+  MeshData operator()(const drape::TriangleMeshShape& mesh) const { return facetedMesh(mesh.vertices, mesh.triangles); }
+};
+
+/// One collider's model: its mesh, made once from its shape, and where this frame puts it.
+struct ColliderModel {
+  GpuMesh mesh;
+  bool closed = true;   // a solid, whose back faces are culled; a plane or a mesh is drawn two-sided
+  float reach = -1.0f;  // farthest vertex from its origin, m; -1 for a plane (it has no bound)
+  bool placed = false;  // the world of this frame has it
+  Mat4 model;           // its placement in this frame
+
+  void create(const drape::ColliderShape& shape) {
+    const MeshData data = std::visit(ColliderMeshOf{}, shape);
+    mesh.create(data);
+    closed =
+        !std::holds_alternative<drape::PlaneShape>(shape) && !std::holds_alternative<drape::TriangleMeshShape>(shape);
+    reach = 0.0f;
+    for (std::size_t k = 0; k + 5 < data.vertices.size(); k += 6)
+      reach = std::max(reach, drape::length({data.vertices[k], data.vertices[k + 1], data.vertices[k + 2]}));
+    if (std::holds_alternative<drape::PlaneShape>(shape)) reach = -1.0f;
+  }
+};
+
 /// Triangles of an n x n grid over [-1, 1]^2, two floats per vertex, counter-clockwise seen from +z
 /// (the ground's quad maps y to z, which makes it face up; the sky's faces the camera).
 std::vector<float> gridCorners(int n) {
@@ -315,11 +375,12 @@ struct Renderer::State {
   GLsizei groundVertices = 0, patchVertices = 0, skyVertices = 0;
   GLuint shadowFramebuffer = 0, shadowTexture = 0;
   std::vector<ClothMesh> cloths;
-  std::vector<ClothSurface> surfaces;  // by cloth index, from setClothSurfaces
-  bool surfacesChanged = false;        // the cloths' buffers are rebuilt on the next frame
-  std::vector<Part> parts;             // cannon parts of this frame, capacity kept
-  Bounds sceneBounds;                  // cloths and cannons of this frame, for the shadow map
-  Bounds shadowPatch;                  // where on the ground (x, z) their shadows can fall
+  std::vector<ClothSurface> surfaces;    // by cloth index, from setClothSurfaces
+  bool surfacesChanged = false;          // the cloths' buffers are rebuilt on the next frame
+  std::vector<Part> parts;               // cannon parts of this frame, capacity kept
+  std::vector<ColliderModel> colliders;  // by collider index, from setColliderShapes
+  Bounds sceneBounds;                    // cloths and cannons of this frame, for the shadow map
+  Bounds shadowPatch;                    // where on the ground (x, z) their shadows can fall
   Mat4 viewProjection, lightViewProjection;
 
   bool build();
@@ -331,6 +392,8 @@ struct Renderer::State {
   void streamCloths(const drape::World& world);
   void streamSpheres(const drape::World& world, const RenderOptions& options);
   void buildCannons(const drape::World& world);
+  void placeColliders(const drape::World& world);
+  void drawColliders(const GlProgram& program);
   void addBarrel(const Mat4& frame);
   void addYoke(const Mat4& frame);
   void addStand(const Mat4& frame, float height);
@@ -428,6 +491,8 @@ void Renderer::State::createShadowMap() {
 void Renderer::State::destroy() {
   for (ClothMesh& cloth : cloths) cloth.destroy();
   cloths.clear();
+  for (ColliderModel& collider : colliders) collider.mesh.destroy();
+  colliders.clear();
   sphere.destroy();
   cylinder.destroy();
   box.destroy();
@@ -570,6 +635,43 @@ void Renderer::State::addStand(const Mat4& frame, float height) {
   }
 }
 
+/// Places the colliders the world has where it has them; the bounded ones of a modest size are
+/// fitted into the shadow map with the cloths and cannons.
+void Renderer::State::placeColliders(const drape::World& world) {
+  const std::size_t count = std::min(colliders.size(), std::size_t(world.colliderCount()));
+  for (std::size_t i = 0; i < colliders.size(); ++i) {
+    ColliderModel& collider = colliders[i];
+    collider.placed = i < count;
+    if (!collider.placed) continue;
+    const drape::Transform pose = world.collider(drape::ColliderId{static_cast<std::uint32_t>(i)}).transform;
+    collider.model = placement(pose);
+    if (collider.reach >= 0.0f && collider.reach <= kShadowedColliderReach) {
+      sceneBounds.include(pose.position - Vec3{1, 1, 1} * collider.reach);
+      sceneBounds.include(pose.position + Vec3{1, 1, 1} * collider.reach);
+    }
+  }
+}
+
+/// The placed colliders with program (lit or depth): solids with their back faces culled, planes
+/// and meshes (which may be open, a sheet) with both faces lit alike.
+void Renderer::State::drawColliders(const GlProgram& program) {
+  glVertexAttrib3f(3, kColliderColour.x, kColliderColour.y, kColliderColour.z);
+  program.set("uBackColour", kColliderColour);
+  program.set("uShininess", 16.0f);
+  for (const ColliderModel& collider : colliders) {
+    if (!collider.placed) continue;
+    program.set("uModel", collider.model);
+    program.set("uTwoSided", collider.closed ? 0 : 1);
+    if (collider.closed)
+      glEnable(GL_CULL_FACE);
+    else
+      glDisable(GL_CULL_FACE);
+    glBindVertexArray(collider.mesh.vao);
+    glDrawElements(GL_TRIANGLES, collider.mesh.indexCount, GL_UNSIGNED_INT, nullptr);
+  }
+  glEnable(GL_CULL_FACE);
+}
+
 /// An orthographic sun camera that covers this frame's cloths and cannons.
 void Renderer::State::computeLight() {
   Vec3 centre{0.0f, 1.0f, 0.0f};
@@ -600,8 +702,8 @@ void Renderer::State::findShadowPatch(float groundHeight) {
   shadowPatch.max += Vec3{0.5f, 0.0f, 0.5f};
 }
 
-/// The cloths, spheres and cannons with program; checkered cloths with checkerProgram instead when it
-/// is given (the lit pass; the shadow pass draws everything with its depth program).
+/// The cloths, spheres, cannons and colliders with program; checkered cloths with checkerProgram
+/// instead when it is given (the lit pass; the shadow pass draws everything with its depth program).
 void Renderer::State::drawCasters(const GlProgram& program, const GlProgram* checkerProgram, bool wireframe) {
   glVertexAttrib4f(2, 0.0f, 0.0f, 0.0f, 1.0f);
   glDisable(GL_CULL_FACE);
@@ -639,6 +741,7 @@ void Renderer::State::drawCasters(const GlProgram& program, const GlProgram* che
     glBindVertexArray(part.mesh->vao);
     glDrawElements(GL_TRIANGLES, part.mesh->indexCount, GL_UNSIGNED_INT, nullptr);
   }
+  drawColliders(program);
   glBindVertexArray(0);
 }
 
@@ -744,6 +847,14 @@ void Renderer::setClothSurfaces(std::vector<ClothSurface> surfaces) {
   state_->surfacesChanged = true;
 }
 
+void Renderer::setColliderShapes(std::span<const drape::ColliderShape> shapes) {
+  State& s = *state_;
+  if (!s.error.empty()) return;
+  for (ColliderModel& collider : s.colliders) collider.mesh.destroy();
+  s.colliders.assign(shapes.size(), ColliderModel{});
+  for (std::size_t i = 0; i < shapes.size(); ++i) s.colliders[i].create(shapes[i]);
+}
+
 FrameStats Renderer::draw(const drape::World& world, const Camera& camera, int width, int height,
                           const RenderOptions& options) {
   FrameStats stats;
@@ -753,6 +864,7 @@ FrameStats Renderer::draw(const drape::World& world, const Camera& camera, int w
   s.sceneBounds = {};
   s.streamCloths(world);
   s.buildCannons(world);
+  s.placeColliders(world);
   s.streamSpheres(world, options);
   s.computeLight();
   s.findShadowPatch(world.def().ground ? world.def().ground->height : 0.0f);
@@ -780,6 +892,7 @@ FrameStats Renderer::draw(const drape::World& world, const Camera& camera, int w
   for (const ClothMesh& cloth : s.cloths) stats.triangles += cloth.indexCount / 3;
   stats.spheres = s.instanceCount;
   stats.cannons = world.cannonCount();
+  for (const ColliderModel& collider : s.colliders) stats.colliders += collider.placed ? 1 : 0;
   return stats;
 }
 

@@ -6,6 +6,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 add_library(drape_demo STATIC
   cloth_surfaces.cpp
+  collider_shapes.cpp
   demo_app.cpp
   demo_input.cpp
   demo_panel.cpp

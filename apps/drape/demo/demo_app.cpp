@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "cloth_surfaces.h"
+#include "collider_shapes.h"
 #include "demo_input.h"
 #include "demo_panel.h"
 #include "drape/world.h"
@@ -403,7 +404,10 @@ class DemoApp {
 
   /// Builds the controls, the camera (when newCamera) and the clock for the current session.
   void startSession(bool newCamera) {
-    if (renderer_ != nullptr) renderer_->setClothSurfaces(clothSurfaces(session_->scene));
+    if (renderer_ != nullptr) {
+      renderer_->setClothSurfaces(clothSurfaces(session_->scene));
+      renderer_->setColliderShapes(colliderShapes(session_->scene));
+    }
     drape::World& world = session_->world();
     const drape::WorldDef& def = world.def();
     controls_.solver = def.solver;

@@ -2,21 +2,24 @@
 /// \file renderer.h
 /// The OpenGL 3.3 core renderer of a drape::World: sky gradient, a checkered ground, cloth (per-vertex
 /// normals recomputed every frame, two-sided lighting), spheres (instanced), cannons (base and barrel
-/// turned to their aim), a soft shadow map from the sun, MSAA from the target it draws into.
+/// turned to their aim), colliders, a soft shadow map from the sun, MSAA from the target it draws into.
 ///
 /// It reads the world only through its const views. The world has no UVs: a caller that has them (the
 /// demo and `drape render`, from the scene) gives them with setClothSurfaces, and a cloth with a
 /// checker is drawn with its vertices split where its UVs have seams, lit by normals averaged over each
-/// particle (no seam in the lighting). It needs a current OpenGL 3.3 core context (from
+/// particle (no seam in the lighting). Nor does it show its colliders' shapes, only where they are: the
+/// caller gives the shapes with setColliderShapes. It needs a current OpenGL 3.3 core context (from
 /// GLFW or an OffscreenTarget) for its whole life, and loads GL through libepoxy. Buffers are sized when
 /// a world is first drawn or changes shape; drawing a frame allocates nothing and streams the vertices
 /// into those buffers.
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "drape/collider_def.h"
 #include "drape/ids.h"
 #include "drape_render/camera.h"
 
@@ -52,6 +55,7 @@ struct FrameStats {
   int triangles = 0;  ///< cloth triangles
   int spheres = 0;    ///< sphere instances
   int cannons = 0;    ///< cannon models
+  int colliders = 0;  ///< collider models
 };
 
 /// Draws worlds. Not copyable; owns GL objects of the context current when it was made.
@@ -76,6 +80,12 @@ class Renderer {
   /// kept for later worlds until the next call. A cloth beyond the list is plain, and so is a mesh
   /// cloth whose triangles are not the surface's (another mesh) or whose surface has no UVs.
   void setClothSurfaces(std::vector<ClothSurface> surfaces);
+
+  /// The shapes of the world's colliders, by collider index (ColliderId{i}), for this and later
+  /// worlds until the next call: each is drawn where World::collider puts it, a neutral wood colour,
+  /// shadowed and casting shadows (a plane as a square 120 m across). A collider beyond the list is not
+  /// drawn. Builds the shapes' buffers now, in the current context; frames then only place them.
+  void setColliderShapes(std::span<const drape::ColliderShape> shapes);
 
   /// "llvmpipe (LLVM 15.0.6, 256 bits)": GL_RENDERER of the current context.
   static std::string rendererName();
