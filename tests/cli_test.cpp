@@ -192,6 +192,31 @@ TEST_F(Cli, DumpIsByteIdenticalAcrossRunsAndHasTheDocumentedStructure) {
   }
 }
 
+// A bad collider field exits with 2 naming it; a scene with a scripted collider runs, and its dump
+// has the collider where the oscillation puts it, the same bytes for any thread count.
+TEST_F(Cli, CollidersAreCheckedAndTheirScriptedMotionRunsTheSameForEveryThreadCount) {
+  const std::string bad = path("bad.json");
+  writeFile(bad, R"({"colliders": [{"shape": "box", "half_extents": [1, -1, 1]}]})");
+  for (const char* command : {"validate ", "run "}) {
+    const ProgramRun run = drape(command + quoted(bad));
+    EXPECT_EQ(run.status, 2) << command;
+    EXPECT_EQ(run.error.rfind("drape: " + bad + ": colliders[0].half_extents: expected three half sides", 0), 0u)
+        << run.error;
+  }
+  const std::string rail = kSceneDirectory + "/rail.json";
+  const ProgramRun validate = drape("validate " + quoted(rail));
+  ASSERT_EQ(validate.status, 0) << validate.error;
+  EXPECT_NE(validate.out.find("colliders: 2 (1 moved by the scene)"), std::string::npos) << validate.out;
+  ASSERT_EQ(drape("run " + quoted(rail) + " --steps 45 --threads 1 --dump " + quoted(path("one.json"))).status, 0);
+  ASSERT_EQ(drape("run " + quoted(rail) + " --steps 45 --threads 2 --dump " + quoted(path("two.json"))).status, 0);
+  EXPECT_EQ(readFile(path("one.json")), readFile(path("two.json")));
+  const json dump = json::parse(readFile(path("one.json")));
+  ASSERT_EQ(dump["colliders"].size(), 2u);
+  EXPECT_EQ(dump["colliders"][1]["name"], "pole");
+  // 45 steps of 1/60 s is a quarter of the pole's 3 s period: at its farthest, 0.7 m along +z.
+  EXPECT_NEAR(dump["colliders"][1]["position"][2].get<double>(), -0.95 + 0.7, 1e-4);
+}
+
 TEST_F(Cli, ThreadCountChangesNothingButTheTime) {
   // 200 x 200 particles: large enough to be split between threads (a seed cloth is not).
   const std::string scene = path("large.json");

@@ -6,26 +6,29 @@ if(NOT EXISTS "${XVFB_RUN}")
 endif()
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
-set(scene "${SOURCE_DIR}/scenes/hanging.json")
+# hanging.json for the cloths and cannons, rail.json for a collider the scene moves (stepScene).
+foreach(name hanging rail)
+  set(scene "${SOURCE_DIR}/scenes/${name}.json")
 
-execute_process(
-  COMMAND "${XVFB_RUN}" -a -s "-screen 0 1280x720x24"
-    "${DRAPE}" demo "${scene}" --frames 200 --steps-per-frame 1 --dump "${WORK_DIR}/demo.json"
-  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT status EQUAL 0)
-  message(FATAL_ERROR "drape demo exited with ${status}:\n${out}${err}")
-endif()
+  execute_process(
+    COMMAND "${XVFB_RUN}" -a -s "-screen 0 1280x720x24"
+      "${DRAPE}" demo "${scene}" --frames 200 --steps-per-frame 1 --dump "${WORK_DIR}/${name}_demo.json"
+    RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "drape demo exited with ${status}:\n${out}${err}")
+  endif()
 
-execute_process(
-  COMMAND "${DRAPE}" run "${scene}" --steps 200 --dump "${WORK_DIR}/run.json"
-  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT status EQUAL 0)
-  message(FATAL_ERROR "drape run exited with ${status}:\n${out}${err}")
-endif()
+  execute_process(
+    COMMAND "${DRAPE}" run "${scene}" --steps 200 --dump "${WORK_DIR}/${name}_run.json"
+    RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "drape run exited with ${status}:\n${out}${err}")
+  endif()
 
-execute_process(COMMAND "${CMAKE_COMMAND}" -E compare_files "${WORK_DIR}/demo.json" "${WORK_DIR}/run.json"
-                RESULT_VARIABLE different)
-if(different)
-  message(FATAL_ERROR "the demo's dump differs from drape run's: ${WORK_DIR}/demo.json vs ${WORK_DIR}/run.json")
-endif()
-message("dumps identical: ${WORK_DIR}/demo.json")
+  execute_process(COMMAND "${CMAKE_COMMAND}" -E compare_files "${WORK_DIR}/${name}_demo.json" "${WORK_DIR}/${name}_run.json"
+                  RESULT_VARIABLE different)
+  if(different)
+    message(FATAL_ERROR "the demo's dump differs from drape run's: ${WORK_DIR}/${name}_demo.json vs ${WORK_DIR}/${name}_run.json")
+  endif()
+  message("dumps identical: ${WORK_DIR}/${name}_demo.json")
+endforeach()

@@ -63,7 +63,7 @@ void expectSamePositions(const std::vector<float>& a, const std::vector<float>& 
 }
 
 TEST_F(Export, AnObjSequenceAndAPointCacheReadBackAsTheDumpOfTheSameRun) {
-  for (const char* scene : {"hanging.json", "tablecloth.json", "flag.json"}) {
+  for (const char* scene : {"hanging.json", "tablecloth.json", "flag.json", "rail.json"}) {
     const std::string file = kSceneDirectory + "/" + scene;
     constexpr int kSteps = 45;
     const std::vector<float> dumped = dumpPositions(file, kSteps);
