@@ -18,6 +18,7 @@
 #include <system_error>
 
 #include "cloth_surfaces.h"
+#include "collider_shapes.h"
 #include "command.h"
 #include "drape/world.h"
 #include "drape_render/camera.h"
@@ -227,6 +228,7 @@ int renderFrames(const RenderJob& job, const drape_scene::Scene& scene, FrameSin
     return kExitRunFailed;
   }
   renderer.setClothSurfaces(drape_demo::clothSurfaces(scene));
+  renderer.setColliderShapes(drape_demo::colliderShapes(scene));
   drape_scene::SceneWorld sceneWorld = drape_scene::buildWorld(scene);
   drape::World& world = sceneWorld.world;
   const drape_render::Camera camera =
@@ -238,7 +240,7 @@ int renderFrames(const RenderJob& job, const drape_scene::Scene& scene, FrameSin
   for (int index = 0; index < job.frames; ++index) {
     const Clock::time_point start = Clock::now();
     for (int s = 0; s < steps; ++s) {
-      if ((world.step().flags & drape::kStepNonFinite) != 0) {
+      if ((drape_scene::stepScene(sceneWorld).flags & drape::kStepNonFinite) != 0) {
         printError("frame " + std::to_string(index) + ": the simulation state became non-finite; nothing written");
         return kExitRunFailed;
       }
