@@ -256,18 +256,12 @@ float solveSpherePairs(SpherePool& spheres, const ContactSet& contacts) {
 
 namespace {
 
-// The floor under a cloth's particles: the ground plus the cloth's thickness, or none.
-float floorFor(const Cloth& cloth, const GroundDef* ground) {
-  return ground != nullptr ? ground->height + cloth.thickness : -std::numeric_limits<float>::infinity();
-}
-
 // Projects the sphere's contacts with every cloth, two-way. The sphere's mass is split between the
 // contacts that touch it now, each is projected against the sphere where the sweep found it, and the
 // sphere moves by the average of their corrections (mass splitting, Tonge et al. 2012). Unlike moving
 // it after each contact, the result does not depend on the order of the contacts, so a deep hit does
 // not throw the sphere along whichever tilted contact plane came first.
-float projectWithSplitMass(std::span<Cloth> cloths, SpherePool& spheres, ContactSet& contacts, std::uint32_t sphere,
-                           const GroundDef* ground) {
+float projectWithSplitMass(std::span<Cloth> cloths, SpherePool& spheres, ContactSet& contacts, std::uint32_t sphere) {
   const std::span<const std::uint32_t> own = contacts.clothContactsOf(sphere);
   // Which contacts touch now: they share the sphere's mass. One clear now is left to the next sweep
   // even if a push of this one brings it into reach, so each depth is measured once more at most.
@@ -286,8 +280,7 @@ float projectWithSplitMass(std::span<Cloth> cloths, SpherePool& spheres, Contact
     if (touches[i] <= 0.0f) continue;
     const SphereClothContact& contact = contacts.clothContacts[own[i]];
     Cloth& cloth = cloths[contact.cloth];
-    deepest = std::max(deepest, projectSphereClothContact(cloth, spheres, contact, floorFor(cloth, ground),
-                                                          splitInverseMass, sphereMove));
+    deepest = std::max(deepest, projectSphereClothContact(cloth, spheres, contact, splitInverseMass, sphereMove));
   }
   spheres.moveBy(sphere, sphereMove / static_cast<float>(touching));
   return deepest;
@@ -295,13 +288,10 @@ float projectWithSplitMass(std::span<Cloth> cloths, SpherePool& spheres, Contact
 
 // The closing sweep: the sphere and the free cloth under it are pushed apart, then the sphere is
 // pushed out of the cloth that pins hold, which does not move.
-float closeContacts(std::span<Cloth> cloths, SpherePool& spheres, ContactSet& contacts, std::uint32_t sphere,
-                    const GroundDef* ground) {
+float closeContacts(std::span<Cloth> cloths, SpherePool& spheres, ContactSet& contacts, std::uint32_t sphere) {
   const std::span<const std::uint32_t> own = contacts.clothContactsOf(sphere);
   const PushScratch scratch{contacts.scratch.data(), contacts.corners.data()};
-  const float groundHeight = ground != nullptr ? ground->height : -std::numeric_limits<float>::infinity();
-  const float free =
-      pushSphereAndFreeClothApart(cloths, spheres, sphere, contacts.clothContacts.data(), own, scratch, groundHeight);
+  const float free = pushSphereAndFreeClothApart(cloths, spheres, sphere, contacts.clothContacts.data(), own, scratch);
   const float held = pushSphereOutOfHeldCloth(cloths, spheres, sphere, contacts.clothContacts.data(), own, scratch);
   return std::max(free, held);
 }
@@ -317,14 +307,13 @@ void carryFreeCloth(std::span<Cloth> cloths, SpherePool& spheres, ContactSet& co
   }
 }
 
-float solveSphereCloth(std::span<Cloth> cloths, SpherePool& spheres, ContactSet& contacts, const GroundDef* ground,
-                       bool closing) {
+float solveSphereCloth(std::span<Cloth> cloths, SpherePool& spheres, ContactSet& contacts, bool closing) {
   float deepest = 0.0f;
   for (std::uint32_t sphere = 0; sphere < spheres.slotsInUse; ++sphere) {
     const std::span<const std::uint32_t> own = contacts.clothContactsOf(sphere);
     if (own.empty()) continue;
-    const float depth = closing ? closeContacts(cloths, spheres, contacts, sphere, ground)
-                                : projectWithSplitMass(cloths, spheres, contacts, sphere, ground);
+    const float depth = closing ? closeContacts(cloths, spheres, contacts, sphere)
+                                : projectWithSplitMass(cloths, spheres, contacts, sphere);
     deepest = std::max(deepest, depth);
   }
   return deepest;

@@ -88,12 +88,11 @@ float solveSpherePairs(SpherePool& spheres, const ContactSet& contacts);
 // cloth: two bodies moved apart or together by mass until the links between them are not stretched
 // (carryFreeClothAlong in sphere_cloth.h). Run after the links' sweep.
 void carryFreeCloth(std::span<Cloth> cloths, SpherePool& spheres, ContactSet& contacts);
-// Keeps spheres in front of their contact planes with the cloth; corners the ground holds do not
-// move (ground may be null). Returns the deepest penetration met, relative to radius plus thickness.
-// In the closing sweep (`closing`), each sphere is pushed out of all its contacts at once, by the
-// shortest move that clears them: against cloth that pins hold, which does not move, and apart from
-// the patch of free cloth under it (sphere_cloth.h).
-float solveSphereCloth(std::span<Cloth> cloths, SpherePool& spheres, ContactSet& contacts, const GroundDef* ground,
-                       bool closing);
+// Keeps spheres in front of their contact planes with the cloth; corners the ground or another
+// collider holds do not move (isHeldByColliders). Returns the deepest penetration met, relative to radius plus
+// thickness. In the closing sweep (`closing`), each sphere is pushed out of all its contacts at once, by the shortest
+// move that clears them: against cloth that pins hold, which does not move, and apart from the patch of free cloth
+// under it (sphere_cloth.h).
+float solveSphereCloth(std::span<Cloth> cloths, SpherePool& spheres, ContactSet& contacts, bool closing);
 
 }  // namespace drape

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "colliders/collider_contact.h"
+
 namespace drape {
 namespace {
 
@@ -131,7 +133,7 @@ float sphereClothDepth(const Cloth& cloth, const SpherePool& spheres, const Sphe
   return reach - dot(spheres.position(contact.sphere) - contactPoint(cloth, contact), contact.normal);
 }
 
-float projectSphereClothContact(Cloth& cloth, const SpherePool& spheres, const SphereClothContact& contact, float floor,
+float projectSphereClothContact(Cloth& cloth, const SpherePool& spheres, const SphereClothContact& contact,
                                 float sphereInverseMass, Vec3& sphereMove) {
   ParticleArrays& p = cloth.particles;
   const std::uint32_t* corners = &cloth.topology->triangles[3 * static_cast<std::size_t>(contact.triangle)];
@@ -141,10 +143,10 @@ float projectSphereClothContact(Cloth& cloth, const SpherePool& spheres, const S
   const float depth = sphereClothDepth(cloth, spheres, contact);
   if (depth <= 0.0f) return 0.0f;
 
-  // Each corner's inverse mass in this projection: its own, or 0 where the ground holds it. A corner
-  // the push would sink below the floor rests on the ground, which pushes back (Guendelman et al.
-  // 2003 freeze what supports a stack in the same way): without that a heavy sphere drives the
-  // light particles under it into the ground every sweep.
+  // Each corner's inverse mass in this projection: its own, or 0 where a collider holds it. A corner
+  // the push would take behind the ground or another collider's plane rests on it, which pushes back
+  // (Guendelman et al. 2003 freeze what supports a stack in the same way): without that a heavy
+  // sphere drives the light particles under it into the ground every sweep.
   float cornerInverseMass[3];
   for (int k = 0; k < 3; ++k) cornerInverseMass[k] = p.inverseMass[corners[k]];
   float lambda = 0.0f;
@@ -155,8 +157,11 @@ float projectSphereClothContact(Cloth& cloth, const SpherePool& spheres, const S
     lambda = depth / generalisedInverseMass;
     bool grounded = false;
     for (int k = 0; k < 3; ++k) {
-      const float sink = w[k] * cornerInverseMass[k] * lambda * n.y;
-      if (sink > 0.0f && p.y[corners[k]] - sink < floor) {
+      const float share = w[k] * cornerInverseMass[k] * lambda;
+      if (share <= 0.0f) continue;
+      const std::uint32_t v = corners[k];
+      const Vec3 to{p.x[v] - share * n.x, p.y[v] - share * n.y, p.z[v] - share * n.z};
+      if (isHeldByColliders(cloth.colliderContacts, v, to)) {
         cornerInverseMass[k] = 0.0f;
         grounded = true;
       }
@@ -262,7 +267,7 @@ float pushSphereOutOfHeldCloth(std::span<const Cloth> cloths, SpherePool& sphere
 
 float pushSphereAndFreeClothApart(std::span<Cloth> cloths, SpherePool& spheres, std::uint32_t sphere,
                                   const SphereClothContact* all, std::span<const std::uint32_t> contacts,
-                                  PushScratch scratch, float groundHeight) {
+                                  PushScratch scratch) {
   float* depth = scratch.floats + contacts.size();
   const float deepest = depthsOf(cloths, spheres, all, contacts, false, depth);
   if (deepest <= 0.0f) return 0.0f;
@@ -280,10 +285,13 @@ float pushSphereAndFreeClothApart(std::span<Cloth> cloths, SpherePool& spheres, 
   for (std::size_t c = 0; c < count; ++c) patchMass += 1.0f / particlesOf(patch[c]).inverseMass[indexOf(patch[c])];
   const float sphereInverseMass = spheres.inverseMass[sphere];
   float patchShare = 1.0f / (1.0f + sphereInverseMass * patchMass);  // w_patch / (w_sphere + w_patch)
-  // A patch that the push would sink below the floor rests on the ground: it stays, the sphere moves.
-  for (std::size_t c = 0; c < count && move.y > 0.0f; ++c) {
-    const float floor = groundHeight + clothOf(patch[c]).thickness;
-    if (particlesOf(patch[c]).y[indexOf(patch[c])] - patchShare * move.y < floor) patchShare = 0.0f;
+  // A patch that the push would take behind the ground or another collider rests on it: it stays,
+  // the sphere moves.
+  for (std::size_t c = 0; c < count && patchShare > 0.0f; ++c) {
+    const ParticleArrays& p = particlesOf(patch[c]);
+    const std::uint32_t v = indexOf(patch[c]);
+    const Vec3 to = Vec3{p.x[v], p.y[v], p.z[v]} - move * patchShare;
+    if (isHeldByColliders(clothOf(patch[c]).colliderContacts, v, to)) patchShare = 0.0f;
   }
   spheres.moveBy(sphere, move * (1.0f - patchShare));
   for (std::size_t c = 0; c < count && patchShare > 0.0f; ++c) {

@@ -61,10 +61,10 @@ float sphereClothDepth(const Cloth& cloth, const SpherePool& spheres, const Sphe
 // Projects one contact, moving the cloth's corners and adding the sphere's share of the correction
 // to sphereMove (the caller moves the sphere): sphereInverseMass is the sphere's inverse mass times
 // the number of its contacts that share it (mass splitting, Tonge et al. 2012). A corner that the
-// push would take below `floor` (the ground plus the cloth's thickness; -infinity without ground) is
-// held by the ground: it does not move and the sphere takes its share. Returns the depth removed
-// relative to radius + thickness (0 if none).
-float projectSphereClothContact(Cloth& cloth, const SpherePool& spheres, const SphereClothContact& contact, float floor,
+// push would take behind the ground or another collider (isHeldByColliders, with the cloth's
+// contact planes of this substep) is held by it: it does not move and the sphere takes its share.
+// Returns the depth removed relative to radius + thickness (0 if none).
+float projectSphereClothContact(Cloth& cloth, const SpherePool& spheres, const SphereClothContact& contact,
                                 float sphereInverseMass, Vec3& sphereMove);
 
 // Scratch of the closing pushes: 2 floats and 3 corner keys per contact of the sphere.
@@ -84,11 +84,11 @@ float pushSphereOutOfHeldCloth(std::span<const Cloth> cloths, SpherePool& sphere
 // Separates the sphere from free cloth (no pins): the shortest displacement that clears its contacts
 // with such cloth is shared between the sphere and the patch of particles under it (every corner of
 // those contacts, moved as one) in inverse proportion to their masses, so momentum is kept and the
-// patch, wider than the point the sphere hit, stays in front of it. A patch that would sink below
-// the ground (groundHeight plus the cloth's thickness; -infinity without ground) does not move.
+// patch, wider than the point the sphere hit, stays in front of it. A patch that would be pushed
+// behind the ground or another collider (isHeldByColliders) does not move.
 float pushSphereAndFreeClothApart(std::span<Cloth> cloths, SpherePool& spheres, std::uint32_t sphere,
                                   const SphereClothContact* all, std::span<const std::uint32_t> contacts,
-                                  PushScratch scratch, float groundHeight);
+                                  PushScratch scratch);
 
 // Carries free cloth along with a sphere that drags the patch under it ahead of the rest: a coarse
 // correction of two bodies. A light cloth hit by a heavy sphere lags behind the patch the sphere

@@ -236,7 +236,7 @@ void World::State::sizeColliderContacts(Cloth& cloth) const {
   ColliderContactList& list = cloth.colliderContacts;
   if (list.contacts.size() == 0)
     list.contacts = AlignedArray<ColliderContact>(kMostPlanesPerParticle * cloth.particles.size(), Unfilled{});
-  list.halfSpaces = AlignedArray<std::uint32_t>(colliders.size(), Unfilled{});
+  list.halfSpaces = AlignedArray<ColliderContact>(colliders.size(), Unfilled{});
 }
 
 // Puts the attached particles of a cloth where their frames are at the end of the substep from `from`
@@ -291,11 +291,10 @@ float World::State::relaxationSweep(float dt, float& maxViolation, bool closing)
     maxViolation = std::max(maxViolation, solveClothConstraints(cloth, dt, def.solver.sqrtApproximation, pool));
   }
   carryFreeCloth(cloths, spheres, contacts);
-  for (Cloth& cloth : cloths) solveClothColliderContacts(cloth, colliders, placedColliders);
+  for (Cloth& cloth : cloths) solveClothColliderContacts(cloth, colliders);
   solveSphereColliderContacts(spheres, sphereColliderContacts, colliders);
   const float pairDepth = solveSpherePairs(spheres, contacts);
-  const GroundDef* ground = def.ground ? &*def.ground : nullptr;
-  const float clothDepth = solveSphereCloth(cloths, spheres, contacts, ground, closing);
+  const float clothDepth = solveSphereCloth(cloths, spheres, contacts, closing);
   // The closing sweep pushes a sphere out of cloth that pins hold by the whole depth at once, which
   // could press it into the ground under a hanging cloth (0.18 mm, tests/extreme_parameters_test.cpp):
   // the colliders do not give way either, so they have the last word.

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 #include "test_support.h"
@@ -287,6 +288,41 @@ TEST(Colliders, ClothStaysOutOfATurningCapsule) {
   // The pose follows the angular velocity: 2 rad/s for 2 s about y.
   const Quat expected = axisAngle({0, 1, 0}, 4.0f) * bar.transform.rotation;
   EXPECT_LT(length(rotationVectorOf(world.collider(id).transform.rotation * conjugate(expected))), 1e-3f);
+}
+
+// A ball dropped on a free cloth lying on a box rests on it, whatever its weight: the cloth between
+// them is held by the box (a corner the ball would push into it does not move, as on the ground), so
+// the cloth stays out of the box, and the ball, squeezing nothing, is not thrown sideways (before,
+// the cloth sank 5 to 9 mm into the box and a 0.3 kg ball left at 0.95 m/s). It lies at the box's
+// top plus the cloth's thickness twice (under the cloth, and between cloth and ball) plus its radius.
+TEST(Colliders, ABallDroppedOnClothLyingOnABoxRestsThere) {
+  for (float mass : {0.3f, 3.0f, 30.0f}) {
+    for (auto [substeps, iterations] : {std::pair{1, 10}, std::pair{4, 2}}) {
+      WorldDef def = worldForColliders(iterations, substeps);
+      def.ground = GroundDef{};
+      World world(def);
+      world.addCollider(boxAt({0.0f, 0.4f, 0.0f}, {0.6f, 0.4f, 0.6f}));
+      const ClothDef clothDef = test::makeSheet(32, 1.6f, 0.85f, PinPattern::None);
+      const ClothId cloth = world.addCloth(clothDef);
+      for (int step = 0; step < 90; ++step) world.step();
+      const float radius = 0.1f;
+      const SphereId ball = world.addSphere({{0.1f, 1.3f, 0.05f}, {}, radius, mass});
+      for (int step = 0; step < 240; ++step) {
+        world.step();
+        const SphereState s = world.sphere(ball);
+        ASSERT_LT(std::hypot(s.velocity.x, s.velocity.z), 0.1f) << mass << " kg, step " << step;
+        const ClothView view = world.cloth(cloth);
+        for (std::size_t k = 0; k < view.x.size(); ++k) {
+          const Vec3 p = test::particle(view, k);
+          if (std::fabs(p.x) < 0.6f && std::fabs(p.z) < 0.6f) {
+            ASSERT_GE(p.y, 0.8f + clothDef.thickness - 1e-4f) << mass << " kg, step " << step;
+          }
+        }
+      }
+      EXPECT_NEAR(world.sphere(ball).position.y, 0.8f + 2.0f * clothDef.thickness + radius, 1e-3f) << mass << " kg";
+      EXPECT_LT(length(world.sphere(ball).velocity), 0.05f) << mass << " kg";
+    }
+  }
 }
 
 // The same scene with colliders gives the same bytes on 1, 2 and 3 threads.

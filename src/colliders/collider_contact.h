@@ -25,10 +25,16 @@ struct ColliderContactList {
   ColliderContactList() = default;
   ColliderContactList(std::size_t capacity, std::size_t colliders)
       : contacts(capacity, Unfilled{}), halfSpaces(colliders, Unfilled{}) {}
-  AlignedArray<ColliderContact> contacts;
+  AlignedArray<ColliderContact> contacts;  // by body, ascending
   std::uint32_t count = 0;
-  AlignedArray<std::uint32_t> halfSpaces;  // indices of the colliders
+  AlignedArray<ColliderContact> halfSpaces;  // each a plane for every body (body unused)
   std::uint32_t halfSpaceCount = 0;
 };
+
+// Whether the colliders hold a body of this list where a push would take it to `to`: behind a
+// half-space, or behind one of its own contact planes. What rests on a collider is then not pushed
+// into it (shock propagation, Guendelman, Bridson and Fedkiw 2003: what supports a stack is frozen
+// for the bodies it carries).
+bool isHeldByColliders(const ColliderContactList& list, std::uint32_t body, Vec3 to);
 
 }  // namespace drape

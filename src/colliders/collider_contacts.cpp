@@ -140,7 +140,11 @@ void gatherClothColliderContacts(Cloth& cloth, std::span<const Collider> collide
   bool others = false;
   for (std::uint32_t c : nearby) {
     if (placed[c].isPlane) {
-      list.halfSpaces[list.halfSpaceCount++] = c;
+      // The plane as one contact, for every particle: it does not turn, so its points all move alike.
+      const ColliderSubstep& plane = placed[c];
+      list.halfSpaces[list.halfSpaceCount++] = {0, c, plane.planeNormal,
+                                                dot(plane.planeNormal, plane.end.position) + cloth.thickness,
+                                                plane.end.position - plane.start.position};
     } else {
       others = true;
     }
@@ -176,16 +180,12 @@ void gatherSphereColliderContacts(const SpherePool& spheres, std::span<const std
   }
 }
 
-void solveClothColliderContacts(Cloth& cloth, std::span<const Collider> colliders,
-                                std::span<const ColliderSubstep> placed) {
+void solveClothColliderContacts(Cloth& cloth, std::span<const Collider> colliders) {
   ParticleArrays& p = cloth.particles;
   const ColliderContactList& list = cloth.colliderContacts;
   for (std::uint32_t h = 0; h < list.halfSpaceCount; ++h) {
-    const std::uint32_t c = list.halfSpaces[h];
-    const ColliderSubstep& plane = placed[c];
-    // The plane as one contact, for every particle: it does not turn, so its points all move alike.
-    ColliderContact contact{0, c, plane.planeNormal, dot(plane.planeNormal, plane.end.position) + cloth.thickness,
-                            plane.end.position - plane.start.position};
+    const ColliderContact& contact = list.halfSpaces[h];
+    const std::uint32_t c = contact.collider;
     const Vec3 n = contact.normal;
     for (std::uint32_t k = 0; k < p.size(); ++k) {
       if (n.x * p.x[k] + n.y * p.y[k] + n.z * p.z[k] >= contact.offset || p.inverseMass[k] == 0.0f) continue;
@@ -208,6 +208,21 @@ void solveSphereColliderContacts(SpherePool& spheres, const ColliderContactList&
     projectOntoContact(spheres.x[k], spheres.y[k], spheres.z[k], spheres.previousX[k], spheres.previousY[k],
                        spheres.previousZ[k], contact, colliders[contact.collider]);
   }
+}
+
+bool isHeldByColliders(const ColliderContactList& list, std::uint32_t body, Vec3 to) {
+  for (std::uint32_t h = 0; h < list.halfSpaceCount; ++h) {
+    const ColliderContact& plane = list.halfSpaces[h];
+    if (plane.normal.x * to.x + plane.normal.y * to.y + plane.normal.z * to.z < plane.offset) return true;
+  }
+  const ColliderContact* first = list.contacts.data();
+  const ColliderContact* last = first + list.count;
+  const ColliderContact* own =
+      std::lower_bound(first, last, body, [](const ColliderContact& c, std::uint32_t b) { return c.body < b; });
+  for (; own != last && own->body == body; ++own) {
+    if (dot(own->normal, to) < own->offset) return true;
+  }
+  return false;
 }
 
 }  // namespace drape

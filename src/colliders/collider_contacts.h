@@ -55,8 +55,7 @@ void gatherSphereColliderContacts(const SpherePool& spheres, std::span<const std
 // One sweep's projection of a cloth's or the spheres' contacts. (Their depth is left out of the
 // relaxation's stopping test, as the ground's always was: a body resting on a collider is pushed out
 // by the first sweep, and the links' stretch says when the rest has settled.)
-void solveClothColliderContacts(Cloth& cloth, std::span<const Collider> colliders,
-                                std::span<const ColliderSubstep> placed);
+void solveClothColliderContacts(Cloth& cloth, std::span<const Collider> colliders);
 void solveSphereColliderContacts(SpherePool& spheres, const ColliderContactList& list,
                                  std::span<const Collider> colliders);
 
