@@ -1,6 +1,7 @@
 // "Cloth on colliders" (issue 12), part of drape_curtain_bench: an N x N tablecloth, 2 m x 2 m,
 // dropped on a table (a box) with a capsule and a sphere on it and a mesh plate beside it, all
-// above the ground, next to the same cloth falling with no collider at all. After kSettleSteps the
+// above the ground, next to the same cloth falling with no collider at all, and lying on the ground
+// alone (colliders:2; its start 1.1 m up, it lands within the settling steps). After kSettleSteps the
 // cloth lies on the colliders and kTimedSteps are timed. The free fall is no cheaper for the solver
 // (its sweeps are the same work), so the difference of the two is what the colliders cost: finding
 // the particles near each collider, their nearest surface points and the planes' projections.
@@ -51,10 +52,12 @@ void addTable(drape::World& world) {
 
 void clothOnColliders(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  const bool colliders = state.range(1) != 0;
+  // 0: nothing under the cloth; 1: the table and what is on it; 2: the ground alone (it lands on it).
+  const int colliders = static_cast<int>(state.range(1));
   drape::WorldDef def = curtain::worldDef(1);
+  if (colliders == 2) def.ground = drape::GroundDef{};
   drape::World world(def);
-  if (colliders) addTable(world);
+  if (colliders == 1) addTable(world);
   const drape::ClothId cloth = world.addCloth(tableclothDef(n));
   for (int step = 0; step < kSettleSteps; ++step) world.step();
   const double start = curtain::nowSeconds();
@@ -66,13 +69,14 @@ void clothOnColliders(benchmark::State& state) {
   const drape::ClothView view = world.cloth(cloth);
   const std::size_t middle =
       static_cast<std::size_t>(n / 2) * static_cast<std::size_t>(n) + static_cast<std::size_t>(n / 2);
-  if (colliders && view.y[middle] < 0.85f) state.SkipWithError("the cloth fell through the table");
+  if (colliders == 1 && view.y[middle] < 0.85f) state.SkipWithError("the cloth fell through the table");
+  if (colliders == 2 && view.y[middle] < 0.0f) state.SkipWithError("the cloth fell through the ground");
 }
 
 BENCHMARK(clothOnColliders)
     ->Name("cloth_on_colliders")
     ->ArgNames({"n", "colliders"})
-    ->ArgsProduct({{64, 256}, {0, 1}})
+    ->ArgsProduct({{64, 256}, {0, 1, 2}})
     ->Iterations(kTimedSteps)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);

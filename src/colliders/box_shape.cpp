@@ -1,4 +1,5 @@
 // A box along the collider's axes: a table, a step, a crate.
+#include <algorithm>
 #include <cmath>
 
 #include "collider_geometry.h"
@@ -17,9 +18,8 @@ class BoxGeometry final : public ColliderGeometry {
   explicit BoxGeometry(Vec3 halfExtents) : half_(halfExtents) {}
   Aabb bounds() const override { return {-half_, half_}; }
   bool nearestSurface(Vec3 query, float reach, SurfacePoint& out) const override {
-    const Vec3 clamped{std::fmax(-half_.x, std::fmin(query.x, half_.x)),
-                       std::fmax(-half_.y, std::fmin(query.y, half_.y)),
-                       std::fmax(-half_.z, std::fmin(query.z, half_.z))};
+    const Vec3 clamped{std::clamp(query.x, -half_.x, half_.x), std::clamp(query.y, -half_.y, half_.y),
+                       std::clamp(query.z, -half_.z, half_.z)};
     const Vec3 offset = query - clamped;
     const float outside = length(offset);
     if (outside > 0.0f) {

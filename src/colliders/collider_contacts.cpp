@@ -52,8 +52,9 @@ ColliderContact contactFor(std::uint32_t body, const Candidate& candidate, const
                            float radius) {
   const Vec3 normal = rotate(placed.end.rotation, candidate.surface.normal);
   const Vec3 pointAtEnd = placed.end.apply(candidate.surface.point);
-  const Vec3 pointAtStart = placed.start.apply(candidate.surface.point);
-  return {body, candidate.collider, normal, dot(normal, pointAtEnd) + radius, pointAtEnd - pointAtStart};
+  // A collider that stands still moves no surface point (and is most of them: spare the transform).
+  const Vec3 motion = placed.moves ? pointAtEnd - placed.start.apply(candidate.surface.point) : Vec3{};
+  return {body, candidate.collider, normal, dot(normal, pointAtEnd) + radius, motion};
 }
 
 // Keeps a body at (x, y, z) in front of a contact plane, then takes Coulomb friction off its slide
@@ -72,10 +73,11 @@ void projectOntoContact(float& x, float& y, float& z, float previousX, float pre
   z += n.z * depth;
   const Vec3 slide = Vec3{x - previousX, y - previousY, z - previousZ} - contact.surfaceMotion;
   const Vec3 tangential = slide - n * dot(n, slide);
-  const float length = std::sqrt(dot(tangential, tangential));
-  if (length <= 0.0f) return;
-  const float removed =
-      length <= collider.staticFriction * depth ? 1.0f : std::min(1.0f, collider.friction * depth / length);
+  const float squared = dot(tangential, tangential);
+  if (squared <= 0.0f) return;
+  // Sticking, the common case of what rests on a collider, needs no square root.
+  const float held = collider.staticFriction * depth;
+  const float removed = squared <= held * held ? 1.0f : std::min(1.0f, collider.friction * depth / std::sqrt(squared));
   x -= tangential.x * removed;
   y -= tangential.y * removed;
   z -= tangential.z * removed;
@@ -107,6 +109,7 @@ void placeColliders(std::span<const Collider> colliders, float from, float to, s
     ColliderSubstep& placed = out[c];
     placed.start = collider.poseAfter(from);
     placed.end = collider.poseAfter(to);
+    placed.moves = !(placed.start.position == placed.end.position && placed.start.rotation == placed.end.rotation);
     if (collider.geometry->isHalfSpace()) {
       constexpr float kInfinity = std::numeric_limits<float>::infinity();
       placed.bounds = {{-kInfinity, -kInfinity, -kInfinity}, {kInfinity, kInfinity, kInfinity}};

@@ -26,7 +26,8 @@ inline constexpr int kMostPlanesPerSphere = 3;
 // Where a collider is over one substep: at its start and end, and the world box of both.
 struct ColliderSubstep {
   Transform start, end;
-  Aabb bounds;  // all space for a half-space
+  bool moves = false;  // start and end differ
+  Aabb bounds;         // all space for a half-space
   // A half-space that does not turn within the substep is tested as one: points x with
   // dot(planeNormal, x) < planeOffset + reach may touch it.
   bool isPlane = false;
