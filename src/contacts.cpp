@@ -291,7 +291,8 @@ float projectWithSplitMass(std::span<Cloth> cloths, SpherePool& spheres, Contact
 float closeContacts(std::span<Cloth> cloths, SpherePool& spheres, ContactSet& contacts, std::uint32_t sphere) {
   const std::span<const std::uint32_t> own = contacts.clothContactsOf(sphere);
   const PushScratch scratch{contacts.scratch.data(), contacts.corners.data()};
-  const float free = pushSphereAndFreeClothApart(cloths, spheres, sphere, contacts.clothContacts.data(), own, scratch);
+  const float free = pushSphereAndFreeClothApart(cloths, spheres, sphere, contacts.clothContacts.data(), own, scratch,
+                                                 contacts.predicted[sphere]);
   const float held = pushSphereOutOfHeldCloth(cloths, spheres, sphere, contacts.clothContacts.data(), own, scratch);
   return std::max(free, held);
 }

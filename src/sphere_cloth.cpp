@@ -267,11 +267,20 @@ float pushSphereOutOfHeldCloth(std::span<const Cloth> cloths, SpherePool& sphere
 
 float pushSphereAndFreeClothApart(std::span<Cloth> cloths, SpherePool& spheres, std::uint32_t sphere,
                                   const SphereClothContact* all, std::span<const std::uint32_t> contacts,
-                                  PushScratch scratch) {
+                                  PushScratch scratch, Vec3 predicted) {
   float* depth = scratch.floats + contacts.size();
   const float deepest = depthsOf(cloths, spheres, all, contacts, false, depth);
-  if (deepest <= 0.0f) return 0.0f;
-  const Vec3 move = shortestPushOut(all, contacts, depth, scratch.floats, spheres.radius[sphere]);
+  // The closest contact: a sphere the sweeps before this one already pushed clear still rests on the
+  // cloth, and friction still acts (within a hundredth of its reach).
+  std::size_t closest = 0;
+  for (std::size_t i = 1; i < contacts.size(); ++i) {
+    if (depth[i] > depth[closest]) closest = i;
+  }
+  if (contacts.empty()) return 0.0f;
+  const float reach = spheres.radius[sphere] + cloths[all[contacts[closest]].cloth].thickness;
+  if (depth[closest] < -0.01f * reach) return 0.0f;
+  const Vec3 move =
+      deepest > 0.0f ? shortestPushOut(all, contacts, depth, scratch.floats, spheres.radius[sphere]) : Vec3{};
 
   // The patch: every corner of the triangles the sphere meets (pushSphereOutOfHeldCloth takes held cloth).
   std::uint64_t* patch = scratch.corners;
@@ -285,21 +294,51 @@ float pushSphereAndFreeClothApart(std::span<Cloth> cloths, SpherePool& spheres, 
   for (std::size_t c = 0; c < count; ++c) patchMass += 1.0f / particlesOf(patch[c]).inverseMass[indexOf(patch[c])];
   const float sphereInverseMass = spheres.inverseMass[sphere];
   float patchShare = 1.0f / (1.0f + sphereInverseMass * patchMass);  // w_patch / (w_sphere + w_patch)
-  // A patch that the push would take behind the ground or another collider rests on it: it stays,
-  // the sphere moves.
+  // A patch that the push would take behind the ground or another collider, or that lies on one
+  // (a hundredth of the reach further would), rests on it: it stays, the sphere moves, and the
+  // friction between them does not drag it along either (the collider carries the sphere's weight
+  // through it, and so its friction holds it: shock propagation freezes the support).
+  const float pushed = length(move);
+  const Vec3 n = pushed > 0.0f ? move / pushed : all[contacts[closest]].normal;
   for (std::size_t c = 0; c < count && patchShare > 0.0f; ++c) {
     const ParticleArrays& p = particlesOf(patch[c]);
     const std::uint32_t v = indexOf(patch[c]);
-    const Vec3 to = Vec3{p.x[v], p.y[v], p.z[v]} - move * patchShare;
+    const Vec3 to = Vec3{p.x[v], p.y[v], p.z[v]} - move * patchShare - n * (0.01f * reach);
     if (isHeldByColliders(clothOf(patch[c]).colliderContacts, v, to)) patchShare = 0.0f;
   }
-  spheres.moveBy(sphere, move * (1.0f - patchShare));
+  // Then Coulomb friction between them: of the sphere's slide over the substep relative to the patch,
+  // at most the cloth's coefficient times the normal push is taken off, shared as the push was. The
+  // push is that of the whole substep, from where integration put the sphere: the sweeps before this
+  // one pushed it too, and this one's alone is whatever they left.
+  Vec3 patchMotion{};
+  float friction = 0.0f;
+  for (std::size_t c = 0; c < count; ++c) {
+    const ParticleArrays& p = particlesOf(patch[c]);
+    const std::uint32_t v = indexOf(patch[c]);
+    patchMotion += Vec3{p.x[v] - p.previousX[v], p.y[v] - p.previousY[v], p.z[v] - p.previousZ[v]};
+    friction += clothOf(patch[c]).friction;
+  }
+  Vec3 sphereMove = move * (1.0f - patchShare), patchMove = move * -patchShare;
+  if (count > 0) {
+    const Vec3 position = spheres.position(sphere) + sphereMove;
+    const Vec3 relative =
+        (position - spheres.previousPosition(sphere)) - (patchMotion / static_cast<float>(count) + patchMove);
+    const Vec3 slide = relative - n * dot(relative, n);
+    const float sliding = length(slide);
+    const float normal = std::max(pushed, dot(position - predicted, n));
+    if (sliding > 0.0f && normal > 0.0f) {
+      const Vec3 taken = slide * std::min(1.0f, friction / static_cast<float>(count) * normal / sliding);
+      sphereMove -= taken * (1.0f - patchShare);
+      patchMove += taken * patchShare;
+    }
+  }
+  spheres.moveBy(sphere, sphereMove);
   for (std::size_t c = 0; c < count && patchShare > 0.0f; ++c) {
     ParticleArrays& p = particlesOf(patch[c]);
     const std::uint32_t v = indexOf(patch[c]);
-    p.x[v] -= move.x * patchShare;
-    p.y[v] -= move.y * patchShare;
-    p.z[v] -= move.z * patchShare;
+    p.x[v] += patchMove.x;
+    p.y[v] += patchMove.y;
+    p.z[v] += patchMove.z;
   }
   return deepest;
 }

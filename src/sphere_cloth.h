@@ -85,10 +85,13 @@ float pushSphereOutOfHeldCloth(std::span<const Cloth> cloths, SpherePool& sphere
 // with such cloth is shared between the sphere and the patch of particles under it (every corner of
 // those contacts, moved as one) in inverse proportion to their masses, so momentum is kept and the
 // patch, wider than the point the sphere hit, stays in front of it. A patch that would be pushed
-// behind the ground or another collider (isHeldByColliders) does not move.
+// behind the ground or another collider (isHeldByColliders) does not move. Then Coulomb friction
+// with the cloth's coefficient between the sphere and the patch, shared the same way and bounded by
+// the normal push of the whole substep (what the contacts pushed the sphere from `predicted`, where
+// integration put it).
 float pushSphereAndFreeClothApart(std::span<Cloth> cloths, SpherePool& spheres, std::uint32_t sphere,
                                   const SphereClothContact* all, std::span<const std::uint32_t> contacts,
-                                  PushScratch scratch);
+                                  PushScratch scratch, Vec3 predicted);
 
 // Carries free cloth along with a sphere that drags the patch under it ahead of the rest: a coarse
 // correction of two bodies. A light cloth hit by a heavy sphere lags behind the patch the sphere

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -321,6 +322,36 @@ TEST(Colliders, ABallDroppedOnClothLyingOnABoxRestsThere) {
       }
       EXPECT_NEAR(world.sphere(ball).position.y, 0.8f + 2.0f * clothDef.thickness + radius, 1e-3f) << mass << " kg";
       EXPECT_LT(length(world.sphere(ball).velocity), 0.05f) << mass << " kg";
+    }
+  }
+}
+
+// A ball set sliding at 2 m/s on a free cloth lying on a box (the box's friction holds the cloth)
+// stops where the cloth's Coulomb friction says, v^2 / (2 mu g): within 5 % at 4 substeps of 2 sweeps
+// (measured 4.7 % short), 15 % at 2 x 5 (11 %) and 30 % at 1 x 10 (25 % short: the ball hops on the
+// cloth at 1 substep, and each landing's push adds to the friction's bound), whatever its mass.
+TEST(Colliders, ABallSlidingOnClothOnABoxStopsNearTheCoulombDistance) {
+  const float mu = 0.5f, speed = 2.0f, radius = 0.1f;
+  const float expected = speed * speed / (2.0f * mu * 9.81f);
+  for (auto [substeps, iterations, tolerance] :
+       {std::tuple{4, 2, 0.05f}, std::tuple{2, 5, 0.15f}, std::tuple{1, 10, 0.3f}}) {
+    float first = 0.0f;
+    for (float mass : {0.1f, 1.0f, 10.0f}) {
+      World world(worldForColliders(iterations, substeps));
+      world.addCollider(boxAt({0.0f, 0.4f, 0.0f}, {2.0f, 0.4f, 2.0f}, 1.0f));
+      ClothDef clothDef = test::makeSheet(32, 2.0f, 0.82f, PinPattern::None);
+      clothDef.friction = mu;
+      world.addCloth(clothDef);
+      for (int step = 0; step < 30; ++step) world.step();
+      const Vec3 start{-0.5f, 0.8f + 2.0f * clothDef.thickness + radius, 0.0f};
+      const SphereId ball = world.addSphere({start, {speed, 0.0f, 0.0f}, radius, mass});
+      for (int step = 0; step < 180; ++step) world.step();
+      const SphereState s = world.sphere(ball);
+      EXPECT_LT(length(s.velocity), 0.01f) << substeps << " x " << iterations << ", " << mass << " kg";
+      const float slid = s.position.x - start.x;
+      EXPECT_NEAR(slid, expected, tolerance * expected) << substeps << " x " << iterations << ", " << mass << " kg";
+      if (first == 0.0f) first = slid;
+      EXPECT_NEAR(slid, first, 0.01f * first) << "the stop does not depend on the mass";
     }
   }
 }

@@ -63,8 +63,8 @@ struct ClothDef {
   int resolutionV = 30;           ///< particles along axisV (>= 2)
   float mass = 1.0f;        ///< total mass, kilograms (kMinMass to kMaxMass, limits.h), shared equally by the particles
   float thickness = 0.01f;  ///< collision thickness against spheres and the ground, metres (>= 0)
-  /// Coulomb friction coefficient (>= 0) between the cloth and the spheres that rest on it while pins
-  /// hold the cloth: a ball caught in a net stops sliding where tan(slope) < friction.
+  /// Coulomb friction coefficient (>= 0) between the cloth and the spheres on it, held by pins or
+  /// free: a ball caught in a net stops sliding where tan(slope) < friction.
   float friction = 0.5f;
   std::vector<GridIndex> pinned;            ///< particles with infinite mass (they never move)
   ConstraintParams structural;              ///< stretch constraints
