@@ -5,6 +5,7 @@ add_library(drape
   cloth_topology.cpp
   mesh_topology.cpp
   cloth.cpp
+  sleeping.cpp
   sphere_pool.cpp
   integrate.cpp
   aerodynamics.cpp

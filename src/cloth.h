@@ -56,6 +56,12 @@ struct Cloth {
   ColliderContactList colliderContacts;
   ClothAirflow airflow;  // empty while the world has no air
 
+  // Sleeping (sleeping.h): while asleep it is not integrated, bounded or swept and has no contacts;
+  // its positions equal its previous ones (zero velocity). stillSteps counts the steps in a row in
+  // which every particle was slower than SleepDef::speed.
+  bool asleep = false;
+  std::uint32_t stillSteps = 0;
+
   // Particles with inverse mass 0 (pinned or drag-pinned): counted by makeCloth, kept by World::setParticle.
   std::size_t pinnedCount = 0;
   // Whether its stages run on all of the pool's threads, when it is large enough to split at all

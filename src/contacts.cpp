@@ -185,6 +185,18 @@ Aabb sweptBox(Vec3 from, Vec3 to, float reach) {
           {std::max(from.x, to.x) + reach, std::max(from.y, to.y) + reach, std::max(from.z, to.z) + reach}};
 }
 
+float thickestCloth(std::span<const Cloth> cloths) {
+  float thickest = 0.0f;
+  for (const Cloth& cloth : cloths) thickest = std::max(thickest, cloth.thickness);
+  return thickest;
+}
+
+Aabb sphereContactBox(const SpherePool& spheres, std::uint32_t k, float thickest) {
+  // The margin catches what relaxation moves into reach after gathering.
+  const float margin = 0.25f * spheres.radius[k] + thickest + 0.005f;
+  return sweptBox(spheres.previousPosition(k), spheres.position(k), spheres.radius[k] + margin);
+}
+
 void gatherContacts(std::span<Cloth> cloths, const SpherePool& spheres, BroadPhase& broadPhase, ContactSet& contacts) {
   contacts.pairCount = 0;
   contacts.clothContactCount = 0;
@@ -192,14 +204,11 @@ void gatherContacts(std::span<Cloth> cloths, const SpherePool& spheres, BroadPha
   broadPhase.liveCount = 0;
   broadPhase.maxSphereTravel = 0.0f;
 
-  float thickest = 0.0f;
-  for (const Cloth& cloth : cloths) thickest = std::max(thickest, cloth.thickness);
+  const float thickest = thickestCloth(cloths);
   float cellSize = 0.0f;
   for (std::uint32_t k = 0; k < spheres.slotsInUse; ++k) {
-    if (spheres.live[k] == 0) continue;
-    // The margin catches what relaxation moves into reach after gathering.
-    const float margin = 0.25f * spheres.radius[k] + thickest + 0.005f;
-    broadPhase.sphereBoxes[k] = sweptBox(spheres.previousPosition(k), spheres.position(k), spheres.radius[k] + margin);
+    if (spheres.live[k] == 0 || spheres.asleep[k] != 0) continue;
+    broadPhase.sphereBoxes[k] = sphereContactBox(spheres, k, thickest);
     broadPhase.liveSpheres[broadPhase.liveCount++] = k;
     contacts.predicted[k] = spheres.position(k);
     broadPhase.maxSphereTravel =
@@ -212,7 +221,7 @@ void gatherContacts(std::span<Cloth> cloths, const SpherePool& spheres, BroadPha
   }
 
   for (Cloth& cloth : cloths) {
-    cloth.nearSpheres = touchesAnySphere(cloth, broadPhase);
+    cloth.nearSpheres = !cloth.asleep && touchesAnySphere(cloth, broadPhase);
     if (!cloth.nearSpheres) continue;
     for (const Aabb& box : cloth.patchBounds) cellSize = std::max(cellSize, largestSide(box));
   }

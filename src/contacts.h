@@ -77,8 +77,15 @@ struct BroadPhase {
 // reach sweeps moving along it.
 Aabb sweptBox(Vec3 from, Vec3 to, float reach);
 
+// The thickest cloth's thickness (0 without cloth): part of every sphere's contact margin.
+float thickestCloth(std::span<const Cloth> cloths);
+// The box in which sphere k looks for contacts this substep: its swept box with the contact margin.
+// Sleeping (sleeping.h) wakes what such a box reaches, so it uses the same.
+Aabb sphereContactBox(const SpherePool& spheres, std::uint32_t k, float thickest);
+
 // Lists the live spheres and gathers sphere-sphere and sphere-cloth candidates for this substep.
-// Expects cloth bounds to be fresh (updateClothBounds after integration).
+// Expects cloth bounds to be fresh (updateClothBounds after integration). Sleeping spheres and cloths
+// are left out: nothing awake reaches them (sleeping.h wakes what it does first).
 void gatherContacts(std::span<Cloth> cloths, const SpherePool& spheres, BroadPhase& broadPhase, ContactSet& contacts);
 
 // Separates overlapping spheres, sharing the correction by inverse mass. Returns the deepest overlap

@@ -183,6 +183,8 @@ const char* checkWorldDef(const WorldDef& def) {
     return "maxContacts must be from 0 to kMaxContactsLimit";
   if (!(std::isfinite(def.restSpeed) && def.restSpeed >= 0.0f)) return "restSpeed must be >= 0";
   if (!(std::isfinite(def.cullRestSeconds) && def.cullRestSeconds >= 0.0f)) return "cullRestSeconds must be >= 0";
+  if (!(def.sleep.speed > 0.0f && def.sleep.speed <= kMaxSpeed)) return "sleep speed must be > 0 and at most kMaxSpeed";
+  if (!isWithin(def.sleep.seconds, 0.0f, kMaxSleepSeconds)) return "sleep seconds must be from 0 to kMaxSleepSeconds";
   if (def.threads < 0 || def.threads > kMaxThreads) return "threads must be from 0 (all) to kMaxThreads";
   return "";
 }

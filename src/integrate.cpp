@@ -70,6 +70,17 @@ void integrateSpheres(SpherePool& spheres, Vec3 acceleration, float dt, float ke
                      acceleration.z, dt2, keep);
 }
 
+void integrateSphere(SpherePool& spheres, std::uint32_t k, Vec3 acceleration, float dt, float keep) {
+  const float dt2 = dt * dt;
+  const float* w = spheres.inverseMass.data() + k;
+  integrateComponent(spheres.x.data() + k, spheres.previousX.data() + k, spheres.carryX.data() + k, w, nullptr, 1,
+                     acceleration.x, dt2, keep);
+  integrateComponent(spheres.y.data() + k, spheres.previousY.data() + k, spheres.carryY.data() + k, w, nullptr, 1,
+                     acceleration.y, dt2, keep);
+  integrateComponent(spheres.z.data() + k, spheres.previousZ.data() + k, spheres.carryZ.data() + k, w, nullptr, 1,
+                     acceleration.z, dt2, keep);
+}
+
 Vec3 displacementFor(Vec3 velocity, Vec3 acceleration, float dt) {
   return velocity * dt - acceleration * (0.5f * dt * dt);
 }

@@ -32,6 +32,9 @@ struct ParticleAccelerations {
 void integrateCloth(Cloth& cloth, Vec3 acceleration, ParticleAccelerations perParticle, float dt, float keep,
                     ThreadPool& pool);
 void integrateSpheres(SpherePool& spheres, Vec3 acceleration, float dt, float keep);
+// Sphere slot k alone, to the same bytes as integrateSpheres (a sphere woken after the substep's
+// integration, sleeping.h).
+void integrateSphere(SpherePool& spheres, std::uint32_t k, Vec3 acceleration, float dt, float keep);
 
 // The displacement over the last substep that makes a body move with `velocity` now and then
 // follow the exact parabola under `acceleration` (Verlet is exact for constant acceleration when

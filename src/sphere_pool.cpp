@@ -18,6 +18,9 @@ SpherePool::SpherePool(int capacity)
       inverseMass(capacity),
       restitution(capacity),
       restSeconds(capacity),
+      asleep(capacity),
+      sleepingInverseMass(capacity),
+      stillSteps(capacity),
       live(capacity),
       generation(capacity),
       cannon(capacity, UINT32_MAX),
@@ -46,6 +49,8 @@ SphereId SpherePool::spawn(Vec3 position, Vec3 displacement, float sphereRadius,
   inverseMass[k] = 1.0f / mass;
   restitution[k] = bounce;
   restSeconds[k] = 0.0f;
+  asleep[k] = 0;
+  stillSteps[k] = 0;
   live[k] = 1;
   cannon[k] = from.index;
   shot[k] = shotIndex;

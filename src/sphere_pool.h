@@ -40,6 +40,12 @@ struct SpherePool {
   AlignedArray<float> inverseMass;             // 1/kg
   AlignedArray<float> restitution;             // coefficient of restitution, 0 to 1
   AlignedArray<float> restSeconds;             // how long it has lain still on the ground
+  // Sleeping (sleeping.h): a sleeping sphere has inverse mass 0, as a free slot, so integration leaves
+  // it where it is; its own is kept in sleepingInverseMass. stillSteps counts the steps in a row it
+  // was slower than WorldDef::restSpeed.
+  AlignedArray<std::uint8_t> asleep;
+  AlignedArray<float> sleepingInverseMass;
+  AlignedArray<std::uint32_t> stillSteps;
   AlignedArray<std::uint8_t> live;
   AlignedArray<std::uint32_t> generation;
   AlignedArray<std::uint32_t> cannon;  // CannonId::index of the cannon that fired it

@@ -14,6 +14,7 @@
 #include "drape/assert.h"
 #include "integrate.h"
 #include "restitution.h"
+#include "sleeping.h"
 #include "sphere_pool.h"
 #include "thread_pool.h"
 
@@ -59,7 +60,8 @@ struct World::State {
   std::vector<SphereEvent> events;          // reserved: a step never grows it past 2 x maxSpheres
   std::size_t eventsBeforeLastStepEnd = 0;  // events already reported by the previous step
   std::int64_t steps = 0;
-  ThreadPool pool;  // the calling thread plus def.threads - 1 workers
+  ThreadPool pool;   // the calling thread plus def.threads - 1 workers
+  SleepState sleep;  // with def.sleep.enabled only (sleeping.h)
 
   float substepSeconds() const { return def.timestep / static_cast<float>(def.solver.substeps); }
   Vec3 velocityOf(std::uint32_t k) const {
@@ -79,12 +81,20 @@ struct World::State {
   std::uint32_t fireScheduledCannons();
   SubstepPlan planSubsteps() const;
   void integrate(float dt, double seconds, float from, float to);
+  void integrateOneCloth(std::uint32_t cloth, float dt, double seconds, float from, float to);
   void moveAttachedParticles(std::uint32_t cloth, float from, float to);
   void gatherColliderContacts(float from, float to);
   void relax(float dt, int iterations, StepResult& result);
   float relaxationSweep(float dt, float& maxViolation, bool closing);
   bool isStateFinite() const;
   void cullSpheres();
+
+  // Sleeping (sleeping.h), with def.sleep.enabled only.
+  bool clothIsDriven(std::uint32_t cloth) const;
+  void wakeDisturbedBodies();
+  void wakeReached(float dt, double seconds, float from, float to);
+  void fallAsleep();
+  void wakeAll() { wakeEverything(cloths, spheres, sleep); }
 };
 
 namespace {
@@ -160,6 +170,7 @@ SubstepPlan World::State::planSubsteps() const {
 ClothId World::State::addCloth(Cloth&& cloth) {
   if (def.air) makeAirflow(cloth);  // a world without air spends no memory on it
   sizeColliderContacts(cloth);
+  if (def.sleep.enabled) reserveSleepState(sleep, cloths.size() + 1, def.maxSpheres);
   cloths.push_back(std::move(cloth));
   return {static_cast<std::uint32_t>(cloths.size() - 1), 0};
 }
@@ -185,6 +196,11 @@ SphereId World::State::fireCannon(CannonId id) {
 }
 
 void World::State::cull(std::uint32_t k, CullReason reason) {
+  if (spheres.asleep[k] != 0) {
+    // What rested on it falls: it wakes (at the next substep what they touch wakes too).
+    wakeSphere(spheres, k, sleep);
+    wakeBodiesNear(sphereContactBox(spheres, k, thickestCloth(cloths)), cloths, spheres, sleep);
+  }
   const SphereId id{k, spheres.generation[k]};
   events.push_back({SphereEvent::Kind::Culled, id, CannonId{spheres.cannon[k]}, spheres.shot[k], reason,
                     spheres.position(k), velocityOf(k)});
@@ -214,6 +230,10 @@ void World::State::gatherColliderContacts(float from, float to) {
   if (colliders.empty()) return;
   placeColliders(colliders, from, to, placedColliders);
   for (Cloth& cloth : cloths) {
+    if (cloth.asleep) {
+      cloth.colliderContacts.count = 0;
+      continue;
+    }
     const float pushed = cloth.nearSpheres ? broadPhase.maxSphereTravel : 0.0f;
     gatherClothColliderContacts(cloth, colliders, placedColliders, pushed, nearColliders);
   }
@@ -263,21 +283,25 @@ void World::State::moveAttachedParticles(std::uint32_t clothIndex, float from, f
 // seconds: the time at the start of the substep (the gusts'); from and to: the substep's span
 // within the step (the attachments' frames).
 void World::State::integrate(float dt, double seconds, float from, float to) {
-  const float keep = std::max(0.0f, 1.0f - def.damping * dt);
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
-    Cloth& cloth = cloths[c];
-    ParticleAccelerations aerodynamic;  // none without air: the step then spends nothing on it
-    if (def.air) {
-      applyAerodynamics(cloth, *def.air, seconds, dt, pool);
-      aerodynamic = {cloth.airflow.accelerationX.data(), cloth.airflow.accelerationY.data(),
-                     cloth.airflow.accelerationZ.data()};
-    }
-    integrateCloth(cloth, def.gravity + def.wind * cloth.windPerPressure, aerodynamic, dt, keep, pool);
-    if (!attachments.empty()) moveAttachedParticles(c, from, to);
-    updateClothBounds(cloth, &pool);
-    if (cloth.isCompliant()) resetMultipliers(cloth);
+    if (!cloths[c].asleep) integrateOneCloth(c, dt, seconds, from, to);
   }
-  integrateSpheres(spheres, def.gravity, dt, keep);
+  integrateSpheres(spheres, def.gravity, dt, std::max(0.0f, 1.0f - def.damping * dt));
+}
+
+void World::State::integrateOneCloth(std::uint32_t c, float dt, double seconds, float from, float to) {
+  const float keep = std::max(0.0f, 1.0f - def.damping * dt);
+  Cloth& cloth = cloths[c];
+  ParticleAccelerations aerodynamic;  // none without air: the step then spends nothing on it
+  if (def.air) {
+    applyAerodynamics(cloth, *def.air, seconds, dt, pool);
+    aerodynamic = {cloth.airflow.accelerationX.data(), cloth.airflow.accelerationY.data(),
+                   cloth.airflow.accelerationZ.data()};
+  }
+  integrateCloth(cloth, def.gravity + def.wind * cloth.windPerPressure, aerodynamic, dt, keep, pool);
+  if (!attachments.empty()) moveAttachedParticles(c, from, to);
+  updateClothBounds(cloth, &pool);
+  if (cloth.isCompliant()) resetMultipliers(cloth);
 }
 
 // One Gauss-Seidel sweep over every constraint. Returns the deepest relative contact penetration;
@@ -285,6 +309,7 @@ void World::State::integrate(float dt, double seconds, float from, float to) {
 float World::State::relaxationSweep(float dt, float& maxViolation, bool closing) {
   maxViolation = 0.0f;
   for (Cloth& cloth : cloths) {
+    if (cloth.asleep) continue;
     maxViolation = std::max(maxViolation, solveClothConstraints(cloth, dt, def.solver.sqrtApproximation, pool));
   }
   carryFreeCloth(cloths, spheres, contacts);
@@ -358,6 +383,88 @@ void World::State::cullSpheres() {
   }
 }
 
+// --- Sleeping (sleeping.h) ---
+
+// Whether something moves cloth c however still it is: an attachment of it moving (its own frame or
+// its collider), or gusting air.
+bool World::State::clothIsDriven(std::uint32_t c) const {
+  if (def.air && def.air->gust.amplitude > 0.0f && def.air->wind != Vec3{}) return true;
+  for (const Attachment& attachment : attachments) {
+    if (!attachment.active || attachment.cloth != c) continue;
+    const Collider& frame = attachment.collider == UINT32_MAX ? attachment.frame : colliders[attachment.collider];
+    if (frame.linearVelocity != Vec3{} || frame.angularVelocity != Vec3{}) return true;
+  }
+  return false;
+}
+
+// At the start of a step: sleeping bodies that a moving collider may reach in it, and cloths that are
+// driven, wake (what they touch wakes in the substeps, wakeReachedBodies).
+void World::State::wakeDisturbedBodies() {
+  if (!colliders.empty()) placeColliders(colliders, 0.0f, def.timestep, placedColliders);
+  for (std::uint32_t c = 0; c < cloths.size(); ++c) {
+    Cloth& cloth = cloths[c];
+    if (cloth.asleep &&
+        (clothIsDriven(c) || nearMovingCollider(colliders, placedColliders, cloth.bounds, disturbanceReach(cloth))))
+      wakeCloth(cloth, sleep);
+  }
+  const float thickest = thickestCloth(cloths);
+  for (std::uint32_t k = 0; k < spheres.slotsInUse && sleep.sleeping > 0; ++k) {
+    if (spheres.live[k] != 0 && spheres.asleep[k] != 0 &&
+        nearMovingCollider(colliders, placedColliders, sphereContactBox(spheres, k, thickest), 0.0f))
+      wakeSphere(spheres, k, sleep);
+  }
+}
+
+// Per substep, after integration: sleeping bodies that awake ones reach wake, integrated over the
+// substep as they would have been awake.
+void World::State::wakeReached(float dt, double seconds, float from, float to) {
+  if (sleep.sleeping == 0) return;
+  struct Substep {
+    State* state;
+    float dt;
+    double seconds;
+    float from, to;
+  } substep{this, dt, seconds, from, to};
+  WokenBodies woken;
+  woken.context = &substep;
+  woken.integrate = [](void* context, bool isCloth, std::uint32_t index) {
+    const Substep& s = *static_cast<const Substep*>(context);
+    if (isCloth) {
+      s.state->integrateOneCloth(index, s.dt, s.seconds, s.from, s.to);
+    } else {
+      const float keep = std::max(0.0f, 1.0f - s.state->def.damping * s.dt);
+      integrateSphere(s.state->spheres, index, s.state->def.gravity, s.dt, keep);
+    }
+  };
+  wakeReachedBodies(cloths, spheres, sleep, woken);
+}
+
+// At the end of a step: what is disturbed (as wakeDisturbedBodies would wake it) stays awake; the rest
+// falls asleep by groups of touching bodies that have been still long enough.
+void World::State::fallAsleep() {
+  if (!colliders.empty()) placeColliders(colliders, 0.0f, def.timestep, placedColliders);
+  for (std::uint32_t c = 0; c < cloths.size(); ++c) {
+    sleep.disturbed[c] =
+        static_cast<std::uint8_t>(clothIsDriven(c) || nearMovingCollider(colliders, placedColliders, cloths[c].bounds,
+                                                                         disturbanceReach(cloths[c])));
+  }
+  const float thickest = thickestCloth(cloths);
+  for (std::uint32_t k = 0; k < spheres.slotsInUse; ++k) {
+    sleep.disturbed[sleep.clothCapacity + k] = static_cast<std::uint8_t>(
+        spheres.live[k] != 0 &&
+        nearMovingCollider(colliders, placedColliders, sphereContactBox(spheres, k, thickest), 0.0f));
+  }
+  SleepSettings settings;
+  settings.clothSpeed = def.sleep.speed;
+  settings.sphereSpeed = def.restSpeed;
+  settings.substepSeconds = substepSeconds();
+  // Still steps: the settings' time in steps, rounded up (with slack for times written as multiples
+  // of the step), at least the one step that found the body still.
+  const double stillSteps = std::ceil(static_cast<double>(def.sleep.seconds) / def.timestep - 1e-4);
+  settings.steps = static_cast<std::uint32_t>(std::max(1.0, stillSteps));
+  updateSleep(cloths, spheres, settings, sleep, pool);
+}
+
 World::State& World::state() const {
   DRAPE_ASSERT(state_ != nullptr, "this World was moved from: move a World into another, then use that one");
   return *state_;
@@ -371,6 +478,7 @@ World::World(const WorldDef& def) : state_(std::make_unique<State>()) {
   state().broadPhase = BroadPhase(def.maxSpheres);
   state().contacts = ContactSet(def.maxContacts, def.maxSpheres);
   state().events.reserve(2 * static_cast<std::size_t>(def.maxSpheres) + 16);
+  if (def.sleep.enabled) reserveSleepState(state().sleep, 0, def.maxSpheres);
   setThreads(def.threads);
   // The ground is the first collider: the half-space below height, static.
   if (def.ground) {
@@ -409,6 +517,7 @@ ColliderId World::addCollider(const ColliderDef& def) {
   const char* error = checkColliderDef(def);
   DRAPE_ASSERT(*error == '\0', error);
   state().addColliderState(def);
+  state().wakeAll();  // it may be where something sleeps
   return {static_cast<std::uint32_t>(state().colliders.size() - 1 - state().colliderBase())};
 }
 
@@ -447,6 +556,7 @@ void World::setColliderTransform(ColliderId collider, const Transform& transform
                "transform must be finite, its rotation a unit quaternion");
   userCollider(state().colliders, state().colliderBase(), collider).pose = {transform.position,
                                                                             normalize(transform.rotation)};
+  state().wakeAll();  // it may have left or reached something that sleeps
 }
 
 namespace {
@@ -487,6 +597,7 @@ AttachmentId World::attach(ClothId cloth, std::span<const int> particles, const 
     if (p.inverseMass[k] != 0.0f) ++target.pinnedCount;
     p.inverseMass[k] = 0.0f;
   }
+  wakeCloth(target, s.sleep);
   s.attachments.push_back(std::move(attachment));
   return {static_cast<std::uint32_t>(s.attachments.size() - 1)};
 }
@@ -503,6 +614,7 @@ void World::moveAttachment(AttachmentId attachment, const Transform& target) {
                "target must be finite, its rotation a unit quaternion");
   Attachment& a = attachmentOf(state().attachments, attachment);
   DRAPE_ASSERT(a.collider == UINT32_MAX, "an attachment to a collider moves with the collider (moveCollider)");
+  wakeCloth(state().cloths[a.cloth], state().sleep);
   const float seconds = state().def.timestep;
   a.frame.linearVelocity = (target.position - a.frame.pose.position) / seconds;
   a.frame.angularVelocity = rotationVectorOf(normalize(target.rotation) * conjugate(a.frame.pose.rotation)) / seconds;
@@ -518,6 +630,7 @@ void World::detach(AttachmentId attachment) {
   if (!a.active) return;
   a.active = false;
   Cloth& cloth = state().cloths[a.cloth];
+  wakeCloth(cloth, state().sleep);
   ParticleArrays& p = cloth.particles;
   for (std::uint32_t k : a.particles) {
     // A particle another attachment still holds stays held.
@@ -578,13 +691,16 @@ StepResult World::step() {
   s.events.erase(s.events.begin(), s.events.begin() + static_cast<std::ptrdiff_t>(s.eventsBeforeLastStepEnd));
   StepResult result;
   result.flags |= s.fireScheduledCannons();
+  if (s.sleep.sleeping > 0) s.wakeDisturbedBodies();
   const SubstepPlan plan = s.planSubsteps();
   const float ratio = static_cast<float>(s.def.solver.substeps) / static_cast<float>(plan.substeps);
   if (plan.substeps != s.def.solver.substeps) rescaleSubstepVelocities(s.cloths, s.spheres, ratio);
   const float dt = s.def.timestep / static_cast<float>(plan.substeps);
   for (int substep = 0; substep < plan.substeps; ++substep) {
     const float from = static_cast<float>(substep) * dt, to = static_cast<float>(substep + 1) * dt;
-    s.integrate(dt, static_cast<double>(s.steps) * s.def.timestep + static_cast<double>(substep) * dt, from, to);
+    const double seconds = static_cast<double>(s.steps) * s.def.timestep + static_cast<double>(substep) * dt;
+    s.integrate(dt, seconds, from, to);
+    s.wakeReached(dt, seconds, from, to);  // before contacts: none with a sleeping body
     gatherContacts(s.cloths, s.spheres, s.broadPhase, s.contacts);
     s.gatherColliderContacts(from, to);
     s.relax(dt, plan.iterations, result);
@@ -599,6 +715,7 @@ StepResult World::step() {
   result.contacts = static_cast<int>(s.contacts.pairCount + s.contacts.clothContactCount);
   if (!s.isStateFinite()) result.flags |= kStepNonFinite;
   s.cullSpheres();
+  if (s.def.sleep.enabled) s.fallAsleep();
   ++s.steps;
   s.eventsBeforeLastStepEnd = s.events.size();
   result.liveSpheres = s.spheres.liveCount;
@@ -614,6 +731,7 @@ void World::setSolverSettings(const SolverSettings& settings) {
                              static_cast<float>(s.def.solver.substeps) / static_cast<float>(settings.substeps));
   }
   s.def.solver = settings;
+  s.wakeAll();
 }
 
 void World::setConstraintParams(ClothId cloth, ConstraintKind kind, const ConstraintParams& params) {
@@ -626,16 +744,19 @@ void World::setConstraintParams(ClothId cloth, ConstraintKind kind, const Constr
   target = params;
   target.enabled = enabled;
   allocateMultipliersIfCompliant(state().cloths[cloth.index]);
+  wakeCloth(state().cloths[cloth.index], state().sleep);
 }
 
 void World::setGravity(Vec3 gravity) {
   checkChangedDef(state().def, [&](WorldDef& def) { def.gravity = gravity; });
   state().def.gravity = gravity;
+  state().wakeAll();
 }
 
 void World::setWind(Vec3 wind) {
   checkChangedDef(state().def, [&](WorldDef& def) { def.wind = wind; });
   state().def.wind = wind;
+  state().wakeAll();
 }
 
 void World::setAir(const std::optional<AirDef>& air) {
@@ -644,11 +765,13 @@ void World::setAir(const std::optional<AirDef>& air) {
     for (Cloth& cloth : state().cloths) makeAirflow(cloth);
   }
   state().def.air = air;
+  state().wakeAll();
 }
 
 void World::setDamping(float damping) {
   checkChangedDef(state().def, [&](WorldDef& def) { def.damping = damping; });
   state().def.damping = damping;
+  state().wakeAll();
 }
 
 void World::setThreads(int threads) {
@@ -671,6 +794,7 @@ void World::setParticle(ClothId cloth, int index, Vec3 position, bool pinned) {
   p.carryX[k] = p.carryY[k] = p.carryZ[k] = 0.0f;
   const float inverseMass = pinned ? 0.0f : p.baseInverseMass[k];
   Cloth& target = state().cloths[cloth.index];
+  wakeCloth(target, state().sleep);
   if (p.inverseMass[k] == 0.0f && inverseMass != 0.0f) --target.pinnedCount;
   if (p.inverseMass[k] != 0.0f && inverseMass == 0.0f) ++target.pinnedCount;
   p.inverseMass[k] = inverseMass;
@@ -726,8 +850,29 @@ SphereState World::sphere(SphereId sphere) const {
   DRAPE_ASSERT(state().spheres.isLive(sphere), "sphere() needs a live sphere");
   const SpherePool& pool = state().spheres;
   const std::uint32_t k = sphere.index;
-  return {pool.position(k),         state().velocityOf(k), pool.radius[k], 1.0f / pool.inverseMass[k], true,
+  const float inverseMass = pool.asleep[k] != 0 ? pool.sleepingInverseMass[k] : pool.inverseMass[k];
+  return {pool.position(k),         state().velocityOf(k), pool.radius[k], 1.0f / inverseMass, true,
           CannonId{pool.cannon[k]}, pool.shot[k]};
+}
+
+bool World::isSleeping(ClothId cloth) const {
+  DRAPE_ASSERT(cloth.index < state().cloths.size(), "no such cloth");
+  return state().cloths[cloth.index].asleep;
+}
+
+bool World::isSleeping(SphereId sphere) const {
+  DRAPE_ASSERT(state().spheres.isLive(sphere), "isSleeping needs a live sphere");
+  return state().spheres.asleep[sphere.index] != 0;
+}
+
+void World::wake(ClothId cloth) {
+  DRAPE_ASSERT(cloth.index < state().cloths.size(), "no such cloth");
+  wakeCloth(state().cloths[cloth.index], state().sleep);
+}
+
+void World::wake(SphereId sphere) {
+  DRAPE_ASSERT(state().spheres.isLive(sphere), "wake needs a live sphere");
+  wakeSphere(state().spheres, sphere.index, state().sleep);
 }
 
 int World::liveSphereCount() const { return state().spheres.liveCount; }

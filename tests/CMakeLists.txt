@@ -28,6 +28,7 @@ set(library_test_sources
   attachment_test.cpp
   restitution_test.cpp
   aerodynamics_test.cpp
+  sleeping_test.cpp
 )
 if(DRAPE_COUNT_ALLOCATIONS)
   list(APPEND library_test_sources allocation_test.cpp)

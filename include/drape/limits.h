@@ -32,6 +32,7 @@ inline constexpr float kMaxFriction = 100.0f;          ///< largest Coulomb coef
 inline constexpr int kMaxColliderTriangles = 1 << 22;  ///< most triangles of a mesh collider
 inline constexpr int kMaxSpheresLimit = 1 << 20;       ///< largest WorldDef::maxSpheres (buffers are sized up front)
 inline constexpr int kMaxContactsLimit = 1 << 24;      ///< largest WorldDef::maxContacts
+inline constexpr float kMaxSleepSeconds = 1e4f;        ///< longest SleepDef::seconds (counted in steps)
 
 // Air (AirDef). Its force is limited per substep to what stops a triangle relative to the wind
 // (docs/physics.md, "Aerodynamics"), so these bound only the arithmetic before that limit.

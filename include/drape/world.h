@@ -11,7 +11,9 @@
 ///     has air), integrate (Verlet, gravity, wind, damping), gather contacts (sphere-sphere and
 ///     sphere-cloth candidates from a uniform grid), relax (distance constraints and tethers, then
 ///     ground, sphere-sphere and sphere-cloth contacts, repeated to the tolerance or the iteration cap);
-///  3. finish: check for non-finite state, cull resting or escaped spheres, count.
+///  3. finish: check for non-finite state, cull resting or escaped spheres, count, and with
+///     WorldDef::sleep put to sleep the groups of touching bodies that have been still long enough
+///     (a sleeping body is left out of every stage until something reaches or moves it).
 /// The order of work is fixed, so the same world stepped the same way gives identical bytes.
 /// step() allocates nothing: every buffer is sized when objects are added.
 
@@ -237,6 +239,17 @@ class World {
   int cannonCount() const;
   /// A cannon's current definition (aim and launch parameters as changed since).
   const CannonDef& cannon(CannonId cannon) const;
+
+  /// Whether a cloth is asleep (WorldDef::sleep): at rest, not simulated until something wakes it.
+  bool isSleeping(ClothId cloth) const;
+  /// Whether a live sphere is asleep (WorldDef::sleep).
+  bool isSleeping(SphereId sphere) const;
+  /// Wakes a sleeping cloth (with zero velocity; what touches it wakes in the next step). Setters that
+  /// change a cloth or the forces on it (setParticle, setConstraintParams, attach, moveAttachment,
+  /// detach, setWind, setAir, setGravity, ...) wake it by themselves.
+  void wake(ClothId cloth);
+  /// Wakes a sleeping sphere.
+  void wake(SphereId sphere);
 
   /// Spawns and culls of the last step, and of calls (addSphere, fire, removeSphere) made before it
   /// and since the step before it, in the order they happened.

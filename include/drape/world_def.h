@@ -61,6 +61,20 @@ struct AirDef {
 /// The wind's velocity at a point and time, m/s: air.wind plus its gusts there and then.
 Vec3 windVelocityAt(const AirDef& air, Vec3 position, double seconds);
 
+/// Sleeping (docs/physics.md, "Sleeping"): bodies that have come to rest stop being simulated, at
+/// almost no cost, until something reaches them or moves them. A cloth is still while every particle
+/// moves slower than `speed`, a sphere while it is slower than WorldDef::restSpeed; a group of bodies
+/// that touch one another (boxes overlapping, as the broad phase finds them) falls asleep together
+/// once every body in it has been still for `seconds`, with zero velocity. A sleeping body wakes, with
+/// what it touches, when an awake sphere or cloth comes near it, a collider near it or an attachment
+/// of it moves, or the world's forces or its own settings change (World::wake, World::isSleeping).
+/// Gusting air keeps every cloth awake.
+struct SleepDef {
+  bool enabled = false;  ///< off: every body is simulated every step (the step spends nothing on sleeping)
+  float speed = 0.01f;   ///< m/s (> 0, at most kMaxSpeed): a cloth whose particles are all slower is still
+  float seconds = 0.5f;  ///< how long a group of bodies must be still to fall asleep (0 to kMaxSleepSeconds)
+};
+
 /// Everything a World needs before objects are added.
 struct WorldDef {
   float timestep = 1.0f / 60.0f;     ///< seconds per step (kMinTimestep to kMaxTimestep, limits.h)
@@ -81,7 +95,8 @@ struct WorldDef {
   int maxSpheres = 1024;         ///< cap on live spheres (<= kMaxSpheresLimit); a shot beyond it is refused
   int maxContacts = 1 << 16;     ///< cap on sphere contacts gathered per substep (<= kMaxContactsLimit)
   float restSpeed = 0.05f;       ///< a sphere on the ground slower than this (m/s) is resting
-  float cullRestSeconds = 2.0f;  ///< a sphere resting this long on the ground is culled
+  float cullRestSeconds = 2.0f;  ///< a sphere resting this long on the ground is culled (asleep or not)
+  SleepDef sleep;                ///< bodies at rest stop being simulated (off by default)
   /// Threads that step the world: 1 is the calling thread only, 0 all hardware threads, at most
   /// kMaxThreads. Cloth integration, constraint batches and tethers are split between them; the
   /// result is the same, to the bit, for every count.
