@@ -124,5 +124,36 @@ TEST(Allocation, SteppingClothOnMovingCollidersAllocatesNothing) {
   EXPECT_EQ(test::allocationCount.load() - before, 0);
 }
 
+// Sleeping: a net and the ball on it fall asleep, a second ball wakes them, they sleep again, the
+// balls on the ground sleep and are culled; on two threads with a cloth large enough to split. The
+// groups, the wake queue and the grids of sleeping are sized when the world and its cloths are made.
+TEST(Allocation, FallingAsleepAndWakingAllocatesNothing) {
+  WorldDef def = test::makeWorldDef(10, 1, 1e-3f);
+  def.ground = GroundDef{};
+  def.damping = 2.0f;
+  def.threads = 2;
+  def.sleep.enabled = true;
+  def.sleep.seconds = 0.2f;
+  World world(def);
+  const ClothId net = world.addCloth(test::makeSheet(30, 2.0f, 1.5f, PinPattern::Corners));
+  const ClothId floor = world.addCloth(test::makeSheet(160, 4.0f, 0.05f, PinPattern::None));
+  world.addSphere({{0.0f, 1.8f, 0.0f}, {}, 0.15f, 0.5f});
+  world.step();
+  const long before = test::allocationCount.load();
+  bool slept = false, woke = false;
+  for (int step = 0; step < 900; ++step) {
+    world.step();
+    if (step == 450) {
+      world.addSphere({{0.0f, 2.5f, 0.0f}, {}, 0.15f, 0.5f});
+      world.addSphere({{1.5f, 0.5f, 1.5f}, {}, 0.1f, 0.5f});  // lands on the floor cloth
+    }
+    slept = slept || (world.isSleeping(net) && world.isSleeping(floor));
+    woke = woke || (slept && !world.isSleeping(net));
+  }
+  EXPECT_EQ(test::allocationCount.load() - before, 0);
+  EXPECT_TRUE(slept);
+  EXPECT_TRUE(woke);
+}
+
 }  // namespace
 }  // namespace drape

@@ -71,7 +71,7 @@ Vec3 windVelocityAt(const AirDef& air, Vec3 position, double seconds);
 /// Gusting air keeps every cloth awake.
 struct SleepDef {
   bool enabled = false;  ///< off: every body is simulated every step (the step spends nothing on sleeping)
-  float speed = 0.01f;   ///< m/s (> 0, at most kMaxSpeed): a cloth whose particles are all slower is still
+  float speed = 0.05f;   ///< m/s (> 0, at most kMaxSpeed): a cloth whose particles are all slower is still
   float seconds = 0.5f;  ///< how long a group of bodies must be still to fall asleep (0 to kMaxSleepSeconds)
 };
 
