@@ -545,6 +545,42 @@ TEST(SceneFileErrors, OtherWorldSettingsAreChecked) {
   EXPECT_TRUE(failsAt(scene, "wind", "expected three finite numbers"));
 }
 
+TEST(SceneFile, SleepIsABooleanOrAnObject) {
+  json scene = validScene();
+  SceneResult result = parse(scene);
+  ASSERT_TRUE(result.ok()) << result.error;
+  EXPECT_FALSE(result.scene->world.sleep.enabled);
+  scene["sleep"] = true;
+  result = parse(scene);
+  ASSERT_TRUE(result.ok()) << result.error;
+  EXPECT_TRUE(result.scene->world.sleep.enabled);
+  EXPECT_FLOAT_EQ(result.scene->world.sleep.speed, drape::SleepDef{}.speed);
+  scene["sleep"] = {{"speed", 0.1}, {"seconds", 2}};
+  result = parse(scene);
+  ASSERT_TRUE(result.ok()) << result.error;
+  EXPECT_TRUE(result.scene->world.sleep.enabled);
+  EXPECT_FLOAT_EQ(result.scene->world.sleep.speed, 0.1f);
+  EXPECT_FLOAT_EQ(result.scene->world.sleep.seconds, 2.0f);
+  scene["sleep"] = {{"enabled", false}, {"speed", 0.1}};
+  result = parse(scene);
+  ASSERT_TRUE(result.ok()) << result.error;
+  EXPECT_FALSE(result.scene->world.sleep.enabled);
+}
+
+TEST(SceneFileErrors, SleepIsChecked) {
+  json scene = validScene();
+  scene["sleep"] = 1;
+  EXPECT_TRUE(failsAt(scene, "sleep", "expected true, false or an object {enabled, speed, seconds}, got 1"));
+  scene["sleep"] = {{"speed", 0}};
+  EXPECT_TRUE(failsAt(scene, "sleep.speed", "expected a speed in m/s in (0, 10000]"));
+  scene["sleep"] = {{"seconds", -1}};
+  EXPECT_TRUE(failsAt(scene, "sleep.seconds", "expected a number of seconds from 0 to 10000"));
+  scene["sleep"] = {{"secs", 1}};
+  EXPECT_TRUE(failsAt(scene, "sleep.secs", "unknown field (expected one of: enabled, speed, seconds"));
+  scene["sleep"] = {{"enabled", "yes"}};
+  EXPECT_TRUE(failsAt(scene, "sleep.enabled", "expected true or false"));
+}
+
 TEST(SceneFileErrors, CameraIsChecked) {
   for (const double bad : {0.0, 180.0, -10.0}) {
     json scene = validScene();

@@ -93,6 +93,10 @@ constexpr NumberRule kAirDensity{"expected a density in kg/m^3 from 0 to 10000",
                                  [](float v) { return v >= 0.0f && v <= drape::kMaxAirDensity; }};
 constexpr NumberRule kAeroCoefficient{"expected a coefficient from 0 to 100",
                                       [](float v) { return v >= 0.0f && v <= drape::kMaxAeroCoefficient; }};
+constexpr NumberRule kSleepSpeed{"expected a speed in m/s in (0, 10000]",
+                                 [](float v) { return v > 0.0f && v <= drape::kMaxSpeed; }};
+constexpr NumberRule kSleepSeconds{"expected a number of seconds from 0 to 10000",
+                                   [](float v) { return v >= 0.0f && v <= drape::kMaxSleepSeconds; }};
 constexpr NumberRule kGustAmplitude{"expected a fraction of the mean wind speed from 0 to 10",
                                     [](float v) { return v >= 0.0f && v <= drape::kMaxGustAmplitude; }};
 constexpr NumberRule kGustLength{"expected a length in metres from 0.001 to 1e+06",
@@ -317,6 +321,23 @@ drape::AirDef readAir(const Json& value, const std::string& path) {
   return air;
 }
 
+/// "sleep": true or false, or an object {"enabled", "speed", "seconds"} (enabled unless it says
+/// false) (drape::SleepDef).
+drape::SleepDef readSleep(const Json& value, const std::string& path) {
+  drape::SleepDef sleep;
+  if (value.is_boolean()) {
+    sleep.enabled = value.get<bool>();
+    return sleep;
+  }
+  if (!value.is_object()) failWithValue(path, "expected true, false or an object {enabled, speed, seconds}", value);
+  const ObjectReader reader(value, path, {"enabled", "speed", "seconds"});
+  sleep.enabled = true;
+  reader.boolean("enabled", sleep.enabled);
+  reader.number("speed", sleep.speed, kSleepSpeed);
+  reader.number("seconds", sleep.seconds, kSleepSeconds);
+  return sleep;
+}
+
 // A time in seconds as a short number ("1e-05", "0.016"), for messages.
 std::string secondsText(float seconds) {
   char text[32];
@@ -351,6 +372,7 @@ drape::WorldDef readWorld(const ObjectReader& top) {
   top.integer("max_contacts", world.maxContacts, 0, kMaxContactsLimit);
   top.number("rest_speed", world.restSpeed, kNonNegative);
   top.number("cull_rest_seconds", world.cullRestSeconds, kNonNegative);
+  if (const Json* sleep = top.find("sleep")) world.sleep = readSleep(*sleep, top.path("sleep"));
   return world;
 }
 
@@ -688,8 +710,8 @@ Scene readScene(const Json& document, const std::filesystem::path& folder) {
       document, "",
       {"description", "timestep",     "substeps",   "iterations",        "tolerance", "sqrt_approximation",
        "gravity",     "wind",         "air",        "damping",           "ground",    "bounds",
-       "max_spheres", "max_contacts", "rest_speed", "cull_rest_seconds", "camera",    "cloths",
-       "spheres",     "cannons"});
+       "max_spheres", "max_contacts", "rest_speed", "cull_rest_seconds", "sleep",     "camera",
+       "cloths",      "spheres",     "cannons"});
   Scene scene;
   if (const Json* description = top.find("description")) scene.description = readString(*description, "description");
   scene.world = readWorld(top);
