@@ -357,6 +357,7 @@ bool anyNonFinite(const float* a, std::size_t count) {
 
 bool World::State::isStateFinite() const {
   for (const Cloth& cloth : cloths) {
+    if (cloth.asleep) continue;  // it fell asleep finite (a NaN is never still) and has not moved since
     const ParticleArrays& p = cloth.particles;
     if (anyNonFinite(p.x.data(), p.size()) || anyNonFinite(p.y.data(), p.size()) || anyNonFinite(p.z.data(), p.size()))
       return false;
