@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The whole test suite, in four passes (about 20 minutes on a 2-core machine):
+# The whole test suite, in four passes (about 30 minutes on a 2-core machine):
 #  1. gcc 12, optimised, warnings as errors: every test.
 #  2. clang 14 with address and undefined-behaviour sanitizers, optimised (-O2), warnings as errors:
 #     every test but the three heaviest physics checks, which pass 1 runs (the two 100,000-step soaks
