@@ -114,12 +114,10 @@ Vec3 contactPointMotion(const Cloth& cloth, const SphereClothContact& contact) {
 }
 
 // Position-based Coulomb friction (Mueller et al. 2014): of the sphere's slide over the substep
-// relative to the cloth under it, removes at most friction x the normal push.
-Vec3 frictionMove(Vec3 sphereMotion, Vec3 clothMotion, Vec3 push, float friction) {
-  const float pushed = length(push);
+// relative to the cloth under it (`relative`, across the unit normal n), removes at most friction x
+// the normal push. Returns the change of the relative motion.
+Vec3 frictionMove(Vec3 relative, Vec3 n, float pushed, float friction) {
   if (pushed <= 0.0f || friction <= 0.0f) return {};
-  const Vec3 n = push / pushed;
-  const Vec3 relative = sphereMotion - clothMotion;
   const Vec3 slide = relative - n * dot(relative, n);
   const float sliding = length(slide);
   if (sliding <= 0.0f) return {};
@@ -259,7 +257,9 @@ float pushSphereOutOfHeldCloth(std::span<const Cloth> cloths, SpherePool& sphere
   }
   if (total > 0.0f) {
     const Vec3 sphereMotion = spheres.position(sphere) + move - spheres.previousPosition(sphere);
-    move += frictionMove(sphereMotion, clothMotion / total, move, friction / total);
+    const float pushed = length(move);
+    if (pushed > 0.0f)
+      move += frictionMove(sphereMotion - clothMotion / total, move / pushed, pushed, friction / total);
   }
   spheres.moveBy(sphere, move);
   return deepest;
@@ -323,14 +323,10 @@ float pushSphereAndFreeClothApart(std::span<Cloth> cloths, SpherePool& spheres, 
     const Vec3 position = spheres.position(sphere) + sphereMove;
     const Vec3 relative =
         (position - spheres.previousPosition(sphere)) - (patchMotion / static_cast<float>(count) + patchMove);
-    const Vec3 slide = relative - n * dot(relative, n);
-    const float sliding = length(slide);
     const float normal = std::max(pushed, dot(position - predicted, n));
-    if (sliding > 0.0f && normal > 0.0f) {
-      const Vec3 taken = slide * std::min(1.0f, friction / static_cast<float>(count) * normal / sliding);
-      sphereMove -= taken * (1.0f - patchShare);
-      patchMove += taken * patchShare;
-    }
+    const Vec3 change = frictionMove(relative, n, normal, friction / static_cast<float>(count));
+    sphereMove += change * (1.0f - patchShare);
+    patchMove -= change * patchShare;
   }
   spheres.moveBy(sphere, sphereMove);
   for (std::size_t c = 0; c < count && patchShare > 0.0f; ++c) {

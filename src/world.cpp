@@ -69,6 +69,10 @@ struct World::State {
     return (spheres.position(k) - spheres.previousPosition(k) + carry) / substepSeconds();
   }
   std::uint32_t colliderBase() const { return def.ground ? 1u : 0u; }
+  // What moves an attachment's particles: its collider, or its own frame.
+  const Collider& frameOf(const Attachment& attachment) const {
+    return attachment.collider == UINT32_MAX ? attachment.frame : colliders[attachment.collider];
+  }
   void addColliderState(const ColliderDef& collider);
   void sizeColliderContacts(Cloth& cloth) const;
   ClothId addCloth(Cloth&& cloth);
@@ -269,7 +273,7 @@ void World::State::moveAttachedParticles(std::uint32_t clothIndex, float from, f
   bool moved = false;
   for (const Attachment& attachment : attachments) {
     if (!attachment.active || attachment.cloth != clothIndex) continue;
-    const Collider& frame = attachment.collider == UINT32_MAX ? attachment.frame : colliders[attachment.collider];
+    const Collider& frame = frameOf(attachment);
     const Transform start = frame.poseAfter(from), end = frame.poseAfter(to);
     for (std::size_t i = 0; i < attachment.particles.size(); ++i) {
       const std::uint32_t k = attachment.particles[i];
@@ -397,7 +401,7 @@ bool World::State::clothIsDriven(std::uint32_t c) const {
   if (def.air && def.air->gust.amplitude > 0.0f && def.air->wind != Vec3{}) return true;
   for (const Attachment& attachment : attachments) {
     if (!attachment.active || attachment.cloth != c) continue;
-    const Collider& frame = attachment.collider == UINT32_MAX ? attachment.frame : colliders[attachment.collider];
+    const Collider& frame = frameOf(attachment);
     if (frame.linearVelocity != Vec3{} || frame.angularVelocity != Vec3{}) return true;
   }
   return false;
@@ -528,24 +532,28 @@ ColliderId World::addCollider(const ColliderDef& def) {
 }
 
 namespace {
+
 Collider& userCollider(std::vector<Collider>& colliders, std::uint32_t base, ColliderId id) {
   DRAPE_ASSERT(id.isValid() && id.index + base < colliders.size(), "no such collider");
   return colliders[id.index + base];
 }
+
+// Sets a collider's or an attachment frame's velocities to reach target in one step, within the limits.
+void moveFrameTowards(Collider& frame, const Transform& target, float timestep) {
+  DRAPE_ASSERT(isFinite(target.position) && isUnitQuat(target.rotation),
+               "target must be finite, its rotation a unit quaternion");
+  Collider moved = frame;
+  moved.moveTowards(target, timestep);
+  DRAPE_ASSERT(length(moved.linearVelocity) <= kMaxSpeed && length(moved.angularVelocity) <= kMaxAngularSpeed,
+               "the motion to the target over one step is faster than kMaxSpeed or kMaxAngularSpeed");
+  frame = moved;
+}
+
 }  // namespace
 
 void World::moveCollider(ColliderId collider, const Transform& target) {
-  DRAPE_ASSERT(isFinite(target.position) && isUnitQuat(target.rotation),
-               "target must be finite, its rotation a unit quaternion");
   State& s = state();
-  Collider& c = userCollider(s.colliders, s.colliderBase(), collider);
-  const float seconds = s.def.timestep;
-  const Vec3 linear = (target.position - c.pose.position) / seconds;
-  const Vec3 angular = rotationVectorOf(normalize(target.rotation) * conjugate(c.pose.rotation)) / seconds;
-  DRAPE_ASSERT(length(linear) <= kMaxSpeed && length(angular) <= kMaxAngularSpeed,
-               "moveCollider: the motion over one step is faster than kMaxSpeed or kMaxAngularSpeed");
-  c.linearVelocity = linear;
-  c.angularVelocity = angular;
+  moveFrameTowards(userCollider(s.colliders, s.colliderBase(), collider), target, s.def.timestep);
 }
 
 void World::setColliderVelocity(ColliderId collider, Vec3 linear, Vec3 angular) {
@@ -579,8 +587,7 @@ void checkAttachedParticles(const Cloth& cloth, std::span<const int> particles) 
 
 AttachmentId World::attach(ClothId cloth, std::span<const int> particles, ColliderId collider) {
   State& s = state();
-  userCollider(s.colliders, s.colliderBase(), collider);
-  const AttachmentId id = attach(cloth, particles, s.colliders[collider.index + s.colliderBase()].pose);
+  const AttachmentId id = attach(cloth, particles, userCollider(s.colliders, s.colliderBase(), collider).pose);
   s.attachments.back().collider = collider.index + s.colliderBase();
   return id;
 }
@@ -616,19 +623,15 @@ Attachment& attachmentOf(std::vector<Attachment>& attachments, AttachmentId id) 
 }  // namespace
 
 void World::moveAttachment(AttachmentId attachment, const Transform& target) {
-  DRAPE_ASSERT(isFinite(target.position) && isUnitQuat(target.rotation),
-               "target must be finite, its rotation a unit quaternion");
   Attachment& a = attachmentOf(state().attachments, attachment);
   DRAPE_ASSERT(a.collider == UINT32_MAX, "an attachment to a collider moves with the collider (moveCollider)");
+  moveFrameTowards(a.frame, target, state().def.timestep);
   wakeCloth(state().cloths[a.cloth], state().sleep);
-  const float seconds = state().def.timestep;
-  a.frame.linearVelocity = (target.position - a.frame.pose.position) / seconds;
-  a.frame.angularVelocity = rotationVectorOf(normalize(target.rotation) * conjugate(a.frame.pose.rotation)) / seconds;
 }
 
 Transform World::attachmentTransform(AttachmentId attachment) const {
   const Attachment& a = attachmentOf(state().attachments, attachment);
-  return a.collider == UINT32_MAX ? a.frame.pose : state().colliders[a.collider].pose;
+  return state().frameOf(a).pose;
 }
 
 void World::detach(AttachmentId attachment) {

@@ -919,7 +919,7 @@ Scene readScene(const Json& document, const std::filesystem::path& folder) {
       {"description", "timestep",     "substeps",   "iterations",        "tolerance", "sqrt_approximation",
        "gravity",     "wind",         "air",        "damping",           "ground",    "bounds",
        "max_spheres", "max_contacts", "rest_speed", "cull_rest_seconds", "sleep",     "camera",
-       "cloths",      "spheres",      "cannons",      "colliders"});
+       "cloths",      "spheres",      "cannons",    "colliders"});
   Scene scene;
   if (const Json* description = top.find("description")) scene.description = readString(*description, "description");
   scene.world = readWorld(top);

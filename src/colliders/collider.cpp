@@ -12,6 +12,11 @@ Transform Collider::poseAfter(float seconds) const {
           normalize(rotationVector(angularVelocity * seconds) * pose.rotation)};
 }
 
+void Collider::moveTowards(const Transform& target, float seconds) {
+  linearVelocity = (target.position - pose.position) / seconds;
+  angularVelocity = rotationVectorOf(normalize(target.rotation) * conjugate(pose.rotation)) / seconds;
+}
+
 Collider makeCollider(const ColliderDef& def) {
   Collider collider;
   collider.geometry = std::visit(

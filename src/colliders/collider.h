@@ -19,6 +19,8 @@ struct Collider {
   // Where it is `seconds` after pose, moving with its velocities: the origin along a line, the
   // frame turning at a constant rate about it.
   Transform poseAfter(float seconds) const;
+  // Sets the velocities that take it from pose to `target` in `seconds` (the short way round).
+  void moveTowards(const Transform& target, float seconds);
 };
 
 // A collider from a definition that passed checkColliderDef.
