@@ -6,6 +6,7 @@ add_library(drape
   mesh_topology.cpp
   cloth.cpp
   sleeping.cpp
+  self_collision.cpp
   sphere_pool.cpp
   integrate.cpp
   aerodynamics.cpp

@@ -54,6 +54,9 @@ Cloth makeCloth(const ClothDef& def) {
   cloth.params = {def.structural, def.shear, def.bend};
   cloth.thickness = def.thickness;
   cloth.friction = def.friction;
+  cloth.selfCollision = def.selfCollision;
+  cloth.restSpacingU = def.sizeU / static_cast<float>(def.resolutionU - 1);
+  cloth.restSpacingV = def.sizeV / static_cast<float>(def.resolutionV - 1);
   cloth.windPerPressure = def.sizeU * def.sizeV / def.mass;
   const std::vector<float>& rest = cloth.topology->batchRest;
   cloth.spacing = rest.empty() ? std::min(def.sizeU, def.sizeV) : *std::min_element(rest.begin(), rest.end());
@@ -81,6 +84,8 @@ Cloth makeCloth(const MeshClothDef& def) {
   cloth.params = {def.structural, def.shear, def.bend};
   cloth.thickness = def.thickness;
   cloth.friction = def.friction;
+  cloth.selfCollision = def.selfCollision;
+  cloth.restPosition = mesh.positions;
   cloth.windPerPressure = static_cast<float>(mesh.area / mass);
   const AlignedArray<float>& rest = mesh.topology.restLength;
   cloth.spacing = rest.size() > 0 ? *std::min_element(rest.data(), rest.data() + rest.size())
@@ -95,6 +100,12 @@ void setInterleavedSweep(Cloth& cloth, bool interleaved) {
   topology->interleavedSweep = interleaved;
   cloth.topology = std::move(topology);
   cloth.interleaved = AlignedArray<float>(interleaved ? 4 * cloth.particles.size() : 0);
+}
+
+Vec3 restPositionOf(const Cloth& cloth, std::uint32_t k) {
+  if (!cloth.topology->isGrid()) return cloth.restPosition[k];
+  const auto u = static_cast<std::uint32_t>(cloth.topology->resolutionU);
+  return {static_cast<float>(k % u) * cloth.restSpacingU, static_cast<float>(k / u) * cloth.restSpacingV, 0.0f};
 }
 
 void updateTetherAnchors(Cloth& cloth) {
@@ -223,7 +234,8 @@ std::size_t clothMemoryBytes(const Cloth& cloth) {
            bytesOf(t.patches) + bytesOf(cloth.patchBounds) + bytesOf(t.restLength) + bytesOf(t.tileStart) +
            bytesOf(t.patchCorners) + bytesOf(t.linkStart) + bytesOf(t.linkOther) + bytesOf(t.linkRest) +
            bytesOf(t.linkKind) + bytesOf(t.vertexParticle) + bytesOf(t.hingeCorners) + bytesOf(t.hingeRest) +
-           bytesOf(t.hingeTiles) + bytesOf(cloth.colliderContacts.contacts);
+           bytesOf(t.hingeTiles) + bytesOf(cloth.colliderContacts.contacts) +
+           cloth.restPosition.size() * sizeof(Vec3);
   return bytes;
 }
 

@@ -40,6 +40,12 @@ struct Cloth {
   float friction = 0.0f;          // Coulomb coefficient against spheres
   float windPerPressure = 0.0f;   // acceleration per unit of wind pressure: area / mass (m^2/kg)
   float spacing = 0.0f;           // shortest rest length of its links, metres: what a hit may travel in a substep
+  // Self-collision (self_collision.h): on or off, and where its particles are at rest, to leave out
+  // pairs that lie close on the cloth itself. A grid is flat at rest, particle (i, j) at
+  // (i restSpacingU, j restSpacingV); a mesh keeps its particles' rest positions (restPosition).
+  bool selfCollision = false;
+  float restSpacingU = 0.0f, restSpacingV = 0.0f;
+  std::vector<Vec3> restPosition;  // meshes only
   Aabb bounds;                    // of current and previous positions, refreshed per substep
   std::vector<Aabb> patchBounds;  // same, per patch of the topology
   bool nearSpheres = false;       // a live sphere's box overlaps bounds (set by gatherContacts)
@@ -81,6 +87,10 @@ Cloth makeCloth(const MeshClothDef& def);
 // Makes the cloth sweep on interleaved particles or not, whatever its topology chose (the results
 // are the same bytes; tests and benchmarks compare the two). Gives the cloth a topology of its own.
 void setInterleavedSweep(Cloth& cloth, bool interleaved);
+
+// Where particle k lies at rest, in the cloth's own rest frame (self-collision leaves out pairs that
+// are close there).
+Vec3 restPositionOf(const Cloth& cloth, std::uint32_t k);
 
 // Copies the anchor positions of the tethers from the particles (after a pinned particle moved).
 void updateTetherAnchors(Cloth& cloth);

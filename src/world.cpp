@@ -14,6 +14,7 @@
 #include "drape/assert.h"
 #include "integrate.h"
 #include "restitution.h"
+#include "self_collision.h"
 #include "sleeping.h"
 #include "sphere_pool.h"
 #include "thread_pool.h"
@@ -60,6 +61,7 @@ struct World::State {
   std::vector<SphereEvent> events;          // reserved: a step never grows it past 2 x maxSpheres
   std::size_t eventsBeforeLastStepEnd = 0;  // events already reported by the previous step
   std::int64_t steps = 0;
+  SelfCollision selfCollision;  // candidates of the cloths with selfCollision on (self_collision.h)
   ThreadPool pool;   // the calling thread plus def.threads - 1 workers
   SleepState sleep;  // with def.sleep.enabled only (sleeping.h)
 
@@ -88,6 +90,7 @@ struct World::State {
   void integrateOneCloth(std::uint32_t cloth, float dt, double seconds, float from, float to);
   void moveAttachedParticles(std::uint32_t cloth, float from, float to);
   void gatherColliderContacts(float from, float to);
+  void findSelfContacts();
   void relax(float dt, int iterations, StepResult& result);
   float relaxationSweep(float dt, float& maxViolation, bool closing);
   bool isStateFinite() const;
@@ -175,7 +178,9 @@ ClothId World::State::addCloth(Cloth&& cloth) {
   if (def.air) makeAirflow(cloth);  // a world without air spends no memory on it
   sizeColliderContacts(cloth);
   if (def.sleep.enabled) reserveSleepState(sleep, cloths.size() + 1, def.maxSpheres);
+  const bool selfColliding = cloth.selfCollision;
   cloths.push_back(std::move(cloth));
+  if (selfColliding || selfCollision.any()) reserveSelfCollision(selfCollision, cloths);
   return {static_cast<std::uint32_t>(cloths.size() - 1), 0};
 }
 
@@ -288,6 +293,16 @@ void World::State::moveAttachedParticles(std::uint32_t clothIndex, float from, f
   if (moved) updateTetherAnchors(cloth);
 }
 
+// Once per step, before its substeps: the self-collision candidates, waking a sleeping cloth that an
+// awake one may reach.
+void World::State::findSelfContacts() {
+  const auto wake = [](void* context, std::uint32_t cloth) {
+    State& s = *static_cast<State*>(context);
+    wakeCloth(s.cloths[cloth], s.sleep);
+  };
+  drape::findSelfContacts(cloths, selfCollision, def.solver.substeps, wake, this);
+}
+
 // seconds: the time at the start of the substep (the gusts'); from and to: the substep's span
 // within the step (the attachments' frames).
 void World::State::integrate(float dt, double seconds, float from, float to) {
@@ -320,6 +335,7 @@ float World::State::relaxationSweep(float dt, float& maxViolation, bool closing)
     if (cloth.asleep) continue;
     maxViolation = std::max(maxViolation, solveClothConstraints(cloth, dt, def.solver.sqrtApproximation, pool));
   }
+  const float selfDepth = selfCollision.contactCount > 0 ? solveSelfContacts(cloths, selfCollision) : 0.0f;
   carryFreeCloth(cloths, spheres, contacts);
   for (Cloth& cloth : cloths) {
     if (!cloth.asleep) solveClothColliderContacts(cloth, colliders);
@@ -331,7 +347,7 @@ float World::State::relaxationSweep(float dt, float& maxViolation, bool closing)
   // could press it into the ground under a hanging cloth (0.18 mm, tests/extreme_parameters_test.cpp):
   // the colliders do not give way either, so they have the last word.
   if (closing) solveSphereColliderContacts(spheres, sphereColliderContacts, colliders);
-  return std::max(pairDepth, clothDepth);
+  return std::max({pairDepth, clothDepth, selfDepth});
 }
 
 void World::State::relax(float dt, int iterations, StepResult& result) {
@@ -701,6 +717,7 @@ StepResult World::step() {
   StepResult result;
   result.flags |= s.fireScheduledCannons();
   if (s.sleep.sleeping > 0) s.wakeDisturbedBodies();
+  if (s.selfCollision.any()) s.findSelfContacts();
   const SubstepPlan plan = s.planSubsteps();
   const float ratio = static_cast<float>(s.def.solver.substeps) / static_cast<float>(plan.substeps);
   if (plan.substeps != s.def.solver.substeps) rescaleSubstepVelocities(s.cloths, s.spheres, ratio);
@@ -710,11 +727,12 @@ StepResult World::step() {
     const double seconds = static_cast<double>(s.steps) * s.def.timestep + static_cast<double>(substep) * dt;
     s.integrate(dt, seconds, from, to);
     s.wakeReached(dt, seconds, from, to);  // before contacts: none with a sleeping body
+    if (s.selfCollision.contactCount > 0) updateSelfContactSides(s.cloths, s.selfCollision);
     gatherContacts(s.cloths, s.spheres, s.broadPhase, s.contacts);
     s.gatherColliderContacts(from, to);
     s.relax(dt, plan.iterations, result);
     bounceSpheres(s.spheres, s.contacts, s.sphereColliderContacts, s.colliders, s.def.gravity, dt);
-    if (s.contacts.overflowed) result.flags |= kStepContactCapacity;
+    if (s.contacts.overflowed || s.selfCollision.overflowed) result.flags |= kStepContactCapacity;
   }
   // Between steps, x - x_prev is always over the settings' substep (World::substepSeconds()).
   if (plan.substeps != s.def.solver.substeps) rescaleSubstepVelocities(s.cloths, s.spheres, 1.0f / ratio);
@@ -872,6 +890,19 @@ bool World::isSleeping(ClothId cloth) const {
 bool World::isSleeping(SphereId sphere) const {
   DRAPE_ASSERT(state().spheres.isLive(sphere), "isSleeping needs a live sphere");
   return state().spheres.asleep[sphere.index] != 0;
+}
+
+void World::setSelfCollision(ClothId cloth, bool on) {
+  State& s = state();
+  DRAPE_ASSERT(cloth.index < s.cloths.size(), "no such cloth");
+  if (s.cloths[cloth.index].selfCollision == on) return;
+  s.cloths[cloth.index].selfCollision = on;
+  reserveSelfCollision(s.selfCollision, s.cloths);
+}
+
+bool World::selfCollision(ClothId cloth) const {
+  DRAPE_ASSERT(cloth.index < state().cloths.size(), "no such cloth");
+  return state().cloths[cloth.index].selfCollision;
 }
 
 void World::wake(ClothId cloth) {

@@ -75,6 +75,10 @@ struct ClothDef {
   /// pinned cloth from stretching however few the iterations, and cost one check per particle.
   /// Ignored when nothing is pinned.
   bool tethers = true;
+  /// Self-collision and cloth-cloth collision: the cloth's particles stay `thickness` away from its
+  /// own triangles and from those of every other cloth that has it on, on the side they came from
+  /// (docs/physics.md, "Self-collision"). Off by default: it costs a spatial hash per step.
+  bool selfCollision = false;
 };
 
 /// The particles a pattern pins on a resolutionU x resolutionV grid (at least 1 x 1, at most

@@ -240,6 +240,12 @@ class World {
   /// A cannon's current definition (aim and launch parameters as changed since).
   const CannonDef& cannon(CannonId cannon) const;
 
+  /// Turns a cloth's self-collision and cloth-cloth collision on or off (ClothDef::selfCollision),
+  /// between steps; the scratch it needs is sized here, not in a step.
+  void setSelfCollision(ClothId cloth, bool on);
+  /// Whether a cloth collides with itself and the other self-colliding cloths.
+  bool selfCollision(ClothId cloth) const;
+
   /// Whether a cloth is asleep (WorldDef::sleep): at rest, not simulated until something wakes it.
   bool isSleeping(ClothId cloth) const;
   /// Whether a live sphere is asleep (WorldDef::sleep).

@@ -1,0 +1,345 @@
+#include "self_collision.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <tuple>
+#include <utility>
+
+#include "sphere_cloth.h"
+
+namespace drape {
+namespace {
+
+// What a step may add to a particle's predicted travel: half its own relative travel (its velocity
+// may change within the step, by collisions and links) and a quarter of its cloth's thickness (so a
+// cloth at rest still looks a little around it).
+constexpr float kSlackOfTravel = 0.5f;
+constexpr float kSlackOfThickness = 0.25f;
+// Room for this many contacts per self-colliding particle: a particle in a pile lies near the
+// triangles of the layer above and below it, a few each.
+constexpr std::uint32_t kContactsPerParticle = 8;
+// Pairs closer than this many thicknesses at rest never collide (the header says why).
+constexpr float kRestGapInThicknesses = 2.0f;
+// How far outside a triangle a particle's foot may be and still be pushed by it, in barycentric
+// weight: the edges of neighbouring triangles then overlap a little, so rounding cannot leave a
+// crack between them for a particle to slip through.
+constexpr float kFootTolerance = 0.01f;
+
+Vec3 positionOf(const ParticleArrays& p, std::uint32_t k) { return {p.x[k], p.y[k], p.z[k]}; }
+Vec3 previousOf(const ParticleArrays& p, std::uint32_t k) { return {p.previousX[k], p.previousY[k], p.previousZ[k]}; }
+// The displacement of the last substep (x - x_prev + carry): its velocity times the substep.
+Vec3 displacementOf(const ParticleArrays& p, std::uint32_t k) {
+  return {p.x[k] - p.previousX[k] + p.carryX[k], p.y[k] - p.previousY[k] + p.carryY[k],
+          p.z[k] - p.previousZ[k] + p.carryZ[k]};
+}
+
+Aabb boxOf(Vec3 a, Vec3 b, float grow) {
+  return {{std::min(a.x, b.x) - grow, std::min(a.y, b.y) - grow, std::min(a.z, b.z) - grow},
+          {std::max(a.x, b.x) + grow, std::max(a.y, b.y) + grow, std::max(a.z, b.z) + grow}};
+}
+Aabb unionOf(const Aabb& a, const Aabb& b) {
+  return {{std::min(a.min.x, b.min.x), std::min(a.min.y, b.min.y), std::min(a.min.z, b.min.z)},
+          {std::max(a.max.x, b.max.x), std::max(a.max.y, b.max.y), std::max(a.max.z, b.max.z)}};
+}
+float largestSide(const Aabb& box) {
+  return std::max({box.max.x - box.min.x, box.max.y - box.min.y, box.max.z - box.min.z});
+}
+
+float distanceToTriangle(Vec3 a, Vec3 b, Vec3 c, Vec3 x) { return length(closestOnTriangle(a, b, c, x).point - x); }
+
+// A particle's height over a triangle's plane, and the barycentric weights of its foot there.
+struct Footing {
+  float height = 0.0f;  // along the unit normal (b - a) x (c - a)
+  Vec3 normal;          // unit
+  float weights[3] = {0.0f, 0.0f, 0.0f};
+  bool valid = false;  // false for a triangle collapsed to a segment or a point
+};
+
+Footing footingOf(Vec3 a, Vec3 b, Vec3 c, Vec3 x) {
+  Footing f;
+  const Vec3 n = cross(b - a, c - a);
+  const float area2 = lengthSquared(n);
+  if (!(area2 > 0.0f)) return f;
+  const float inverseArea2 = 1.0f / area2;
+  // Weights of the foot: the areas of the sub-triangles it makes, signed along n.
+  f.weights[0] = dot(cross(b - x, c - x), n) * inverseArea2;
+  f.weights[1] = dot(cross(c - x, a - x), n) * inverseArea2;
+  f.weights[2] = 1.0f - f.weights[0] - f.weights[1];
+  f.normal = n * (1.0f / std::sqrt(area2));
+  f.height = dot(x - a, f.normal);
+  f.valid = true;
+  return f;
+}
+
+bool isOverFace(const Footing& f) {
+  return f.weights[0] >= -kFootTolerance && f.weights[1] >= -kFootTolerance && f.weights[2] >= -kFootTolerance;
+}
+
+bool isColliding(const SelfCollision& state, std::uint32_t cloth) { return state.clothFirst[cloth] != UINT32_MAX; }
+
+// The distance kept between a particle of one cloth and a triangle of another: the thicker's.
+float pairThickness(const Cloth& a, const Cloth& b) { return std::max(a.thickness, b.thickness); }
+
+// Where each self-colliding particle may go in the step, in the frame of the mean displacement.
+// Returns the largest box side (the grid's cells must be at least that large).
+float sweepParticles(std::span<const Cloth> cloths, SelfCollision& state, Vec3 frame, int substeps,
+                     float thickest) {
+  float largest = 0.0f;
+  const auto steps = static_cast<float>(substeps);
+  for (std::uint32_t c = 0; c < cloths.size(); ++c) {
+    if (!isColliding(state, c)) continue;
+    const Cloth& cloth = cloths[c];
+    const ParticleArrays& p = cloth.particles;
+    const float thicknessSlack = kSlackOfThickness * cloth.thickness;
+    for (std::uint32_t k = 0; k < p.size(); ++k) {
+      const std::uint32_t key = state.clothFirst[c] + k;
+      const Vec3 x = positionOf(p, k);
+      // A sleeping cloth does not move: in the moving frame it goes back by the frame's motion.
+      const Vec3 move = (cloth.asleep ? Vec3{} : displacementOf(p, k) * steps) - frame;
+      const float travel = length(move);
+      const float slack = kSlackOfTravel * travel + thicknessSlack;
+      state.move[key] = move;
+      state.sweep[key] = boxOf(x, x + move, slack);
+      state.reach[key] = boxOf(x, x + move, slack + thickest);
+      state.keyCloth[key] = c;
+      largest = std::max(largest, largestSide(state.reach[key]));
+    }
+  }
+  return largest;
+}
+
+// The mean displacement over the step of the awake self-colliding particles (summed in index order
+// in double: the same bytes every time). Zero when all are asleep.
+Vec3 meanStepDisplacement(std::span<const Cloth> cloths, const SelfCollision& state, int substeps, bool& anyAwake) {
+  double sx = 0.0, sy = 0.0, sz = 0.0;
+  std::size_t count = 0;
+  for (std::uint32_t c = 0; c < cloths.size(); ++c) {
+    if (!isColliding(state, c) || cloths[c].asleep) continue;
+    const ParticleArrays& p = cloths[c].particles;
+    for (std::uint32_t k = 0; k < p.size(); ++k) {
+      const Vec3 d = displacementOf(p, k);
+      sx += d.x;
+      sy += d.y;
+      sz += d.z;
+    }
+    count += p.size();
+  }
+  anyAwake = count > 0;
+  if (count == 0) return {};
+  const double scale = static_cast<double>(substeps) / static_cast<double>(count);
+  return {static_cast<float>(sx * scale), static_cast<float>(sy * scale), static_cast<float>(sz * scale)};
+}
+
+Aabb triangleSweep(const SelfCollision& state, std::uint32_t first, const std::uint32_t* corners) {
+  return unionOf(unionOf(state.sweep[first + corners[0]], state.sweep[first + corners[1]]),
+                 state.sweep[first + corners[2]]);
+}
+
+float largestTriangleSweep(std::span<const Cloth> cloths, const SelfCollision& state) {
+  float largest = 0.0f;
+  for (std::uint32_t c = 0; c < cloths.size(); ++c) {
+    if (!isColliding(state, c)) continue;
+    const ClothTopology& topology = *cloths[c].topology;
+    for (std::uint32_t t = 0; t < topology.triangleCount(); ++t) {
+      largest = std::max(largest, largestSide(triangleSweep(state, state.clothFirst[c], &topology.triangles[3 * t])));
+    }
+  }
+  return largest;
+}
+
+bool isNearAtRest(const Cloth& cloth, std::uint32_t particle, const std::uint32_t* corners) {
+  const float distance = distanceToTriangle(restPositionOf(cloth, corners[0]), restPositionOf(cloth, corners[1]),
+                                            restPositionOf(cloth, corners[2]), restPositionOf(cloth, particle));
+  return distance < kRestGapInThicknesses * cloth.thickness;
+}
+
+bool contactLess(const SelfContact& a, const SelfContact& b) {
+  return std::tie(a.triangleCloth, a.triangle, a.particleCloth, a.particle) <
+         std::tie(b.triangleCloth, b.triangle, b.particleCloth, b.particle);
+}
+
+// Sorts the contacts of one triangle (a few) by particle, so that the whole list is sorted.
+void sortByParticle(SelfContact* begin, SelfContact* end) {
+  for (SelfContact* i = begin + 1; i < end; ++i) {
+    const SelfContact value = *i;
+    SelfContact* j = i;
+    for (; j > begin && contactLess(value, *(j - 1)); --j) *j = *(j - 1);
+    *j = value;
+  }
+}
+
+// The contacts of one triangle with the particles that may reach it in the step.
+void findTriangleContacts(std::span<const Cloth> cloths, SelfCollision& state, std::uint32_t triangleCloth,
+                          std::uint32_t triangle) {
+  const Cloth& owner = cloths[triangleCloth];
+  const std::uint32_t* corners = &owner.topology->triangles[3 * triangle];
+  const std::uint32_t first = state.clothFirst[triangleCloth];
+  const Aabb box = triangleSweep(state, first, corners);
+  const ParticleArrays& q = owner.particles;
+  const Vec3 a = positionOf(q, corners[0]), b = positionOf(q, corners[1]), c = positionOf(q, corners[2]);
+  const Vec3 normal = cross(b - a, c - a);
+  const std::uint32_t begin = state.contactCount;
+  state.grid.forEachCandidate(box, [&](std::uint32_t key) {
+    if (!state.reach[key].overlaps(box)) return;
+    const std::uint32_t particleCloth = state.keyCloth[key];
+    const std::uint32_t particle = key - state.clothFirst[particleCloth];
+    const Cloth& cloth = cloths[particleCloth];
+    if (cloth.asleep && owner.asleep) return;
+    if (particleCloth == triangleCloth && (particle == corners[0] || particle == corners[1] || particle == corners[2]))
+      return;
+    const Vec3 x = positionOf(cloth.particles, particle);
+    // Moving the particle by d and the triangle's corners by d_i brings them closer by at most
+    // max_i |d - d_i| (the triangle's points move by mixes of the d_i): a pair farther apart than
+    // the thickness and that, with slack, cannot meet in the step.
+    const Vec3 move = state.move[key];
+    const float closing = std::sqrt(std::max({lengthSquared(move - state.move[first + corners[0]]),
+                                              lengthSquared(move - state.move[first + corners[1]]),
+                                              lengthSquared(move - state.move[first + corners[2]])}));
+    const float slack = kSlackOfTravel * closing + kSlackOfThickness * std::max(cloth.thickness, owner.thickness);
+    if (distanceToTriangle(a, b, c, x) > pairThickness(cloth, owner) + closing + slack) return;
+    if (particleCloth == triangleCloth && isNearAtRest(cloth, particle, corners)) return;
+    if (state.contactCount == state.contacts.size()) {
+      state.overflowed = true;
+      return;
+    }
+    state.contacts[state.contactCount++] = {triangleCloth, triangle, particleCloth, particle,
+                                            dot(x - a, normal) >= 0.0f ? 1.0f : -1.0f, normal};
+  });
+  sortByParticle(state.contacts.data() + begin, state.contacts.data() + state.contactCount);
+}
+
+// A pair seen in the last step keeps the side it had then (the substeps decide again only where
+// the particle cannot have come through). Both lists are sorted: one merge.
+void rememberSides(SelfCollision& state) {
+  std::uint32_t old = 0;
+  for (std::uint32_t i = 0; i < state.contactCount; ++i) {
+    SelfContact& contact = state.contacts[i];
+    while (old < state.previousCount && contactLess(state.previous[old], contact)) ++old;
+    if (old == state.previousCount) break;
+    const SelfContact& before = state.previous[old];
+    if (!contactLess(contact, before)) contact.side = dot(before.normal, contact.normal) >= 0.0f ? before.side : -before.side;
+  }
+}
+
+}  // namespace
+
+void reserveSelfCollision(SelfCollision& state, std::span<const Cloth> cloths) {
+  state.clothFirst.assign(cloths.size(), UINT32_MAX);
+  std::uint32_t count = 0;
+  for (std::uint32_t c = 0; c < cloths.size(); ++c) {
+    if (!cloths[c].selfCollision) continue;
+    state.clothFirst[c] = count;
+    count += static_cast<std::uint32_t>(cloths[c].particles.size());
+  }
+  state.contactCount = state.previousCount = 0;
+  state.overflowed = false;
+  if (count == state.keyCount && state.keys.size() == count) return;
+  state.keyCount = count;
+  state.keys = AlignedArray<std::uint32_t>(count);
+  std::iota(state.keys.data(), state.keys.data() + count, 0u);
+  state.keyCloth = AlignedArray<std::uint32_t>(count);
+  state.sweep = AlignedArray<Aabb>(count);
+  state.reach = AlignedArray<Aabb>(count);
+  state.move = AlignedArray<Vec3>(count);
+  state.grid = count > 0 ? SphereGrid(static_cast<int>(count)) : SphereGrid();
+  state.contacts = AlignedArray<SelfContact>(kContactsPerParticle * count, Unfilled{});
+  state.previous = AlignedArray<SelfContact>(kContactsPerParticle * count, Unfilled{});
+}
+
+void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, int substeps,
+                      void (*wake)(void* context, std::uint32_t cloth), void* context) {
+  std::swap(state.contacts, state.previous);
+  state.previousCount = state.contactCount;
+  state.contactCount = 0;
+  state.overflowed = false;
+  if (!state.any()) return;
+  bool anyAwake = false;
+  const Vec3 frame = meanStepDisplacement(cloths, state, substeps, anyAwake);
+  if (!anyAwake) return;
+  float thickest = 0.0f;
+  for (std::uint32_t c = 0; c < cloths.size(); ++c) {
+    if (isColliding(state, c)) thickest = std::max(thickest, cloths[c].thickness);
+  }
+  const float largestParticle = sweepParticles(cloths, state, frame, substeps, thickest);
+  const float cell = std::max(largestParticle, largestTriangleSweep(cloths, state));
+  state.grid.build(state.keys.span().first(state.keyCount), state.reach.data(), std::max(cell, 1e-6f));
+  for (std::uint32_t c = 0; c < cloths.size(); ++c) {
+    if (!isColliding(state, c)) continue;
+    for (std::uint32_t t = 0; t < cloths[c].topology->triangleCount(); ++t) findTriangleContacts(cloths, state, c, t);
+  }
+  rememberSides(state);
+  { extern std::uint32_t gDebugSelfContacts; gDebugSelfContacts = state.contactCount; }
+  // A sleeping cloth that an awake one may reach wakes now, to be simulated in this step.
+  for (std::uint32_t i = 0; i < state.contactCount; ++i) {
+    const SelfContact& contact = state.contacts[i];
+    if (cloths[contact.triangleCloth].asleep) wake(context, contact.triangleCloth);
+    if (cloths[contact.particleCloth].asleep) wake(context, contact.particleCloth);
+  }
+}
+
+void updateSelfContactSides(std::span<const Cloth> cloths, SelfCollision& state) {
+  for (std::uint32_t i = 0; i < state.contactCount; ++i) {
+    SelfContact& contact = state.contacts[i];
+    const Cloth& owner = cloths[contact.triangleCloth];
+    const Cloth& cloth = cloths[contact.particleCloth];
+    const std::uint32_t* corners = &owner.topology->triangles[3 * contact.triangle];
+    const ParticleArrays& q = owner.particles;
+    const Footing f = footingOf(previousOf(q, corners[0]), previousOf(q, corners[1]), previousOf(q, corners[2]),
+                                previousOf(cloth.particles, contact.particle));
+    if (!f.valid) continue;
+    if (std::fabs(f.height) >= pairThickness(cloth, owner) || !isOverFace(f)) {
+      contact.side = f.height >= 0.0f ? 1.0f : -1.0f;
+    } else if (dot(f.normal, contact.normal) < 0.0f) {
+      contact.side = -contact.side;  // the triangle folded over since: the same side of the cloth
+    }
+    contact.normal = f.normal;
+  }
+}
+
+float solveSelfContacts(std::span<Cloth> cloths, const SelfCollision& state) {
+  float deepest = 0.0f;
+  for (std::uint32_t i = 0; i < state.contactCount; ++i) {
+    const SelfContact& contact = state.contacts[i];
+    Cloth& owner = cloths[contact.triangleCloth];
+    Cloth& cloth = cloths[contact.particleCloth];
+    const std::uint32_t* corners = &owner.topology->triangles[3 * contact.triangle];
+    ParticleArrays& q = owner.particles;
+    ParticleArrays& p = cloth.particles;
+    const std::uint32_t ia = corners[0], ib = corners[1], ic = corners[2], ix = contact.particle;
+    const Vec3 a = positionOf(q, ia), b = positionOf(q, ib), c = positionOf(q, ic), x = positionOf(p, ix);
+    const Footing f = footingOf(a, b, c, x);
+    const float thickness = pairThickness(cloth, owner);
+    const float side = dot(f.normal, contact.normal) >= 0.0f ? contact.side : -contact.side;
+    const float height = f.height * side;
+    if (!f.valid || height >= thickness || !isOverFace(f)) continue;
+    // C = side (x - a).n - thickness >= 0, with the gradient of the point of the triangle under x
+    // (weights w): the normal's own turn is left out, as in PBD's triangle-point constraint.
+    // A foot just beyond an edge (kFootTolerance) gets weights clamped to the triangle and summing
+    // to 1, so the pushes on the four points cancel: momentum is kept.
+    float w0 = std::max(f.weights[0], 0.0f), w1 = std::max(f.weights[1], 0.0f), w2 = std::max(f.weights[2], 0.0f);
+    const float sum = w0 + w1 + w2;
+    w0 /= sum;
+    w1 /= sum;
+    w2 /= sum;
+    const float mx = p.inverseMass[ix], ma = q.inverseMass[ia], mb = q.inverseMass[ib], mc = q.inverseMass[ic];
+    const float denominator = mx + ma * w0 * w0 + mb * w1 * w1 + mc * w2 * w2;
+    if (!(denominator > 0.0f)) continue;
+    const float depth = thickness - height;
+    const Vec3 push = f.normal * (side * depth / denominator);
+    const auto move = [](ParticleArrays& arrays, std::uint32_t k, Vec3 by) {
+      arrays.x[k] += by.x;
+      arrays.y[k] += by.y;
+      arrays.z[k] += by.z;
+    };
+    move(p, ix, push * mx);
+    move(q, ia, push * (-ma * w0));
+    move(q, ib, push * (-mb * w1));
+    move(q, ic, push * (-mc * w2));
+    if (thickness > 0.0f) deepest = std::max(deepest, depth / thickness);
+  }
+  return deepest;
+}
+
+}  // namespace drape
+namespace drape { std::uint32_t gDebugSelfContacts = 0; }

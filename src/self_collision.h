@@ -1,0 +1,83 @@
+#pragma once
+// Self-collision and cloth-cloth collision (ClothDef::selfCollision, docs/physics.md "Self-collision"):
+// every particle of a cloth that has it on stays at least a thickness away from every triangle of
+// such a cloth, its own or another's, on the side it came from. Particle-triangle constraints, as in
+// Bridson, Fedkiw and Anderson (2002) and Mueller et al.'s Position Based Dynamics (2007, 4.4),
+// projected in every sweep of the relaxation next to the links.
+//
+// Once per step the candidates are found with a spatial hash over the particles (Teschner et al.
+// 2003; Mueller, Ten Minute Physics 15), built from how far each particle is about to move in the
+// step: its velocity times the step, measured in the frame moving with the mean velocity of the
+// self-colliding particles (a falling or swinging cloth moves mostly as a whole, and only relative
+// motion can bring a particle to a triangle), with slack for what the step may add. A pair whose
+// distance at the step's start exceeds the thickness plus both travels cannot meet in the step.
+//
+// The side a particle keeps is decided where it cannot have come through the face: at the start of
+// each substep, by the sign of its height over the triangle's plane when that height is at least the
+// thickness or its foot lies outside the triangle; otherwise (within the thickness, over the face) it
+// keeps the side it had, from the previous substep or, through a merge of the sorted candidate
+// lists, from the previous step. So a particle that a substep carried through a triangle is pushed
+// back, however fast it moved.
+//
+// Pairs that lie within pi/2 thicknesses of each other at rest are left out: a fold of two layers a
+// thickness apart needs half a circle of that diameter, pi/2 thicknesses of cloth, so closer pairs
+// can never lie over each other, and keeping them would fight the cloth's bending.
+//
+// All of it runs on the calling thread in a fixed order (cloths, triangles, then the hash's
+// insertion order), so the bytes do not depend on the thread count; everything is sized when a
+// cloth turns self-collision on, so a step allocates nothing.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "aligned_array.h"
+#include "cloth.h"
+#include "sphere_grid.h"
+
+namespace drape {
+
+// A particle that must stay on one side of a triangle, a thickness away.
+struct SelfContact {
+  std::uint32_t triangleCloth = 0, triangle = 0;  // triangle's corners: topology.triangles[3 triangle ..]
+  std::uint32_t particleCloth = 0, particle = 0;
+  float side = 1.0f;  // +1: over the triangle's normal (b - a) x (c - a); -1: under it
+  // The triangle's normal when the side was decided (unnormalised): a triangle that folds over
+  // within the substep turns its normal round, and the side is kept relative to this one.
+  Vec3 normal;
+};
+
+// Candidates of the step and the scratch that finds them, sized by reserveSelfCollision.
+struct SelfCollision {
+  std::vector<std::uint32_t> clothFirst;  // per cloth: its first key (UINT32_MAX: not colliding)
+  std::uint32_t keyCount = 0;             // self-colliding particles, of every such cloth
+  AlignedArray<std::uint32_t> keys;       // 0 .. keyCount - 1, what the grid inserts
+  AlignedArray<std::uint32_t> keyCloth;   // the cloth of each key
+  AlignedArray<Aabb> sweep;               // per key: where it may go in the step, with slack
+  AlignedArray<Aabb> reach;               // per key: sweep grown by the thickest cloth's thickness
+  AlignedArray<Vec3> move;                // per key: its displacement over the step, predicted
+  SphereGrid grid;
+  AlignedArray<SelfContact> contacts, previous;  // this step's and the last step's, sorted
+  std::uint32_t contactCount = 0, previousCount = 0;
+  bool overflowed = false;  // some candidates did not fit and were dropped
+  bool any() const { return keyCount > 0; }
+};
+
+// Sizes the scratch for the cloths with selfCollision on (called when that set changes, not in a step).
+void reserveSelfCollision(SelfCollision& state, std::span<const Cloth> cloths);
+
+// Finds the step's candidates from the positions and velocities at its start. substeps: the
+// settings' substeps (x - x_prev is over one of them). Wakes a sleeping cloth that an awake one may
+// reach (wake), so that it is simulated in this step.
+void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, int substeps,
+                      void (*wake)(void* context, std::uint32_t cloth), void* context);
+
+// At the start of a substep (after integration, whose previous positions are the substep's start):
+// decides each contact's side where the particle cannot have come through the face.
+void updateSelfContactSides(std::span<const Cloth> cloths, SelfCollision& state);
+
+// One Gauss-Seidel pass over the contacts. Returns the deepest penetration of the thickness found,
+// relative to it (0 when none).
+float solveSelfContacts(std::span<Cloth> cloths, const SelfCollision& state);
+
+}  // namespace drape
