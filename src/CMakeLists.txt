@@ -7,6 +7,7 @@ add_library(drape
   cloth.cpp
   sleeping.cpp
   self_collision.cpp
+  particle_hash.cpp
   sphere_pool.cpp
   integrate.cpp
   aerodynamics.cpp

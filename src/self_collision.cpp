@@ -82,10 +82,8 @@ bool isColliding(const SelfCollision& state, std::uint32_t cloth) { return state
 float pairThickness(const Cloth& a, const Cloth& b) { return std::max(a.thickness, b.thickness); }
 
 // Where each self-colliding particle may go in the step, in the frame of the mean displacement.
-// Returns the largest box side (the grid's cells must be at least that large).
-float sweepParticles(std::span<const Cloth> cloths, SelfCollision& state, Vec3 frame, int substeps,
+void sweepParticles(std::span<const Cloth> cloths, SelfCollision& state, Vec3 frame, int substeps,
                      float thickest) {
-  float largest = 0.0f;
   const auto steps = static_cast<float>(substeps);
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
     if (!isColliding(state, c)) continue;
@@ -100,13 +98,12 @@ float sweepParticles(std::span<const Cloth> cloths, SelfCollision& state, Vec3 f
       const float travel = length(move);
       const float slack = kSlackOfTravel * travel + thicknessSlack;
       state.move[key] = move;
+      state.position[key] = x;
       state.sweep[key] = boxOf(x, x + move, slack);
       state.reach[key] = boxOf(x, x + move, slack + thickest);
       state.keyCloth[key] = c;
-      largest = std::max(largest, largestSide(state.reach[key]));
     }
   }
-  return largest;
 }
 
 // The mean displacement over the step of the awake self-colliding particles (summed in index order
@@ -136,22 +133,34 @@ Aabb triangleSweep(const SelfCollision& state, std::uint32_t first, const std::u
                  state.sweep[first + corners[2]]);
 }
 
-float largestTriangleSweep(std::span<const Cloth> cloths, const SelfCollision& state) {
-  float largest = 0.0f;
+float meanTriangleSweep(std::span<const Cloth> cloths, const SelfCollision& state) {
+  double sum = 0.0;
+  std::size_t count = 0;
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
     if (!isColliding(state, c)) continue;
     const ClothTopology& topology = *cloths[c].topology;
     for (std::uint32_t t = 0; t < topology.triangleCount(); ++t) {
-      largest = std::max(largest, largestSide(triangleSweep(state, state.clothFirst[c], &topology.triangles[3 * t])));
+      sum += largestSide(triangleSweep(state, state.clothFirst[c], &topology.triangles[3 * t]));
     }
+    count += topology.triangleCount();
   }
-  return largest;
+  return count > 0 ? static_cast<float>(sum / static_cast<double>(count)) : 0.0f;
 }
 
 bool isNearAtRest(const Cloth& cloth, std::uint32_t particle, const std::uint32_t* corners) {
   const float distance = distanceToTriangle(restPositionOf(cloth, corners[0]), restPositionOf(cloth, corners[1]),
                                             restPositionOf(cloth, corners[2]), restPositionOf(cloth, particle));
   return distance < kRestGapInThicknesses * cloth.thickness;
+}
+
+// A quicker test first: a corner of the triangle lies within the gap at rest, so the triangle does.
+bool isCornerNearAtRest(const Cloth& cloth, std::uint32_t particle, const std::uint32_t* corners) {
+  const Vec3 x = restPositionOf(cloth, particle);
+  const float gap = kRestGapInThicknesses * cloth.thickness;
+  const float gap2 = gap * gap;
+  return lengthSquared(restPositionOf(cloth, corners[0]) - x) < gap2 ||
+         lengthSquared(restPositionOf(cloth, corners[1]) - x) < gap2 ||
+         lengthSquared(restPositionOf(cloth, corners[2]) - x) < gap2;
 }
 
 bool contactLess(const SelfContact& a, const SelfContact& b) {
@@ -179,15 +188,17 @@ void findTriangleContacts(std::span<const Cloth> cloths, SelfCollision& state, s
   const ParticleArrays& q = owner.particles;
   const Vec3 a = positionOf(q, corners[0]), b = positionOf(q, corners[1]), c = positionOf(q, corners[2]);
   const Vec3 normal = cross(b - a, c - a);
+  const Vec3 unitNormal = normalize(normal);
   const std::uint32_t begin = state.contactCount;
-  state.grid.forEachCandidate(box, [&](std::uint32_t key) {
-    if (!state.reach[key].overlaps(box)) return;
+  state.hash.forEachOverlap(box, [&](std::uint32_t key) {
     const std::uint32_t particleCloth = state.keyCloth[key];
     const std::uint32_t particle = key - state.clothFirst[particleCloth];
     const Cloth& cloth = cloths[particleCloth];
     if (cloth.asleep && owner.asleep) return;
     if (particleCloth == triangleCloth && (particle == corners[0] || particle == corners[1] || particle == corners[2]))
       return;
+    const bool sameCloth = particleCloth == triangleCloth;
+    if (sameCloth && isCornerNearAtRest(cloth, particle, corners)) return;
     const Vec3 x = positionOf(cloth.particles, particle);
     // Moving the particle by d and the triangle's corners by d_i brings them closer by at most
     // max_i |d - d_i| (the triangle's points move by mixes of the d_i): a pair farther apart than
@@ -197,8 +208,10 @@ void findTriangleContacts(std::span<const Cloth> cloths, SelfCollision& state, s
                                               lengthSquared(move - state.move[first + corners[1]]),
                                               lengthSquared(move - state.move[first + corners[2]])}));
     const float slack = kSlackOfTravel * closing + kSlackOfThickness * std::max(cloth.thickness, owner.thickness);
-    if (distanceToTriangle(a, b, c, x) > pairThickness(cloth, owner) + closing + slack) return;
-    if (particleCloth == triangleCloth && isNearAtRest(cloth, particle, corners)) return;
+    const float within = pairThickness(cloth, owner) + closing + slack;
+    if (std::fabs(dot(x - a, unitNormal)) > within) return;  // the plane is no farther than the triangle
+    if (distanceToTriangle(a, b, c, x) > within) return;
+    if (sameCloth && isNearAtRest(cloth, particle, corners)) return;
     if (state.contactCount == state.contacts.size()) {
       state.overflowed = true;
       return;
@@ -242,7 +255,8 @@ void reserveSelfCollision(SelfCollision& state, std::span<const Cloth> cloths) {
   state.sweep = AlignedArray<Aabb>(count);
   state.reach = AlignedArray<Aabb>(count);
   state.move = AlignedArray<Vec3>(count);
-  state.grid = count > 0 ? SphereGrid(static_cast<int>(count)) : SphereGrid();
+  state.position = AlignedArray<Vec3>(count);
+  state.hash.reserve(count);
   state.contacts = AlignedArray<SelfContact>(kContactsPerParticle * count, Unfilled{});
   state.previous = AlignedArray<SelfContact>(kContactsPerParticle * count, Unfilled{});
 }
@@ -261,9 +275,11 @@ void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, int substep
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
     if (isColliding(state, c)) thickest = std::max(thickest, cloths[c].thickness);
   }
-  const float largestParticle = sweepParticles(cloths, state, frame, substeps, thickest);
-  const float cell = std::max(largestParticle, largestTriangleSweep(cloths, state));
-  state.grid.build(state.keys.span().first(state.keyCount), state.reach.data(), std::max(cell, 1e-6f));
+  sweepParticles(cloths, state, frame, substeps, thickest);
+  // Cells about a triangle's box and a resting particle's reach on either side: a query then spans
+  // about two cells a side.
+  const float cell = meanTriangleSweep(cloths, state) + 2.0f * (1.0f + kSlackOfThickness) * thickest;
+  state.hash.build(state.position.data(), state.reach.data(), state.keyCount, std::max(cell, 1e-6f));
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
     if (!isColliding(state, c)) continue;
     for (std::uint32_t t = 0; t < cloths[c].topology->triangleCount(); ++t) findTriangleContacts(cloths, state, c, t);

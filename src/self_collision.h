@@ -33,7 +33,7 @@
 
 #include "aligned_array.h"
 #include "cloth.h"
-#include "sphere_grid.h"
+#include "particle_hash.h"
 
 namespace drape {
 
@@ -53,10 +53,11 @@ struct SelfCollision {
   std::uint32_t keyCount = 0;             // self-colliding particles, of every such cloth
   AlignedArray<std::uint32_t> keys;       // 0 .. keyCount - 1, what the grid inserts
   AlignedArray<std::uint32_t> keyCloth;   // the cloth of each key
+  AlignedArray<Vec3> position;            // per key: where it is at the step's start
   AlignedArray<Aabb> sweep;               // per key: where it may go in the step, with slack
   AlignedArray<Aabb> reach;               // per key: sweep grown by the thickest cloth's thickness
   AlignedArray<Vec3> move;                // per key: its displacement over the step, predicted
-  SphereGrid grid;
+  ParticleHash hash;
   AlignedArray<SelfContact> contacts, previous;  // this step's and the last step's, sorted
   std::uint32_t contactCount = 0, previousCount = 0;
   bool overflowed = false;  // some candidates did not fit and were dropped

@@ -1,0 +1,95 @@
+#pragma once
+// The spatial hash of self-collision (self_collision.h): particles by the cell of their position
+// (Teschner et al. 2003), each with a box of where it may reach in the step. A particle whose box is
+// no larger than a cell goes in once, at its position's cell; one with a larger box (a fast one) goes
+// in every cell its box overlaps. A query with a box visits the cells of that box grown by a cell,
+// so it meets every particle whose box overlaps it exactly once: a point entry in its one cell, a box
+// entry only in the cell where the two boxes' overlap begins. (A query box grows by how far the point
+// particles' boxes reach from their positions, at most a cell.) Filled by counting sort into arrays
+// sized up front (reserve): building and querying never allocate.
+
+#include <cmath>
+#include <cstdint>
+#include <span>
+
+#include "aligned_array.h"
+#include "drape/math.h"
+
+namespace drape {
+
+class ParticleHash {
+ public:
+  // Room for `particles` particles (and for box entries, kEntriesPerParticle per particle in all).
+  void reserve(std::uint32_t particles);
+
+  // Inserts particles 0 .. count - 1 at positions[k] with reach boxes[k], in cells of at least
+  // `cell` metres (larger if the box entries would not fit).
+  void build(const Vec3* positions, const Aabb* boxes, std::uint32_t count, float cell);
+
+  // Calls visit(k) once for every particle whose box overlaps `box`, in a fixed order.
+  template <typename Visit>
+  void forEachOverlap(const Aabb& box, Visit&& visit) const;
+
+ private:
+  struct Cell {
+    int x = 0, y = 0, z = 0;
+    friend bool operator==(Cell, Cell) = default;
+  };
+  int coordinate(float value) const {
+    const float cell = std::floor(value * inverseCell_);
+    if (!(cell >= -kFarthestCell)) return -static_cast<int>(kFarthestCell);  // NaN goes lowest
+    return cell <= kFarthestCell ? static_cast<int>(cell) : static_cast<int>(kFarthestCell);
+  }
+  Cell cellOf(Vec3 p) const { return {coordinate(p.x), coordinate(p.y), coordinate(p.z)}; }
+  std::uint32_t bucketOf(Cell c) const {
+    const auto h = (static_cast<std::uint32_t>(c.x) * 73856093u) ^ (static_cast<std::uint32_t>(c.y) * 19349663u) ^
+                   (static_cast<std::uint32_t>(c.z) * 83492791u);
+    return h & bucketMask_;
+  }
+  bool isPoint(const Aabb& box) const;
+  // Entries the particles need at this cell size (a point particle 1, a box one its cells).
+  std::uint64_t entriesNeeded(const Aabb* boxes, std::uint32_t count) const;
+
+  static constexpr float kFarthestCell = 1 << 20;
+  static constexpr std::uint32_t kBoxEntry = 1u << 31;  // set on the key of a box particle's entries
+
+  AlignedArray<std::uint32_t> cellStart_;  // bucket b holds entries [cellStart_[b], cellStart_[b + 1])
+  AlignedArray<std::uint32_t> entries_;    // particle keys (kBoxEntry for a box particle), by bucket
+  AlignedArray<std::uint32_t> pendingBucket_, pendingKey_;
+  const Vec3* positions_ = nullptr;
+  const Aabb* boxes_ = nullptr;
+  std::uint32_t bucketMask_ = 0;
+  float cell_ = 1.0f, inverseCell_ = 1.0f;
+  float pointReach_ = 0.0f;  // farthest a point particle's box reaches from its position
+};
+
+template <typename Visit>
+void ParticleHash::forEachOverlap(const Aabb& box, Visit&& visit) const {
+  if (bucketMask_ == 0) return;
+  const Vec3 grow{pointReach_, pointReach_, pointReach_};
+  const Cell low = cellOf(box.min - grow), high = cellOf(box.max + grow);
+  for (int x = low.x; x <= high.x; ++x) {
+    for (int y = low.y; y <= high.y; ++y) {
+      for (int z = low.z; z <= high.z; ++z) {
+        const Cell here{x, y, z};
+        const std::uint32_t bucket = bucketOf(here);
+        for (std::uint32_t e = cellStart_[bucket]; e < cellStart_[bucket + 1]; ++e) {
+          const std::uint32_t entry = entries_[e];
+          const std::uint32_t k = entry & ~kBoxEntry;
+          const Aabb& reach = boxes_[k];
+          if (!reach.overlaps(box)) continue;
+          if ((entry & kBoxEntry) == 0) {
+            if (!(cellOf(positions_[k]) == here)) continue;  // another cell's, sharing the bucket
+          } else {
+            const Vec3 start{std::max(reach.min.x, box.min.x), std::max(reach.min.y, box.min.y),
+                             std::max(reach.min.z, box.min.z)};
+            if (!(cellOf(start) == here)) continue;  // met in the cell where the overlap begins
+          }
+          visit(k);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace drape
