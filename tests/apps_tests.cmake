@@ -5,6 +5,7 @@ find_package(nlohmann_json 3 REQUIRED)
 drape_add_test(drape_scene_tests SOURCES
   scene_file_test.cpp
   scene_collider_test.cpp
+  scene_attachment_test.cpp
   output_file_test.cpp
   scene_mutation_test.cpp
   seed_shots_test.cpp

@@ -617,15 +617,16 @@ NamedCloth readMeshCloth(const ObjectReader& reader, NameRegistry& names, const 
 NamedCloth readCloth(const Json& value, const std::string& path, NameRegistry& names,
                      const std::filesystem::path& folder) {
   if (value.is_object() && value.contains("mesh")) {
-    const ObjectReader reader(value, path,
-                              {"name", "mesh", "transform", "pinned", "mass", "thickness", "friction", "weld_distance",
-                               "structural", "shear", "bend", "bend_model", "tethers", "pattern", "checker_squares"});
+    const ObjectReader reader(
+        value, path,
+        {"name", "mesh", "transform", "pinned", "attach_to", "mass", "thickness", "friction", "weld_distance",
+         "structural", "shear", "bend", "bend_model", "tethers", "pattern", "checker_squares"});
     return readMeshCloth(reader, names, folder);
   }
   const ObjectReader reader(
       value, path,
       {"name", "origin", "axis_u", "axis_v", "size", "resolution", "mass", "thickness", "friction", "pinned",
-       "structural", "shear", "bend", "tethers", "pattern", "checker_squares"});
+       "attach_to", "structural", "shear", "bend", "tethers", "pattern", "checker_squares"});
   NamedCloth named;
   named.name = names.claim(reader);
   drape::ClothDef& cloth = named.cloth;
@@ -891,6 +892,29 @@ NamedCollider readCollider(const Json& value, const std::string& path, NameRegis
   return named;
 }
 
+// ----- attachments -----
+
+/// Whether a cloth pins any particle (grid pins by (i, j), mesh pins by vertex).
+bool pinsAny(const NamedCloth& cloth) {
+  return cloth.mesh ? !cloth.mesh->def.pinned.empty() : !cloth.cloth.pinned.empty();
+}
+
+/// A cloth's "attach_to": the index of the named collider its pins follow, or -1 without the field.
+int readAttachment(const Json& cloth, const std::string& path, const NamedCloth& named,
+                   const std::vector<NamedCollider>& colliders) {
+  const auto value = cloth.find("attach_to");
+  if (value == cloth.end()) return -1;
+  constexpr const char* kExpected = "expected the name of a collider of the scene";
+  if (!value->is_string()) failWithValue(path, kExpected, *value);
+  const std::string name = value->get<std::string>();
+  int found = -1;
+  for (std::size_t k = 0; k < colliders.size() && !name.empty(); ++k)
+    if (colliders[k].name == name) found = static_cast<int>(k);
+  if (found < 0) failWithValue(path, kExpected, *value);
+  if (!pinsAny(named)) fail(path, "expected pinned particles to attach, but the cloth pins none");
+  return found;
+}
+
 // ----- the document -----
 
 /// The library's own checks, as a safety net: the reader above should already have rejected
@@ -937,6 +961,11 @@ Scene readScene(const Json& document, const std::filesystem::path& folder) {
   forEachElement(top, "colliders", [&](const Json& value, const std::string& path) {
     scene.colliders.push_back(readCollider(value, path, names, folder));
   });
+  // Colliders come after cloths in a file, so a cloth's "attach_to" is resolved once all are read.
+  for (std::size_t i = 0; i < scene.cloths.size(); ++i) {
+    const std::string path = childPath(elementPath(top.path("cloths"), i), "attach_to");
+    scene.cloths[i].attachedTo = readAttachment(top.require("cloths")[i], path, scene.cloths[i], scene.colliders);
+  }
   if (scene.spheres.size() > static_cast<std::size_t>(scene.world.maxSpheres))
     fail("spheres", "expected at most max_spheres = " + std::to_string(scene.world.maxSpheres) + " spheres, got " +
                         std::to_string(scene.spheres.size()));

@@ -38,6 +38,9 @@ struct NamedCloth {
   /// ("pattern": "checker"); 0 for a plain cloth. Only a renderer reads it. A grid's UVs are
   /// (i / (nu - 1), j / (nv - 1)); a mesh cloth with a checker has UVs (ClothMesh::cornerUvs).
   int checkerSquares = 0;
+  /// The collider its pinned particles are attached to ("attach_to"), as an index into
+  /// Scene::colliders: they follow it as it moves, and the tethers follow them. -1: pins stay put.
+  int attachedTo = -1;
 
   /// The parameters of one family, of whichever form the cloth has.
   const drape::ConstraintParams& params(drape::ConstraintKind kind) const;

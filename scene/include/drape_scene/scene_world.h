@@ -22,6 +22,7 @@ struct SceneWorld {
 };
 
 /// Makes the world of a scene: its settings, then cloths, spheres, cannons and colliders in file order.
+/// Then each cloth with "attach_to" is attached by its pinned particles to that collider.
 /// The scene must come from loadSceneFile or parseScene (the library asserts valid definitions).
 SceneWorld buildWorld(const Scene& scene);
 
