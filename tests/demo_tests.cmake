@@ -7,6 +7,7 @@ drape_add_test(drape_demo_tests SOURCES
   step_clock_test.cpp
   scene_list_test.cpp
   demo_input_test.cpp
+  demo_drag_test.cpp
   LIBS drape_demo
 )
 

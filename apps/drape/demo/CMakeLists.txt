@@ -10,7 +10,9 @@ add_library(drape_demo STATIC
   demo_app.cpp
   demo_input.cpp
   demo_panel.cpp
+  particle_drag.cpp
   scene_list.cpp
+  simulation_switches.cpp
   step_clock.cpp
 )
 target_include_directories(drape_demo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

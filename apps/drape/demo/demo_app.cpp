@@ -29,7 +29,9 @@
 #include "drape_scene/dump.h"
 #include "drape_scene/output_file.h"
 #include "drape_scene/scene_world.h"
+#include "particle_drag.h"
 #include "scene_list.h"
+#include "simulation_switches.h"
 #include "step_clock.h"
 
 namespace drape_demo {
@@ -149,14 +151,6 @@ struct Session {
     for (const drape_scene::NamedCannon& cannon : scene.cannons) cannonNames.push_back(cannon.name);
   }
   drape::World& world() { return sceneWorld.world; }
-};
-
-/// The cloth particle held by the mouse.
-struct Grab {
-  drape::ClothId cloth;
-  int particle = -1;
-  drape::Vec3 planeNormal;  // towards the camera when grabbed: the particle moves in that plane
-  drape::Vec3 position;     // where it is held
 };
 
 /// Frame and step times since the panel's numbers were last refreshed.
@@ -295,7 +289,7 @@ class DemoApp {
 
   void stepOnce() {
     drape::World& world = session_->world();
-    holdGrabbedParticle();
+    if (grab_) grab_->beforeStep(world);
     autofire();
     const Clock::time_point start = Clock::now();
     const drape::StepResult result = drape_scene::stepScene(session_->sceneWorld);
@@ -343,8 +337,8 @@ class DemoApp {
       renderOptions.wireframe = controls_.wireframe;
       renderOptions.shadows = controls_.shadows;
       if (grab_) {
-        renderOptions.highlightCloth = grab_->cloth;
-        renderOptions.highlightParticle = grab_->particle;
+        renderOptions.highlightCloth = grab_->cloth();
+        renderOptions.highlightParticle = grab_->particle();
       }
       // A const world: drawing cannot change the simulation.
       const drape::World& world = session_->sceneWorld.world;
@@ -416,6 +410,8 @@ class DemoApp {
     controls_.windVelocity = def.air ? def.air->wind : drape::Vec3{};
     controls_.gusts = def.air ? def.air->gust.amplitude : 0.0f;
     controls_.damping = def.damping;
+    controls_.sceneAir = def.air;
+    controls_.windOn = true;  // a scene starts as its file says
     controls_.cloths.clear();
     for (std::size_t i = 0; i < session_->scene.cloths.size(); ++i) {
       const drape_scene::NamedCloth& cloth = session_->scene.cloths[i];
@@ -503,19 +499,6 @@ class DemoApp {
       session_->world().aimCannon(selectedCannon(), drape::aimDirection(controls_.aim.yaw, controls_.aim.pitch));
   }
 
-  /// The panel's wind drives the air: the scene's air with the panel's wind and gusts, or, in a
-  /// scene without air, the library's default air once the panel asks for some wind (a scene
-  /// without air stays without it, and as fast, until then).
-  void applyAir() {
-    drape::World& world = session_->world();
-    const bool wanted = controls_.windVelocity != drape::Vec3{} || controls_.gusts > 0.0f;
-    if (!world.def().air && !wanted) return;
-    drape::AirDef air = world.def().air.value_or(drape::AirDef{});
-    air.wind = controls_.windVelocity;
-    air.gust.amplitude = controls_.gusts;
-    world.setAir(air);
-  }
-
   void applyLaunchParams() {
     if (hasCannon()) session_->world().setLaunchParams(selectedCannon(), controls_.launch);
   }
@@ -527,10 +510,10 @@ class DemoApp {
     if (result.changes & kChangedSolver) world.setSolverSettings(controls_.solver);
     if (result.changes & kChangedForces) {
       world.setGravity(controls_.gravity);
-      world.setWind(controls_.wind);
-      applyAir();
+      applyWind(world, controls_);  // the wind switch decides whether they act
       world.setDamping(controls_.damping);
     }
+    if (result.changes & kChangedSwitches) applySwitches();
     if (result.changes & kChangedConstraints) applyConstraintParams();
     if (result.changes & kChangedCannon) readSelectedCannon();
     if (result.changes & kChangedAim) aimSelectedCannon();
@@ -540,6 +523,18 @@ class DemoApp {
     if (result.changes & kRequestStep) singleStepRequested_ = true;
     if (result.changes & kRequestReset) resetScene();
     if (result.changes & kRequestScene) switchScene(result.scene);
+  }
+
+  void applySwitches() {
+    for (const SimulationSwitch& each : simulationSwitches()) each.apply(session_->world(), controls_);
+  }
+
+  /// A switch's key flips its flag and applies it.
+  void flipSwitch(int key) {
+    const SimulationSwitch* flipped = findSwitch(key);
+    if (flipped == nullptr) return;
+    controls_.*flipped->on = !(controls_.*flipped->on);
+    flipped->apply(session_->world(), controls_);
   }
 
   void applyConstraintParams() {
@@ -630,6 +625,9 @@ class DemoApp {
       case Action::Help:
         controls_.showHelp = !controls_.showHelp;
         break;
+      case Action::Switch:
+        flipSwitch(key);
+        break;
       case Action::Quit:
         glfwSetWindowShouldClose(window_, GLFW_TRUE);
         break;
@@ -717,10 +715,7 @@ class DemoApp {
     const std::optional<drape_render::ParticlePick> pick =
         drape_render::pickParticle(session_->sceneWorld.world, ray, reach);
     if (!pick) return false;
-    const drape::ClothView view = session_->sceneWorld.world.cloth(pick->cloth);
-    const auto k = static_cast<std::size_t>(pick->particle);
-    grab_ = Grab{pick->cloth, pick->particle, -ray.direction, {view.x[k], view.y[k], view.z[k]}};
-    holdGrabbedParticle();
+    grab_.emplace(session_->world(), pick->cloth, pick->particle, -ray.direction);
     return true;
   }
 
@@ -744,20 +739,15 @@ class DemoApp {
       const PanDelta pan = panDeltaForDrag(dx, dy, height, orbit_.fovDegrees);
       orbit_.pan(pan.right, pan.up);
     } else if (drag_ == DragMode::Grab && grab_) {
-      if (const std::optional<drape::Vec3> point =
-              intersectPlane(rayUnderCursor(), grab_->position, grab_->planeNormal))
-        grab_->position = *point;
-      holdGrabbedParticle();  // at once, so a paused world shows the particle moving
+      grab_->follow(rayUnderCursor());
+      // The frame moves only in steps: a paused world is shown the particle moving at once.
+      if (controls_.paused) grab_->showWhilePaused(session_->world());
     }
   }
 
-  /// Holds the grabbed particle where the cursor put it (pinned, still), before every step.
-  void holdGrabbedParticle() {
-    if (grab_) session_->world().setParticle(grab_->cloth, grab_->particle, grab_->position, true);
-  }
-
+  /// Lets the grabbed particle go, with the velocity the drag gave it.
   void releaseGrab() {
-    if (grab_ && !nonFinite_) session_->world().setParticle(grab_->cloth, grab_->particle, grab_->position, false);
+    if (grab_ && !nonFinite_) grab_->release(session_->world());
     grab_.reset();
     if (drag_ == DragMode::Grab) drag_ = DragMode::None;
   }
@@ -783,7 +773,7 @@ class DemoApp {
   bool singleStepRequested_ = false;
   double nextAutofireTime_ = 0.0;
   DragMode drag_ = DragMode::None;
-  std::optional<Grab> grab_;
+  std::optional<ParticleDrag> grab_;
   double cursorX_ = 0.0;
   double cursorY_ = 0.0;
   std::int64_t frames_ = 0;

@@ -48,6 +48,8 @@ constexpr KeyBinding kKeyBindings[] = {
     {GLFW_KEY_S, Action::Shadows, false, "S", "shadows on or off"},
     {GLFW_KEY_M, Action::Antialiasing, false, "M", "anti-aliasing (4x MSAA) on or off"},
     {GLFW_KEY_H, Action::Help, false, "H", "show or hide this help"},
+    // Switches of the simulation (simulation_switches.cpp), also checkboxes in the panel.
+    {GLFW_KEY_A, Action::Switch, false, "A", "wind on or off: the scene's air and wind pressure"},
     {GLFW_KEY_ESCAPE, Action::Quit, false, "Esc", "quit"},
 };
 

@@ -6,6 +6,8 @@
 #include <cfloat>
 #include <numbers>
 
+#include "simulation_switches.h"
+
 namespace drape_demo {
 namespace {
 
@@ -76,6 +78,17 @@ void drawRunButtons(Controls& controls, PanelResult& result) {
   ImGui::SameLine();
   ImGui::Checkbox("help", &controls.showHelp);
   drawAntialiasingChoice(controls);
+}
+
+/// A checkbox for each switch of the simulation, on one line: wind (self-collision and tearing join
+/// it as rows of simulationSwitches()).
+void drawSwitches(Controls& controls, PanelResult& result) {
+  bool first = true;
+  for (const SimulationSwitch& each : simulationSwitches()) {
+    if (!first) ImGui::SameLine();
+    first = false;
+    note(result, ImGui::Checkbox(each.label, &(controls.*each.on)), kChangedSwitches);
+  }
 }
 
 void drawSolverControls(Controls& controls, PanelResult& result) {
@@ -176,6 +189,7 @@ PanelResult drawPanel(Controls& controls, const Readout& readout) {
     ImGui::Separator();
     drawSceneMenu(readout, result);
     drawRunButtons(controls, result);
+    drawSwitches(controls, result);
     drawSolverControls(controls, result);
     drawForceControls(controls, result);
     drawClothControls(controls, result);

@@ -6,6 +6,7 @@
 /// the simulation.
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -28,12 +29,15 @@ struct ClothControls {
 
 /// Everything the panel can change, starting from the scene's settings.
 struct Controls {
-  drape::SolverSettings solver;       ///< iterations, substeps, tolerance
-  drape::Vec3 gravity;                ///< m/s^2
-  drape::Vec3 wind;                   ///< pressure, N/m^2 (WorldDef::wind)
-  drape::Vec3 windVelocity;           ///< the air's mean wind, m/s (WorldDef::air)
-  float gusts = 0.0f;                 ///< the air's gust amplitude, a fraction of the mean wind speed
-  float damping = 0.0f;               ///< 1/s
+  drape::SolverSettings solver;  ///< iterations, substeps, tolerance
+  drape::Vec3 gravity;           ///< m/s^2
+  drape::Vec3 wind;              ///< pressure, N/m^2 (WorldDef::wind)
+  drape::Vec3 windVelocity;      ///< the air's mean wind, m/s (WorldDef::air)
+  float gusts = 0.0f;            ///< the air's gust amplitude, a fraction of the mean wind speed
+  float damping = 0.0f;          ///< 1/s
+  /// The scene's air (WorldDef::air as the file gives it), which the wind switch turns back on.
+  std::optional<drape::AirDef> sceneAir;
+  bool windOn = true;                 ///< wind switch: air and wind pressure act (simulation_switches.h)
   std::vector<ClothControls> cloths;  ///< in scene order
   int selectedCannon = 0;             ///< index of the cannon the keys and sliders act on
   drape::LaunchParams launch;         ///< the selected cannon's shots
@@ -75,6 +79,7 @@ enum PanelChange : std::uint32_t {
   kRequestStep = 1u << 8,         ///< the Step button
   kRequestReset = 1u << 9,        ///< the Reset button
   kRequestScene = 1u << 10,       ///< a scene chosen in the menu: PanelResult::scene
+  kChangedSwitches = 1u << 11,    ///< a flag of simulationSwitches() (simulation_switches.h)
 };
 
 /// What the user did in the panel this frame.
