@@ -217,6 +217,25 @@ TEST_F(Cli, CollidersAreCheckedAndTheirScriptedMotionRunsTheSameForEveryThreadCo
   EXPECT_NEAR(dump["colliders"][1]["position"][2].get<double>(), -0.95 + 0.7, 1e-4);
 }
 
+// A bad "attach_to" exits with 2 naming it; the cape attached to its walking character runs to the
+// same bytes for any thread count, its collar carried along.
+TEST_F(Cli, AttachmentsAreCheckedAndACapeOnAMovingCharacterRunsTheSameForEveryThreadCount) {
+  const std::string bad = path("bad.json");
+  writeFile(bad, R"({"cloths": [{"name": "c", "origin": [0, 2, 0], "pinned": "corners", "attach_to": "rail"}],
+      "colliders": [{"name": "pole", "shape": "sphere", "radius": 0.1}]})");
+  for (const char* command : {"validate ", "run "}) {
+    const ProgramRun run = drape(command + quoted(bad));
+    EXPECT_EQ(run.status, 2) << command;
+    EXPECT_EQ(run.error.rfind("drape: " + bad + ": cloths[0].attach_to: expected the name of a collider", 0), 0u)
+        << run.error;
+  }
+  const std::string cape = kSceneDirectory + "/cape_capsule.json";
+  ASSERT_EQ(drape("validate " + quoted(cape)).status, 0);
+  ASSERT_EQ(drape("run " + quoted(cape) + " --steps 40 --threads 1 --dump " + quoted(path("one.json"))).status, 0);
+  ASSERT_EQ(drape("run " + quoted(cape) + " --steps 40 --threads 2 --dump " + quoted(path("two.json"))).status, 0);
+  EXPECT_EQ(readFile(path("one.json")), readFile(path("two.json")));
+}
+
 TEST_F(Cli, ThreadCountChangesNothingButTheTime) {
   // 200 x 200 particles: large enough to be split between threads (a seed cloth is not).
   const std::string scene = path("large.json");
