@@ -61,4 +61,12 @@ TEST(SceneListRepository, TheSeedScenesAreListed) {
   EXPECT_GE(findScene(scenes, std::string(DRAPE_SOURCE_DIR) + "/scenes/net.json"), 0);
 }
 
+// The menu offers a scene for each capability the repository has one for, the cape on a moving
+// character among them.
+TEST(SceneListRepository, TheCapabilityScenesAreListed) {
+  const std::vector<std::string> scenes = listScenes(fs::path(DRAPE_SOURCE_DIR) / "scenes");
+  for (const char* name : {"cape.json", "cape_capsule.json", "flag.json", "rail.json", "tablecloth.json"})
+    EXPECT_GE(findScene(scenes, std::string(DRAPE_SOURCE_DIR) + "/scenes/" + name), 0) << name;
+}
+
 }  // namespace
