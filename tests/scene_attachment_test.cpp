@@ -106,30 +106,35 @@ TEST(SceneAttachments, AttachedPinsFollowTheCollidersScriptedMotion) {
   EXPECT_GT(farthest, 0.45f) << "the rail swung";
 }
 
-TEST(SceneAttachments, AMeshCapeFollowsItsCharacterInTheShippedScene) {
-  const SceneResult result = drape_scene::loadSceneFile(std::string(DRAPE_SOURCE_DIR) + "/scenes/cape_capsule.json");
-  ASSERT_TRUE(result.ok()) << result.error;
-  const drape_scene::Scene& scene = *result.scene;
-  ASSERT_EQ(scene.cloths.size(), 1u);
-  const int character = scene.cloths[0].attachedTo;
-  ASSERT_GE(character, 0);
-  ASSERT_TRUE(scene.colliders[static_cast<std::size_t>(character)].oscillation.has_value());
-  drape_scene::SceneWorld built = drape_scene::buildWorld(scene);
-  const auto collarOffset = [&] {
-    const drape::ClothView view = built.world.cloth(built.cloths[0]);
-    const drape::Vec3 body =
-        built.world.collider(built.colliders[static_cast<std::size_t>(character)]).transform.position;
-    for (std::size_t k = 0; k < view.inverseMass.size(); ++k)
-      if (view.inverseMass[k] == 0.0f) return drape::Vec3{view.x[k], view.y[k], view.z[k]} - body;
-    return drape::Vec3{};
-  };
-  const drape::Vec3 before = collarOffset();
-  for (int step = 0; step < 60; ++step) {
-    const drape::StepResult stepped = drape_scene::stepScene(built);
-    ASSERT_EQ(stepped.flags & drape::kStepNonFinite, 0u) << "step " << step;
+// The shipped scenes with attachments: a cape on a walking character, a flag on a moving pole. Their
+// pins stay where they are on the collider, which does move, and the runs stay finite.
+TEST(SceneAttachments, TheShippedAttachedClothsFollowTheirColliders) {
+  for (const char* name : {"cape_capsule.json", "flag_pole.json"}) {
+    const SceneResult result = drape_scene::loadSceneFile(std::string(DRAPE_SOURCE_DIR) + "/scenes/" + name);
+    ASSERT_TRUE(result.ok()) << result.error;
+    const drape_scene::Scene& scene = *result.scene;
+    ASSERT_EQ(scene.cloths.size(), 1u) << name;
+    const int carrier = scene.cloths[0].attachedTo;
+    ASSERT_GE(carrier, 0) << name;
+    ASSERT_TRUE(scene.colliders[static_cast<std::size_t>(carrier)].oscillation.has_value()) << name;
+    drape_scene::SceneWorld built = drape_scene::buildWorld(scene);
+    const drape::ColliderId collider = built.colliders[static_cast<std::size_t>(carrier)];
+    const drape::Vec3 start = built.world.collider(collider).transform.position;
+    const auto pinOffset = [&] {
+      const drape::ClothView view = built.world.cloth(built.cloths[0]);
+      const drape::Vec3 origin = built.world.collider(collider).transform.position;
+      for (std::size_t k = 0; k < view.inverseMass.size(); ++k)
+        if (view.inverseMass[k] == 0.0f) return drape::Vec3{view.x[k], view.y[k], view.z[k]} - origin;
+      return drape::Vec3{};
+    };
+    const drape::Vec3 before = pinOffset();
+    for (int step = 0; step < 60; ++step) {
+      const drape::StepResult stepped = drape_scene::stepScene(built);
+      ASSERT_EQ(stepped.flags & drape::kStepNonFinite, 0u) << name << ", step " << step;
+    }
+    EXPECT_GT(drape::length(built.world.collider(collider).transform.position - start), 0.1f) << name << " moved";
+    EXPECT_NEAR(drape::length(pinOffset() - before), 0.0f, 1e-4f) << name << ": the pins stay where they are on it";
   }
-  const drape::Vec3 after = collarOffset();
-  EXPECT_NEAR(drape::length(after - before), 0.0f, 1e-4f) << "the collar stays where it is on the character";
 }
 
 }  // namespace
