@@ -128,7 +128,7 @@ TEST(SceneAttachments, TheShippedAttachedClothsFollowTheirColliders) {
       return drape::Vec3{};
     };
     const drape::Vec3 before = pinOffset();
-    for (int step = 0; step < 60; ++step) {
+    for (int step = 0; step < 45; ++step) {  // 0.75 s: neither scene's swing is back at its start
       const drape::StepResult stepped = drape_scene::stepScene(built);
       ASSERT_EQ(stepped.flags & drape::kStepNonFinite, 0u) << name << ", step " << step;
     }
