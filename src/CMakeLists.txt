@@ -8,6 +8,7 @@ add_library(drape
   sleeping.cpp
   self_collision.cpp
   particle_hash.cpp
+  quiet_patches.cpp
   sphere_pool.cpp
   integrate.cpp
   aerodynamics.cpp

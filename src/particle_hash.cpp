@@ -9,10 +9,6 @@ namespace {
 // Entries per particle the arrays hold: one each, and room for fast particles' boxes besides.
 constexpr std::uint32_t kEntriesPerParticle = 4;
 
-float largestSide(const Aabb& box) {
-  return std::max({box.max.x - box.min.x, box.max.y - box.min.y, box.max.z - box.min.z});
-}
-
 // How far a box reaches from a point inside it.
 float reachFrom(const Aabb& box, Vec3 p) {
   return std::max({p.x - box.min.x, p.y - box.min.y, p.z - box.min.z, box.max.x - p.x, box.max.y - p.y,
@@ -29,12 +25,12 @@ void ParticleHash::reserve(std::uint32_t particles) {
   pendingKey_ = AlignedArray<std::uint32_t>(entries, Unfilled{});
 }
 
-bool ParticleHash::isPoint(const Aabb& box) const { return largestSide(box) <= cell_; }
+bool ParticleHash::isPoint(std::uint32_t k) const { return reachFrom(boxes_[k], positions_[k]) <= pointLimit_; }
 
 std::uint64_t ParticleHash::entriesNeeded(const Aabb* boxes, std::uint32_t count) const {
   std::uint64_t needed = 0;
   for (std::uint32_t k = 0; k < count; ++k) {
-    if (isPoint(boxes[k])) {
+    if (isPoint(k)) {
       ++needed;
       continue;
     }
@@ -45,9 +41,11 @@ std::uint64_t ParticleHash::entriesNeeded(const Aabb* boxes, std::uint32_t count
   return needed;
 }
 
-void ParticleHash::build(const Vec3* positions, const Aabb* boxes, std::uint32_t count, float cell) {
+void ParticleHash::build(const Vec3* positions, const Aabb* boxes, std::uint32_t count, float cell,
+                         float pointReach) {
   positions_ = positions;
   boxes_ = boxes;
+  pointLimit_ = pointReach;
   cell_ = cell;
   inverseCell_ = 1.0f / cell_;
   // Fast particles' boxes may need more entries than there is room for: larger cells need fewer.
@@ -58,9 +56,10 @@ void ParticleHash::build(const Vec3* positions, const Aabb* boxes, std::uint32_t
   }
   pointReach_ = 0.0f;
   for (std::uint32_t k = 0; k < count; ++k) {
-    if (isPoint(boxes[k])) pointReach_ = std::max(pointReach_, reachFrom(boxes[k], positions[k]));
+    if (isPoint(k)) pointReach_ = std::max(pointReach_, reachFrom(boxes[k], positions[k]));
   }
-  const std::size_t bucketCount = std::bit_ceil(std::max<std::size_t>(2 * static_cast<std::size_t>(count), 16));
+  // Eight buckets a particle: few cells share one, so a query meets few entries of cells it does not cover.
+  const std::size_t bucketCount = std::bit_ceil(std::max<std::size_t>(8 * static_cast<std::size_t>(count), 16));
   bucketMask_ = static_cast<std::uint32_t>(bucketCount - 1);
   std::fill(cellStart_.data(), cellStart_.data() + bucketCount + 1, 0u);
   std::uint32_t pending = 0;
@@ -73,7 +72,7 @@ void ParticleHash::build(const Vec3* positions, const Aabb* boxes, std::uint32_t
     ++cellStart_[bucket + 1];
   };
   for (std::uint32_t k = 0; k < count; ++k) {
-    if (isPoint(boxes[k])) {
+    if (isPoint(k)) {
       add(cellOf(positions[k]), k);
       continue;
     }

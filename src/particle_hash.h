@@ -1,11 +1,12 @@
 #pragma once
 // The spatial hash of self-collision (self_collision.h): particles by the cell of their position
 // (Teschner et al. 2003), each with a box of where it may reach in the step. A particle whose box is
-// no larger than a cell goes in once, at its position's cell; one with a larger box (a fast one) goes
-// in every cell its box overlaps. A query with a box visits the cells of that box grown by a cell,
+// that reaches little from its position goes in once, at its position's cell; one with a larger box
+// (a fast one) goes in every cell its box overlaps. A query with a box visits the cells of that box grown by a cell,
 // so it meets every particle whose box overlaps it exactly once: a point entry in its one cell, a box
 // entry only in the cell where the two boxes' overlap begins. (A query box grows by how far the point
-// particles' boxes reach from their positions, at most a cell.) Filled by counting sort into arrays
+// particles' boxes reach from their positions.) Cells somewhat smaller than a query keep the entries
+// a query meets close to those that overlap it. Filled by counting sort into arrays
 // sized up front (reserve): building and querying never allocate.
 
 #include <cmath>
@@ -23,8 +24,9 @@ class ParticleHash {
   void reserve(std::uint32_t particles);
 
   // Inserts particles 0 .. count - 1 at positions[k] with reach boxes[k], in cells of at least
-  // `cell` metres (larger if the box entries would not fit).
-  void build(const Vec3* positions, const Aabb* boxes, std::uint32_t count, float cell);
+  // `cell` metres (larger if the box entries would not fit). A particle whose box reaches no farther
+  // than pointReach from its position is a point entry; any other, a box entry.
+  void build(const Vec3* positions, const Aabb* boxes, std::uint32_t count, float cell, float pointReach);
 
   // Calls visit(k) once for every particle whose box overlaps `box`, in a fixed order.
   template <typename Visit>
@@ -46,7 +48,7 @@ class ParticleHash {
                    (static_cast<std::uint32_t>(c.z) * 83492791u);
     return h & bucketMask_;
   }
-  bool isPoint(const Aabb& box) const;
+  bool isPoint(std::uint32_t k) const;
   // Entries the particles need at this cell size (a point particle 1, a box one its cells).
   std::uint64_t entriesNeeded(const Aabb* boxes, std::uint32_t count) const;
 
@@ -60,6 +62,7 @@ class ParticleHash {
   const Aabb* boxes_ = nullptr;
   std::uint32_t bucketMask_ = 0;
   float cell_ = 1.0f, inverseCell_ = 1.0f;
+  float pointLimit_ = 0.0f;  // farthest a point particle's box may reach from its position
   float pointReach_ = 0.0f;  // farthest a point particle's box reaches from its position
 };
 

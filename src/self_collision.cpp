@@ -99,6 +99,7 @@ void sweepParticles(std::span<const Cloth> cloths, SelfCollision& state, Vec3 fr
       const float slack = kSlackOfTravel * travel + thicknessSlack;
       state.move[key] = move;
       state.position[key] = x;
+      state.heading[key] = x + move + frame;
       state.sweep[key] = boxOf(x, x + move, slack);
       state.reach[key] = boxOf(x, x + move, slack + thickest);
       state.keyCloth[key] = c;
@@ -247,6 +248,7 @@ void reserveSelfCollision(SelfCollision& state, std::span<const Cloth> cloths) {
   }
   state.contactCount = state.previousCount = 0;
   state.overflowed = false;
+  reserveQuietPatches(state.patches, cloths, state.clothFirst);
   if (count == state.keyCount && state.keys.size() == count) return;
   state.keyCount = count;
   state.keys = AlignedArray<std::uint32_t>(count);
@@ -256,6 +258,7 @@ void reserveSelfCollision(SelfCollision& state, std::span<const Cloth> cloths) {
   state.reach = AlignedArray<Aabb>(count);
   state.move = AlignedArray<Vec3>(count);
   state.position = AlignedArray<Vec3>(count);
+  state.heading = AlignedArray<Vec3>(count);
   state.hash.reserve(count);
   state.contacts = AlignedArray<SelfContact>(kContactsPerParticle * count, Unfilled{});
   state.previous = AlignedArray<SelfContact>(kContactsPerParticle * count, Unfilled{});
@@ -276,16 +279,19 @@ void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, int substep
     if (isColliding(state, c)) thickest = std::max(thickest, cloths[c].thickness);
   }
   sweepParticles(cloths, state, frame, substeps, thickest);
-  // Cells about a triangle's box and a resting particle's reach on either side: a query then spans
-  // about two cells a side.
-  const float cell = meanTriangleSweep(cloths, state) + 2.0f * (1.0f + kSlackOfThickness) * thickest;
-  state.hash.build(state.position.data(), state.reach.data(), state.keyCount, std::max(cell, 1e-6f));
+  // Cells somewhat smaller than a query (a triangle's box and a resting particle's reach on either
+  // side); particles that reach up to twice as far as a resting one are points in it.
+  const float resting = (1.0f + kSlackOfThickness) * thickest;
+  const float cell = 0.7f * (meanTriangleSweep(cloths, state) + 2.0f * resting);
+  state.hash.build(state.position.data(), state.reach.data(), state.keyCount, std::max(cell, 1e-6f), 2.0f * resting);
+  findQuietPatches(state.patches, cloths, state.clothFirst, state.reach.data(), state.heading.data());
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
     if (!isColliding(state, c)) continue;
-    for (std::uint32_t t = 0; t < cloths[c].topology->triangleCount(); ++t) findTriangleContacts(cloths, state, c, t);
+    for (std::uint32_t t = 0; t < cloths[c].topology->triangleCount(); ++t) {
+      if (!state.patches.isQuiet(c, t)) findTriangleContacts(cloths, state, c, t);
+    }
   }
   rememberSides(state);
-  { extern std::uint32_t gDebugSelfContacts; gDebugSelfContacts = state.contactCount; }
   // A sleeping cloth that an awake one may reach wakes now, to be simulated in this step.
   for (std::uint32_t i = 0; i < state.contactCount; ++i) {
     const SelfContact& contact = state.contacts[i];
@@ -358,4 +364,3 @@ float solveSelfContacts(std::span<Cloth> cloths, const SelfCollision& state) {
 }
 
 }  // namespace drape
-namespace drape { std::uint32_t gDebugSelfContacts = 0; }

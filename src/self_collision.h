@@ -34,6 +34,7 @@
 #include "aligned_array.h"
 #include "cloth.h"
 #include "particle_hash.h"
+#include "quiet_patches.h"
 
 namespace drape {
 
@@ -56,7 +57,9 @@ struct SelfCollision {
   AlignedArray<Vec3> position;            // per key: where it is at the step's start
   AlignedArray<Aabb> sweep;               // per key: where it may go in the step, with slack
   AlignedArray<Aabb> reach;               // per key: sweep grown by the thickest cloth's thickness
-  AlignedArray<Vec3> move;                // per key: its displacement over the step, predicted
+  AlignedArray<Vec3> move;                // per key: its displacement over the step, predicted, less the frame's
+  AlignedArray<Vec3> heading;             // per key: where it is heading by the step's end
+  QuietPatches patches;                   // where no contact can be: their triangles are not looked at
   ParticleHash hash;
   AlignedArray<SelfContact> contacts, previous;  // this step's and the last step's, sorted
   std::uint32_t contactCount = 0, previousCount = 0;
