@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <numeric>
 #include <tuple>
 #include <utility>
@@ -11,16 +13,23 @@
 namespace drape {
 namespace {
 
-// What a step may add to a particle's predicted travel: half its own relative travel (its velocity
-// may change within the step, by collisions and links) and a quarter of its cloth's thickness (so a
-// cloth at rest still looks a little around it).
-constexpr float kSlackOfTravel = 0.5f;
+// What a step may add to a particle's predicted travel, relative to what it may meet: a tenth of it
+// (its velocity changes within the step by what its links and contacts do, not by gravity, which
+// moves everything alike) and a quarter of its cloth's thickness (so a cloth at rest still looks a
+// little around it). What this misses is caught by the side a pair keeps once found.
+constexpr float kSlackOfTravel = 0.1f;
 constexpr float kSlackOfThickness = 0.25f;
 // Room for this many contacts per self-colliding particle: a particle in a pile lies near the
-// triangles of the layer above and below it, a few each.
-constexpr std::uint32_t kContactsPerParticle = 8;
+// triangles of the layers above and below it, a few each, and one landing fast on cloth near those
+// along its path (10 m/s onto a 24 x 24 cloth: 11 each).
+constexpr std::uint32_t kContactsPerParticle = 16;
 // Pairs closer than this many thicknesses at rest never collide (the header says why).
 constexpr float kRestGapInThicknesses = 2.0f;
+// A particle still this many thicknesses on the wrong side of a triangle at the start of a substep,
+// after the last substep's sweeps pushed it back, is taken to be on that side: a tangle (a fold the
+// cloth started in, a crossing through an edge) that the sweeps cannot undo, and pulling it back
+// through the cloth would only tear the folds apart.
+constexpr float kGiveUpDepthInThicknesses = 2.0f;
 // How far outside a triangle a particle's foot may be and still be pushed by it, in barycentric
 // weight: the edges of neighbouring triangles then overlap a little, so rounding cannot leave a
 // crack between them for a particle to slip through.
@@ -190,6 +199,12 @@ void findTriangleContacts(std::span<const Cloth> cloths, SelfCollision& state, s
   const Vec3 a = positionOf(q, corners[0]), b = positionOf(q, corners[1]), c = positionOf(q, corners[2]);
   const Vec3 normal = cross(b - a, c - a);
   const Vec3 unitNormal = normalize(normal);
+  const Aabb cornerBox = unionOf(boxOf(a, b, 0.0f), boxOf(c, c, 0.0f));
+  const Vec3 m0 = state.move[first + corners[0]], m1 = state.move[first + corners[1]],
+             m2 = state.move[first + corners[2]];
+  const Vec3 cornerMove = (m0 + m1 + m2) * (1.0f / 3.0f);
+  const float spread = std::sqrt(
+      std::max({lengthSquared(m0 - cornerMove), lengthSquared(m1 - cornerMove), lengthSquared(m2 - cornerMove)}));
   const std::uint32_t begin = state.contactCount;
   state.hash.forEachOverlap(box, [&](std::uint32_t key) {
     const std::uint32_t particleCloth = state.keyCloth[key];
@@ -201,17 +216,15 @@ void findTriangleContacts(std::span<const Cloth> cloths, SelfCollision& state, s
     const bool sameCloth = particleCloth == triangleCloth;
     if (sameCloth && isCornerNearAtRest(cloth, particle, corners)) return;
     const Vec3 x = positionOf(cloth.particles, particle);
-    // Moving the particle by d and the triangle's corners by d_i brings them closer by at most
-    // max_i |d - d_i| (the triangle's points move by mixes of the d_i): a pair farther apart than
-    // the thickness and that, with slack, cannot meet in the step.
-    const Vec3 move = state.move[key];
-    const float closing = std::sqrt(std::max({lengthSquared(move - state.move[first + corners[0]]),
-                                              lengthSquared(move - state.move[first + corners[1]]),
-                                              lengthSquared(move - state.move[first + corners[2]])}));
-    const float slack = kSlackOfTravel * closing + kSlackOfThickness * std::max(cloth.thickness, owner.thickness);
-    const float within = pairThickness(cloth, owner) + closing + slack;
-    if (std::fabs(dot(x - a, unitNormal)) > within) return;  // the plane is no farther than the triangle
-    if (distanceToTriangle(a, b, c, x) > within) return;
+    // Relative to the triangle's mean motion, the particle moves along rel, and the triangle's
+    // points stray from that mean by at most spread: the pair can meet in the step only if the
+    // particle's path comes within the thickness, spread and slack of the triangle where it is now.
+    const Vec3 rel = state.move[key] - cornerMove;
+    const float thickness = pairThickness(cloth, owner);
+    const float within = thickness + spread + kSlackOfTravel * length(rel) + kSlackOfThickness * thickness;
+    if (!boxOf(x, x + rel, within).overlaps(cornerBox)) return;
+    if (std::fabs(dot(x - a, unitNormal)) > within + std::fabs(dot(rel, unitNormal))) return;
+    if (distanceToTriangle(a, b, c, x) > within + length(rel)) return;
     if (sameCloth && isNearAtRest(cloth, particle, corners)) return;
     if (state.contactCount == state.contacts.size()) {
       state.overflowed = true;
@@ -292,6 +305,7 @@ void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, int substep
     }
   }
   rememberSides(state);
+  if (getenv("SCDEBUG")) fprintf(stderr, "contacts %u overflow %d\n", state.contactCount, (int)state.overflowed);
   // A sleeping cloth that an awake one may reach wakes now, to be simulated in this step.
   for (std::uint32_t i = 0; i < state.contactCount; ++i) {
     const SelfContact& contact = state.contacts[i];
@@ -310,7 +324,9 @@ void updateSelfContactSides(std::span<const Cloth> cloths, SelfCollision& state)
     const Footing f = footingOf(previousOf(q, corners[0]), previousOf(q, corners[1]), previousOf(q, corners[2]),
                                 previousOf(cloth.particles, contact.particle));
     if (!f.valid) continue;
-    if (std::fabs(f.height) >= pairThickness(cloth, owner) || !isOverFace(f)) {
+    const float thickness = pairThickness(cloth, owner);
+    const float side = dot(f.normal, contact.normal) >= 0.0f ? contact.side : -contact.side;
+    if (!isOverFace(f) || side * f.height < -kGiveUpDepthInThicknesses * thickness) {
       contact.side = f.height >= 0.0f ? 1.0f : -1.0f;
     } else if (dot(f.normal, contact.normal) < 0.0f) {
       contact.side = -contact.side;  // the triangle folded over since: the same side of the cloth

@@ -12,12 +12,13 @@
 // motion can bring a particle to a triangle), with slack for what the step may add. A pair whose
 // distance at the step's start exceeds the thickness plus both travels cannot meet in the step.
 //
-// The side a particle keeps is decided where it cannot have come through the face: at the start of
-// each substep, by the sign of its height over the triangle's plane when that height is at least the
-// thickness or its foot lies outside the triangle; otherwise (within the thickness, over the face) it
-// keeps the side it had, from the previous substep or, through a merge of the sorted candidate
-// lists, from the previous step. So a particle that a substep carried through a triangle is pushed
-// back, however fast it moved.
+// The side a particle keeps is decided where it cannot have come through the face: when the pair is
+// first found, and at the start of each substep where the particle's foot lies outside the triangle
+// (it may have gone round an edge), by the sign of its height over the triangle's plane. Over the
+// face it keeps the side it had, from the previous substep or, through a merge of the sorted
+// candidate lists, from the previous step, however deep it is on the other side. So a particle that
+// a substep carried through a triangle is pushed back, however fast it moved, even when one
+// substep's sweeps could not undo all of it.
 //
 // Pairs that lie within pi/2 thicknesses of each other at rest are left out: a fold of two layers a
 // thickness apart needs half a circle of that diameter, pi/2 thicknesses of cloth, so closer pairs

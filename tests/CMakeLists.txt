@@ -29,6 +29,7 @@ set(library_test_sources
   restitution_test.cpp
   aerodynamics_test.cpp
   sleeping_test.cpp
+  self_collision_test.cpp
 )
 if(DRAPE_COUNT_ALLOCATIONS)
   list(APPEND library_test_sources allocation_test.cpp)

@@ -155,5 +155,24 @@ TEST(Allocation, FallingAsleepAndWakingAllocatesNothing) {
   EXPECT_TRUE(woke);
 }
 
+// Self-collision finds its candidates and sides in arrays sized when a cloth turns it on: piling up
+// on a ball (the hash, contacts, quiet patches and sides all busy) allocates nothing per step.
+TEST(Allocation, SelfCollisionAllocatesNothing) {
+  WorldDef def = test::makeWorldDef(5, 2);
+  def.ground = GroundDef{};
+  World world(def);
+  ColliderDef ball;
+  ball.shape = SphereShape{0.2f};
+  ball.transform.position = {0.0f, 0.2f, 0.0f};
+  world.addCollider(ball);
+  ClothDef cloth = test::makeSheet(32, 1.0f, 0.6f, PinPattern::None);
+  cloth.selfCollision = true;
+  world.addCloth(cloth);
+  world.step();
+  const long before = test::allocationCount.load();
+  for (int step = 0; step < 90; ++step) world.step();
+  EXPECT_EQ(test::allocationCount.load() - before, 0);
+}
+
 }  // namespace
 }  // namespace drape

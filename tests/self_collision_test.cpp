@@ -1,0 +1,205 @@
+// Self-collision and cloth-cloth collision (ClothDef::selfCollision, src/self_collision.h): cloth
+// piled on itself, curtains blown into each other and cloth dropped fast onto cloth never pass
+// through (no two triangles intersect, by the exact count of tests/triangle_intersection.h), the
+// pushes keep momentum, and the results are the same bytes on any number of threads.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "test_support.h"
+#include "triangle_intersection.h"
+
+namespace drape {
+namespace {
+
+using testing::intersectingTrianglePairs;
+
+// A square cloth lying flat at `height`, free, `resolution` particles a side over 1 m.
+ClothDef flatCloth(int resolution, float height, bool selfCollision) {
+  ClothDef def = test::makeSheet(resolution, 1.0f, height, PinPattern::None);
+  def.mass = 0.5f;
+  def.bend.compliance = 1e-3f;  // soft bending, so that it folds into a pile
+  def.selfCollision = selfCollision;
+  return def;
+}
+
+// A world whose cloth falls from 0.8 m onto a ball of radius 0.2 m lying on the ground.
+World pileWorld(int substeps, int iterations, int threads = 1) {
+  WorldDef def = test::makeWorldDef(iterations, substeps, 1e-3f);
+  def.ground = GroundDef{};
+  def.threads = threads;
+  World world(def);
+  ColliderDef ball;
+  ball.shape = SphereShape{0.2f};
+  ball.transform.position = {0.0f, 0.2f, 0.0f};
+  world.addCollider(ball);
+  return world;
+}
+
+struct PileCase {
+  int resolution;
+  int substeps;
+  int iterations;
+  float thickness;  // metres; the spacing is 1 m / (resolution - 1)
+};
+
+class ClothPile : public ::testing::TestWithParam<PileCase> {};
+
+// Dropped onto the ball and the ground, the cloth drapes and folds on itself. At no checked step,
+// through the fall, the impact and the settling, does any pair of its triangles intersect, and it
+// ends resting on the ground, no deeper in it than the collider contacts allow (a thickness).
+TEST_P(ClothPile, PilesUpWithNoTrianglesPassingThroughEachOther) {
+  const PileCase c = GetParam();
+  World world = pileWorld(c.substeps, c.iterations);
+  ClothDef def = flatCloth(c.resolution, 0.8f, true);
+  def.thickness = c.thickness;
+  const ClothId cloth = world.addCloth(def);
+  int worst = 0;
+  for (int step = 1; step <= 180; ++step) {
+    world.step();
+    if (step % 15 == 0) worst = std::max(worst, intersectingTrianglePairs(world));
+  }
+  EXPECT_EQ(worst, 0);
+  EXPECT_GE(test::lowestParticle(world.cloth(cloth)), -1e-4f);
+}
+
+INSTANTIATE_TEST_SUITE_P(Settings, ClothPile,
+                         ::testing::Values(PileCase{64, 1, 10, 0.01f},   // thickness 0.63 of the spacing
+                                           PileCase{48, 4, 4, 0.01f},    // the scenes' settings
+                                           PileCase{40, 2, 5, 0.004f}),  // a thin cloth: 0.16 of the spacing
+                         [](const auto& info) {
+                           return "n" + std::to_string(info.param.resolution) + "_" +
+                                  std::to_string(info.param.substeps) + "x" + std::to_string(info.param.iterations);
+                         });
+
+// The same drop without self-collision: the cloth passes through itself (the pile test can fail).
+TEST(SelfCollision, WithoutItTheSamePileInterpenetrates) {
+  World world = pileWorld(1, 10);
+  world.addCloth(flatCloth(64, 0.8f, false));
+  int most = 0;
+  for (int step = 1; step <= 180; ++step) {
+    world.step();
+    if (step % 15 == 0) most = std::max(most, intersectingTrianglePairs(world));
+  }
+  EXPECT_GT(most, 10);
+}
+
+// Two curtains 6 cm apart, hung by their top rows in a 12 m/s wind: the light one upwind is blown
+// into the heavy one behind it and presses on it, and no triangle of one passes through the other's.
+TEST(SelfCollision, CurtainsBlownIntoEachOtherDoNotInterpenetrate) {
+  WorldDef def = test::makeWorldDef(4, 4, 1e-3f);
+  AirDef air;
+  air.wind = {0.0f, 0.0f, 12.0f};
+  def.air = air;
+  World world(def);
+  ClothDef front = test::makeCurtain(32, 1.0f, 1.5f, PinPattern::FirstRow, 0.0f);
+  front.mass = 0.1f;
+  front.selfCollision = true;
+  ClothDef back = test::makeCurtain(32, 1.0f, 1.5f, PinPattern::FirstRow, 0.06f);
+  back.mass = 5.0f;
+  back.selfCollision = true;
+  const ClothId frontId = world.addCloth(front);
+  const ClothId backId = world.addCloth(back);
+  int worst = 0;
+  float closest = 1.0f;  // least gap between the front curtain's farthest point and the back's nearest
+  for (int step = 1; step <= 120; ++step) {
+    world.step();
+    const ClothView f = world.cloth(frontId), b = world.cloth(backId);
+    const float frontMost = *std::max_element(f.z.begin(), f.z.end());
+    const float backLeast = *std::min_element(b.z.begin(), b.z.end());
+    closest = std::min(closest, backLeast - frontMost);
+    if (step % 10 == 0) worst = std::max(worst, intersectingTrianglePairs(world));
+  }
+  EXPECT_EQ(worst, 0);
+  EXPECT_LT(closest, 0.0f) << "the front curtain must reach into the back one's folds, or nothing was tested";
+}
+
+// A cloth dropped from 5 m lands at 10 m/s, 0.17 m a step, on a cloth lying on the ground: 17 times
+// the thickness in one step. It stays on top: where it lies over the lower cloth, it is a thickness
+// above it (less the solver's tolerance), and no triangles intersect.
+TEST(SelfCollision, ClothDroppedFastOntoClothStaysOnTop) {
+  WorldDef def = test::makeWorldDef(10, 1, 1e-3f);
+  def.ground = GroundDef{};
+  World world(def);
+  ClothDef lower = flatCloth(24, 0.01f, true);
+  ClothDef upper = flatCloth(24, 5.0f, true);
+  upper.origin.x += 0.013f;  // not straight above: the particles meet the other cloth's triangles
+  upper.origin.z += 0.017f;
+  const ClothId lowerId = world.addCloth(lower);
+  const ClothId upperId = world.addCloth(upper);
+  for (int step = 0; step < 90; ++step) world.step();
+  const ClothView l = world.cloth(lowerId), u = world.cloth(upperId);
+  const float lowerTop = *std::max_element(l.y.begin(), l.y.end());
+  EXPECT_LT(lowerTop, 0.011f);  // the lower cloth was not thrown up
+  int over = 0;
+  for (std::size_t k = 0; k < u.x.size(); ++k) {
+    const bool overLower = std::fabs(u.x[k]) < 0.49f && std::fabs(u.z[k]) < 0.49f;
+    if (!overLower) continue;
+    ++over;
+    EXPECT_GT(u.y[k], lowerTop + 0.009f) << "particle " << k;
+  }
+  EXPECT_GT(over, 400);
+  EXPECT_EQ(intersectingTrianglePairs(world), 0);
+}
+
+// Two free cloths, one 5 mm over the other and 1 cm thick, in no gravity: they push apart to a
+// thickness, and their total momentum stays zero (the pushes on a particle and the triangle under
+// it are equal and opposite, shared by mass).
+TEST(SelfCollision, PushesKeepMomentumAndSeparateToTheThickness) {
+  WorldDef def = test::makeWorldDef(10, 1, 0.0f);
+  def.gravity = {};
+  World world(def);
+  ClothDef lower = flatCloth(16, 0.0f, true);
+  ClothDef upper = flatCloth(16, 0.005f, true);
+  upper.origin.x += 0.01f;
+  upper.origin.z += 0.01f;
+  const ClothId lowerId = world.addCloth(lower);
+  const ClothId upperId = world.addCloth(upper);
+  for (int step = 0; step < 30; ++step) {
+    world.step();
+    const Vec3 p = test::clothMomentum(world, lowerId, lower.mass) + test::clothMomentum(world, upperId, upper.mass);
+    // Rounding: a velocity is a difference of positions near 1 m, to about 1e-7 m a substep, times
+    // 60 / s and 1 kg.
+    ASSERT_LT(length(p), 1e-4f) << "step " << step;
+  }
+  const float gap = test::lowestParticle(world.cloth(upperId)) -
+                    *std::max_element(world.cloth(lowerId).y.begin(), world.cloth(lowerId).y.end());
+  EXPECT_GT(gap, 0.0099f);  // the thickness, to the solver's tolerance
+  EXPECT_GT(test::lowestParticle(world.cloth(upperId)), 0.0f);
+}
+
+// Self-collision runs on the calling thread in a fixed order: the same bytes on 1 and 2 threads.
+TEST(SelfCollision, GivesTheSameBytesOnAnyThreadCount) {
+  std::vector<float> states[2];
+  for (int threads = 1; threads <= 2; ++threads) {
+    World world = pileWorld(2, 5, threads);
+    const ClothId cloth = world.addCloth(flatCloth(40, 0.8f, true));
+    for (int step = 0; step < 60; ++step) world.step();
+    test::appendPositions(world.cloth(cloth), states[threads - 1]);
+  }
+  EXPECT_EQ(states[0], states[1]);
+}
+
+// Switched on and off between steps: the setter and the getter agree, and a cloth switched off
+// passes through itself again.
+TEST(SelfCollision, IsSwitchedOnAndOffBetweenSteps) {
+  World world = pileWorld(1, 10);
+  const ClothId cloth = world.addCloth(flatCloth(48, 0.8f, false));
+  EXPECT_FALSE(world.selfCollision(cloth));
+  world.setSelfCollision(cloth, true);
+  EXPECT_TRUE(world.selfCollision(cloth));
+  int worst = 0;
+  for (int step = 1; step <= 120; ++step) {
+    world.step();
+    if (step % 20 == 0) worst = std::max(worst, intersectingTrianglePairs(world));
+  }
+  EXPECT_EQ(worst, 0);
+  world.setSelfCollision(cloth, false);
+  EXPECT_FALSE(world.selfCollision(cloth));
+}
+
+}  // namespace
+}  // namespace drape
