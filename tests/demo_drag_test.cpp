@@ -1,7 +1,8 @@
 // The demo's drag through moving attachments (particle_drag.h) and its simulation switches
 // (simulation_switches.h), with no window: a grabbed particle follows the cursor's point in its plane
 // step by step, no faster than kMaxDragSpeed, and leaves with the drag's velocity when let go; the
-// wind switch takes the scene's air and wind pressure away and gives them back.
+// wind switch takes the scene's air and wind pressure away and gives them back; the self-collision
+// switch turns it on and off for every cloth.
 
 #include <gtest/gtest.h>
 
@@ -107,6 +108,7 @@ TEST(DemoSwitches, EverySwitchHasAKeyWithAHelpLineAndAFlag) {
     EXPECT_NE(each.apply, nullptr);
   }
   EXPECT_NE(findSwitch(GLFW_KEY_A), nullptr) << "A switches the wind";
+  EXPECT_NE(findSwitch(GLFW_KEY_C), nullptr) << "C switches self-collision";
   EXPECT_EQ(findSwitch(GLFW_KEY_H), nullptr);
 }
 
@@ -142,6 +144,34 @@ TEST(DemoSwitches, TheWindSwitchTakesTheAirAwayAndGivesTheScenesBack) {
   EXPECT_FALSE(airOf(still).has_value());
   still.windVelocity = {1.0f, 0.0f, 0.0f};
   EXPECT_TRUE(airOf(still).has_value());
+}
+
+// The self-collision switch starts as the scene has it (on when any cloth has it) and turns it on
+// and off for every cloth, whatever each had.
+TEST(DemoSwitches, TheSelfCollisionSwitchTurnsItForEveryCloth) {
+  drape::World world{drape::WorldDef{}};
+  drape::ClothDef plain;
+  plain.resolutionU = plain.resolutionV = 4;
+  const drape::ClothId first = world.addCloth(plain);
+  const drape::ClothId second = world.addCloth(plain);
+  EXPECT_FALSE(anySelfCollision(world)) << "off by default";
+  world.setSelfCollision(second, true);
+  EXPECT_TRUE(anySelfCollision(world)) << "one cloth is enough to start the switch on";
+
+  Controls controls;
+  controls.selfCollisionOn = true;
+  applySelfCollision(world, controls);
+  EXPECT_TRUE(world.selfCollision(first));
+  EXPECT_TRUE(world.selfCollision(second));
+  controls.selfCollisionOn = false;
+  applySelfCollision(world, controls);
+  EXPECT_FALSE(world.selfCollision(first));
+  EXPECT_FALSE(world.selfCollision(second));
+  EXPECT_FALSE(anySelfCollision(world));
+  // The world still steps with it flipped on between steps (its scratch is sized by the setter).
+  controls.selfCollisionOn = true;
+  applySelfCollision(world, controls);
+  for (int s = 0; s < 3; ++s) EXPECT_EQ(world.step().flags & drape::kStepNonFinite, 0u);
 }
 
 }  // namespace

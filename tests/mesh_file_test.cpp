@@ -178,6 +178,21 @@ TEST_F(MeshScene, BendModelChoosesLinksOrDihedralAngles) {
   EXPECT_EQ(built.world.clothCounts(built.cloths[0]).constraints[static_cast<int>(ConstraintKind::Bend)], 1);
 }
 
+TEST_F(MeshScene, SelfCollisionIsOffUnlessTheClothAsksAndABooleanIfGiven) {
+  write("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+  const auto plain = load({{"name", "c"}, {"mesh", "quad.obj"}});
+  const auto colliding = load({{"name", "c"}, {"mesh", "quad.obj"}, {"self_collision", true}});
+  ASSERT_TRUE(plain.ok() && colliding.ok()) << plain.error << colliding.error;
+  EXPECT_FALSE(plain.scene->cloths[0].mesh->def.selfCollision);
+  EXPECT_TRUE(colliding.scene->cloths[0].mesh->def.selfCollision);
+  const drape_scene::SceneWorld built = drape_scene::buildWorld(*colliding.scene);
+  EXPECT_TRUE(built.world.selfCollision(built.cloths[0]));
+  const auto refused = load({{"name", "c"}, {"mesh", "quad.obj"}, {"self_collision", "on"}});
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error.find(R"(cloths[0].self_collision: expected true or false, got "on")"), std::string::npos)
+      << refused.error;
+}
+
 TEST_F(MeshScene, ShippedMeshScenesLoadAndPinWhatTheySay) {
   // The shipped tablecloth's weights pin it over a round table top of radius 0.45 m; its scene drops
   // it onto a table (colliders) instead.

@@ -153,6 +153,7 @@ TEST(SceneFile, AbsentFieldsTakeTheLibraryDefaults) {
   EXPECT_TRUE(parsed.pinned.empty());
   EXPECT_EQ(parsed.bend.enabled, cloth.bend.enabled);
   EXPECT_EQ(parsed.shear.stiffness, cloth.shear.stiffness);
+  EXPECT_FALSE(parsed.selfCollision);
 
   const drape::SphereDef sphere;
   EXPECT_EQ(scene.spheres[0].sphere.radius, sphere.radius);
@@ -196,6 +197,29 @@ TEST(SceneFile, OptionalWorldAndClothFieldsAreRead) {
   EXPECT_FALSE(cloth.shear.enabled);
   EXPECT_FLOAT_EQ(cloth.bend.compliance, 0.001f);
   EXPECT_FLOAT_EQ(cloth.bend.stiffness, 0.5f);
+}
+
+TEST(SceneFile, SelfCollisionIsOffUnlessTheClothAsksAndReachesTheWorld) {
+  json scene = validScene();
+  scene["cloths"].push_back({{"name", "pile"}, {"origin", {0, 3, 0}}, {"self_collision", true}});
+  scene["cloths"].push_back({{"name", "flat"}, {"origin", {0, 4, 0}}, {"self_collision", false}});
+  const SceneResult result = parse(scene);
+  ASSERT_TRUE(result.ok()) << result.error;
+  EXPECT_FALSE(result.scene->cloths[0].cloth.selfCollision) << "absent: the library's default";
+  EXPECT_TRUE(result.scene->cloths[1].cloth.selfCollision);
+  EXPECT_FALSE(result.scene->cloths[2].cloth.selfCollision);
+  const drape_scene::SceneWorld built = drape_scene::buildWorld(*result.scene);
+  EXPECT_FALSE(built.world.selfCollision(built.cloths[0]));
+  EXPECT_TRUE(built.world.selfCollision(built.cloths[1]));
+  EXPECT_FALSE(built.world.selfCollision(built.cloths[2]));
+}
+
+TEST(SceneFileErrors, SelfCollisionMustBeABoolean) {
+  json scene = validScene();
+  scene["cloths"][0]["self_collision"] = "yes";
+  EXPECT_TRUE(failsAt(scene, "cloths[0].self_collision", "expected true or false, got \"yes\""));
+  scene["cloths"][0]["self_collision"] = 1;
+  EXPECT_TRUE(failsAt(scene, "cloths[0].self_collision", "expected true or false, got 1"));
 }
 
 TEST(SceneFile, AirFieldsAreReadAndAbsentOnesTakeTheLibraryDefaults) {

@@ -606,6 +606,7 @@ NamedCloth readMeshCloth(const ObjectReader& reader, NameRegistry& names, const 
   readConstraintParams(reader, "bend", def.bend);
   def.bendModel = readBendModel(reader);
   reader.boolean("tethers", def.tethers);
+  reader.boolean("self_collision", def.selfCollision);
   named.checkerSquares = readPattern(reader, !mesh->cornerUvs.empty(), mesh->file);
   // What only the whole mesh can tell (its extent, whether any triangle has an area, its size).
   if (const char* problem = drape::checkMeshClothDef(def); *problem != '\0')
@@ -620,13 +621,13 @@ NamedCloth readCloth(const Json& value, const std::string& path, NameRegistry& n
     const ObjectReader reader(
         value, path,
         {"name", "mesh", "transform", "pinned", "attach_to", "mass", "thickness", "friction", "weld_distance",
-         "structural", "shear", "bend", "bend_model", "tethers", "pattern", "checker_squares"});
+         "structural", "shear", "bend", "bend_model", "tethers", "self_collision", "pattern", "checker_squares"});
     return readMeshCloth(reader, names, folder);
   }
   const ObjectReader reader(
       value, path,
       {"name", "origin", "axis_u", "axis_v", "size", "resolution", "mass", "thickness", "friction", "pinned",
-       "attach_to", "structural", "shear", "bend", "tethers", "pattern", "checker_squares"});
+       "attach_to", "structural", "shear", "bend", "tethers", "self_collision", "pattern", "checker_squares"});
   NamedCloth named;
   named.name = names.claim(reader);
   drape::ClothDef& cloth = named.cloth;
@@ -644,6 +645,7 @@ NamedCloth readCloth(const Json& value, const std::string& path, NameRegistry& n
   readConstraintParams(reader, "shear", cloth.shear);
   readConstraintParams(reader, "bend", cloth.bend);
   reader.boolean("tethers", cloth.tethers);
+  reader.boolean("self_collision", cloth.selfCollision);
   named.checkerSquares = readPattern(reader, /*hasUvs=*/true, "");
   return named;
 }

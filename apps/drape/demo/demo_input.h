@@ -34,7 +34,7 @@ enum class Action {
   Shadows,        ///< shadow pass on or off
   Antialiasing,   ///< MSAA off, or 4 samples
   Help,           ///< show or hide the help window
-  Switch,         ///< flip the simulation switch of the key (simulation_switches.h: wind)
+  Switch,         ///< flip the simulation switch of the key (simulation_switches.h: wind, self-collision)
   Quit,           ///< close the window
 };
 

@@ -80,8 +80,8 @@ void drawRunButtons(Controls& controls, PanelResult& result) {
   drawAntialiasingChoice(controls);
 }
 
-/// A checkbox for each switch of the simulation, on one line: wind (self-collision and tearing join
-/// it as rows of simulationSwitches()).
+/// A checkbox for each switch of the simulation, on one line: wind and self-collision (tearing joins
+/// them as a row of simulationSwitches()).
 void drawSwitches(Controls& controls, PanelResult& result) {
   bool first = true;
   for (const SimulationSwitch& each : simulationSwitches()) {

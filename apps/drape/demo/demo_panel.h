@@ -38,6 +38,7 @@ struct Controls {
   /// The scene's air (WorldDef::air as the file gives it), which the wind switch turns back on.
   std::optional<drape::AirDef> sceneAir;
   bool windOn = true;                 ///< wind switch: air and wind pressure act (simulation_switches.h)
+  bool selfCollisionOn = false;       ///< self-collision switch: every cloth collides with itself and the others
   std::vector<ClothControls> cloths;  ///< in scene order
   int selectedCannon = 0;             ///< index of the cannon the keys and sliders act on
   drape::LaunchParams launch;         ///< the selected cannon's shots

@@ -7,10 +7,10 @@
 namespace drape_demo {
 namespace {
 
-// One row a switch. Self-collision and tearing go here, each with its Controls flag and the World
-// setter that follows it.
+// One row a switch. Tearing goes here too, with its Controls flag and the World setter that follows it.
 constexpr SimulationSwitch kSwitches[] = {
     {"wind", GLFW_KEY_A, &Controls::windOn, &applyWind},
+    {"self-collision", GLFW_KEY_C, &Controls::selfCollisionOn, &applySelfCollision},
 };
 
 }  // namespace
@@ -40,6 +40,23 @@ void applyWind(drape::World& world, const Controls& controls) {
   const std::optional<drape::AirDef> air = airOf(controls);
   // No setAir(nullopt) on a world without air: it would wake sleeping cloths for nothing.
   if (air || world.def().air) world.setAir(air);
+}
+
+bool anySelfCollision(const drape::World& world) {
+  for (int i = 0; i < world.clothCount(); ++i)
+    if (world.selfCollision(world.clothId(i))) return true;
+  return false;
+}
+
+void applySelfCollision(drape::World& world, const Controls& controls) {
+  for (int i = 0; i < world.clothCount(); ++i) {
+    const drape::ClothId cloth = world.clothId(i);
+    // Every switch is applied when any of them changes: a cloth already as asked is left asleep.
+    if (world.selfCollision(cloth) == controls.selfCollisionOn) continue;
+    world.setSelfCollision(cloth, controls.selfCollisionOn);
+    // A pile asleep in its folds would otherwise only feel the change once something touched it.
+    world.wake(cloth);
+  }
 }
 
 }  // namespace drape_demo

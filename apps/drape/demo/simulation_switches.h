@@ -1,7 +1,7 @@
 #pragma once
 /// \file simulation_switches.h
-/// The simulation's live on/off switches (wind now; self-collision and tearing join it, one row each
-/// in simulationSwitches()): each is a flag in Controls, a checkbox in the panel, a key with a help
+/// The simulation's live on/off switches (wind and self-collision now; tearing joins them, a row in
+/// simulationSwitches()): each is a flag in Controls, a checkbox in the panel, a key with a help
 /// line (Action::Switch in the key table) and a function that makes the world follow the flag.
 /// Nothing here needs a window, so it is unit-tested.
 
@@ -38,5 +38,13 @@ drape::Vec3 windPressureOf(const Controls& controls);
 
 /// Gives the world the panel's air and wind pressure (airOf, windPressureOf).
 void applyWind(drape::World& world, const Controls& controls);
+
+/// Whether a scene starts with the self-collision switch on: when any of its cloths collides with
+/// itself (ClothDef::selfCollision, the scene's "self_collision").
+bool anySelfCollision(const drape::World& world);
+
+/// Turns self-collision and cloth-cloth collision on or off for every cloth of the world, as the
+/// switch says (World::setSelfCollision); a cloth it changes is woken, so that the change shows at once.
+void applySelfCollision(drape::World& world, const Controls& controls);
 
 }  // namespace drape_demo
