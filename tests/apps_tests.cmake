@@ -6,7 +6,7 @@ drape_add_test(drape_scene_tests SOURCES
   scene_file_test.cpp
   scene_collider_test.cpp
   scene_attachment_test.cpp
-  scene_pile_test.cpp
+  scene_self_collision_test.cpp
   output_file_test.cpp
   scene_mutation_test.cpp
   seed_shots_test.cpp

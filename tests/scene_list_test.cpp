@@ -65,8 +65,8 @@ TEST(SceneListRepository, TheSeedScenesAreListed) {
 // character and the self-colliding pile among them.
 TEST(SceneListRepository, TheCapabilityScenesAreListed) {
   const std::vector<std::string> scenes = listScenes(fs::path(DRAPE_SOURCE_DIR) / "scenes");
-  for (const char* name :
-       {"cape.json", "cape_capsule.json", "flag.json", "flag_pole.json", "pile.json", "rail.json", "tablecloth.json"})
+  for (const char* name : {"cape.json", "cape_capsule.json", "flag.json", "flag_pole.json", "pile.json",
+                           "curtains.json", "rail.json", "tablecloth.json"})
     EXPECT_GE(findScene(scenes, std::string(DRAPE_SOURCE_DIR) + "/scenes/" + name), 0) << name;
 }
 

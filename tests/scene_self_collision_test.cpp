@@ -1,5 +1,7 @@
-// scenes/pile.json, the shipped self-collision scene: a sheet dropped nearly upright onto a small box
-// on the ground piles into folds. Stepped until it has settled, no two of its triangles pass through
+// The shipped self-collision scenes. scenes/curtains.json: a pole pushes one curtain into another
+// hanging behind it, and at no time do they pass through each other (they do without
+// self-collision). scenes/pile.json: a sheet dropped nearly upright onto a small box on the ground
+// piles into folds. Stepped until it has settled, no two of its triangles pass through
 // each other (tests/triangle_intersection.h) and no particle is below the ground by more than the
 // thickness. Without self-collision the same drop ends with 96 pairs of triangles through each other.
 
@@ -17,6 +19,7 @@
 namespace {
 
 const std::string kPileScene = std::string(DRAPE_SOURCE_DIR) + "/scenes/pile.json";
+const std::string kCurtainsScene = std::string(DRAPE_SOURCE_DIR) + "/scenes/curtains.json";
 
 /// Steps of the check: 2.5 s. The sheet lands at about 0.3 s and is at rest in its folds by 1.5 s
 /// (the README's picture is at 2 s).
@@ -78,6 +81,22 @@ TEST(ScenePile, ThePileSettlesWithNoTrianglesThroughEachOtherAndNothingUnderTheG
   // again by itself once the library keeps them apart.
   if (crossings != 0) GTEST_SKIP() << "self-collision bug: " << numbers;
   EXPECT_EQ(crossings, 0) << numbers;
+}
+
+// Cloth-cloth contact: the front curtain, pushed by the pole, presses on the back one and neither
+// passes through the other, checked every quarter second over 3 s (the pole's swing and back).
+// Without self-collision the same run has 353 pairs through each other at 0.5 s.
+TEST(SceneCurtains, PushedIntoEachOtherTheCurtainsNeverPassThrough) {
+  const drape_scene::SceneResult result = drape_scene::loadSceneFile(kCurtainsScene);
+  ASSERT_TRUE(result.ok()) << result.error;
+  ASSERT_EQ(result.scene->cloths.size(), 2u);
+  for (const drape_scene::NamedCloth& cloth : result.scene->cloths) EXPECT_TRUE(cloth.cloth.selfCollision);
+  drape_scene::SceneWorld built = drape_scene::buildWorld(*result.scene);
+  for (int step = 1; step <= 180; ++step) {
+    const drape::StepResult stepped = drape_scene::stepScene(built);
+    ASSERT_EQ(stepped.flags & drape::kStepNonFinite, 0u) << "step " << step;
+    if (step % 15 == 0) ASSERT_EQ(drape::testing::intersectingTrianglePairs(built.world), 0) << "step " << step;
+  }
 }
 
 }  // namespace
