@@ -61,9 +61,11 @@ TEST(ScenePile, ThePileSettlesWithNoTrianglesThroughEachOtherAndNothingUnderTheG
   drape_scene::SceneWorld built = drape_scene::buildWorld(scene);
   const float ground = scene.world.ground->height;
   const float thickness = scene.cloths[0].cloth.thickness;
+  int droppingSteps = 0;  // steps that found more self-contacts than the library had room for
   for (int step = 0; step < kSettleSteps; ++step) {
     const drape::StepResult stepped = drape_scene::stepScene(built);
     ASSERT_EQ(stepped.flags & drape::kStepNonFinite, 0u) << "step " << step;
+    if (stepped.flags & drape::kStepContactCapacity) ++droppingSteps;
   }
   const int crossings = drape::testing::intersectingTrianglePairs(built.world);
   const float lowest = lowestParticle(built.world);
@@ -71,14 +73,17 @@ TEST(ScenePile, ThePileSettlesWithNoTrianglesThroughEachOtherAndNothingUnderTheG
   const std::string numbers = "after " + std::to_string(kSettleSteps) + " steps: " + std::to_string(crossings) +
                               " pairs of triangles through each other, lowest particle " + std::to_string(lowest) +
                               " m, highest " + std::to_string(highest) + " m (ground " + std::to_string(ground) +
-                              " m, thickness " + std::to_string(thickness) + " m)";
+                              " m, thickness " + std::to_string(thickness) + " m); " + std::to_string(droppingSteps) +
+                              " steps dropped contacts";
   std::printf("pile: %s\n", numbers.c_str());
   EXPECT_LT(highest, 0.5f) << "the sheet has fallen onto the box: " << numbers;
   EXPECT_GE(lowest, ground - thickness) << numbers;
   // Known library bug (self-collision is still being worked on in src/self_collision.*): the first
   // cut leaves 5 pairs through each other here (they appear between 0.5 and 1 s, as the upper part
-  // folds onto the lower, and stay). Skipped, not weakened, so that main stays green; it checks
-  // again by itself once the library keeps them apart.
+  // folds onto the lower, and stay), and 17 of the steps drop self-contacts, which have room for 8
+  // a particle (kContactsPerParticle); with room for 64 none is dropped and 3 pairs remain. Skipped,
+  // not weakened, so that main stays green; it checks again by itself once the library keeps them
+  // apart.
   if (crossings != 0) GTEST_SKIP() << "self-collision bug: " << numbers;
   EXPECT_EQ(crossings, 0) << numbers;
 }
@@ -95,7 +100,9 @@ TEST(SceneCurtains, PushedIntoEachOtherTheCurtainsNeverPassThrough) {
   for (int step = 1; step <= 180; ++step) {
     const drape::StepResult stepped = drape_scene::stepScene(built);
     ASSERT_EQ(stepped.flags & drape::kStepNonFinite, 0u) << "step " << step;
-    if (step % 15 == 0) ASSERT_EQ(drape::testing::intersectingTrianglePairs(built.world), 0) << "step " << step;
+    if (step % 15 == 0) {
+      ASSERT_EQ(drape::testing::intersectingTrianglePairs(built.world), 0) << "step " << step;
+    }
   }
 }
 
