@@ -30,10 +30,7 @@ constexpr float kRestGapInThicknesses = 2.0f;
 // cloth started in, a crossing through an edge) that the sweeps cannot undo, and pulling it back
 // through the cloth would only tear the folds apart.
 constexpr float kGiveUpDepthInThicknesses = 2.0f;
-// How far outside a triangle a particle's foot may be and still be pushed by it, in barycentric
-// weight: the edges of neighbouring triangles then overlap a little, so rounding cannot leave a
-// crack between them for a particle to slip through.
-constexpr float kFootTolerance = 0.01f;
+
 
 Vec3 positionOf(const ParticleArrays& p, std::uint32_t k) { return {p.x[k], p.y[k], p.z[k]}; }
 Vec3 previousOf(const ParticleArrays& p, std::uint32_t k) { return {p.previousX[k], p.previousY[k], p.previousZ[k]}; }
@@ -82,7 +79,7 @@ Footing footingOf(Vec3 a, Vec3 b, Vec3 c, Vec3 x) {
 }
 
 bool isOverFace(const Footing& f) {
-  return f.weights[0] >= -kFootTolerance && f.weights[1] >= -kFootTolerance && f.weights[2] >= -kFootTolerance;
+  return f.weights[0] >= 0.0f && f.weights[1] >= 0.0f && f.weights[2] >= 0.0f;
 }
 
 bool isColliding(const SelfCollision& state, std::uint32_t cloth) { return state.clothFirst[cloth] != UINT32_MAX; }
@@ -335,6 +332,52 @@ void updateSelfContactSides(std::span<const Cloth> cloths, SelfCollision& state)
   }
 }
 
+namespace {
+
+// Where a contact pushes: the unit direction from the triangle to the particle, how far short of
+// the thickness the particle is along it, and the weights of the triangle's point it pushes from.
+struct SelfPush {
+  Vec3 direction;
+  float depth = 0.0f;  // > 0 when the particle must move
+  float weights[3] = {0.0f, 0.0f, 0.0f};
+};
+
+// Over the face, the particle keeps its side of the plane, a thickness out: C = side (x - a).n -
+// thickness >= 0, with the gradient of the point under it (the normal's own turn left out, as in
+// PBD's triangle-point constraint). Beyond an edge, on its side of the plane, it keeps a thickness
+// from the triangle's nearest point (Bridson et al. 2002's proximity), so that no crack opens between
+// neighbouring triangles; beyond an edge and under the plane it is going round the edge, not through
+// the face, and is left alone.
+SelfPush pushOf(Vec3 a, Vec3 b, Vec3 c, Vec3 x, float side, float thickness, const Footing& f) {
+  SelfPush push;
+  const float height = f.height * side;
+  if (isOverFace(f)) {
+    if (height >= thickness) return push;
+    push.direction = f.normal * side;
+    push.depth = thickness - height;
+    for (int k = 0; k < 3; ++k) push.weights[k] = f.weights[k];
+    return push;
+  }
+  if (height < 0.0f) return push;
+  const ClosestPoint nearest = closestOnTriangle(a, b, c, x);
+  const Vec3 away = x - nearest.point;
+  const float distance2 = lengthSquared(away);
+  if (!(distance2 > 0.0f) || distance2 >= thickness * thickness) return push;
+  const float distance = std::sqrt(distance2);
+  push.direction = away * (1.0f / distance);
+  push.depth = thickness - distance;
+  for (int k = 0; k < 3; ++k) push.weights[k] = nearest.weights[k];
+  return push;
+}
+
+void moveBy(ParticleArrays& arrays, std::uint32_t k, Vec3 by) {
+  arrays.x[k] += by.x;
+  arrays.y[k] += by.y;
+  arrays.z[k] += by.z;
+}
+
+}  // namespace
+
 float solveSelfContacts(std::span<Cloth> cloths, const SelfCollision& state) {
   float deepest = 0.0f;
   for (std::uint32_t i = 0; i < state.contactCount; ++i) {
@@ -347,34 +390,22 @@ float solveSelfContacts(std::span<Cloth> cloths, const SelfCollision& state) {
     const std::uint32_t ia = corners[0], ib = corners[1], ic = corners[2], ix = contact.particle;
     const Vec3 a = positionOf(q, ia), b = positionOf(q, ib), c = positionOf(q, ic), x = positionOf(p, ix);
     const Footing f = footingOf(a, b, c, x);
+    if (!f.valid) continue;
     const float thickness = pairThickness(cloth, owner);
     const float side = dot(f.normal, contact.normal) >= 0.0f ? contact.side : -contact.side;
-    const float height = f.height * side;
-    if (!f.valid || height >= thickness || !isOverFace(f)) continue;
-    // C = side (x - a).n - thickness >= 0, with the gradient of the point of the triangle under x
-    // (weights w): the normal's own turn is left out, as in PBD's triangle-point constraint.
-    // A foot just beyond an edge (kFootTolerance) gets weights clamped to the triangle and summing
-    // to 1, so the pushes on the four points cancel: momentum is kept.
-    float w0 = std::max(f.weights[0], 0.0f), w1 = std::max(f.weights[1], 0.0f), w2 = std::max(f.weights[2], 0.0f);
-    const float sum = w0 + w1 + w2;
-    w0 /= sum;
-    w1 /= sum;
-    w2 /= sum;
+    const SelfPush push = pushOf(a, b, c, x, side, thickness, f);
+    if (!(push.depth > 0.0f)) continue;
+    // The weights sum to 1, so the pushes on the four points cancel: momentum is kept.
+    const float w0 = push.weights[0], w1 = push.weights[1], w2 = push.weights[2];
     const float mx = p.inverseMass[ix], ma = q.inverseMass[ia], mb = q.inverseMass[ib], mc = q.inverseMass[ic];
     const float denominator = mx + ma * w0 * w0 + mb * w1 * w1 + mc * w2 * w2;
     if (!(denominator > 0.0f)) continue;
-    const float depth = thickness - height;
-    const Vec3 push = f.normal * (side * depth / denominator);
-    const auto move = [](ParticleArrays& arrays, std::uint32_t k, Vec3 by) {
-      arrays.x[k] += by.x;
-      arrays.y[k] += by.y;
-      arrays.z[k] += by.z;
-    };
-    move(p, ix, push * mx);
-    move(q, ia, push * (-ma * w0));
-    move(q, ib, push * (-mb * w1));
-    move(q, ic, push * (-mc * w2));
-    if (thickness > 0.0f) deepest = std::max(deepest, depth / thickness);
+    const Vec3 move = push.direction * (push.depth / denominator);
+    moveBy(p, ix, move * mx);
+    moveBy(q, ia, move * (-ma * w0));
+    moveBy(q, ib, move * (-mb * w1));
+    moveBy(q, ic, move * (-mc * w2));
+    if (thickness > 0.0f) deepest = std::max(deepest, push.depth / thickness);
   }
   return deepest;
 }
