@@ -4,6 +4,7 @@ add_library(drape
   definitions.cpp
   cloth_topology.cpp
   mesh_topology.cpp
+  tearing.cpp
   cloth.cpp
   sleeping.cpp
   sphere_pool.cpp

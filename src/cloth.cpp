@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "mesh_topology.h"
+#include "tearing.h"
 #include "thread_pool.h"
 
 namespace drape {
@@ -14,6 +15,12 @@ bool Cloth::isCompliant() const {
 }
 
 namespace {
+
+// Whether some family built has a tear threshold.
+bool tearsAtAll(const Cloth& cloth) {
+  return std::any_of(cloth.params.begin(), cloth.params.end(),
+                     [](const ConstraintParams& p) { return p.enabled && p.tears(); });
+}
 
 // What makeCloth does alike for grids and meshes once the particles and parameters are set: the
 // multipliers, the patch boxes and the tethers' anchors.
@@ -58,6 +65,15 @@ Cloth makeCloth(const ClothDef& def) {
   const std::vector<float>& rest = cloth.topology->batchRest;
   cloth.spacing = rest.empty() ? std::min(def.sizeU, def.sizeV) : *std::min_element(rest.begin(), rest.end());
   finishCloth(cloth);
+  if (tearsAtAll(cloth)) {
+    std::vector<Vec3> restPositions(count);
+    for (int j = 0; j < def.resolutionV; ++j)
+      for (int i = 0; i < def.resolutionU; ++i)
+        restPositions[static_cast<std::size_t>(j) * def.resolutionU + i] = gridPosition(def, i, j);
+    makeTearing(cloth, std::move(restPositions), true, def.tethers, BendModel::Links);
+    cloth.tearing.resolutionU = def.resolutionU;
+    cloth.tearing.resolutionV = def.resolutionV;
+  }
   return cloth;
 }
 
@@ -87,6 +103,7 @@ Cloth makeCloth(const MeshClothDef& def) {
                                   : static_cast<float>(std::sqrt(mesh.area / static_cast<double>(count)));
   cloth.topology = std::make_shared<const ClothTopology>(std::move(mesh.topology));
   finishCloth(cloth);
+  if (tearsAtAll(cloth)) makeTearing(cloth, std::move(mesh.positions), false, def.tethers, def.bendModel);
   return cloth;
 }
 
@@ -224,6 +241,8 @@ std::size_t clothMemoryBytes(const Cloth& cloth) {
            bytesOf(t.patchCorners) + bytesOf(t.linkStart) + bytesOf(t.linkOther) + bytesOf(t.linkRest) +
            bytesOf(t.linkKind) + bytesOf(t.vertexParticle) + bytesOf(t.hingeCorners) + bytesOf(t.hingeRest) +
            bytesOf(t.hingeTiles) + bytesOf(cloth.colliderContacts.contacts);
+  const ClothTearing& tearing = cloth.tearing;
+  bytes += bytesOf(tearing.rest) + bytesOf(tearing.original) + tearing.torn.capacity() * sizeof(std::uint32_t);
   return bytes;
 }
 

@@ -29,6 +29,21 @@ struct ClothAirflow {
   bool isMade() const { return triangleStart.size() > 0; }
 };
 
+// What tearing (tearing.h) keeps of a cloth made with a tear threshold; empty (isOn() false) for the
+// others, which pay nothing for it.
+struct ClothTearing {
+  std::vector<Vec3> rest;                // each particle's rest position (a split copy has its original's)
+  std::vector<std::uint32_t> original;   // each particle's particle as built; empty until one splits
+  std::vector<std::uint32_t> torn;       // the links over a threshold at the last check, in index order
+  std::uint32_t builtParticles = 0;      // particles the cloth was built with
+  std::int64_t tornLinks = 0;            // links broken since the cloth was made
+  bool fromGrid = false;                 // built from a ClothDef: quad diagonals are shear, as the grid's
+  int resolutionU = 0, resolutionV = 0;  // of the grid it was built as (ClothView keeps them); 0 for a mesh
+  bool tethers = false;                  // the definition asked for tethers
+  BendModel bendModel = BendModel::Links;
+  bool isOn() const { return !rest.empty(); }
+};
+
 struct Cloth {
   std::shared_ptr<const ClothTopology> topology;
   ParticleArrays particles;
@@ -55,6 +70,7 @@ struct Cloth {
   // room for kMostPlanesPerParticle a particle once the world has a collider, none before.
   ColliderContactList colliderContacts;
   ClothAirflow airflow;  // empty while the world has no air
+  ClothTearing tearing;  // empty unless made with a tear threshold
 
   // Sleeping (sleeping.h): while asleep it is not integrated, bounded or swept and has no contacts;
   // its positions equal its previous ones (zero velocity). stillSteps counts the steps in a row in

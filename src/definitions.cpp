@@ -39,6 +39,10 @@ const char* checkAirDef(const AirDef& air) {
 const char* checkConstraintParams(const ConstraintParams& params) {
   if (!(params.stiffness > 0.0f && params.stiffness <= 1.0f)) return "stiffness must be in (0, 1]";
   if (!isWithin(params.compliance, 0.0f, kMaxCompliance)) return "compliance must be from 0 to kMaxCompliance";
+  if (!isWithin(params.tearStrain, 0.0f, kMaxTearStrain)) return "tearStrain must be from 0 to kMaxTearStrain";
+  if (!(std::isfinite(params.tearForce) && params.tearForce >= 0.0f)) return "tearForce must be finite and >= 0";
+  // A rigid link has no force to measure (its multiplier is not kept).
+  if (params.tearForce > 0.0f && !(params.compliance > 0.0f)) return "tearForce needs compliance > 0";
   return "";
 }
 

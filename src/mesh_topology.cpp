@@ -323,18 +323,25 @@ struct MeshLinks {
   std::vector<std::array<std::uint32_t, 4>> hinges;
 };
 
+// diagonalsAreShear: an edge that is the longest side of all its triangles (a quad's diagonal) is a
+// shear link rather than a structural one, as on a grid (a torn grid is rebuilt as a mesh, tearing.h).
 MeshLinks buildLinks(const std::vector<Vec3>& rest, const std::vector<std::uint32_t>& triangles,
-                     const MeshClothDef& def) {
+                     const MeshClothDef& def, bool diagonalsAreShear = false) {
   MeshLinks result;
   // Dihedral bending takes the place of the bend links (never both: each resists the same folding).
   const bool dihedral = def.bendModel == BendModel::Dihedral && def.bend.enabled;
   const std::vector<EdgeSide> sides = edgeSides(triangles);
   std::vector<Link> across;
+  std::vector<std::uint8_t> isDiagonal;  // per entry of result.edges
   for (std::size_t begin = 0; begin < sides.size();) {
     std::size_t end = begin + 1;
     while (end < sides.size() && sameEdge(sides[end], sides[begin])) ++end;
     const std::uint32_t a = sides[begin].first, b = sides[begin].second;
+    bool diagonal = diagonalsAreShear;
+    for (std::size_t i = begin; i < end && diagonal; ++i)
+      diagonal = isLongestSide(rest[a], rest[b], rest[sides[i].opposite]);
     result.edges.push_back({a, b});
+    isDiagonal.push_back(static_cast<std::uint8_t>(diagonal));
     // Every pair of the edge's triangles: one pair on a manifold edge, more on a non-manifold one.
     for (std::size_t i = begin; i < end; ++i) {
       for (std::size_t j = i + 1; j < end; ++j) {
@@ -352,7 +359,11 @@ MeshLinks buildLinks(const std::vector<Vec3>& rest, const std::vector<std::uint3
   // shear before bend).
   std::sort(across.begin(), across.end());
   std::vector<Link> families[kConstraintKindCount];
-  for (const auto& [a, b] : result.edges) families[0].push_back(makeLink(a, b, ConstraintKind::Structural));
+  for (std::size_t e = 0; e < result.edges.size(); ++e) {
+    const auto [a, b] = result.edges[e];
+    const ConstraintKind kind = isDiagonal[e] ? ConstraintKind::Shear : ConstraintKind::Structural;
+    families[static_cast<int>(kind)].push_back(makeLink(a, b, kind));
+  }
   for (std::size_t k = 0; k < across.size(); ++k) {
     const Link& link = across[k];
     if (k > 0 && across[k - 1].first == link.first && across[k - 1].second == link.second) continue;
@@ -841,6 +852,31 @@ MeshCloth buildMeshCloth(const MeshClothDef& def, std::uint32_t tileParticles) {
   }
   if (def.tethers) buildTethers(links, cloth.positions, cloth.pinned, topology);
   return cloth;
+}
+
+ClothTopology buildTornTopology(const TornMesh& torn) {
+  const std::vector<Vec3>& rest = *torn.rest;
+  const auto particles = static_cast<std::uint32_t>(rest.size());
+  MeshClothDef def;  // what buildLinks reads of a definition
+  def.structural = torn.params[0];
+  def.shear = torn.params[1];
+  def.bend = torn.params[2];
+  def.bendModel = torn.bendModel;
+  ClothTopology topology;
+  std::vector<std::uint32_t> triangles = *torn.triangles;
+  const MeshLinks links = buildLinks(rest, triangles, def, torn.diagonalsAreShear);
+  // One tile: the split copies come after the particles as built, so a link may join particles
+  // far apart in index, and no cut into rows keeps links within neighbouring tiles.
+  topology.tileStart = {0, particles};
+  topology.tileCount = 1;
+  buildConstraints(links, rest, topology);
+  buildHinges(links.hinges, rest, topology);
+  buildParticleLinks(topology, particles);
+  if (!triangles.empty()) buildPatches(rest, medianEdge(rest, triangles), topology, triangles);
+  topology.triangles = AlignedArray<std::uint32_t>(triangles.size());
+  std::copy(triangles.begin(), triangles.end(), topology.triangles.data());
+  if (torn.tethers) buildTethers(links, rest, *torn.pinned, topology);
+  return topology;
 }
 
 }  // namespace drape

@@ -4,6 +4,7 @@
 // tiles for the same kernels and wavefront as a grid, its patches for the broad phase, and its
 // tethers measured along the surface.
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -41,5 +42,21 @@ inline constexpr std::uint32_t kMeshTileParticles = kTileParticles;
 // Builds the cloth of a definition that passed checkMeshClothDef. tileParticles 0 takes
 // kMeshTileParticles; any value gives the same simulation, only its speed changes.
 MeshCloth buildMeshCloth(const MeshClothDef& def, std::uint32_t tileParticles = 0);
+
+// A torn cloth as its topology is rebuilt from (tearing.h): rest positions, the triangles left,
+// pins and what the definition built.
+struct TornMesh {
+  const std::vector<Vec3>* rest = nullptr;
+  const std::vector<std::uint32_t>* triangles = nullptr;
+  const std::vector<std::uint8_t>* pinned = nullptr;
+  std::array<ConstraintParams, kConstraintKindCount> params;  // which families are built
+  BendModel bendModel = BendModel::Links;
+  bool tethers = false;
+  bool diagonalsAreShear = false;  // made from a grid, whose quad diagonals are shear links
+};
+
+// The mesh form of a torn cloth, in one tile, its links made from its triangles as a mesh cloth's
+// are, and its tethers measured along what is left of the surface (a piece torn off has none).
+ClothTopology buildTornTopology(const TornMesh& torn);
 
 }  // namespace drape

@@ -16,6 +16,7 @@
 #include "restitution.h"
 #include "sleeping.h"
 #include "sphere_pool.h"
+#include "tearing.h"
 #include "thread_pool.h"
 
 namespace drape {
@@ -60,8 +61,9 @@ struct World::State {
   std::vector<SphereEvent> events;          // reserved: a step never grows it past 2 x maxSpheres
   std::size_t eventsBeforeLastStepEnd = 0;  // events already reported by the previous step
   std::int64_t steps = 0;
-  ThreadPool pool;   // the calling thread plus def.threads - 1 workers
-  SleepState sleep;  // with def.sleep.enabled only (sleeping.h)
+  ThreadPool pool;                       // the calling thread plus def.threads - 1 workers
+  SleepState sleep;                      // with def.sleep.enabled only (sleeping.h)
+  std::vector<std::uint32_t> splitFrom;  // scratch of tearing: the particles a rebuild split
 
   float substepSeconds() const { return def.timestep / static_cast<float>(def.solver.substeps); }
   Vec3 velocityOf(std::uint32_t k) const {
@@ -92,6 +94,8 @@ struct World::State {
   float relaxationSweep(float dt, float& maxViolation, bool closing);
   bool isStateFinite() const;
   void cullSpheres();
+  int tearCloths(float dt);
+  void holdSplitCopies(std::uint32_t cloth, std::uint32_t before);
 
   // Sleeping (sleeping.h), with def.sleep.enabled only.
   bool clothIsDriven(std::uint32_t cloth) const;
@@ -375,6 +379,38 @@ bool World::State::isStateFinite() const {
     if (!isFinite(spheres.position(k))) return false;
   }
   return true;
+}
+
+// After the substeps of dt seconds: the links of each awake cloth that can tear and went over a
+// threshold break, and that cloth is rebuilt around the break (tearing.h). Returns the links broken.
+int World::State::tearCloths(float dt) {
+  int torn = 0;
+  for (std::uint32_t c = 0; c < cloths.size(); ++c) {
+    Cloth& cloth = cloths[c];
+    if (!cloth.tearing.isOn() || cloth.asleep) continue;
+    const std::uint32_t count = findTornLinks(cloth, dt);
+    if (count == 0) continue;
+    const auto before = static_cast<std::uint32_t>(cloth.particles.size());
+    tearLinks(cloth, splitFrom);
+    holdSplitCopies(c, before);
+    torn += static_cast<int>(count);
+  }
+  return torn;
+}
+
+// A particle an attachment holds holds its split copies too, where it is in the frame (the copies
+// are where it is).
+void World::State::holdSplitCopies(std::uint32_t cloth, std::uint32_t before) {
+  for (Attachment& attachment : attachments) {
+    if (!attachment.active || attachment.cloth != cloth) continue;
+    const std::size_t held = attachment.particles.size();
+    for (std::size_t k = 0; k < splitFrom.size(); ++k) {
+      const auto found = std::find(attachment.particles.begin(), attachment.particles.begin() + held, splitFrom[k]);
+      if (found == attachment.particles.begin() + held) continue;
+      attachment.particles.push_back(before + static_cast<std::uint32_t>(k));
+      attachment.local.push_back(attachment.local[static_cast<std::size_t>(found - attachment.particles.begin())]);
+    }
+  }
 }
 
 void World::State::cullSpheres() {
@@ -722,6 +758,7 @@ StepResult World::step() {
   for (Attachment& attachment : s.attachments) attachment.frame.pose = attachment.frame.poseAfter(s.def.timestep);
   result.substeps = plan.substeps;
   result.contacts = static_cast<int>(s.contacts.pairCount + s.contacts.clothContactCount);
+  result.tornLinks = s.tearCloths(dt);
   if (!s.isStateFinite()) result.flags |= kStepNonFinite;
   s.cullSpheres();
   if (s.def.sleep.enabled) s.fallAsleep();
@@ -748,6 +785,8 @@ void World::setConstraintParams(ClothId cloth, ConstraintKind kind, const Constr
   DRAPE_ASSERT(static_cast<int>(kind) < kConstraintKindCount, "no such constraint kind");
   const char* error = checkConstraintParams(params);
   DRAPE_ASSERT(*error == '\0', error);
+  DRAPE_ASSERT(!params.tears() || state().cloths[cloth.index].tearing.isOn(),
+               "a cloth made with no tear threshold cannot tear: set one in its definition");
   ConstraintParams& target = state().cloths[cloth.index].params[static_cast<int>(kind)];
   const bool enabled = target.enabled;
   target = params;
@@ -826,8 +865,10 @@ ClothView World::cloth(ClothId cloth) const {
   DRAPE_ASSERT(cloth.index < state().cloths.size(), "no such cloth");
   const Cloth& c = state().cloths[cloth.index];
   const ParticleArrays& p = c.particles;
-  return {c.topology->resolutionU,
-          c.topology->resolutionV,
+  // A torn grid is rebuilt in mesh form; its first particles are still its grid's.
+  const bool grid = c.topology->isGrid();
+  return {grid ? c.topology->resolutionU : c.tearing.resolutionU,
+          grid ? c.topology->resolutionV : c.tearing.resolutionV,
           p.x.span(),
           p.y.span(),
           p.z.span(),
@@ -836,7 +877,8 @@ ClothView World::cloth(ClothId cloth) const {
           p.previousZ.span(),
           p.inverseMass.span(),
           c.topology->triangles.span(),
-          c.topology->vertexParticle};
+          c.topology->vertexParticle,
+          c.tearing.original};
 }
 
 ClothCounts World::clothCounts(ClothId cloth) const {
@@ -850,6 +892,7 @@ ClothCounts World::clothCounts(ClothId cloth) const {
       counts.constraints[kind] += static_cast<int>(c.topology->hingeCount());
   }
   counts.bytes = clothMemoryBytes(c);
+  counts.tornLinks = static_cast<int>(c.tearing.tornLinks);
   return counts;
 }
 

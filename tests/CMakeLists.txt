@@ -29,6 +29,7 @@ set(library_test_sources
   restitution_test.cpp
   aerodynamics_test.cpp
   sleeping_test.cpp
+  tearing_test.cpp
 )
 if(DRAPE_COUNT_ALLOCATIONS)
   list(APPEND library_test_sources allocation_test.cpp)
@@ -38,7 +39,7 @@ drape_add_test(drape_library_tests SOURCES ${library_test_sources})
 # White-box tests of internal parts (src/ headers).
 drape_add_test(drape_internal_tests SOURCES wavefront_test.cpp tether_lens_test.cpp closest_point_test.cpp
   sphere_grid_test.cpp split_governor_test.cpp interleaved_sweep_test.cpp dihedral_bend_test.cpp
-  collider_geometry_test.cpp)
+  collider_geometry_test.cpp tearing_split_test.cpp)
 target_include_directories(drape_internal_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 # --- scene loader and CLI tests (scene/, apps/) ---

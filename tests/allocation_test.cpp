@@ -31,6 +31,25 @@ TEST(Allocation, SteppingABusyWorldAllocatesNothing) {
   EXPECT_GT(world.stepCount(), 300);
 }
 
+// A cloth that can tear, hit by balls that do not tear it: the check after each step's relaxation
+// fills a buffer reserved when the cloth was made (only a step that tears rebuilds, and allocates).
+TEST(Allocation, SteppingAClothThatCanTearButDoesNotAllocatesNothing) {
+  World world(test::makeWorldDef(10, 2));
+  ClothDef cloth = test::makeCurtain(30, 2.0f, 2.5f, PinPattern::FirstRow);
+  cloth.structural.tearStrain = 10.0f;
+  cloth.shear.compliance = 1e-5f;
+  cloth.shear.tearForce = 1e4f;
+  const ClothId id = world.addCloth(cloth);
+  world.addSphere({{0.1f, 1.5f, 2.0f}, {0.0f, 0.0f, -10.0f}, 0.15f, 0.5f});
+  world.step();
+  const long before = test::allocationCount.load();
+  int torn = 0;
+  for (int step = 0; step < 60; ++step) torn += world.step().tornLinks;
+  EXPECT_EQ(test::allocationCount.load() - before, 0);
+  EXPECT_EQ(torn, 0);
+  EXPECT_EQ(world.clothCounts(id).tornLinks, 0);
+}
+
 // A cloth large enough to be split between two threads and swept as a wavefront over many tiles,
 // with compliant (XPBD) shear links, bend links and a ball: the pool, the seam waits and the
 // multipliers allocate nothing per step either.

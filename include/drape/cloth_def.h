@@ -33,6 +33,16 @@ struct ConstraintParams {
   /// positive value makes the stiffness independent of the iteration count and the time step
   /// (Macklin, Mueller, Chentanez, "XPBD", 2016). At most kMaxCompliance (limits.h).
   float compliance = 0.0f;
+  /// Tearing by stretch: a link of this family breaks once its relative stretch (l - r) / r after a
+  /// step's relaxation exceeds this (0.5: half again its rest length). 0 = never (the default: a
+  /// cloth with no threshold never pays for tearing). At most kMaxTearStrain (limits.h).
+  float tearStrain = 0.0f;
+  /// Tearing by force: a link of a compliant family (compliance > 0) breaks once its tension after a
+  /// step's relaxation, its XPBD multiplier over the substep squared (newtons), exceeds this.
+  /// 0 = never. A threshold is set when the cloth is made: a cloth made with none cannot tear.
+  float tearForce = 0.0f;
+  /// Whether a threshold is set (the cloth may tear).
+  bool tears() const { return tearStrain > 0.0f || tearForce > 0.0f; }
 };
 
 /// A particle of the grid: i runs along axis_u (0 .. resolutionU-1), j along axis_v.
@@ -85,8 +95,9 @@ std::vector<GridIndex> pinnedParticles(PinPattern pattern, int resolutionU, int 
 /// World::addCloth asserts this.
 const char* checkClothDef(const ClothDef& def);
 
-/// Empty string when params are usable (stiffness in (0, 1], compliance from 0 to kMaxCompliance),
-/// otherwise what is wrong with them.
+/// Empty string when params are usable (stiffness in (0, 1], compliance from 0 to kMaxCompliance,
+/// tearStrain from 0 to kMaxTearStrain, tearForce finite and >= 0 and only with compliance > 0),
+/// otherwise what is wrong with them, naming the field.
 const char* checkConstraintParams(const ConstraintParams& params);
 
 }  // namespace drape

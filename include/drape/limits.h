@@ -23,6 +23,7 @@ inline constexpr float kMaxDamping = 1000.0f;          ///< largest damping rate
 inline constexpr float kMinMass = 1e-6f;               ///< lightest cloth, sphere or shot, kg
 inline constexpr float kMaxMass = 1e6f;                ///< heaviest cloth, sphere or shot, kg
 inline constexpr float kMaxCompliance = 1e3f;          ///< softest link, m/N
+inline constexpr float kMaxTearStrain = 100.0f;        ///< largest ConstraintParams::tearStrain (relative stretch)
 inline constexpr float kMaxRadius = 100.0f;            ///< largest sphere or shot, m
 inline constexpr float kMaxSpeed = 1e4f;               ///< fastest sphere or shot, m/s
 inline constexpr float kMaxClothSize = 1e4f;           ///< longest side of a cloth, m

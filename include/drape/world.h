@@ -13,9 +13,12 @@
 ///     ground, sphere-sphere and sphere-cloth contacts, repeated to the tolerance or the iteration cap);
 ///  3. finish: check for non-finite state, cull resting or escaped spheres, count, and with
 ///     WorldDef::sleep put to sleep the groups of touching bodies that have been still long enough
-///     (a sleeping body is left out of every stage until something reaches or moves it).
+///     (a sleeping body is left out of every stage until something reaches or moves it), and tear
+///     the links of cloths with a tear threshold that went over it (tearing.h): a cloth that tore is
+///     rebuilt with split particles, outside the substeps.
 /// The order of work is fixed, so the same world stepped the same way gives identical bytes.
-/// step() allocates nothing: every buffer is sized when objects are added.
+/// step() allocates nothing: every buffer is sized when objects are added (a step in which a cloth
+/// tears rebuilds that cloth, and allocates).
 
 #include <cstddef>
 #include <cstdint>
@@ -49,7 +52,10 @@ struct StepResult {
   float maxViolation = 0.0f;  ///< largest relative stretch |l - r| / l met in the last sweep
   int contacts = 0;           ///< sphere-sphere plus sphere-cloth candidate contacts, last substep
   int liveSpheres = 0;        ///< active spheres after the step
-  std::uint32_t flags = 0;    ///< StepFlags
+  /// Links that broke in this step, all cloths together (ConstraintParams::tearStrain, tearForce);
+  /// a cloth that tore has a new topology (ClothView) from the end of this step.
+  int tornLinks = 0;
+  std::uint32_t flags = 0;  ///< StepFlags
 };
 
 /// Why a sphere left the simulation.
@@ -90,7 +96,8 @@ struct ColliderState {
   Vec3 angularVelocity;  ///< rad/s, about its origin
 };
 
-/// Read-only view of a cloth's particles, valid until the world changes shape (an object is added).
+/// Read-only view of a cloth's particles, valid until the world changes shape (an object is added,
+/// or a step tears the cloth: StepResult::tornLinks > 0).
 struct ClothView {
   int resolutionU = 0;             ///< particles along axis_u (0 for a mesh cloth)
   int resolutionV = 0;             ///< particles along axis_v (0 for a mesh cloth)
@@ -104,6 +111,12 @@ struct ClothView {
   /// order of the library's (close vertices share one, and vertices in no triangle have
   /// kNoParticle); a grid's vertex j*resolutionU + i is its particle of that index.
   std::span<const std::uint32_t> vertexParticle;
+  /// Empty until the cloth tears. Then one entry per particle: the particle of the cloth as built
+  /// that it was split from (its own index for those). Tearing drops the triangles of the links that
+  /// broke (a hole), appends the copies of the particles it splits after the particles as built,
+  /// which keep their indices (a grid's first resolutionU*resolutionV are still its grid), and
+  /// re-points the triangles at them: so triangles and particles change in number.
+  std::span<const std::uint32_t> originalParticle;
 };
 
 /// Per-cloth constraint counts.
@@ -114,6 +127,7 @@ struct ClothCounts {
   /// Memory the cloth holds, bytes: particle state, constraints (indices, rest lengths, shares, XPBD
   /// multipliers, batches and runs), tethers, triangles and broad-phase patches.
   std::size_t bytes = 0;
+  int tornLinks = 0;  ///< links broken since the cloth was made (tearing)
 };
 
 /// The scene manager: owns all objects and steps them.
