@@ -242,7 +242,8 @@ std::size_t clothMemoryBytes(const Cloth& cloth) {
            bytesOf(t.linkKind) + bytesOf(t.vertexParticle) + bytesOf(t.hingeCorners) + bytesOf(t.hingeRest) +
            bytesOf(t.hingeTiles) + bytesOf(cloth.colliderContacts.contacts);
   const ClothTearing& tearing = cloth.tearing;
-  bytes += bytesOf(tearing.rest) + bytesOf(tearing.original) + tearing.torn.capacity() * sizeof(std::uint32_t);
+  bytes += bytesOf(tearing.rest) + bytesOf(tearing.original) + bytesOf(tearing.originalTriangle) +
+           tearing.torn.capacity() * sizeof(std::uint32_t);
   return bytes;
 }
 

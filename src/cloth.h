@@ -32,14 +32,15 @@ struct ClothAirflow {
 // What tearing (tearing.h) keeps of a cloth made with a tear threshold; empty (isOn() false) for the
 // others, which pay nothing for it.
 struct ClothTearing {
-  std::vector<Vec3> rest;                // each particle's rest position (a split copy has its original's)
-  std::vector<std::uint32_t> original;   // each particle's particle as built; empty until one splits
-  std::vector<std::uint32_t> torn;       // the links over a threshold at the last check, in index order
-  std::uint32_t builtParticles = 0;      // particles the cloth was built with
-  std::int64_t tornLinks = 0;            // links broken since the cloth was made
-  bool fromGrid = false;                 // built from a ClothDef: quad diagonals are shear, as the grid's
-  int resolutionU = 0, resolutionV = 0;  // of the grid it was built as (ClothView keeps them); 0 for a mesh
-  bool tethers = false;                  // the definition asked for tethers
+  std::vector<Vec3> rest;                       // each particle's rest position (a split copy has its original's)
+  std::vector<std::uint32_t> original;          // each particle's particle as built; empty until a tear
+  std::vector<std::uint32_t> originalTriangle;  // each triangle's triangle as built; empty until a tear
+  std::vector<std::uint32_t> torn;              // the links over a threshold at the last check, in index order
+  std::uint32_t builtParticles = 0;             // particles the cloth was built with
+  std::int64_t tornLinks = 0;                   // links broken since the cloth was made
+  bool fromGrid = false;                        // built from a ClothDef: quad diagonals are shear, as the grid's
+  int resolutionU = 0, resolutionV = 0;         // of the grid it was built as (ClothView keeps them); 0 for a mesh
+  bool tethers = false;                         // the definition asked for tethers
   BendModel bendModel = BendModel::Links;
   bool isOn() const { return !rest.empty(); }
 };

@@ -522,7 +522,7 @@ void buildParticleLinks(ClothTopology& topology, std::size_t particles) {
 // patch stays compact in space however the mesh is shaped (the front and back of a skirt are
 // different patches). Reorders the triangles so that each patch's are consecutive.
 void buildPatches(const std::vector<Vec3>& positions, double spacing, ClothTopology& topology,
-                  std::vector<std::uint32_t>& triangles) {
+                  std::vector<std::uint32_t>& triangles, std::vector<std::uint32_t>* order = nullptr) {
   const double side = spacing * kPatchCells;
   const std::size_t count = triangles.size() / 3;
   using Key = std::array<std::int64_t, 3>;
@@ -538,6 +538,10 @@ void buildPatches(const std::vector<Vec3>& positions, double spacing, ClothTopol
                t};
   }
   std::sort(keys.begin(), keys.end());
+  if (order != nullptr) {
+    order->resize(count);
+    for (std::size_t k = 0; k < count; ++k) (*order)[k] = keys[k].second;
+  }
   std::vector<std::uint32_t> sorted;
   sorted.reserve(triangles.size());
   for (std::size_t begin = 0; begin < count;) {
@@ -854,7 +858,7 @@ MeshCloth buildMeshCloth(const MeshClothDef& def, std::uint32_t tileParticles) {
   return cloth;
 }
 
-ClothTopology buildTornTopology(const TornMesh& torn) {
+ClothTopology buildTornTopology(const TornMesh& torn, std::vector<std::uint32_t>& order) {
   const std::vector<Vec3>& rest = *torn.rest;
   const auto particles = static_cast<std::uint32_t>(rest.size());
   MeshClothDef def;  // what buildLinks reads of a definition
@@ -872,7 +876,8 @@ ClothTopology buildTornTopology(const TornMesh& torn) {
   buildConstraints(links, rest, topology);
   buildHinges(links.hinges, rest, topology);
   buildParticleLinks(topology, particles);
-  if (!triangles.empty()) buildPatches(rest, medianEdge(rest, triangles), topology, triangles);
+  order.clear();
+  if (!triangles.empty()) buildPatches(rest, medianEdge(rest, triangles), topology, triangles, &order);
   topology.triangles = AlignedArray<std::uint32_t>(triangles.size());
   std::copy(triangles.begin(), triangles.end(), topology.triangles.data());
   if (torn.tethers) buildTethers(links, rest, *torn.pinned, topology);

@@ -56,7 +56,8 @@ struct TornMesh {
 };
 
 // The mesh form of a torn cloth, in one tile, its links made from its triangles as a mesh cloth's
-// are, and its tethers measured along what is left of the surface (a piece torn off has none).
-ClothTopology buildTornTopology(const TornMesh& torn);
+// are, and its tethers measured along what is left of the surface (a piece torn off has none). The
+// patches reorder the triangles: order[k] is the index in torn.triangles of the result's triangle k.
+ClothTopology buildTornTopology(const TornMesh& torn, std::vector<std::uint32_t>& order);
 
 }  // namespace drape

@@ -256,6 +256,14 @@ void tearLinks(Cloth& cloth, std::vector<std::uint32_t>& splitFrom) {
     for (std::uint32_t c : tearing.torn)
       dropTrianglesOfLink(old.first[c], old.second[c], triangles, sides, at, dropped);
     triangles = keptTriangles(triangles, dropped);
+    if (tearing.originalTriangle.empty()) {
+      tearing.originalTriangle.resize(dropped.size());
+      std::iota(tearing.originalTriangle.begin(), tearing.originalTriangle.end(), 0u);
+    }
+    std::vector<std::uint32_t> kept;
+    for (std::size_t t = 0; t < dropped.size(); ++t)
+      if (dropped[t] == 0) kept.push_back(tearing.originalTriangle[t]);
+    tearing.originalTriangle = std::move(kept);
   }
   tearing.tornLinks += static_cast<std::int64_t>(tearing.torn.size());
 
@@ -284,7 +292,11 @@ void tearLinks(Cloth& cloth, std::vector<std::uint32_t>& splitFrom) {
   torn.bendModel = tearing.bendModel;
   torn.tethers = tearing.tethers;
   torn.diagonalsAreShear = tearing.fromGrid;
-  ClothTopology topology = buildTornTopology(torn);
+  std::vector<std::uint32_t> order;
+  ClothTopology topology = buildTornTopology(torn, order);
+  std::vector<std::uint32_t> originalTriangle(order.size());
+  for (std::size_t t = 0; t < order.size(); ++t) originalTriangle[t] = tearing.originalTriangle[order[t]];
+  tearing.originalTriangle = std::move(originalTriangle);
   topology.vertexParticle = old.vertexParticle;  // a vertex stays with the particle it became
   cloth.topology = std::make_shared<const ClothTopology>(std::move(topology));
   resizeClothArrays(cloth);

@@ -878,7 +878,8 @@ ClothView World::cloth(ClothId cloth) const {
           p.inverseMass.span(),
           c.topology->triangles.span(),
           c.topology->vertexParticle,
-          c.tearing.original};
+          c.tearing.original,
+          c.tearing.originalTriangle};
 }
 
 ClothCounts World::clothCounts(ClothId cloth) const {

@@ -167,6 +167,15 @@ TEST(Tearing, ATornCurtainsTrianglesStayValidAndItsHoleShows) {
     EXPECT_TRUE(std::isfinite(view.x[k]) && std::isfinite(view.y[k]) && std::isfinite(view.z[k]));
   }
   EXPECT_EQ(world.clothCounts(id).particles, static_cast<int>(view.x.size()));
+  // Each triangle names the triangle it was built as, whose corners it has or copies of them.
+  World untorn(def);
+  const ClothView built = untorn.cloth(untorn.addCloth(shotCurtain(32, 0.1f)));
+  ASSERT_EQ(view.originalTriangle.size() * 3, view.triangles.size());
+  for (std::size_t t = 0; t < view.originalTriangle.size(); ++t) {
+    const std::size_t o = view.originalTriangle[t];
+    for (std::size_t c = 0; c < 3; ++c)
+      EXPECT_EQ(view.originalParticle[view.triangles[3 * t + c]], built.triangles[3 * o + c]);
+  }
 }
 
 // Everything sized per particle follows a tear: attachments (their particles' copies are held too),

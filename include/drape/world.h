@@ -117,6 +117,10 @@ struct ClothView {
   /// which keep their indices (a grid's first resolutionU*resolutionV are still its grid), and
   /// re-points the triangles at them: so triangles and particles change in number.
   std::span<const std::uint32_t> originalParticle;
+  /// Empty until the cloth tears. Then one entry per triangle: the triangle of the cloth as built
+  /// that it is (its corners in the same order, each that triangle's particle or a copy of it); a
+  /// triangle as built that is not listed was dropped.
+  std::span<const std::uint32_t> originalTriangle;
 };
 
 /// Per-cloth constraint counts.

@@ -84,6 +84,8 @@ constexpr NumberRule kMass{"expected a mass in kg from 1e-06 to 1e+06",
                            [](float v) { return v >= drape::kMinMass && v <= drape::kMaxMass; }};
 constexpr NumberRule kCompliance{"expected a compliance in m/N from 0 to 1000",
                                  [](float v) { return v >= 0.0f && v <= drape::kMaxCompliance; }};
+constexpr NumberRule kTearStrain{"expected a relative stretch from 0 to 100",
+                                 [](float v) { return v >= 0.0f && v <= drape::kMaxTearStrain; }};
 constexpr NumberRule kRadius{"expected a radius in metres in (0, 100]",
                              [](float v) { return v > 0.0f && v <= drape::kMaxRadius; }};
 constexpr NumberRule kSpeed{"expected a speed in m/s from 0 to 10000",
@@ -448,10 +450,17 @@ std::vector<drape::GridIndex> readPinned(const Json& value, const std::string& p
 void readConstraintParams(const ObjectReader& cloth, std::string_view key, drape::ConstraintParams& params) {
   const Json* value = cloth.find(key);
   if (value == nullptr) return;
-  const ObjectReader reader(*value, cloth.path(key), {"enabled", "stiffness", "compliance"});
+  const ObjectReader reader(*value, cloth.path(key),
+                            {"enabled", "stiffness", "compliance", "tear_strain", "tear_force"});
   reader.boolean("enabled", params.enabled);
   reader.number("stiffness", params.stiffness, kStiffness);
   reader.number("compliance", params.compliance, kCompliance);
+  reader.number("tear_strain", params.tearStrain, kTearStrain);
+  reader.number("tear_force", params.tearForce, kNonNegative);
+  // A rigid link keeps no force to compare (its XPBD multiplier is not kept).
+  if (params.tearForce > 0.0f && params.compliance == 0.0f)
+    failWithValue(reader.path("tear_force"), "expected 0 while compliance is 0 (a rigid family keeps no force)",
+                  *reader.find("tear_force"));
 }
 
 void checkAxesNotParallel(const ObjectReader& reader, const drape::ClothDef& cloth) {
