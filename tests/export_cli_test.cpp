@@ -132,6 +132,37 @@ TEST_F(Export, AMeshIsExportedInItsFilesVertexOrderWithItsUvs) {
     ASSERT_NEAR(first.mesh->positions[v].y, source.mesh->positions[v].y + 1.75f, 1e-6f) << v;
 }
 
+// A cloth that tears keeps one topology in every format: three vertices per triangle as built, each
+// at its corner's particle or copy now, a dropped triangle shrunk to a point.
+TEST_F(Export, ATearingCurtainKeepsItsTrianglesAsBuiltInEveryFrame) {
+  const std::string scene = kSceneDirectory + "/tearing.json";
+  ProgramRun run = drape("export " + quoted(scene) + " --seconds 1.5 --fps 4 --out " + quoted(path("torn.obj")));
+  ASSERT_EQ(run.status, 0) << run.error;
+  const drape_mesh::MeshLoad first = drape_mesh::loadMeshFile(path("torn_0000.obj"));
+  const drape_mesh::MeshLoad last = drape_mesh::loadMeshFile(path("torn_0006.obj"));
+  ASSERT_TRUE(first.ok() && last.ok());
+  constexpr std::size_t kTriangles = 59 * 49 * 2;  // a 60 x 50 grid
+  EXPECT_EQ(first.mesh->triangles.size(), 3 * kTriangles);
+  EXPECT_EQ(last.mesh->triangles, first.mesh->triangles);
+  EXPECT_EQ(last.mesh->positions.size(), 3 * kTriangles);
+  EXPECT_EQ(last.mesh->cornerUvs.size(), 6 * kTriangles);
+  // By 1.5 s balls have torn it: some triangles are gone (a point), none at the start.
+  auto points = [](const drape_mesh::MeshLoad& load) {
+    int count = 0;
+    const std::vector<drape::Vec3>& p = load.mesh->positions;
+    for (std::size_t c = 0; c < p.size(); c += 3) count += p[c] == p[c + 1] && p[c] == p[c + 2] ? 1 : 0;
+    return count;
+  };
+  EXPECT_EQ(points(first), 0);
+  EXPECT_GT(points(last), 0);
+  run = drape("export " + quoted(scene) + " --seconds 1.5 --fps 4 --out " + quoted(path("torn.glb")));
+  ASSERT_EQ(run.status, 0) << run.error;
+  tinygltf::Model model;
+  tinygltf::TinyGLTF loader;
+  std::string error, warning;
+  EXPECT_TRUE(loader.LoadBinaryFromFile(&model, &error, &warning, path("torn.glb"))) << error;
+}
+
 TEST_F(Export, FrameRangesPickTheirFrames) {
   const std::string scene = kSceneDirectory + "/net.json";
   const ProgramRun run =

@@ -658,6 +658,26 @@ TEST(SceneFileErrors, ThicknessAndConstraintParametersAreChecked) {
   EXPECT_TRUE(failsAt(scene, "cloths[0].structural.stifness", "unknown field"));
 }
 
+TEST(SceneFileErrors, TearThresholdsAreChecked) {
+  json scene = validScene();
+  scene["cloths"][0]["structural"] = {{"tear_strain", -0.1}};
+  EXPECT_TRUE(failsAt(scene, "cloths[0].structural.tear_strain", "expected a relative stretch from 0 to 100"));
+  scene["cloths"][0]["structural"] = {{"tear_strain", 101}};
+  EXPECT_TRUE(failsAt(scene, "cloths[0].structural.tear_strain", "expected a relative stretch from 0 to 100"));
+  scene["cloths"][0]["shear"] = {{"tear_force", -1}};
+  scene["cloths"][0].erase("structural");
+  EXPECT_TRUE(failsAt(scene, "cloths[0].shear.tear_force", "expected a number >= 0"));
+  scene["cloths"][0]["shear"] = {{"tear_force", 5}};  // a rigid family has no force to compare
+  EXPECT_TRUE(failsAt(scene, "cloths[0].shear.tear_force", "expected 0 while compliance is 0"));
+  scene["cloths"][0]["shear"] = {{"tear_force", 5}, {"compliance", 1e-4}};
+  scene["cloths"][0]["bend"] = {{"tear_strain", 0.3}};
+  const SceneResult result = parse(scene);
+  ASSERT_TRUE(result.ok()) << result.error;
+  EXPECT_FLOAT_EQ(result.scene->cloths[0].cloth.shear.tearForce, 5.0f);
+  EXPECT_FLOAT_EQ(result.scene->cloths[0].cloth.bend.tearStrain, 0.3f);
+  EXPECT_EQ(result.scene->cloths[0].cloth.structural.tearStrain, 0.0f);  // off by default
+}
+
 TEST(SceneFileErrors, PinnedParticlesMustBeInsideTheGrid) {
   json scene = validScene();  // resolution [10, 5]
   scene["cloths"][0]["pinned"] = json::parse("[[0, 0], [10, 0]]");

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <numeric>
 #include <string>
 #include <vector>
 
@@ -85,15 +86,50 @@ class SphereTracks {
   std::vector<drape_mesh::SphereTrack> tracks_;
 };
 
+/// Whether a cloth of the scene can tear (some family has a tear threshold).
+bool canTear(const drape_scene::NamedCloth& cloth) {
+  for (const drape::ConstraintKind kind :
+       {drape::ConstraintKind::Structural, drape::ConstraintKind::Shear, drape::ConstraintKind::Bend}) {
+    const drape::ConstraintParams& params = cloth.params(kind);
+    if (params.enabled && params.tears()) return true;
+  }
+  return false;
+}
+
+/// A cloth that can tear changes its triangles and particles as it runs, and the formats keep one
+/// topology for all frames: its surface has three vertices of its own per triangle as built
+/// (`torn[c]`, the world's triangles before the first step), each following its corner's particle
+/// or the copy of it that the triangle has now; a dropped triangle shrinks to a point. A grid's
+/// corners have its UVs; a mesh cloth that can tear has none.
+void tornSurface(const drape::ClothView& view, std::vector<std::uint32_t>& built, drape_mesh::Surface& surface) {
+  built.assign(view.triangles.begin(), view.triangles.end());
+  surface.vertexCount = static_cast<std::uint32_t>(built.size());
+  surface.triangles.resize(built.size());
+  std::iota(surface.triangles.begin(), surface.triangles.end(), 0u);
+  if (view.resolutionU == 0) return;
+  const auto nu = static_cast<std::uint32_t>(view.resolutionU);
+  for (std::uint32_t v : built) {
+    surface.cornerUvs.push_back(static_cast<float>(v % nu) / static_cast<float>(view.resolutionU - 1));
+    surface.cornerUvs.push_back(1.0f - static_cast<float>(v / nu) / static_cast<float>(view.resolutionV - 1));
+  }
+}
+
 /// Each cloth as an export surface: a mesh cloth in its file's vertex order with its file's UVs; a
-/// grid in its particle order, with UVs (i / (nu - 1), 1 - j / (nv - 1)).
-std::vector<drape_mesh::Surface> surfacesOf(const drape_scene::Scene& scene, const drape_scene::SceneWorld& built) {
+/// grid in its particle order, with UVs (i / (nu - 1), 1 - j / (nv - 1)); a cloth that can tear as
+/// tornSurface says, with its triangles as built in torn[c] (empty for the others).
+std::vector<drape_mesh::Surface> surfacesOf(const drape_scene::Scene& scene, const drape_scene::SceneWorld& built,
+                                            std::vector<std::vector<std::uint32_t>>& torn) {
   std::vector<drape_mesh::Surface> surfaces;
+  torn.assign(scene.cloths.size(), {});
   for (std::size_t c = 0; c < scene.cloths.size(); ++c) {
     const drape_scene::NamedCloth& cloth = scene.cloths[c];
     const drape::ClothView view = built.world.cloth(built.cloths[c]);
     drape_mesh::Surface& surface = surfaces.emplace_back();
     surface.name = cloth.name;
+    if (canTear(cloth)) {
+      tornSurface(view, torn[c], surface);
+      continue;
+    }
     surface.vertexCount = static_cast<std::uint32_t>(view.vertexParticle.size());
     if (cloth.mesh) {
       surface.triangles = cloth.mesh->def.triangles;
@@ -110,12 +146,37 @@ std::vector<drape_mesh::Surface> surfacesOf(const drape_scene::Scene& scene, con
   return surfaces;
 }
 
+/// Where the corners of a cloth that can tear are now (tornSurface): each triangle as built at its
+/// corners' particles now, or, dropped, at its first corner's particle as built.
+void tornPositions(const drape::ClothView& view, const std::vector<std::uint32_t>& built,
+                   std::vector<float>& positions) {
+  positions.resize(built.size() * 3);
+  for (std::size_t c = 0; c < built.size(); ++c) {
+    const std::uint32_t k = built[c - c % 3];
+    positions[3 * c] = view.x[k], positions[3 * c + 1] = view.y[k], positions[3 * c + 2] = view.z[k];
+  }
+  const bool torn = !view.originalTriangle.empty();
+  for (std::size_t t = 0; t * 3 < view.triangles.size(); ++t) {
+    const std::size_t o = torn ? view.originalTriangle[t] : t;
+    for (std::size_t corner = 0; corner < 3; ++corner) {
+      const std::uint32_t k = view.triangles[3 * t + corner];
+      float* p = &positions[3 * (3 * o + corner)];
+      p[0] = view.x[k], p[1] = view.y[k], p[2] = view.z[k];
+    }
+  }
+}
+
 /// Where every cloth's vertices are now; a vertex the library left out stays where it was defined.
-drape_mesh::Frame frameOf(const drape_scene::Scene& scene, const drape_scene::SceneWorld& built) {
+drape_mesh::Frame frameOf(const drape_scene::Scene& scene, const drape_scene::SceneWorld& built,
+                          const std::vector<std::vector<std::uint32_t>>& torn) {
   drape_mesh::Frame frame;
   for (std::size_t c = 0; c < scene.cloths.size(); ++c) {
     const drape::ClothView view = built.world.cloth(built.cloths[c]);
     std::vector<float>& positions = frame.emplace_back();
+    if (!torn[c].empty()) {
+      tornPositions(view, torn[c], positions);
+      continue;
+    }
     for (std::size_t v = 0; v < view.vertexParticle.size(); ++v) {
       const std::uint32_t k = view.vertexParticle[v];
       if (k == drape::kNoParticle) {
@@ -246,7 +307,8 @@ int exportScene(const ExportOptions& options) {
   drape_scene::SceneWorld built = drape_scene::buildWorld(scene);
   built.world.setThreads(options.threads);
   drape_mesh::AnimationScene animation;
-  animation.surfaces = surfacesOf(scene, built);
+  std::vector<std::vector<std::uint32_t>> torn;  // the triangles as built of each cloth that can tear
+  animation.surfaces = surfacesOf(scene, built, torn);
   animation.hasGround = scene.world.ground.has_value();
   if (scene.world.ground) animation.groundHeight = scene.world.ground->height;
   animation.stepped = options.stepped;
@@ -261,7 +323,7 @@ int exportScene(const ExportOptions& options) {
     }
     const double now = static_cast<double>(step) * timestep;
     while (next <= lastFrame && static_cast<double>(next) / fps <= now + 1e-9 * std::max(1.0, now)) {
-      frames.push_back(frameOf(scene, built));
+      frames.push_back(frameOf(scene, built, torn));
       animation.times.push_back(static_cast<float>(static_cast<double>(next) / fps));
       if (format == ExportFormat::Gltf) spheres.record(built.world, frames.size() - 1);
       ++next;

@@ -42,9 +42,11 @@ struct Interval {
   int mostIterations = 0;
   float largestViolation = 0.0f;
   double seconds = 0.0;  // wall time spent in step()
+  std::int64_t tornLinks = 0;
 
   void add(const drape::StepResult& result, double stepSeconds) {
     ++steps;
+    tornLinks += result.tornLinks;
     mostIterations = std::max(mostIterations, result.iterations);
     largestViolation = std::max(largestViolation, result.maxViolation);
     seconds += stepSeconds;
@@ -81,6 +83,10 @@ void printStatistics(const drape::World& world, const Interval& interval) {
               static_cast<long long>(world.stepCount()), world.time(), liveSpheres, world.clothCount() + liveSpheres,
               interval.mostIterations, double{interval.largestViolation},
               1000.0 * interval.seconds / std::max(1, interval.steps));
+  // Only where links tore: the lines of scenes that cannot tear stay as they were.
+  if (interval.tornLinks > 0)
+    std::printf("step=%lld torn_links=%lld\n", static_cast<long long>(world.stepCount()),
+                static_cast<long long>(interval.tornLinks));
 }
 
 void printSummary(const drape::World& world, double wallSeconds) {

@@ -17,17 +17,17 @@ ClothDrawing plain(const drape::ClothView& cloth) {
   return {{}, {}, {cloth.triangles.begin(), cloth.triangles.end()}, 0};
 }
 
-/// A grid's particle (i, j) at j * nu + i has UV (i / (nu - 1), j / (nv - 1)): no seams.
+/// A grid's particle (i, j) at j * nu + i has UV (i / (nu - 1), j / (nv - 1)): no seams. A torn
+/// grid's copies of a particle (after its nu * nv particles) have their original's UV.
 ClothDrawing gridDrawing(const drape::ClothView& cloth, int checkerSquares) {
   ClothDrawing drawing = plain(cloth);
   drawing.checkerSquares = checkerSquares;
   const int nu = cloth.resolutionU, nv = cloth.resolutionV;
-  drawing.uvs.reserve(std::size_t(nu) * std::size_t(nv) * 2);
-  for (int j = 0; j < nv; ++j) {
-    for (int i = 0; i < nu; ++i) {
-      drawing.uvs.push_back(float(i) / float(nu - 1));
-      drawing.uvs.push_back(float(j) / float(nv - 1));
-    }
+  drawing.uvs.reserve(cloth.x.size() * 2);
+  for (std::size_t k = 0; k < cloth.x.size(); ++k) {
+    const std::size_t grid = k < cloth.originalParticle.size() ? cloth.originalParticle[k] : k;
+    drawing.uvs.push_back(float(grid % std::size_t(nu)) / float(nu - 1));
+    drawing.uvs.push_back(float(grid / std::size_t(nu)) / float(nv - 1));
   }
   return drawing;
 }
@@ -85,13 +85,16 @@ ClothDrawing meshDrawing(const drape::ClothView& cloth, const ClothSurface& surf
   drawing.checkerSquares = surface.checkerSquares;
   drawing.triangles.reserve(cloth.triangles.size());
   std::unordered_map<Corner, std::uint32_t, CornerHash> drawn;
+  // A torn cloth's copy of a particle is found as the particle it was split from.
+  auto originalOf = [&](std::uint32_t p) { return p < cloth.originalParticle.size() ? cloth.originalParticle[p] : p; };
   for (std::size_t t = 0; t + 2 < cloth.triangles.size(); t += 3) {
     const std::array<std::uint32_t, 3> particles{cloth.triangles[t], cloth.triangles[t + 1], cloth.triangles[t + 2]};
-    const auto found = byParticles.find(keyOf(particles));
+    const auto found =
+        byParticles.find(keyOf({originalOf(particles[0]), originalOf(particles[1]), originalOf(particles[2])}));
     if (found == byParticles.end()) return plain(cloth);  // not this cloth's mesh
     for (const std::uint32_t particle : particles) {
       std::size_t corner = found->second;
-      while (cloth.vertexParticle[defTriangles[corner]] != particle) ++corner;  // one of the three has it
+      while (cloth.vertexParticle[defTriangles[corner]] != originalOf(particle)) ++corner;  // one of the three has it
       const float* uv = &surface.cornerUvs[corner * 2];
       const Corner key{particle, std::bit_cast<std::uint32_t>(uv[0]), std::bit_cast<std::uint32_t>(uv[1])};
       const auto [vertex, added] = drawn.emplace(key, std::uint32_t(drawing.vertexParticle.size()));
