@@ -120,7 +120,9 @@ TEST(TearingSplit, CrackAlongARowPartsTheClothIntoTwoPieces) {
   // The bottom piece lost its tethers to the pins: a piece torn off falls.
   for (int layer = 0; layer < t.tetherLayers; ++layer) {
     for (std::uint32_t k = 0; k < piece.size(); ++k) {
-      if (piece[k] == bottom) EXPECT_EQ(t.tetherAnchor[layer * piece.size() + k], k);
+      if (piece[k] == bottom) {
+        EXPECT_EQ(t.tetherAnchor[layer * piece.size() + k], k);
+      }
     }
   }
 }

@@ -206,7 +206,9 @@ TEST(Tearing, AttachedCurtainInAirOverTheGroundTearsAndStaysFinite) {
   ASSERT_GT(torn, 0);
   const ClothView view = world.cloth(id);
   for (std::size_t k = 0; k < view.x.size(); ++k) {
-    if (view.originalParticle[k] < 32) EXPECT_EQ(view.inverseMass[k], 0.0f) << k;  // held, copies too
+    if (view.originalParticle[k] < 32) {
+      EXPECT_EQ(view.inverseMass[k], 0.0f) << k;  // held, copies too
+    }
   }
   world.detach(rail);
   for (int step = 0; step < 10; ++step) EXPECT_EQ(world.step().flags & kStepNonFinite, 0u);
