@@ -21,27 +21,63 @@ void makeTearing(Cloth& cloth, std::vector<Vec3> rest, bool fromGrid, bool tethe
   tearing.bendModel = bendModel;
 }
 
+namespace {
+
+// What makes a link of one family tear, in squared lengths so that the check takes no root.
+struct TearLimit {
+  float strainFactor = INFINITY;  // (1 + tearStrain)^2: over it times rest^2, the link tears
+  bool byForce = false;           // its force is checked too (compliant, multipliers kept)
+  float multiplier = 0.0f;        // tearForce dt^2: |lambda| over it tears a stretched link
+};
+
+// Whether link c, of rest length `rest`, is over its limit: stretched past (1 + tearStrain) rest,
+// or stretched at all and pulling harder than tearForce.
+inline bool isOverLimit(const ParticleArrays& p, const ClothTopology& t, const float* lambda, std::uint32_t c,
+                        float rest, const TearLimit& limit) {
+  const std::uint32_t i = t.first[c], j = t.second[c];
+  const float dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
+  const float lengthSq = dx * dx + dy * dy + dz * dz, restSq = rest * rest;
+  const bool byStretch = lengthSq > limit.strainFactor * restSq;
+  const bool byForce = limit.byForce && lengthSq > restSq && std::fabs(lambda[c]) > limit.multiplier;
+  return byStretch | byForce;
+}
+
+// The links of [begin, end) over their limit, appended to torn. A first pass only asks whether
+// any is (no branch on each link: it vectorises), since almost always none is.
+template <bool PerLink>
+void findInBatch(const Cloth& cloth, std::uint32_t begin, std::uint32_t end, float batchRest, const TearLimit& limit,
+                 std::vector<std::uint32_t>& torn) {
+  const ClothTopology& t = *cloth.topology;
+  const ParticleArrays& p = cloth.particles;
+  const float* lambda = cloth.lambda.size() > 0 ? cloth.lambda.data() : nullptr;
+  const float* restOf = t.restLength.data();
+  bool any = false;
+  for (std::uint32_t c = begin; c < end; ++c)
+    any |= isOverLimit(p, t, lambda, c, PerLink ? restOf[c] : batchRest, limit);
+  if (!any) return;
+  for (std::uint32_t c = begin; c < end; ++c)
+    if (isOverLimit(p, t, lambda, c, PerLink ? restOf[c] : batchRest, limit)) torn.push_back(c);
+}
+
+}  // namespace
+
 std::uint32_t findTornLinks(Cloth& cloth, float dt) {
   ClothTearing& tearing = cloth.tearing;
   tearing.torn.clear();
   const ClothTopology& topology = *cloth.topology;
-  const ParticleArrays& p = cloth.particles;
   const bool perLink = topology.restLength.size() > 0;
   for (std::size_t b = 0; b < topology.batches.size(); ++b) {
     const ConstraintParams& params = cloth.params[topology.batchKinds[b]];
     if (!params.tears()) continue;
-    const float strain = params.tearStrain > 0.0f ? params.tearStrain : INFINITY;
-    // |lambda| / dt^2 > force, written without a division; only while the multipliers are kept.
-    const bool byForce = params.tearForce > 0.0f && params.compliance > 0.0f && cloth.lambda.size() > 0;
-    const float multiplier = params.tearForce * dt * dt;
+    TearLimit limit;
+    if (params.tearStrain > 0.0f) limit.strainFactor = (1.0f + params.tearStrain) * (1.0f + params.tearStrain);
+    limit.byForce = params.tearForce > 0.0f && params.compliance > 0.0f && cloth.lambda.size() > 0;
+    limit.multiplier = params.tearForce * dt * dt;  // |lambda| / dt^2 > force, without a division
     const ConstraintRange batch = topology.batches[b];
-    for (std::uint32_t c = batch.begin; c < batch.end; ++c) {
-      const std::uint32_t i = topology.first[c], j = topology.second[c];
-      const float dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
-      const float rest = perLink ? topology.restLength[c] : topology.batchRest[b];
-      const float stretch = std::sqrt(dx * dx + dy * dy + dz * dz) - rest;
-      if (!(stretch > 0.0f)) continue;  // a link tears under tension only
-      if (stretch > strain * rest || (byForce && std::fabs(cloth.lambda[c]) > multiplier)) tearing.torn.push_back(c);
+    if (perLink) {
+      findInBatch<true>(cloth, batch.begin, batch.end, 0.0f, limit, tearing.torn);
+    } else {
+      findInBatch<false>(cloth, batch.begin, batch.end, topology.batchRest[b], limit, tearing.torn);
     }
   }
   std::sort(tearing.torn.begin(), tearing.torn.end());  // batches are in kind order, not index order
