@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "test_support.h"
@@ -212,6 +213,21 @@ TEST(Tearing, AttachedCurtainInAirOverTheGroundTearsAndStaysFinite) {
   }
   world.detach(rail);
   for (int step = 0; step < 10; ++step) EXPECT_EQ(world.step().flags & kStepNonFinite, 0u);
+}
+
+TEST(Tearing, ThresholdsAreCheckedAtTheLibraryBoundary) {
+  ClothDef cloth = test::makeCurtain(8, 1.0f, 1.0f, PinPattern::FirstRow);
+  cloth.shear.tearStrain = -0.5f;
+  EXPECT_NE(std::string(checkClothDef(cloth)).find("tearStrain"), std::string::npos);
+  cloth.shear.tearStrain = 1000.0f;  // over kMaxTearStrain
+  EXPECT_NE(std::string(checkClothDef(cloth)).find("tearStrain"), std::string::npos);
+  cloth.shear.tearStrain = 0.2f;
+  cloth.bend.tearForce = 10.0f;  // a rigid family: no force to compare
+  EXPECT_NE(std::string(checkClothDef(cloth)).find("tearForce needs compliance"), std::string::npos);
+  cloth.bend.compliance = 1e-4f;
+  EXPECT_STREQ(checkClothDef(cloth), "");
+  MeshClothDef mesh = hangingTriangle({true, 1.0f, 0.0f, 0.0f, NAN});
+  EXPECT_NE(std::string(checkMeshClothDef(mesh)).find("tearForce"), std::string::npos);
 }
 
 TEST(Tearing, AClothWithoutThresholdsHasNoTearingState) {
