@@ -1,6 +1,6 @@
 // Tearing: links break above their family's stretch or force threshold, and only then; a cannon
 // ball punches through a curtain that tears and is held by one that does not; the same bytes on
-// any number of threads.
+// any number of threads and at every SIMD level.
 
 #include <gtest/gtest.h>
 
@@ -143,6 +143,23 @@ TEST(Tearing, TearingGivesTheSameBytesOnOneAndTwoThreads) {
   EXPECT_EQ(one.tornLinks, two.tornLinks);
   ASSERT_EQ(one.state.size(), two.state.size());
   EXPECT_EQ(std::memcmp(one.state.data(), two.state.data(), one.state.size() * sizeof(float)), 0);
+}
+
+TEST(Tearing, TearingGivesTheSameBytesAtEverySimdLevel) {
+  const SimdLevel detected = detectedSimdLevel();
+  setSimdLevel(SimdLevel::Scalar);
+  const Shot scalar = fireThroughCurtain(shotCurtain(32, 0.1f));
+  ASSERT_GT(scalar.tornLinks, 0);
+  for (SimdLevel level : {SimdLevel::Avx2, SimdLevel::Avx512}) {
+    if (static_cast<int>(level) > static_cast<int>(detected)) continue;  // not on this processor
+    ASSERT_EQ(setSimdLevel(level), level);
+    const Shot vector = fireThroughCurtain(shotCurtain(32, 0.1f));
+    EXPECT_EQ(vector.tornLinks, scalar.tornLinks) << simdLevelName(level);
+    ASSERT_EQ(vector.state.size(), scalar.state.size()) << simdLevelName(level);
+    EXPECT_EQ(std::memcmp(vector.state.data(), scalar.state.data(), scalar.state.size() * sizeof(float)), 0)
+        << simdLevelName(level);
+  }
+  setSimdLevel(detected);
 }
 
 TEST(Tearing, ATornCurtainsTrianglesStayValidAndItsHoleShows) {
