@@ -127,6 +127,36 @@ TEST(TearingSplit, CrackAlongARowPartsTheClothIntoTwoPieces) {
   }
 }
 
+// Every array sized per particle, per link or per triangle follows the rebuild.
+TEST(TearingSplit, EveryArrayFollowsTheNewShape) {
+  Cloth cloth = movingCloth();
+  cloth.params[static_cast<int>(ConstraintKind::Shear)].compliance = 1e-5f;
+  allocateMultipliersIfCompliant(cloth);
+  breakAlongRow(cloth, 4);
+  std::vector<std::uint32_t> splitFrom;
+  tearLinks(cloth, splitFrom);
+  const ClothTopology& t = *cloth.topology;
+  const std::size_t n = cloth.particles.size();
+  EXPECT_EQ(n, std::size_t{kResolution} * kResolution + splitFrom.size());
+  for (const AlignedArray<float>* a :
+       {&cloth.particles.y, &cloth.particles.previousZ, &cloth.particles.carryY, &cloth.particles.baseInverseMass})
+    EXPECT_EQ(a->size(), n);
+  EXPECT_EQ(cloth.lambda.size(), t.constraintCount() + t.hingeCount());
+  EXPECT_EQ(cloth.interleaved.size(), t.interleavedSweep ? 4 * n : 0);
+  EXPECT_EQ(cloth.anchorX.size(), t.tetherAnchor.size());
+  EXPECT_EQ(t.tetherAnchor.size(), static_cast<std::size_t>(t.tetherLayers) * n);
+  EXPECT_EQ(cloth.patchBounds.size(), t.patches.size());
+  EXPECT_EQ(t.linkStart.size(), n + 1);
+  EXPECT_EQ(t.tileStart.back(), n);
+  EXPECT_EQ(cloth.tearing.rest.size(), n);
+  EXPECT_EQ(cloth.tearing.originalTriangle.size(), t.triangleCount());
+  EXPECT_EQ(cloth.tearing.torn.capacity() >= t.constraintCount(), true);  // the next check allocates nothing
+  for (std::uint32_t c = 0; c < t.constraintCount(); ++c) EXPECT_TRUE(t.first[c] < n && t.second[c] < n);
+  std::size_t pinned = 0;
+  for (std::size_t k = 0; k < n; ++k) pinned += cloth.particles.inverseMass[k] == 0.0f ? 1 : 0;
+  EXPECT_EQ(cloth.pinnedCount, pinned);
+}
+
 TEST(TearingSplit, ClothAtRestHasNoLinkOverItsThreshold) {
   Cloth cloth = movingCloth();
   EXPECT_EQ(findTornLinks(cloth, 1.0f / 120.0f), 0u);
