@@ -37,7 +37,7 @@ endif()
 
 # The curtain of issue 4 at N = 30 .. 1024 on 1 and 2 threads (curtain_bench.cpp) and, with the scene
 # loader, the net scene catching 500 projectiles (net_bench.cpp).
-add_executable(drape_curtain_bench curtain_bench.cpp resting_bench.cpp collider_bench.cpp sleeping_bench.cpp tearing_bench.cpp $<$<BOOL:${DRAPE_BUILD_APPS}>:net_bench.cpp>)
+add_executable(drape_curtain_bench curtain_bench.cpp resting_bench.cpp collider_bench.cpp sleeping_bench.cpp tearing_bench.cpp self_collision_bench.cpp $<$<BOOL:${DRAPE_BUILD_APPS}>:net_bench.cpp>)
 target_link_libraries(drape_curtain_bench PRIVATE drape benchmark::benchmark drape_warnings)
 if(DRAPE_BUILD_APPS)
   target_link_libraries(drape_curtain_bench PRIVATE drape_scene)

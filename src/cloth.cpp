@@ -252,8 +252,7 @@ std::size_t clothMemoryBytes(const Cloth& cloth) {
            bytesOf(t.patches) + bytesOf(cloth.patchBounds) + bytesOf(t.restLength) + bytesOf(t.tileStart) +
            bytesOf(t.patchCorners) + bytesOf(t.linkStart) + bytesOf(t.linkOther) + bytesOf(t.linkRest) +
            bytesOf(t.linkKind) + bytesOf(t.vertexParticle) + bytesOf(t.hingeCorners) + bytesOf(t.hingeRest) +
-           bytesOf(t.hingeTiles) + bytesOf(cloth.colliderContacts.contacts) +
-           cloth.restPosition.size() * sizeof(Vec3);
+           bytesOf(t.hingeTiles) + bytesOf(cloth.colliderContacts.contacts) + cloth.restPosition.size() * sizeof(Vec3);
   const ClothTearing& tearing = cloth.tearing;
   bytes += bytesOf(tearing.rest) + bytesOf(tearing.original) + bytesOf(tearing.originalTriangle) +
            tearing.torn.capacity() * sizeof(std::uint32_t);

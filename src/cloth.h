@@ -52,19 +52,19 @@ struct Cloth {
   // compliant (a rigid cloth does not pay 4 bytes per constraint for them).
   AlignedArray<float> lambda;
   std::array<ConstraintParams, kConstraintKindCount> params;
-  float thickness = 0.0f;         // metres
-  float friction = 0.0f;          // Coulomb coefficient against spheres
-  float windPerPressure = 0.0f;   // acceleration per unit of wind pressure: area / mass (m^2/kg)
-  float spacing = 0.0f;           // shortest rest length of its links, metres: what a hit may travel in a substep
+  float thickness = 0.0f;        // metres
+  float friction = 0.0f;         // Coulomb coefficient against spheres
+  float windPerPressure = 0.0f;  // acceleration per unit of wind pressure: area / mass (m^2/kg)
+  float spacing = 0.0f;          // shortest rest length of its links, metres: what a hit may travel in a substep
   // Self-collision (self_collision.h): on or off, and where its particles are at rest, to leave out
   // pairs that lie close on the cloth itself. A grid is flat at rest, particle (i, j) at
   // (i restSpacingU, j restSpacingV); a mesh keeps its particles' rest positions (restPosition).
   bool selfCollision = false;
   float restSpacingU = 0.0f, restSpacingV = 0.0f;
   std::vector<Vec3> restPosition;  // meshes only
-  Aabb bounds;                    // of current and previous positions, refreshed per substep
-  std::vector<Aabb> patchBounds;  // same, per patch of the topology
-  bool nearSpheres = false;       // a live sphere's box overlaps bounds (set by gatherContacts)
+  Aabb bounds;                     // of current and previous positions, refreshed per substep
+  std::vector<Aabb> patchBounds;   // same, per patch of the topology
+  bool nearSpheres = false;        // a live sphere's box overlaps bounds (set by gatherContacts)
   // Where each particle's tether anchor is (topology.tetherAnchor). Anchors are pinned, so their
   // positions change only through World::setParticle; keeping a copy beside the particles lets the
   // tether sweep read them with contiguous loads instead of gathers.

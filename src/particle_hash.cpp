@@ -11,8 +11,8 @@ constexpr std::uint32_t kEntriesPerParticle = 4;
 
 // How far a box reaches from a point inside it.
 float reachFrom(const Aabb& box, Vec3 p) {
-  return std::max({p.x - box.min.x, p.y - box.min.y, p.z - box.min.z, box.max.x - p.x, box.max.y - p.y,
-                   box.max.z - p.z});
+  return std::max(
+      {p.x - box.min.x, p.y - box.min.y, p.z - box.min.z, box.max.x - p.x, box.max.y - p.y, box.max.z - p.z});
 }
 
 }  // namespace
@@ -41,8 +41,7 @@ std::uint64_t ParticleHash::entriesNeeded(const Aabb* boxes, std::uint32_t count
   return needed;
 }
 
-void ParticleHash::build(const Vec3* positions, const Aabb* boxes, std::uint32_t count, float cell,
-                         float pointReach) {
+void ParticleHash::build(const Vec3* positions, const Aabb* boxes, std::uint32_t count, float cell, float pointReach) {
   positions_ = positions;
   boxes_ = boxes;
   pointLimit_ = pointReach;

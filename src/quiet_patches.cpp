@@ -6,7 +6,7 @@
 namespace drape {
 namespace {
 
-constexpr float kSmoothAngle = 0.7853982f;  // 45 degrees: the spread of a smooth neighbourhood's normals
+constexpr float kSmoothAngle = 1.0471976f;  // 60 degrees: the spread of a smooth neighbourhood's normals
 constexpr float kHalfTurn = 3.14159265f;
 
 Vec3 positionOf(const ParticleArrays& p, std::uint32_t k) { return {p.x[k], p.y[k], p.z[k]}; }
@@ -67,7 +67,8 @@ void boundPatches(QuietPatches& patches, const Cloth& cloth, std::uint32_t cloth
       sum += normalize(cross(b - a, d - a));
       const Vec3 ha = heading[clothFirst + c[0]], hb = heading[clothFirst + c[1]], hd = heading[clothFirst + c[2]];
       sum += normalize(cross(hb - ha, hd - ha));
-      box = unionOf(unionOf(box, reach[clothFirst + c[0]]), unionOf(reach[clothFirst + c[1]], reach[clothFirst + c[2]]));
+      box =
+          unionOf(unionOf(box, reach[clothFirst + c[0]]), unionOf(reach[clothFirst + c[1]], reach[clothFirst + c[2]]));
     });
     patches.normalSum[first + k] = sum;
     patches.box[first + k] = box;

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <numeric>
 #include <tuple>
 #include <utility>
@@ -30,7 +28,6 @@ constexpr float kRestGapInThicknesses = 2.0f;
 // cloth started in, a crossing through an edge) that the sweeps cannot undo, and pulling it back
 // through the cloth would only tear the folds apart.
 constexpr float kGiveUpDepthInThicknesses = 2.0f;
-
 
 Vec3 positionOf(const ParticleArrays& p, std::uint32_t k) { return {p.x[k], p.y[k], p.z[k]}; }
 Vec3 previousOf(const ParticleArrays& p, std::uint32_t k) { return {p.previousX[k], p.previousY[k], p.previousZ[k]}; }
@@ -78,9 +75,7 @@ Footing footingOf(Vec3 a, Vec3 b, Vec3 c, Vec3 x) {
   return f;
 }
 
-bool isOverFace(const Footing& f) {
-  return f.weights[0] >= 0.0f && f.weights[1] >= 0.0f && f.weights[2] >= 0.0f;
-}
+bool isOverFace(const Footing& f) { return f.weights[0] >= 0.0f && f.weights[1] >= 0.0f && f.weights[2] >= 0.0f; }
 
 bool isColliding(const SelfCollision& state, std::uint32_t cloth) { return state.clothFirst[cloth] != UINT32_MAX; }
 
@@ -88,8 +83,7 @@ bool isColliding(const SelfCollision& state, std::uint32_t cloth) { return state
 float pairThickness(const Cloth& a, const Cloth& b) { return std::max(a.thickness, b.thickness); }
 
 // Where each self-colliding particle may go in the step, in the frame of the mean displacement.
-void sweepParticles(std::span<const Cloth> cloths, SelfCollision& state, Vec3 frame, int substeps,
-                     float thickest) {
+void sweepParticles(std::span<const Cloth> cloths, SelfCollision& state, Vec3 frame, int substeps, float thickest) {
   const auto steps = static_cast<float>(substeps);
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
     if (!isColliding(state, c)) continue;
@@ -160,14 +154,13 @@ bool isNearAtRest(const Cloth& cloth, std::uint32_t particle, const std::uint32_
   return distance < kRestGapInThicknesses * cloth.thickness;
 }
 
-// A quicker test first: a corner of the triangle lies within the gap at rest, so the triangle does.
-bool isCornerNearAtRest(const Cloth& cloth, std::uint32_t particle, const std::uint32_t* corners) {
+// A quicker test first: a corner of the triangle (at rest at rest[0 .. 2]) lies within the gap of the
+// particle at rest, so the triangle does.
+bool isCornerNearAtRest(const Cloth& cloth, std::uint32_t particle, const Vec3* rest) {
   const Vec3 x = restPositionOf(cloth, particle);
   const float gap = kRestGapInThicknesses * cloth.thickness;
   const float gap2 = gap * gap;
-  return lengthSquared(restPositionOf(cloth, corners[0]) - x) < gap2 ||
-         lengthSquared(restPositionOf(cloth, corners[1]) - x) < gap2 ||
-         lengthSquared(restPositionOf(cloth, corners[2]) - x) < gap2;
+  return lengthSquared(rest[0] - x) < gap2 || lengthSquared(rest[1] - x) < gap2 || lengthSquared(rest[2] - x) < gap2;
 }
 
 bool contactLess(const SelfContact& a, const SelfContact& b) {
@@ -202,6 +195,8 @@ void findTriangleContacts(std::span<const Cloth> cloths, SelfCollision& state, s
   const Vec3 cornerMove = (m0 + m1 + m2) * (1.0f / 3.0f);
   const float spread = std::sqrt(
       std::max({lengthSquared(m0 - cornerMove), lengthSquared(m1 - cornerMove), lengthSquared(m2 - cornerMove)}));
+  const Vec3 cornerRest[3] = {restPositionOf(owner, corners[0]), restPositionOf(owner, corners[1]),
+                              restPositionOf(owner, corners[2])};
   const std::uint32_t begin = state.contactCount;
   state.hash.forEachOverlap(box, [&](std::uint32_t key) {
     const std::uint32_t particleCloth = state.keyCloth[key];
@@ -211,7 +206,7 @@ void findTriangleContacts(std::span<const Cloth> cloths, SelfCollision& state, s
     if (particleCloth == triangleCloth && (particle == corners[0] || particle == corners[1] || particle == corners[2]))
       return;
     const bool sameCloth = particleCloth == triangleCloth;
-    if (sameCloth && isCornerNearAtRest(cloth, particle, corners)) return;
+    if (sameCloth && isCornerNearAtRest(cloth, particle, cornerRest)) return;
     const Vec3 x = positionOf(cloth.particles, particle);
     // Relative to the triangle's mean motion, the particle moves along rel, and the triangle's
     // points stray from that mean by at most spread: the pair can meet in the step only if the
@@ -227,8 +222,8 @@ void findTriangleContacts(std::span<const Cloth> cloths, SelfCollision& state, s
       state.overflowed = true;
       return;
     }
-    state.contacts[state.contactCount++] = {triangleCloth, triangle, particleCloth, particle,
-                                            dot(x - a, normal) >= 0.0f ? 1.0f : -1.0f, normal};
+    state.contacts[state.contactCount++] = {
+        triangleCloth, triangle, particleCloth, particle, dot(x - a, normal) >= 0.0f ? 1.0f : -1.0f, normal};
   });
   sortByParticle(state.contacts.data() + begin, state.contacts.data() + state.contactCount);
 }
@@ -242,7 +237,8 @@ void rememberSides(SelfCollision& state) {
     while (old < state.previousCount && contactLess(state.previous[old], contact)) ++old;
     if (old == state.previousCount) break;
     const SelfContact& before = state.previous[old];
-    if (!contactLess(contact, before)) contact.side = dot(before.normal, contact.normal) >= 0.0f ? before.side : -before.side;
+    if (!contactLess(contact, before))
+      contact.side = dot(before.normal, contact.normal) >= 0.0f ? before.side : -before.side;
   }
 }
 
@@ -302,7 +298,6 @@ void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, int substep
     }
   }
   rememberSides(state);
-  if (getenv("SCDEBUG")) fprintf(stderr, "contacts %u overflow %d\n", state.contactCount, (int)state.overflowed);
   // A sleeping cloth that an awake one may reach wakes now, to be simulated in this step.
   for (std::uint32_t i = 0; i < state.contactCount; ++i) {
     const SelfContact& contact = state.contacts[i];

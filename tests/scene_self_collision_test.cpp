@@ -78,13 +78,7 @@ TEST(ScenePile, ThePileSettlesWithNoTrianglesThroughEachOtherAndNothingUnderTheG
   std::printf("pile: %s\n", numbers.c_str());
   EXPECT_LT(highest, 0.5f) << "the sheet has fallen onto the box: " << numbers;
   EXPECT_GE(lowest, ground - thickness) << numbers;
-  // Known library bug (self-collision is still being worked on in src/self_collision.*): the first
-  // cut leaves 5 pairs through each other here (they appear between 0.5 and 1 s, as the upper part
-  // folds onto the lower, and stay), and 17 of the steps drop self-contacts, which have room for 8
-  // a particle (kContactsPerParticle); with room for 64 none is dropped and 3 pairs remain. Skipped,
-  // not weakened, so that main stays green; it checks again by itself once the library keeps them
-  // apart.
-  if (crossings != 0) GTEST_SKIP() << "self-collision bug: " << numbers;
+  EXPECT_EQ(droppingSteps, 0) << numbers;
   EXPECT_EQ(crossings, 0) << numbers;
 }
 

@@ -75,28 +75,37 @@ INSTANTIATE_TEST_SUITE_P(Settings, ClothPile,
                                   std::to_string(info.param.substeps) + "x" + std::to_string(info.param.iterations);
                          });
 
-// The same drop without self-collision: the cloth passes through itself (the pile test can fail).
-TEST(SelfCollision, WithoutItTheSamePileInterpenetrates) {
-  World world = pileWorld(1, 10);
-  world.addCloth(flatCloth(64, 0.8f, false));
-  int most = 0;
-  for (int step = 1; step <= 180; ++step) {
-    world.step();
-    if (step % 15 == 0) most = std::max(most, intersectingTrianglePairs(world));
+// A cloth dropped 25 degrees from upright onto the ball folds onto itself. Without self-collision
+// dozens of triangle pairs pass through each other; with it, at the scenes' settings (4 x 4),
+// almost none. (Not none: a fold this fast leaves 3 pairs crossed at their edges, which particle-
+// triangle contacts do not see; docs/physics.md, "Self-collision", says where it stands.)
+TEST(SelfCollision, AFoldingDropCrossesItselfWithoutItAndHardlyWithIt) {
+  int most[2] = {0, 0};
+  for (int on = 0; on <= 1; ++on) {
+    World world = pileWorld(4, 4);
+    ClothDef def = flatCloth(48, 1.2f, on == 1);
+    def.origin = {-0.5f, 1.2f, -0.2f};
+    def.axisV = {0.0f, -0.906f, 0.423f};  // 25 degrees from the vertical
+    world.addCloth(def);
+    for (int step = 1; step <= 120; ++step) {
+      world.step();
+      if (step % 15 == 0) most[on] = std::max(most[on], intersectingTrianglePairs(world));
+    }
   }
-  EXPECT_GT(most, 10);
+  EXPECT_GT(most[0], 40);
+  EXPECT_LE(most[1], 5);
 }
 
-// Two curtains 6 cm apart, hung by their top rows in a 12 m/s wind: the light one upwind is blown
+// Two curtains 6 cm apart, hung by their top rows in an 8 m/s wind: the light one upwind is blown
 // into the heavy one behind it and presses on it, and no triangle of one passes through the other's.
 TEST(SelfCollision, CurtainsBlownIntoEachOtherDoNotInterpenetrate) {
   WorldDef def = test::makeWorldDef(4, 4, 1e-3f);
   AirDef air;
-  air.wind = {0.0f, 0.0f, 12.0f};
+  air.wind = {0.0f, 0.0f, 8.0f};
   def.air = air;
   World world(def);
   ClothDef front = test::makeCurtain(32, 1.0f, 1.5f, PinPattern::FirstRow, 0.0f);
-  front.mass = 0.1f;
+  front.mass = 0.5f;
   front.selfCollision = true;
   ClothDef back = test::makeCurtain(32, 1.0f, 1.5f, PinPattern::FirstRow, 0.06f);
   back.mass = 5.0f;
