@@ -42,6 +42,7 @@ struct ClothTearing {
   int resolutionU = 0, resolutionV = 0;         // of the grid it was built as (ClothView keeps them); 0 for a mesh
   bool tethers = false;                         // the definition asked for tethers
   BendModel bendModel = BendModel::Links;
+  bool suspended = false;  // World::setTearing(cloth, false): it can tear but does not now
   bool isOn() const { return !rest.empty(); }
 };
 

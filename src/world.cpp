@@ -403,7 +403,7 @@ int World::State::tearCloths(float dt) {
   int torn = 0;
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
     Cloth& cloth = cloths[c];
-    if (!cloth.tearing.isOn() || cloth.asleep) continue;
+    if (!cloth.tearing.isOn() || cloth.tearing.suspended || cloth.asleep) continue;
     const std::uint32_t count = findTornLinks(cloth, dt);
     if (count == 0) continue;
     const auto before = static_cast<std::uint32_t>(cloth.particles.size());
@@ -936,6 +936,22 @@ bool World::isSleeping(ClothId cloth) const {
 bool World::isSleeping(SphereId sphere) const {
   DRAPE_ASSERT(state().spheres.isLive(sphere), "isSleeping needs a live sphere");
   return state().spheres.asleep[sphere.index] != 0;
+}
+
+void World::setTearing(ClothId cloth, bool on) {
+  DRAPE_ASSERT(cloth.index < state().cloths.size(), "no such cloth");
+  state().cloths[cloth.index].tearing.suspended = !on;
+}
+
+bool World::tearing(ClothId cloth) const {
+  DRAPE_ASSERT(cloth.index < state().cloths.size(), "no such cloth");
+  const ClothTearing& tearing = state().cloths[cloth.index].tearing;
+  return tearing.isOn() && !tearing.suspended;
+}
+
+bool World::canTear(ClothId cloth) const {
+  DRAPE_ASSERT(cloth.index < state().cloths.size(), "no such cloth");
+  return state().cloths[cloth.index].tearing.isOn();
 }
 
 void World::setSelfCollision(ClothId cloth, bool on) {

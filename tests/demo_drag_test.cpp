@@ -174,4 +174,27 @@ TEST(DemoSwitches, TheSelfCollisionSwitchTurnsItForEveryCloth) {
   for (int s = 0; s < 3; ++s) EXPECT_EQ(world.step().flags & drape::kStepNonFinite, 0u);
 }
 
+// The tearing switch holds or frees every cloth that can tear, and leaves the others as they are.
+TEST(DemoSwitches, TheTearingSwitchHoldsAndFreesEveryTearingCloth) {
+  drape::World world{drape::WorldDef{}};
+  drape::ClothDef tearing;
+  tearing.resolutionU = tearing.resolutionV = 4;
+  tearing.structural.tearStrain = 0.2f;
+  drape::ClothDef plain;
+  plain.resolutionU = plain.resolutionV = 4;
+  const drape::ClothId torn = world.addCloth(tearing);
+  const drape::ClothId other = world.addCloth(plain);
+  Controls controls;
+  EXPECT_TRUE(controls.tearingOn) << "a scene's tearing cloths tear at first";
+  controls.tearingOn = false;
+  applyTearing(world, controls);
+  EXPECT_FALSE(world.tearing(torn));
+  EXPECT_FALSE(world.tearing(other));
+  controls.tearingOn = true;
+  applyTearing(world, controls);
+  EXPECT_TRUE(world.tearing(torn));
+  EXPECT_FALSE(world.tearing(other)) << "it cannot tear: no threshold";
+  EXPECT_NE(findSwitch(GLFW_KEY_T), nullptr);
+}
+
 }  // namespace

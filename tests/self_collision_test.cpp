@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "test_support.h"
@@ -66,14 +67,21 @@ TEST_P(ClothPile, PilesUpWithNoTrianglesPassingThroughEachOther) {
   EXPECT_GE(test::lowestParticle(world.cloth(cloth)), -1e-4f);
 }
 
+std::string pileCaseName(const ::testing::TestParamInfo<PileCase>& param) {
+  std::string name = "n";
+  name += std::to_string(param.param.resolution);
+  name += "_";
+  name += std::to_string(param.param.substeps);
+  name += "x";
+  name += std::to_string(param.param.iterations);
+  return name;
+}
+
 INSTANTIATE_TEST_SUITE_P(Settings, ClothPile,
                          ::testing::Values(PileCase{64, 1, 10, 0.01f},   // thickness 0.63 of the spacing
                                            PileCase{48, 4, 4, 0.01f},    // the scenes' settings
                                            PileCase{40, 2, 5, 0.004f}),  // a thin cloth: 0.16 of the spacing
-                         [](const auto& info) {
-                           return "n" + std::to_string(info.param.resolution) + "_" +
-                                  std::to_string(info.param.substeps) + "x" + std::to_string(info.param.iterations);
-                         });
+                         pileCaseName);
 
 // A cloth dropped 25 degrees from upright onto the ball folds onto itself. Without self-collision
 // dozens of triangle pairs pass through each other; with it, at the scenes' settings (4 x 4),

@@ -120,6 +120,31 @@ Shot fireThroughCurtain(const ClothDef& cloth, int threads = 1, int steps = 36) 
   return shot;
 }
 
+// World::setTearing(cloth, false) holds a cloth that can tear (the demo's switch): the same shot
+// tears nothing and the curtain holds the ball; switched back on, the cloth tears again.
+TEST(Tearing, ASwitchedOffClothHoldsAndTearsAgainWhenSwitchedOn) {
+  WorldDef def = test::makeWorldDef(10, 2);
+  World world(def);
+  const ClothId id = world.addCloth(shotCurtain(32, 0.1f));
+  const ClothId plain = world.addCloth(test::makeCurtain(8, 1.0f, 5.0f, PinPattern::FirstRow, 5.0f));
+  EXPECT_TRUE(world.canTear(id));
+  EXPECT_TRUE(world.tearing(id));
+  EXPECT_FALSE(world.canTear(plain));
+  world.setTearing(plain, true);
+  EXPECT_FALSE(world.tearing(plain)) << "a cloth without thresholds cannot be made to tear";
+  world.setTearing(id, false);
+  EXPECT_FALSE(world.tearing(id));
+  const SphereId ball = world.addSphere({{0.05f, 1.45f, 3.0f}, {0.0f, 0.0f, -25.0f}, 0.15f, 0.5f});
+  int torn = 0;
+  for (int step = 0; step < 36; ++step) torn += world.step().tornLinks;
+  EXPECT_EQ(torn, 0);
+  EXPECT_GT(world.sphere(ball).position.z, -1.0f) << "held, as a curtain that cannot tear";
+  world.setTearing(id, true);
+  world.addSphere({{-0.4f, 1.2f, 3.0f}, {0.0f, 0.0f, -25.0f}, 0.15f, 0.5f});
+  for (int step = 0; step < 36; ++step) torn += world.step().tornLinks;
+  EXPECT_GT(torn, 0);
+}
+
 TEST(Tearing, CannonBallPunchesThroughATearingCurtainThatOtherwiseHoldsIt) {
   const Shot held = fireThroughCurtain(shotCurtain(32, 0.0f));
   const Shot torn = fireThroughCurtain(shotCurtain(32, 0.1f));

@@ -258,6 +258,14 @@ class World {
   /// A cannon's current definition (aim and launch parameters as changed since).
   const CannonDef& cannon(CannonId cannon) const;
 
+  /// Lets a cloth that can tear (canTear) tear or holds its links whatever their strain, between
+  /// steps (the demo's tearing switch); no effect on a cloth that cannot.
+  void setTearing(ClothId cloth, bool on);
+  /// Whether a cloth tears now: it can (canTear) and setTearing has not switched it off.
+  bool tearing(ClothId cloth) const;
+  /// Whether a cloth can tear at all: one of its families has a tear threshold (ConstraintParams).
+  bool canTear(ClothId cloth) const;
+
   /// Turns a cloth's self-collision and cloth-cloth collision on or off (ClothDef::selfCollision),
   /// between steps; the scratch it needs is sized here, not in a step.
   void setSelfCollision(ClothId cloth, bool on);

@@ -413,6 +413,7 @@ class DemoApp {
     controls_.sceneAir = def.air;
     controls_.windOn = true;  // a scene starts as its file says
     controls_.selfCollisionOn = anySelfCollision(world);
+    controls_.tearingOn = true;  // a scene's tearing cloths tear until the switch says otherwise
     controls_.cloths.clear();
     for (std::size_t i = 0; i < session_->scene.cloths.size(); ++i) {
       const drape_scene::NamedCloth& cloth = session_->scene.cloths[i];

@@ -51,6 +51,7 @@ constexpr KeyBinding kKeyBindings[] = {
     // Switches of the simulation (simulation_switches.cpp), also checkboxes in the panel.
     {GLFW_KEY_A, Action::Switch, false, "A", "wind on or off: the scene's air and wind pressure"},
     {GLFW_KEY_C, Action::Switch, false, "C", "self-collision on or off, for every cloth"},
+    {GLFW_KEY_T, Action::Switch, false, "T", "tearing on or off, for every cloth that can tear"},
     {GLFW_KEY_ESCAPE, Action::Quit, false, "Esc", "quit"},
 };
 

@@ -39,6 +39,7 @@ struct Controls {
   std::optional<drape::AirDef> sceneAir;
   bool windOn = true;                 ///< wind switch: air and wind pressure act (simulation_switches.h)
   bool selfCollisionOn = false;       ///< self-collision switch: every cloth collides with itself and the others
+  bool tearingOn = true;              ///< tearing switch: cloths that can tear do (World::setTearing)
   std::vector<ClothControls> cloths;  ///< in scene order
   int selectedCannon = 0;             ///< index of the cannon the keys and sliders act on
   drape::LaunchParams launch;         ///< the selected cannon's shots

@@ -11,6 +11,7 @@ namespace {
 constexpr SimulationSwitch kSwitches[] = {
     {"wind", GLFW_KEY_A, &Controls::windOn, &applyWind},
     {"self-collision", GLFW_KEY_C, &Controls::selfCollisionOn, &applySelfCollision},
+    {"tearing", GLFW_KEY_T, &Controls::tearingOn, &applyTearing},
 };
 
 }  // namespace
@@ -57,6 +58,10 @@ void applySelfCollision(drape::World& world, const Controls& controls) {
     // A pile asleep in its folds would otherwise only feel the change once something touched it.
     world.wake(cloth);
   }
+}
+
+void applyTearing(drape::World& world, const Controls& controls) {
+  for (int i = 0; i < world.clothCount(); ++i) world.setTearing(world.clothId(i), controls.tearingOn);
 }
 
 }  // namespace drape_demo

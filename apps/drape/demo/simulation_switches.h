@@ -1,6 +1,6 @@
 #pragma once
 /// \file simulation_switches.h
-/// The simulation's live on/off switches (wind and self-collision now; tearing joins them, a row in
+/// The simulation's live on/off switches (wind, self-collision and tearing, rows of
 /// simulationSwitches()): each is a flag in Controls, a checkbox in the panel, a key with a help
 /// line (Action::Switch in the key table) and a function that makes the world follow the flag.
 /// Nothing here needs a window, so it is unit-tested.
@@ -46,5 +46,8 @@ bool anySelfCollision(const drape::World& world);
 /// Turns self-collision and cloth-cloth collision on or off for every cloth of the world, as the
 /// switch says (World::setSelfCollision); a cloth it changes is woken, so that the change shows at once.
 void applySelfCollision(drape::World& world, const Controls& controls);
+
+/// Lets every cloth that can tear tear, or holds their links, as the switch says (World::setTearing).
+void applyTearing(drape::World& world, const Controls& controls);
 
 }  // namespace drape_demo
