@@ -15,11 +15,18 @@ float reachFrom(const Aabb& box, Vec3 p) {
       {p.x - box.min.x, p.y - box.min.y, p.z - box.min.z, box.max.x - p.x, box.max.y - p.y, box.max.z - p.z});
 }
 
+// Eight buckets a particle (at least 16): few cells share one, so a query meets few entries of
+// cells it does not cover. reserve and build both size by it (a world of one patch once wrote past
+// the table, found by fuzz/load_and_step_fuzz).
+std::size_t bucketsFor(std::uint32_t particles) {
+  return std::bit_ceil(std::max<std::size_t>(8 * static_cast<std::size_t>(particles), 16));
+}
+
 }  // namespace
 
 void ParticleHash::reserve(std::uint32_t particles) {
   const std::size_t entries = static_cast<std::size_t>(std::max(particles, 1u)) * kEntriesPerParticle;
-  cellStart_ = AlignedArray<std::uint32_t>(std::bit_ceil(2 * entries) + 1);
+  cellStart_ = AlignedArray<std::uint32_t>(bucketsFor(particles) + 1);
   entries_ = AlignedArray<std::uint32_t>(entries, Unfilled{});
   pendingBucket_ = AlignedArray<std::uint32_t>(entries, Unfilled{});
   pendingKey_ = AlignedArray<std::uint32_t>(entries, Unfilled{});
@@ -57,8 +64,7 @@ void ParticleHash::build(const Vec3* positions, const Aabb* boxes, std::uint32_t
   for (std::uint32_t k = 0; k < count; ++k) {
     if (isPoint(k)) pointReach_ = std::max(pointReach_, reachFrom(boxes[k], positions[k]));
   }
-  // Eight buckets a particle: few cells share one, so a query meets few entries of cells it does not cover.
-  const std::size_t bucketCount = std::bit_ceil(std::max<std::size_t>(8 * static_cast<std::size_t>(count), 16));
+  const std::size_t bucketCount = bucketsFor(count);
   bucketMask_ = static_cast<std::uint32_t>(bucketCount - 1);
   std::fill(cellStart_.data(), cellStart_.data() + bucketCount + 1, 0u);
   std::uint32_t pending = 0;

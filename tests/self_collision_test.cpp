@@ -218,5 +218,15 @@ TEST(SelfCollision, IsSwitchedOnAndOffBetweenSteps) {
   EXPECT_FALSE(world.selfCollision(cloth));
 }
 
+// The smallest self-colliding cloth, one patch of one cell: its hashes are sized for it (one once
+// wrote past its patch table; the sanitizer build and fuzz/load_and_step_fuzz found it).
+TEST(SelfCollision, TheSmallestClothSteps) {
+  World world = pileWorld(1, 10);
+  ClothDef def = flatCloth(2, 0.3f, true);
+  const ClothId cloth = world.addCloth(def);
+  for (int step = 0; step < 60; ++step) ASSERT_EQ(world.step().flags & kStepNonFinite, 0u);
+  EXPECT_GE(test::lowestParticle(world.cloth(cloth)), 0.0f);
+}
+
 }  // namespace
 }  // namespace drape
