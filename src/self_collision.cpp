@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <tuple>
 #include <utility>
 
@@ -255,10 +254,8 @@ void reserveSelfCollision(SelfCollision& state, std::span<const Cloth> cloths) {
   state.contactCount = state.previousCount = 0;
   state.overflowed = false;
   reserveQuietPatches(state.patches, cloths, state.clothFirst);
-  if (count == state.keyCount && state.keys.size() == count) return;
+  if (count == state.keyCount && state.keyCloth.size() == count) return;
   state.keyCount = count;
-  state.keys = AlignedArray<std::uint32_t>(count);
-  std::iota(state.keys.data(), state.keys.data() + count, 0u);
   state.keyCloth = AlignedArray<std::uint32_t>(count);
   state.sweep = AlignedArray<Aabb>(count);
   state.reach = AlignedArray<Aabb>(count);

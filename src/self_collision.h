@@ -53,7 +53,6 @@ struct SelfContact {
 struct SelfCollision {
   std::vector<std::uint32_t> clothFirst;  // per cloth: its first key (UINT32_MAX: not colliding)
   std::uint32_t keyCount = 0;             // self-colliding particles, of every such cloth
-  AlignedArray<std::uint32_t> keys;       // 0 .. keyCount - 1, what the grid inserts
   AlignedArray<std::uint32_t> keyCloth;   // the cloth of each key
   AlignedArray<Vec3> position;            // per key: where it is at the step's start
   AlignedArray<Aabb> sweep;               // per key: where it may go in the step, with slack
