@@ -7,14 +7,6 @@
 namespace drape {
 namespace {
 
-Vec3 positionOf(const ParticleArrays& p, std::uint32_t k) { return {p.x[k], p.y[k], p.z[k]}; }
-
-// The displacement over the last substep, x - x_prev + carry (integrate.h): velocity times dt.
-Vec3 displacementOf(const ParticleArrays& p, std::uint32_t k) {
-  return {(p.x[k] - p.previousX[k]) + p.carryX[k], (p.y[k] - p.previousY[k]) + p.carryY[k],
-          (p.z[k] - p.previousZ[k]) + p.carryZ[k]};
-}
-
 // The air's force on a triangle (triangleAirForce), and, when the step cannot take it whole, what it
 // can: drag is explicit here, and a force that would change the triangle's velocity by more than the
 // relative wind in one substep overshoots (quadratic drag, linearised, is stable while F dt / m <

@@ -7,6 +7,7 @@
 #include <cstddef>
 
 #include "aligned_array.h"
+#include "drape/math.h"
 
 namespace drape {
 
@@ -33,5 +34,16 @@ struct ParticleArrays {
   AlignedArray<float> inverseMass;                      // 1/kg; 0 = pinned (never moves)
   AlignedArray<float> baseInverseMass;                  // inverse mass before any drag-pinning
 };
+
+// Particle k's position, and where it was one substep ago.
+inline Vec3 positionOf(const ParticleArrays& p, std::size_t k) { return {p.x[k], p.y[k], p.z[k]}; }
+inline Vec3 previousOf(const ParticleArrays& p, std::size_t k) {
+  return {p.previousX[k], p.previousY[k], p.previousZ[k]};
+}
+// Its displacement over the last substep, x - x_prev + carry (integrate.h): velocity times dt.
+inline Vec3 displacementOf(const ParticleArrays& p, std::size_t k) {
+  return {(p.x[k] - p.previousX[k]) + p.carryX[k], (p.y[k] - p.previousY[k]) + p.carryY[k],
+          (p.z[k] - p.previousZ[k]) + p.carryZ[k]};
+}
 
 }  // namespace drape

@@ -2,41 +2,100 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
+
+#include "boxes.h"
 
 namespace drape {
 namespace {
 
 constexpr float kSmoothAngle = 1.0471976f;  // 60 degrees: the spread of a smooth neighbourhood's normals
-constexpr float kHalfTurn = 3.14159265f;
+// A patch's side: a resting particle's box reaches 1.25 thicknesses round it (self_collision.cpp's
+// slack), and a patch's particles stray from its cube by up to an edge (its triangles are placed by
+// their centres), so the boxes of two patches a patch apart at rest stay apart when the cube is
+// wider than 2.5 thicknesses and two edges.
+constexpr float kPatchSideInThicknesses = 3.0f;
+constexpr float kPatchSideInEdges = 2.0f;
+constexpr float kFarthestCube = 1 << 30;
 
-Vec3 positionOf(const ParticleArrays& p, std::uint32_t k) { return {p.x[k], p.y[k], p.z[k]}; }
-
-Aabb unionOf(const Aabb& a, const Aabb& b) {
-  return {{std::min(a.min.x, b.min.x), std::min(a.min.y, b.min.y), std::min(a.min.z, b.min.z)},
-          {std::max(a.max.x, b.max.x), std::max(a.max.y, b.max.y), std::max(a.max.z, b.max.z)}};
+float meanRestEdge(const Cloth& cloth) {
+  const ClothTopology& topology = *cloth.topology;
+  double sum = 0.0;
+  for (std::uint32_t t = 0; t < topology.triangleCount(); ++t) {
+    const std::uint32_t* c = &topology.triangles[3 * t];
+    const Vec3 a = restPositionOf(cloth, c[0]), b = restPositionOf(cloth, c[1]), d = restPositionOf(cloth, c[2]);
+    sum += length(b - a) + length(d - b) + length(a - d);
+  }
+  return topology.triangleCount() > 0 ? static_cast<float>(sum / (3.0 * topology.triangleCount())) : 0.0f;
 }
 
-constexpr Aabb kNoBox{{1e30f, 1e30f, 1e30f}, {-1e30f, -1e30f, -1e30f}};
+int cubeOf(float value, float inverseSide) {
+  const float cube = std::floor(value * inverseSide);
+  return static_cast<int>(std::clamp(cube, -kFarthestCube, kFarthestCube));
+}
 
-// Calls visit(triangle) for every triangle of a patch.
-template <typename Visit>
-void forEachPatchTriangle(const ClothTopology& topology, const ClothPatch& patch, Visit&& visit) {
-  if (!topology.isGrid()) {
-    for (std::uint32_t t = patch.triangleBegin; t < patch.triangleEnd; ++t) visit(t);
-    return;
+// The patches of one cloth: its triangles grouped by the cube that holds their centre at rest, in
+// the order of the cubes (x, then y, then z), each patch's triangles ascending.
+void makePatches(const Cloth& cloth, std::uint32_t clothIndex, std::uint32_t& patchCount,
+                 std::vector<std::uint32_t>& starts, std::vector<std::uint32_t>& members,
+                 std::vector<std::uint32_t>& clothOfPatch) {
+  const ClothTopology& topology = *cloth.topology;
+  const float side = kPatchSideInThicknesses * cloth.thickness + kPatchSideInEdges * meanRestEdge(cloth);
+  const float inverseSide = side > 0.0f && std::isfinite(side) ? 1.0f / side : 1.0f;
+  struct Keyed {
+    int x, y, z;
+    std::uint32_t triangle;
+  };
+  std::vector<Keyed> keyed(topology.triangleCount());
+  for (std::uint32_t t = 0; t < topology.triangleCount(); ++t) {
+    const std::uint32_t* c = &topology.triangles[3 * t];
+    const Vec3 centre =
+        (restPositionOf(cloth, c[0]) + restPositionOf(cloth, c[1]) + restPositionOf(cloth, c[2])) * (1.0f / 3.0f);
+    keyed[t] = {cubeOf(centre.x, inverseSide), cubeOf(centre.y, inverseSide), cubeOf(centre.z, inverseSide), t};
   }
-  const auto cellsU = static_cast<std::uint32_t>(topology.resolutionU - 1);
-  for (int j = patch.cellV0; j < patch.cellV1; ++j) {
-    for (int i = patch.cellU0; i < patch.cellU1; ++i) {
-      const std::uint32_t cell = static_cast<std::uint32_t>(j) * cellsU + static_cast<std::uint32_t>(i);
-      visit(2 * cell);
-      visit(2 * cell + 1);
+  std::sort(keyed.begin(), keyed.end(), [](const Keyed& a, const Keyed& b) {
+    return std::tie(a.x, a.y, a.z, a.triangle) < std::tie(b.x, b.y, b.z, b.triangle);
+  });
+  for (std::size_t i = 0; i < keyed.size(); ++i) {
+    const bool newCube = i == 0 || std::tie(keyed[i].x, keyed[i].y, keyed[i].z) !=
+                                       std::tie(keyed[i - 1].x, keyed[i - 1].y, keyed[i - 1].z);
+    if (newCube) {
+      starts.push_back(static_cast<std::uint32_t>(members.size()));
+      clothOfPatch.push_back(clothIndex);
+      ++patchCount;
+    }
+    members.push_back(keyed[i].triangle);
+  }
+}
+
+// Each patch's neighbours among the patches of one cloth (from firstPatch on), through the
+// particles they share.
+void findNeighbours(QuietPatches& patches, const Cloth& cloth, std::uint32_t firstPatch, std::uint32_t endPatch) {
+  const ClothTopology& topology = *cloth.topology;
+  std::vector<std::vector<std::uint32_t>> patchesOf(cloth.particles.size());
+  for (std::uint32_t p = firstPatch; p < endPatch; ++p) {
+    for (std::uint32_t i = patches.patchStart[p]; i < patches.patchStart[p + 1]; ++i) {
+      const std::uint32_t t = patches.patchTriangles[i];
+      for (int e = 0; e < 3; ++e) {
+        std::vector<std::uint32_t>& list = patchesOf[topology.triangles[3 * t + e]];
+        if (list.empty() || list.back() != p) list.push_back(p);
+      }
     }
   }
+  std::vector<std::vector<std::uint32_t>> around(endPatch - firstPatch);
+  for (const std::vector<std::uint32_t>& list : patchesOf) {
+    for (std::uint32_t p : list) around[p - firstPatch].insert(around[p - firstPatch].end(), list.begin(), list.end());
+  }
+  for (std::uint32_t k = 0; k < around.size(); ++k) {
+    std::vector<std::uint32_t>& list = around[k];
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    for (std::uint32_t q : list) {
+      if (q != firstPatch + k) patches.neighbours.push_back(q);
+    }
+    patches.neighbourStart.push_back(static_cast<std::uint32_t>(patches.neighbours.size()));
+  }
 }
-
-// Angle between two unit vectors.
-float angleBetween(Vec3 a, Vec3 b) { return std::acos(std::clamp(dot(a, b), -1.0f, 1.0f)); }
 
 bool isNeighbour(const QuietPatches& patches, std::uint32_t p, std::uint32_t q) {
   const auto begin = patches.neighbours.begin() + patches.neighbourStart[p];
@@ -44,137 +103,166 @@ bool isNeighbour(const QuietPatches& patches, std::uint32_t p, std::uint32_t q) 
   return std::binary_search(begin, end, q);
 }
 
+Aabb translated(const Aabb& box, Vec3 by) { return {box.min + by, box.max + by}; }
+
+// Whether some particle of patch q may come within `thickness` of one of patch p in the step: in the
+// frame moving with p, p's particles stay in p's drift box, and q's in q's drift box carried along
+// by q's motion relative to p's.
+bool mayMeet(const QuietPatches& patches, std::uint32_t p, std::uint32_t q, float thickness) {
+  const Aabb& mine = patches.drift[p];
+  const Aabb grown{mine.min - Vec3{thickness, thickness, thickness}, mine.max + Vec3{thickness, thickness, thickness}};
+  const Aabb& theirs = patches.drift[q];
+  return grown.overlaps(unionOf(theirs, translated(theirs, patches.meanMove[q] - patches.meanMove[p])));
+}
+
 bool isSmooth(const QuietPatches& patches, std::uint32_t p) {
-  if (patches.halfAngle[p] > kSmoothAngle) return false;
+  if (patches.neighbourCos[p] > 1.0f) return false;
   for (std::uint32_t n = patches.neighbourStart[p]; n < patches.neighbourStart[p + 1]; ++n) {
     const std::uint32_t q = patches.neighbours[n];
-    if (angleBetween(patches.axis[p], patches.axis[q]) + patches.halfAngle[q] > kSmoothAngle) return false;
+    if (!(dot(patches.axis[p], patches.axis[q]) >= patches.neighbourCos[q])) return false;
   }
   return true;
 }
 
-// The normals' sum and the box of each patch of one cloth (first: its first patch).
-void boundPatches(QuietPatches& patches, const Cloth& cloth, std::uint32_t clothFirst, std::uint32_t first,
-                  const Aabb* reach, const Vec3* heading) {
+Vec3 unitOrZero(Vec3 v) {
+  const float length2 = lengthSquared(v);
+  return length2 > 0.0f ? v * (1.0f / std::sqrt(length2)) : Vec3{};
+}
+
+// Every triangle's unit normals, at the step's start and where it is heading.
+void normalsOfTriangles(QuietPatches& patches, const Cloth& cloth, std::uint32_t clothFirst, std::uint32_t first,
+                        const Vec3* heading) {
   const ClothTopology& topology = *cloth.topology;
-  for (std::uint32_t k = 0; k < topology.patches.size(); ++k) {
-    Vec3 sum{};
-    Aabb box = kNoBox;
-    forEachPatchTriangle(topology, topology.patches[k], [&](std::uint32_t t) {
-      const std::uint32_t* c = &topology.triangles[3 * t];
-      const Vec3 a = positionOf(cloth.particles, c[0]), b = positionOf(cloth.particles, c[1]),
-                 d = positionOf(cloth.particles, c[2]);
-      sum += normalize(cross(b - a, d - a));
-      const Vec3 ha = heading[clothFirst + c[0]], hb = heading[clothFirst + c[1]], hd = heading[clothFirst + c[2]];
-      sum += normalize(cross(hb - ha, hd - ha));
-      box =
-          unionOf(unionOf(box, reach[clothFirst + c[0]]), unionOf(reach[clothFirst + c[1]], reach[clothFirst + c[2]]));
-    });
-    patches.normalSum[first + k] = sum;
-    patches.box[first + k] = box;
+  const ParticleArrays& p = cloth.particles;
+  for (std::uint32_t t = 0; t < topology.triangleCount(); ++t) {
+    const std::uint32_t* c = &topology.triangles[3 * t];
+    const Vec3 a = positionOf(p, c[0]), b = positionOf(p, c[1]), d = positionOf(p, c[2]);
+    const Vec3 ha = heading[clothFirst + c[0]], hb = heading[clothFirst + c[1]], hd = heading[clothFirst + c[2]];
+    patches.normalNow[first + t] = unitOrZero(cross(b - a, d - a));
+    patches.normalHeading[first + t] = unitOrZero(cross(hb - ha, hd - ha));
   }
 }
 
-// Each patch's mean normal and how far its normals spread from it.
-void spreadOfNormals(QuietPatches& patches, const Cloth& cloth, std::uint32_t clothFirst, std::uint32_t first,
-                     const Vec3* heading) {
+// A patch's mean normal, the cosine its neighbours' axes must reach (QuietPatches::neighbourCos) and
+// the box of where its particles may reach.
+void boundPatch(QuietPatches& patches, std::uint32_t patch, const Cloth& cloth, std::uint32_t clothFirst,
+                const ParticleBounds& particles) {
+  const Aabb* sweep = particles.sweep;
+  const Aabb* reach = particles.reach;
   const ClothTopology& topology = *cloth.topology;
-  for (std::uint32_t k = 0; k < topology.patches.size(); ++k) {
-    const Vec3 sum = patches.normalSum[first + k];
-    const float length2 = lengthSquared(sum);
-    if (!(length2 > 1e-12f)) {
-      patches.axis[first + k] = {};
-      patches.halfAngle[first + k] = kHalfTurn;
-      continue;
-    }
-    const Vec3 axis = sum * (1.0f / std::sqrt(length2));
-    float least = 1.0f;
-    forEachPatchTriangle(topology, topology.patches[k], [&](std::uint32_t t) {
-      const std::uint32_t* c = &topology.triangles[3 * t];
-      const Vec3 a = positionOf(cloth.particles, c[0]), b = positionOf(cloth.particles, c[1]),
-                 d = positionOf(cloth.particles, c[2]);
-      const Vec3 ha = heading[clothFirst + c[0]], hb = heading[clothFirst + c[1]], hd = heading[clothFirst + c[2]];
-      // A collapsed triangle has no normal: it counts as pointing anywhere.
-      const Vec3 n0 = cross(b - a, d - a), n1 = cross(hb - ha, hd - ha);
-      const float l0 = lengthSquared(n0), l1 = lengthSquared(n1);
-      least = std::min(least, l0 > 0.0f ? dot(axis, n0) / std::sqrt(l0) : -1.0f);
-      least = std::min(least, l1 > 0.0f ? dot(axis, n1) / std::sqrt(l1) : -1.0f);
-    });
-    patches.axis[first + k] = axis;
-    patches.halfAngle[first + k] = std::acos(std::clamp(least, -1.0f, 1.0f));
+  const std::uint32_t first = patches.triangleFirst[patches.patchCloth[patch]];
+  const std::uint32_t begin = patches.patchStart[patch], end = patches.patchStart[patch + 1];
+  Vec3 sum{}, moves{};
+  Aabb box = kEmptyBox, swept = kEmptyBox;
+  for (std::uint32_t i = begin; i < end; ++i) {
+    const std::uint32_t t = patches.patchTriangles[i];
+    sum += patches.normalNow[first + t] + patches.normalHeading[first + t];
+    const std::uint32_t* c = &topology.triangles[3 * t];
+    moves += particles.move[clothFirst + c[0]] + particles.move[clothFirst + c[1]] + particles.move[clothFirst + c[2]];
+    box = unionOf(unionOf(box, reach[clothFirst + c[0]]), unionOf(reach[clothFirst + c[1]], reach[clothFirst + c[2]]));
+    swept =
+        unionOf(unionOf(swept, sweep[clothFirst + c[0]]), unionOf(sweep[clothFirst + c[1]], sweep[clothFirst + c[2]]));
   }
+  patches.box[patch] = box;
+  patches.sweep[patch] = swept;
+  const Vec3 meanMove = moves * (1.0f / static_cast<float>(3 * (end - begin)));
+  Aabb drift = kEmptyBox;
+  for (std::uint32_t i = begin; i < end; ++i) {
+    const std::uint32_t* c = &topology.triangles[3 * patches.patchTriangles[i]];
+    for (int e = 0; e < 3; ++e) {
+      const std::uint32_t key = clothFirst + c[e];
+      const Vec3 x = particles.position[key];
+      drift = unionOf(drift, boxOf(x, x + (particles.move[key] - meanMove), particles.slack[key]));
+    }
+  }
+  patches.meanMove[patch] = meanMove;
+  patches.drift[patch] = drift;
+  patches.centre[patch] = (box.min + box.max) * 0.5f;
+  const float length2 = lengthSquared(sum);
+  if (!(length2 > 1e-12f)) {
+    patches.axis[patch] = {};
+    patches.neighbourCos[patch] = 2.0f;
+    return;
+  }
+  const Vec3 axis = sum * (1.0f / std::sqrt(length2));
+  // A collapsed triangle has no normal (zero): it counts as pointing anywhere.
+  float least = 1.0f;
+  for (std::uint32_t i = begin; i < end; ++i) {
+    const std::uint32_t t = patches.patchTriangles[i];
+    const Vec3 now = patches.normalNow[first + t], next = patches.normalHeading[first + t];
+    least = std::min(least, lengthSquared(now) > 0.0f ? dot(axis, now) : -1.0f);
+    least = std::min(least, lengthSquared(next) > 0.0f ? dot(axis, next) : -1.0f);
+  }
+  const float halfAngle = std::acos(std::clamp(least, -1.0f, 1.0f));
+  patches.axis[patch] = axis;
+  patches.neighbourCos[patch] = halfAngle <= kSmoothAngle ? std::cos(kSmoothAngle - halfAngle) : 2.0f;
 }
 
 }  // namespace
 
 void reserveQuietPatches(QuietPatches& patches, std::span<const Cloth> cloths,
                          std::span<const std::uint32_t> clothFirst) {
-  patches.patchFirst.assign(cloths.size(), UINT32_MAX);
   patches.triangleFirst.assign(cloths.size(), UINT32_MAX);
-  std::uint32_t patchCount = 0, triangleCount = 0;
+  patches.patchFirst.assign(cloths.size(), UINT32_MAX);
+  std::uint32_t triangleCount = 0;
+  for (std::uint32_t c = 0; c < cloths.size(); ++c) {
+    if (clothFirst[c] == UINT32_MAX) continue;
+    patches.triangleFirst[c] = triangleCount;
+    triangleCount += cloths[c].topology->triangleCount();
+  }
+  std::vector<std::uint32_t> starts, members, clothOfPatch;
+  std::uint32_t patchCount = 0;
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
     if (clothFirst[c] == UINT32_MAX) continue;
     patches.patchFirst[c] = patchCount;
-    patches.triangleFirst[c] = triangleCount;
-    patchCount += static_cast<std::uint32_t>(cloths[c].topology->patches.size());
-    triangleCount += cloths[c].topology->triangleCount();
+    makePatches(cloths[c], c, patchCount, starts, members, clothOfPatch);
   }
+  starts.push_back(static_cast<std::uint32_t>(members.size()));
   patches.patchCount = patchCount;
-  patches.patchOfTriangle = AlignedArray<std::uint32_t>(triangleCount);
+  patches.patchStart = AlignedArray<std::uint32_t>(starts.size());
+  std::copy(starts.begin(), starts.end(), patches.patchStart.data());
+  patches.patchTriangles = AlignedArray<std::uint32_t>(members.size());
+  std::copy(members.begin(), members.end(), patches.patchTriangles.data());
+  patches.patchCloth = AlignedArray<std::uint32_t>(clothOfPatch.size());
+  std::copy(clothOfPatch.begin(), clothOfPatch.end(), patches.patchCloth.data());
   patches.neighbourStart.assign(1, 0u);
   patches.neighbours.clear();
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
     if (clothFirst[c] == UINT32_MAX) continue;
-    const ClothTopology& topology = *cloths[c].topology;
-    // The patches each particle is in, then each patch's neighbours through its particles.
-    std::vector<std::vector<std::uint32_t>> patchesOf(cloths[c].particles.size());
-    for (std::uint32_t k = 0; k < topology.patches.size(); ++k) {
-      forEachPatchTriangle(topology, topology.patches[k], [&](std::uint32_t t) {
-        patches.patchOfTriangle[patches.triangleFirst[c] + t] = k;
-        for (int e = 0; e < 3; ++e) {
-          std::vector<std::uint32_t>& list = patchesOf[topology.triangles[3 * t + e]];
-          if (list.empty() || list.back() != k) list.push_back(k);
-        }
-      });
-    }
-    std::vector<std::vector<std::uint32_t>> around(topology.patches.size());
-    for (const std::vector<std::uint32_t>& list : patchesOf) {
-      for (std::uint32_t p : list) around[p].insert(around[p].end(), list.begin(), list.end());
-    }
-    for (std::uint32_t k = 0; k < around.size(); ++k) {
-      std::vector<std::uint32_t>& list = around[k];
-      std::sort(list.begin(), list.end());
-      list.erase(std::unique(list.begin(), list.end()), list.end());
-      for (std::uint32_t q : list) {
-        if (q != k) patches.neighbours.push_back(patches.patchFirst[c] + q);
-      }
-      patches.neighbourStart.push_back(static_cast<std::uint32_t>(patches.neighbours.size()));
-    }
+    std::uint32_t end = patches.patchFirst[c];
+    while (end < patchCount && patches.patchCloth[end] == c) ++end;
+    findNeighbours(patches, cloths[c], patches.patchFirst[c], end);
   }
-  patches.normalSum = AlignedArray<Vec3>(patchCount);
+  patches.normalNow = AlignedArray<Vec3>(triangleCount);
+  patches.normalHeading = AlignedArray<Vec3>(triangleCount);
   patches.axis = AlignedArray<Vec3>(patchCount);
   patches.centre = AlignedArray<Vec3>(patchCount);
-  patches.halfAngle = AlignedArray<float>(patchCount);
+  patches.neighbourCos = AlignedArray<float>(patchCount);
   patches.box = AlignedArray<Aabb>(patchCount);
+  patches.sweep = AlignedArray<Aabb>(patchCount);
+  patches.meanMove = AlignedArray<Vec3>(patchCount);
+  patches.drift = AlignedArray<Aabb>(patchCount);
   patches.quiet = AlignedArray<std::uint8_t>(patchCount);
   patches.hash.reserve(patchCount);
 }
 
 void findQuietPatches(QuietPatches& patches, std::span<const Cloth> cloths, std::span<const std::uint32_t> clothFirst,
-                      const Aabb* reach, const Vec3* heading) {
-  double sideSum = 0.0;
-  for (std::uint32_t c = 0; c < cloths.size(); ++c) {
-    if (clothFirst[c] == UINT32_MAX) continue;
-    boundPatches(patches, cloths[c], clothFirst[c], patches.patchFirst[c], reach, heading);
-    spreadOfNormals(patches, cloths[c], clothFirst[c], patches.patchFirst[c], heading);
-  }
-  for (std::uint32_t p = 0; p < patches.patchCount; ++p) {
-    const Aabb& box = patches.box[p];
-    patches.centre[p] = (box.min + box.max) * 0.5f;
-    sideSum += std::max({box.max.x - box.min.x, box.max.y - box.min.y, box.max.z - box.min.z});
-    patches.quiet[p] = isSmooth(patches, p) ? 1 : 0;
-  }
+                      const ParticleBounds& particles) {
+  patches.meanSweepSide = 0.0f;
   if (patches.patchCount == 0) return;
+  for (std::uint32_t c = 0; c < cloths.size(); ++c) {
+    if (clothFirst[c] != UINT32_MAX)
+      normalsOfTriangles(patches, cloths[c], clothFirst[c], patches.triangleFirst[c], particles.heading);
+  }
+  double sideSum = 0.0, sweepSum = 0.0;
+  for (std::uint32_t p = 0; p < patches.patchCount; ++p) {
+    const std::uint32_t c = patches.patchCloth[p];
+    boundPatch(patches, p, cloths[c], clothFirst[c], particles);
+    sideSum += largestSide(patches.box[p]);
+    sweepSum += largestSide(patches.sweep[p]);
+  }
+  patches.meanSweepSide = static_cast<float>(sweepSum / patches.patchCount);
+  for (std::uint32_t p = 0; p < patches.patchCount; ++p) patches.quiet[p] = isSmooth(patches, p) ? 1 : 0;
   // Patches that overlap one that is not their neighbour (or of another cloth) are not quiet.
   const auto meanSide = static_cast<float>(sideSum / patches.patchCount);
   patches.hash.build(patches.centre.data(), patches.box.data(), patches.patchCount, std::max(meanSide, 1e-6f),
@@ -182,7 +270,7 @@ void findQuietPatches(QuietPatches& patches, std::span<const Cloth> cloths, std:
   for (std::uint32_t p = 0; p < patches.patchCount; ++p) {
     if (patches.quiet[p] == 0) continue;
     patches.hash.forEachOverlap(patches.box[p], [&](std::uint32_t q) {
-      if (q != p && !isNeighbour(patches, p, q)) patches.quiet[p] = 0;
+      if (q != p && !isNeighbour(patches, p, q) && mayMeet(patches, p, q, particles.thickest)) patches.quiet[p] = 0;
     });
   }
 }

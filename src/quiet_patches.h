@@ -3,18 +3,25 @@
 // self-collision does not look for contacts on their triangles (self_collision.h). A flat or gently
 // curved cloth hanging by itself is quiet everywhere, and costs a pass over its triangles' normals.
 //
+// The patches are self-collision's own, small ones: the triangles whose centre at rest lies in one
+// cube of side max(kPatchSideInThicknesses thicknesses, kPatchSideInEdges rest edges). Small, so
+// that a fold or a wrinkle leaves most of the cloth round it quiet; as wide as the reach of a
+// resting particle on either side, so that two patches that share no particle lie apart at rest.
+//
 // A patch P is quiet when
 // - its *neighbourhood* (P and the patches that share a particle with it) is smooth: every triangle
-//   normal there, at the step's start and where the step is heading, lies within 45 degrees of P's
+//   normal there, at the step's start and where the step is heading, lies within 60 degrees of P's
 //   mean normal; and
-// - no other patch's box (of where its particles may reach in the step) overlaps P's.
+// - no other patch's particles may come within the thickness of P's in the step. Boxes of where the
+//   particles may reach (a hash of them finds the pairs) say so for most; a pair of patches whose
+//   boxes overlap is looked at again in the frame moving with P: a cloth that swings, or two patches
+//   that slide along together, sweep wide boxes but come no nearer.
 // A smooth neighbourhood is a height field over the plane normal to P's mean normal (Volino and
 // Magnenat-Thalmann 1994; Provot 1997: a surface whose normals lie within a cone of less than 90
-// degrees, and small enough that it cannot wind round, does not meet itself). A particle over a
-// triangle of P within the thickness is then within thickness x tan 45 = one thickness of it along
-// the cloth, so within two at rest unless the cloth is compressed by half: pairs that close at rest
-// are left out anyway (self_collision.h). Particles of patches farther along the cloth, or of other
-// cloths, cannot reach P without their boxes overlapping P's.
+// degrees, and small enough that it cannot wind round, does not meet itself). A particle there
+// within the thickness of a triangle of P is near it along the cloth too, within the pairs left out
+// at rest (self_collision.h). Particles of patches farther along the cloth, or of other cloths,
+// cannot reach P without their boxes overlapping P's.
 
 #include <cstdint>
 #include <span>
@@ -27,32 +34,52 @@
 namespace drape {
 
 struct QuietPatches {
-  // Per cloth: its first patch and first triangle in the arrays below (UINT32_MAX when the cloth
-  // does not collide with itself).
-  std::vector<std::uint32_t> patchFirst, triangleFirst;
+  // Per cloth: its first triangle in the per-triangle arrays (UINT32_MAX when it does not collide
+  // with itself).
+  std::vector<std::uint32_t> triangleFirst;
+  std::vector<std::uint32_t> patchFirst;  // per cloth: its first patch (its patches are consecutive)
   std::uint32_t patchCount = 0;
-  AlignedArray<std::uint32_t> patchOfTriangle;  // per triangle: its patch, numbered per cloth
+  // The triangles of patch p: patchTriangles[patchStart[p] .. patchStart[p + 1]), numbered per cloth
+  // and ascending. A triangle's place in patchTriangles is its slot (SelfContact::slot).
+  AlignedArray<std::uint32_t> patchStart, patchTriangles;
+  AlignedArray<std::uint32_t> patchCloth;  // per patch: its cloth
   // Patches sharing a particle with patch p (itself not included): neighbours[neighbourStart[p] ..
   // neighbourStart[p + 1]), ascending.
   std::vector<std::uint32_t> neighbourStart, neighbours;
+  // Per triangle, refreshed every step: its unit normals at the step's start and where it is heading
+  // (zero for a collapsed triangle).
+  AlignedArray<Vec3> normalNow, normalHeading;
   // Per patch, refreshed every step.
-  AlignedArray<Vec3> normalSum, axis, centre;
-  AlignedArray<float> halfAngle;  // radians; pi when its normals spread over a half-space or more
-  AlignedArray<Aabb> box;
+  AlignedArray<Vec3> axis, centre;
+  // cos(60 degrees - its half angle): a patch whose axis is at least this close to a neighbour's
+  // keeps that neighbour's normals within 60 degrees of it; 2 when the patch is not smooth itself.
+  AlignedArray<float> neighbourCos;
+  AlignedArray<Aabb> box;       // where its particles may reach in the step (their reach boxes)
+  AlignedArray<Aabb> sweep;     // where they may go (their sweep boxes)
+  AlignedArray<Vec3> meanMove;  // the mean of its particles' moves (SelfCollision::move)
+  AlignedArray<Aabb> drift;     // where its particles may go in the frame moving by meanMove
+  float meanSweepSide = 0.0f;   // the mean over the patches of their sweep's largest side
   AlignedArray<std::uint8_t> quiet;
   ParticleHash hash;
-  bool isQuiet(std::uint32_t cloth, std::uint32_t triangle) const {
-    return quiet[patchFirst[cloth] + patchOfTriangle[triangleFirst[cloth] + triangle]] != 0;
-  }
 };
 
-// Sizes the arrays and finds each patch's neighbours for the cloths whose clothFirst is set.
+// Makes the patches of the cloths whose clothFirst is set, and finds each one's neighbours.
 void reserveQuietPatches(QuietPatches& patches, std::span<const Cloth> cloths,
                          std::span<const std::uint32_t> clothFirst);
 
-// Marks the quiet patches of the step. reach: per particle key (clothFirst[c] + k), where it may
-// reach in the step; heading: where it is heading by the step's end.
+// What findQuietPatches reads of the particles, per key (clothFirst[c] + k).
+struct ParticleBounds {
+  const Vec3* position;   // at the step's start
+  const Vec3* move;       // predicted over the step, in a frame common to all
+  const float* slack;     // how far it may stray from that path
+  const Aabb* sweep;      // the box of the path, grown by the slack
+  const Aabb* reach;      // the sweep grown by `thickest`
+  const Vec3* heading;    // where it is heading by the step's end
+  float thickest = 0.0f;  // the thickest self-colliding cloth's thickness
+};
+
+// Marks the quiet patches of the step and bounds every patch.
 void findQuietPatches(QuietPatches& patches, std::span<const Cloth> cloths, std::span<const std::uint32_t> clothFirst,
-                      const Aabb* reach, const Vec3* heading);
+                      const ParticleBounds& particles);
 
 }  // namespace drape

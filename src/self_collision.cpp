@@ -5,6 +5,7 @@
 #include <tuple>
 #include <utility>
 
+#include "boxes.h"
 #include "sphere_cloth.h"
 
 namespace drape {
@@ -28,27 +29,27 @@ constexpr float kRestGapInThicknesses = 2.0f;
 // through the cloth would only tear the folds apart.
 constexpr float kGiveUpDepthInThicknesses = 2.0f;
 
-Vec3 positionOf(const ParticleArrays& p, std::uint32_t k) { return {p.x[k], p.y[k], p.z[k]}; }
-Vec3 previousOf(const ParticleArrays& p, std::uint32_t k) { return {p.previousX[k], p.previousY[k], p.previousZ[k]}; }
-// The displacement of the last substep (x - x_prev + carry): its velocity times the substep.
-Vec3 displacementOf(const ParticleArrays& p, std::uint32_t k) {
-  return {p.x[k] - p.previousX[k] + p.carryX[k], p.y[k] - p.previousY[k] + p.carryY[k],
-          p.z[k] - p.previousZ[k] + p.carryZ[k]};
-}
-
-Aabb boxOf(Vec3 a, Vec3 b, float grow) {
-  return {{std::min(a.x, b.x) - grow, std::min(a.y, b.y) - grow, std::min(a.z, b.z) - grow},
-          {std::max(a.x, b.x) + grow, std::max(a.y, b.y) + grow, std::max(a.z, b.z) + grow}};
-}
-Aabb unionOf(const Aabb& a, const Aabb& b) {
-  return {{std::min(a.min.x, b.min.x), std::min(a.min.y, b.min.y), std::min(a.min.z, b.min.z)},
-          {std::max(a.max.x, b.max.x), std::max(a.max.y, b.max.y), std::max(a.max.z, b.max.z)}};
-}
-float largestSide(const Aabb& box) {
-  return std::max({box.max.x - box.min.x, box.max.y - box.min.y, box.max.z - box.min.z});
-}
-
 float distanceToTriangle(Vec3 a, Vec3 b, Vec3 c, Vec3 x) { return length(closestOnTriangle(a, b, c, x).point - x); }
+
+// A triangle's plane: what every particle's footing on it shares, computed once for the contacts
+// of one triangle (they are consecutive in the list) until one of them moves its corners.
+struct TriangleFrame {
+  Vec3 a, b, c;
+  Vec3 n;       // (b - a) x (c - a)
+  Vec3 normal;  // unit
+  float inverseArea2 = 0.0f;
+  bool valid = false;  // false for a triangle collapsed to a segment or a point
+};
+
+TriangleFrame frameOf(Vec3 a, Vec3 b, Vec3 c) {
+  TriangleFrame t{a, b, c, cross(b - a, c - a), {}, 0.0f, false};
+  const float area2 = lengthSquared(t.n);
+  if (!(area2 > 0.0f)) return t;
+  t.inverseArea2 = 1.0f / area2;
+  t.normal = t.n * (1.0f / std::sqrt(area2));
+  t.valid = true;
+  return t;
+}
 
 // A particle's height over a triangle's plane, and the barycentric weights of its foot there.
 struct Footing {
@@ -58,18 +59,17 @@ struct Footing {
   bool valid = false;  // false for a triangle collapsed to a segment or a point
 };
 
-Footing footingOf(Vec3 a, Vec3 b, Vec3 c, Vec3 x) {
+float heightOver(const TriangleFrame& t, Vec3 x) { return dot(x - t.a, t.normal); }
+
+Footing footingOf(const TriangleFrame& t, Vec3 x) {
   Footing f;
-  const Vec3 n = cross(b - a, c - a);
-  const float area2 = lengthSquared(n);
-  if (!(area2 > 0.0f)) return f;
-  const float inverseArea2 = 1.0f / area2;
+  if (!t.valid) return f;
   // Weights of the foot: the areas of the sub-triangles it makes, signed along n.
-  f.weights[0] = dot(cross(b - x, c - x), n) * inverseArea2;
-  f.weights[1] = dot(cross(c - x, a - x), n) * inverseArea2;
+  f.weights[0] = dot(cross(t.b - x, t.c - x), t.n) * t.inverseArea2;
+  f.weights[1] = dot(cross(t.c - x, t.a - x), t.n) * t.inverseArea2;
   f.weights[2] = 1.0f - f.weights[0] - f.weights[1];
-  f.normal = n * (1.0f / std::sqrt(area2));
-  f.height = dot(x - a, f.normal);
+  f.normal = t.normal;
+  f.height = heightOver(t, x);
   f.valid = true;
   return f;
 }
@@ -99,6 +99,7 @@ void sweepParticles(std::span<const Cloth> cloths, SelfCollision& state, Vec3 fr
       state.move[key] = move;
       state.position[key] = x;
       state.heading[key] = x + move + frame;
+      state.slack[key] = slack;
       state.sweep[key] = boxOf(x, x + move, slack);
       state.reach[key] = boxOf(x, x + move, slack + thickest);
       state.keyCloth[key] = c;
@@ -133,38 +134,25 @@ Aabb triangleSweep(const SelfCollision& state, std::uint32_t first, const std::u
                  state.sweep[first + corners[2]]);
 }
 
-float meanTriangleSweep(std::span<const Cloth> cloths, const SelfCollision& state) {
-  double sum = 0.0;
-  std::size_t count = 0;
-  for (std::uint32_t c = 0; c < cloths.size(); ++c) {
-    if (!isColliding(state, c)) continue;
-    const ClothTopology& topology = *cloths[c].topology;
-    for (std::uint32_t t = 0; t < topology.triangleCount(); ++t) {
-      sum += largestSide(triangleSweep(state, state.clothFirst[c], &topology.triangles[3 * t]));
-    }
-    count += topology.triangleCount();
-  }
-  return count > 0 ? static_cast<float>(sum / static_cast<double>(count)) : 0.0f;
+// Whether a particle (at rest at x) and a triangle of its own cloth (at rest at corners) lie within
+// the rest gap of each other.
+bool isNearAtRest(const Cloth& cloth, Vec3 x, const Vec3* corners) {
+  return distanceToTriangle(corners[0], corners[1], corners[2], x) < kRestGapInThicknesses * cloth.thickness;
 }
 
-bool isNearAtRest(const Cloth& cloth, std::uint32_t particle, const std::uint32_t* corners) {
-  const float distance = distanceToTriangle(restPositionOf(cloth, corners[0]), restPositionOf(cloth, corners[1]),
-                                            restPositionOf(cloth, corners[2]), restPositionOf(cloth, particle));
-  return distance < kRestGapInThicknesses * cloth.thickness;
-}
-
-// A quicker test first: a corner of the triangle (at rest at rest[0 .. 2]) lies within the gap of the
-// particle at rest, so the triangle does.
-bool isCornerNearAtRest(const Cloth& cloth, std::uint32_t particle, const Vec3* rest) {
-  const Vec3 x = restPositionOf(cloth, particle);
+// A quicker test first: a corner of the triangle lies within the gap of the particle at rest, so the
+// triangle does.
+bool isCornerNearAtRest(const Cloth& cloth, Vec3 x, const Vec3* corners) {
   const float gap = kRestGapInThicknesses * cloth.thickness;
   const float gap2 = gap * gap;
-  return lengthSquared(rest[0] - x) < gap2 || lengthSquared(rest[1] - x) < gap2 || lengthSquared(rest[2] - x) < gap2;
+  return lengthSquared(corners[0] - x) < gap2 || lengthSquared(corners[1] - x) < gap2 ||
+         lengthSquared(corners[2] - x) < gap2;
 }
 
+// The contacts' order: by the triangle's place among the patches' triangles (QuietPatches), then by
+// particle. Fixed while the cloths are, so that the lists of two steps merge.
 bool contactLess(const SelfContact& a, const SelfContact& b) {
-  return std::tie(a.triangleCloth, a.triangle, a.particleCloth, a.particle) <
-         std::tie(b.triangleCloth, b.triangle, b.particleCloth, b.particle);
+  return std::tie(a.slot, a.particleCloth, a.particle) < std::tie(b.slot, b.particleCloth, b.particle);
 }
 
 // Sorts the contacts of one triangle (a few) by particle, so that the whole list is sorted.
@@ -177,9 +165,25 @@ void sortByParticle(SelfContact* begin, SelfContact* end) {
   }
 }
 
-// The contacts of one triangle with the particles that may reach it in the step.
+// Which of the nearby particles' reach boxes overlap `box`: their places in the nearby list, into
+// out. Branch-free over the boxes laid out by side, for the loop runs over every nearby particle for
+// every triangle of the patch.
+std::uint32_t overlapsOfNearby(const NearbyBoxes& boxes, std::uint32_t count, const Aabb& box, std::uint32_t* out) {
+  std::uint32_t found = 0;
+  for (std::uint32_t n = 0; n < count; ++n) {
+    const bool overlaps = (boxes.minX[n] <= box.max.x) & (boxes.maxX[n] >= box.min.x) & (boxes.minY[n] <= box.max.y) &
+                          (boxes.maxY[n] >= box.min.y) & (boxes.minZ[n] <= box.max.z) & (boxes.maxZ[n] >= box.min.z);
+    out[found] = n;
+    found += overlaps ? 1u : 0u;
+  }
+  return found;
+}
+
+// The contacts of one triangle (at `slot` among the patches' triangles) with the particles that may
+// reach it in the step, among the nearby ones of its patch.
 void findTriangleContacts(std::span<const Cloth> cloths, SelfCollision& state, std::uint32_t triangleCloth,
-                          std::uint32_t triangle) {
+                          std::uint32_t slot, std::uint32_t nearbyCount) {
+  const std::uint32_t triangle = state.patches.patchTriangles[slot];
   const Cloth& owner = cloths[triangleCloth];
   const std::uint32_t* corners = &owner.topology->triangles[3 * triangle];
   const std::uint32_t first = state.clothFirst[triangleCloth];
@@ -194,18 +198,19 @@ void findTriangleContacts(std::span<const Cloth> cloths, SelfCollision& state, s
   const Vec3 cornerMove = (m0 + m1 + m2) * (1.0f / 3.0f);
   const float spread = std::sqrt(
       std::max({lengthSquared(m0 - cornerMove), lengthSquared(m1 - cornerMove), lengthSquared(m2 - cornerMove)}));
-  const Vec3 cornerRest[3] = {restPositionOf(owner, corners[0]), restPositionOf(owner, corners[1]),
-                              restPositionOf(owner, corners[2])};
+  const Vec3 cornerRest[3] = {state.rest[first + corners[0]], state.rest[first + corners[1]],
+                              state.rest[first + corners[2]]};
   const std::uint32_t begin = state.contactCount;
-  state.hash.forEachOverlap(box, [&](std::uint32_t key) {
+  const std::uint32_t overlapCount = overlapsOfNearby(state.nearbyBoxes, nearbyCount, box, state.overlapping.data());
+  for (std::uint32_t o = 0; o < overlapCount; ++o) {
+    const std::uint32_t key = state.nearby[state.overlapping[o]];
     const std::uint32_t particleCloth = state.keyCloth[key];
     const std::uint32_t particle = key - state.clothFirst[particleCloth];
     const Cloth& cloth = cloths[particleCloth];
-    if (cloth.asleep && owner.asleep) return;
-    if (particleCloth == triangleCloth && (particle == corners[0] || particle == corners[1] || particle == corners[2]))
-      return;
+    if (cloth.asleep && owner.asleep) continue;
     const bool sameCloth = particleCloth == triangleCloth;
-    if (sameCloth && isCornerNearAtRest(cloth, particle, cornerRest)) return;
+    if (sameCloth && (particle == corners[0] || particle == corners[1] || particle == corners[2])) continue;
+    if (sameCloth && isCornerNearAtRest(cloth, state.rest[key], cornerRest)) continue;
     const Vec3 x = positionOf(cloth.particles, particle);
     // Relative to the triangle's mean motion, the particle moves along rel, and the triangle's
     // points stray from that mean by at most spread: the pair can meet in the step only if the
@@ -213,18 +218,40 @@ void findTriangleContacts(std::span<const Cloth> cloths, SelfCollision& state, s
     const Vec3 rel = state.move[key] - cornerMove;
     const float thickness = pairThickness(cloth, owner);
     const float within = thickness + spread + kSlackOfTravel * length(rel) + kSlackOfThickness * thickness;
-    if (!boxOf(x, x + rel, within).overlaps(cornerBox)) return;
-    if (std::fabs(dot(x - a, unitNormal)) > within + std::fabs(dot(rel, unitNormal))) return;
-    if (distanceToTriangle(a, b, c, x) > within + length(rel)) return;
-    if (sameCloth && isNearAtRest(cloth, particle, corners)) return;
+    if (!boxOf(x, x + rel, within).overlaps(cornerBox)) continue;
+    if (std::fabs(dot(x - a, unitNormal)) > within + std::fabs(dot(rel, unitNormal))) continue;
+    if (distanceToTriangle(a, b, c, x) > within + length(rel)) continue;
+    if (sameCloth && isNearAtRest(cloth, state.rest[key], cornerRest)) continue;
     if (state.contactCount == state.contacts.size()) {
       state.overflowed = true;
-      return;
+      continue;
     }
     state.contacts[state.contactCount++] = {
-        triangleCloth, triangle, particleCloth, particle, dot(x - a, normal) >= 0.0f ? 1.0f : -1.0f, normal};
-  });
+        slot, triangleCloth, triangle, particleCloth, particle, dot(x - a, normal) >= 0.0f ? 1.0f : -1.0f, normal};
+  }
   sortByParticle(state.contacts.data() + begin, state.contacts.data() + state.contactCount);
+}
+
+// The contacts of the triangles of one patch that is not quiet: one query of the hash with the box
+// of the patch's sweep finds the particles near it, and each triangle looks among those.
+void findPatchContacts(std::span<const Cloth> cloths, SelfCollision& state, std::uint32_t patch) {
+  const QuietPatches& patches = state.patches;
+  std::uint32_t nearbyCount = 0;
+  NearbyBoxes& boxes = state.nearbyBoxes;
+  state.hash.forEachOverlap(patches.sweep[patch], [&](std::uint32_t key) {
+    const Aabb& reach = state.reach[key];
+    state.nearby[nearbyCount] = key;
+    boxes.minX[nearbyCount] = reach.min.x;
+    boxes.minY[nearbyCount] = reach.min.y;
+    boxes.minZ[nearbyCount] = reach.min.z;
+    boxes.maxX[nearbyCount] = reach.max.x;
+    boxes.maxY[nearbyCount] = reach.max.y;
+    boxes.maxZ[nearbyCount] = reach.max.z;
+    ++nearbyCount;
+  });
+  for (std::uint32_t slot = patches.patchStart[patch]; slot < patches.patchStart[patch + 1]; ++slot) {
+    findTriangleContacts(cloths, state, patches.patchCloth[patch], slot, nearbyCount);
+  }
 }
 
 // A pair seen in the last step keeps the side it had then (the substeps decide again only where
@@ -241,6 +268,26 @@ void rememberSides(SelfCollision& state) {
   }
 }
 
+void sizeKeys(SelfCollision& state, std::uint32_t count) {
+  state.keyCount = count;
+  state.keyCloth = AlignedArray<std::uint32_t>(count);
+  state.sweep = AlignedArray<Aabb>(count);
+  state.reach = AlignedArray<Aabb>(count);
+  state.move = AlignedArray<Vec3>(count);
+  state.slack = AlignedArray<float>(count);
+  state.position = AlignedArray<Vec3>(count);
+  state.heading = AlignedArray<Vec3>(count);
+  state.rest = AlignedArray<Vec3>(count);
+  state.nearby = AlignedArray<std::uint32_t>(count, Unfilled{});
+  state.overlapping = AlignedArray<std::uint32_t>(count, Unfilled{});
+  for (AlignedArray<float>* side : {&state.nearbyBoxes.minX, &state.nearbyBoxes.minY, &state.nearbyBoxes.minZ,
+                                    &state.nearbyBoxes.maxX, &state.nearbyBoxes.maxY, &state.nearbyBoxes.maxZ})
+    *side = AlignedArray<float>(count, Unfilled{});
+  state.hash.reserve(count);
+  state.contacts = AlignedArray<SelfContact>(kContactsPerParticle * count, Unfilled{});
+  state.previous = AlignedArray<SelfContact>(kContactsPerParticle * count, Unfilled{});
+}
+
 }  // namespace
 
 void reserveSelfCollision(SelfCollision& state, std::span<const Cloth> cloths) {
@@ -254,17 +301,13 @@ void reserveSelfCollision(SelfCollision& state, std::span<const Cloth> cloths) {
   state.contactCount = state.previousCount = 0;
   state.overflowed = false;
   reserveQuietPatches(state.patches, cloths, state.clothFirst);
-  if (count == state.keyCount && state.keyCloth.size() == count) return;
-  state.keyCount = count;
-  state.keyCloth = AlignedArray<std::uint32_t>(count);
-  state.sweep = AlignedArray<Aabb>(count);
-  state.reach = AlignedArray<Aabb>(count);
-  state.move = AlignedArray<Vec3>(count);
-  state.position = AlignedArray<Vec3>(count);
-  state.heading = AlignedArray<Vec3>(count);
-  state.hash.reserve(count);
-  state.contacts = AlignedArray<SelfContact>(kContactsPerParticle * count, Unfilled{});
-  state.previous = AlignedArray<SelfContact>(kContactsPerParticle * count, Unfilled{});
+  if (count != state.keyCount || state.keyCloth.size() != count) sizeKeys(state, count);
+  // Rest positions change with the topology (a tear splits particles), which calls this again.
+  for (std::uint32_t c = 0; c < cloths.size(); ++c) {
+    if (!isColliding(state, c)) continue;
+    for (std::uint32_t k = 0; k < cloths[c].particles.size(); ++k)
+      state.rest[state.clothFirst[c] + k] = restPositionOf(cloths[c], k);
+  }
 }
 
 void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, int substeps,
@@ -282,17 +325,17 @@ void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, int substep
     if (isColliding(state, c)) thickest = std::max(thickest, cloths[c].thickness);
   }
   sweepParticles(cloths, state, frame, substeps, thickest);
-  // Cells somewhat smaller than a query (a triangle's box and a resting particle's reach on either
+  const ParticleBounds bounds{
+      state.position.data(), state.move.data(), state.slack.data(), state.sweep.data(), state.reach.data(),
+      state.heading.data(),  thickest};
+  findQuietPatches(state.patches, cloths, state.clothFirst, bounds);
+  // Cells somewhat smaller than a query (a patch's sweep and a resting particle's reach on either
   // side); particles that reach up to twice as far as a resting one are points in it.
   const float resting = (1.0f + kSlackOfThickness) * thickest;
-  const float cell = 0.7f * (meanTriangleSweep(cloths, state) + 2.0f * resting);
+  const float cell = 0.7f * (state.patches.meanSweepSide + 2.0f * resting);
   state.hash.build(state.position.data(), state.reach.data(), state.keyCount, std::max(cell, 1e-6f), 2.0f * resting);
-  findQuietPatches(state.patches, cloths, state.clothFirst, state.reach.data(), state.heading.data());
-  for (std::uint32_t c = 0; c < cloths.size(); ++c) {
-    if (!isColliding(state, c)) continue;
-    for (std::uint32_t t = 0; t < cloths[c].topology->triangleCount(); ++t) {
-      if (!state.patches.isQuiet(c, t)) findTriangleContacts(cloths, state, c, t);
-    }
+  for (std::uint32_t p = 0; p < state.patches.patchCount; ++p) {
+    if (!state.patches.quiet[p]) findPatchContacts(cloths, state, p);
   }
   rememberSides(state);
   // A sleeping cloth that an awake one may reach wakes now, to be simulated in this step.
@@ -304,14 +347,19 @@ void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, int substep
 }
 
 void updateSelfContactSides(std::span<const Cloth> cloths, SelfCollision& state) {
+  std::uint32_t framed = UINT32_MAX;  // the slot whose frame is at hand
+  TriangleFrame frame;
   for (std::uint32_t i = 0; i < state.contactCount; ++i) {
     SelfContact& contact = state.contacts[i];
     const Cloth& owner = cloths[contact.triangleCloth];
     const Cloth& cloth = cloths[contact.particleCloth];
-    const std::uint32_t* corners = &owner.topology->triangles[3 * contact.triangle];
-    const ParticleArrays& q = owner.particles;
-    const Footing f = footingOf(previousOf(q, corners[0]), previousOf(q, corners[1]), previousOf(q, corners[2]),
-                                previousOf(cloth.particles, contact.particle));
+    if (contact.slot != framed) {
+      const std::uint32_t* corners = &owner.topology->triangles[3 * contact.triangle];
+      const ParticleArrays& q = owner.particles;
+      frame = frameOf(previousOf(q, corners[0]), previousOf(q, corners[1]), previousOf(q, corners[2]));
+      framed = contact.slot;
+    }
+    const Footing f = footingOf(frame, previousOf(cloth.particles, contact.particle));
     if (!f.valid) continue;
     const float thickness = pairThickness(cloth, owner);
     const float side = dot(f.normal, contact.normal) >= 0.0f ? contact.side : -contact.side;
@@ -372,6 +420,8 @@ void moveBy(ParticleArrays& arrays, std::uint32_t k, Vec3 by) {
 
 float solveSelfContacts(std::span<Cloth> cloths, const SelfCollision& state) {
   float deepest = 0.0f;
+  std::uint32_t framed = UINT32_MAX;  // the slot whose frame is at hand (none after a push)
+  TriangleFrame frame;
   for (std::uint32_t i = 0; i < state.contactCount; ++i) {
     const SelfContact& contact = state.contacts[i];
     Cloth& owner = cloths[contact.triangleCloth];
@@ -380,12 +430,19 @@ float solveSelfContacts(std::span<Cloth> cloths, const SelfCollision& state) {
     ParticleArrays& q = owner.particles;
     ParticleArrays& p = cloth.particles;
     const std::uint32_t ia = corners[0], ib = corners[1], ic = corners[2], ix = contact.particle;
-    const Vec3 a = positionOf(q, ia), b = positionOf(q, ib), c = positionOf(q, ic), x = positionOf(p, ix);
-    const Footing f = footingOf(a, b, c, x);
-    if (!f.valid) continue;
+    if (contact.slot != framed) {
+      frame = frameOf(positionOf(q, ia), positionOf(q, ib), positionOf(q, ic));
+      framed = contact.slot;
+    }
+    if (!frame.valid) continue;
+    const Vec3 x = positionOf(p, ix);
     const float thickness = pairThickness(cloth, owner);
-    const float side = dot(f.normal, contact.normal) >= 0.0f ? contact.side : -contact.side;
-    const SelfPush push = pushOf(a, b, c, x, side, thickness, f);
+    const float side = dot(frame.normal, contact.normal) >= 0.0f ? contact.side : -contact.side;
+    // A thickness or more out on its side, the particle is clear of the face and of every point of
+    // the triangle beyond its edges (no nearer than the plane): most contacts end here.
+    if (heightOver(frame, x) * side >= thickness) continue;
+    const Footing f = footingOf(frame, x);
+    const SelfPush push = pushOf(frame.a, frame.b, frame.c, x, side, thickness, f);
     if (!(push.depth > 0.0f)) continue;
     // The weights sum to 1, so the pushes on the four points cancel: momentum is kept.
     const float w0 = push.weights[0], w1 = push.weights[1], w2 = push.weights[2];
@@ -397,6 +454,7 @@ float solveSelfContacts(std::span<Cloth> cloths, const SelfCollision& state) {
     moveBy(q, ia, move * (-ma * w0));
     moveBy(q, ib, move * (-mb * w1));
     moveBy(q, ic, move * (-mc * w2));
+    framed = UINT32_MAX;  // the corners moved
     if (thickness > 0.0f) deepest = std::max(deepest, push.depth / thickness);
   }
   return deepest;

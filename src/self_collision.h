@@ -41,6 +41,7 @@ namespace drape {
 
 // A particle that must stay on one side of a triangle, a thickness away.
 struct SelfContact {
+  std::uint32_t slot = 0;  // the triangle's place among the quiet patches' triangles: the list's order
   std::uint32_t triangleCloth = 0, triangle = 0;  // triangle's corners: topology.triangles[3 triangle ..]
   std::uint32_t particleCloth = 0, particle = 0;
   float side = 1.0f;  // +1: over the triangle's normal (b - a) x (c - a); -1: under it
@@ -49,17 +50,27 @@ struct SelfContact {
   Vec3 normal;
 };
 
+// The reach boxes of the particles a patch's query found, by side.
+struct NearbyBoxes {
+  AlignedArray<float> minX, minY, minZ, maxX, maxY, maxZ;
+};
+
 // Candidates of the step and the scratch that finds them, sized by reserveSelfCollision.
 struct SelfCollision {
-  std::vector<std::uint32_t> clothFirst;  // per cloth: its first key (UINT32_MAX: not colliding)
-  std::uint32_t keyCount = 0;             // self-colliding particles, of every such cloth
-  AlignedArray<std::uint32_t> keyCloth;   // the cloth of each key
-  AlignedArray<Vec3> position;            // per key: where it is at the step's start
-  AlignedArray<Aabb> sweep;               // per key: where it may go in the step, with slack
-  AlignedArray<Aabb> reach;               // per key: sweep grown by the thickest cloth's thickness
-  AlignedArray<Vec3> move;                // per key: its displacement over the step, predicted, less the frame's
-  AlignedArray<Vec3> heading;             // per key: where it is heading by the step's end
-  QuietPatches patches;                   // where no contact can be: their triangles are not looked at
+  std::vector<std::uint32_t> clothFirst;    // per cloth: its first key (UINT32_MAX: not colliding)
+  std::uint32_t keyCount = 0;               // self-colliding particles, of every such cloth
+  AlignedArray<std::uint32_t> keyCloth;     // the cloth of each key
+  AlignedArray<Vec3> position;              // per key: where it is at the step's start
+  AlignedArray<Aabb> sweep;                 // per key: where it may go in the step, with slack
+  AlignedArray<Aabb> reach;                 // per key: sweep grown by the thickest cloth's thickness
+  AlignedArray<Vec3> move;                  // per key: its displacement over the step, predicted, less the frame's
+  AlignedArray<float> slack;                // per key: how far it may stray from that path
+  AlignedArray<Vec3> heading;               // per key: where it is heading by the step's end
+  AlignedArray<Vec3> rest;                  // per key: its rest position (restPositionOf)
+  AlignedArray<std::uint32_t> nearby;       // the keys a patch's query found
+  NearbyBoxes nearbyBoxes;                  // and their reach boxes
+  AlignedArray<std::uint32_t> overlapping;  // which of them a triangle's box overlaps (places in nearby)
+  QuietPatches patches;                     // where no contact can be: their triangles are not looked at
   ParticleHash hash;
   AlignedArray<SelfContact> contacts, previous;  // this step's and the last step's, sorted
   std::uint32_t contactCount = 0, previousCount = 0;

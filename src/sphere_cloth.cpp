@@ -416,8 +416,6 @@ void forEachPatchBoundaryLink(const Cloth& cloth, const std::uint64_t* patch, st
   }
 }
 
-Vec3 positionOf(const ParticleArrays& p, std::uint32_t k) { return {p.x[k], p.y[k], p.z[k]}; }
-
 // The translations of the two bodies, A (patch, and sphere if it is in) and B (the rest of the
 // cloth), that take the stretch out of the links between them: each stretched link is projected as
 // between two particles of the bodies' masses, the bodies' moves accumulated, over a few passes
