@@ -9,6 +9,7 @@ add_library(drape
   sleeping.cpp
   self_collision.cpp
   particle_hash.cpp
+  nearby_filter.cpp
   quiet_patches.cpp
   sphere_pool.cpp
   integrate.cpp
@@ -51,7 +52,7 @@ set_target_properties(drape PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # GCC 12 reports its own AVX-512 intrinsics (_mm512_undefined_ps inside gathers and reductions) as
 # "(maybe) uninitialized"; a known false positive of the compiler's headers, not of our code.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(distance_simd.cpp interleaved_simd.cpp tether_lens.cpp PROPERTIES COMPILE_OPTIONS
+  set_source_files_properties(distance_simd.cpp interleaved_simd.cpp tether_lens.cpp nearby_filter.cpp PROPERTIES COMPILE_OPTIONS
                               "-Wno-maybe-uninitialized;-Wno-uninitialized")
 endif()
 # Bounds are min / max reductions over positions; letting the compiler reorder them vectorises the

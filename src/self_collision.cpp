@@ -140,15 +140,6 @@ bool isNearAtRest(const Cloth& cloth, Vec3 x, const Vec3* corners) {
   return distanceToTriangle(corners[0], corners[1], corners[2], x) < kRestGapInThicknesses * cloth.thickness;
 }
 
-// A quicker test first: a corner of the triangle lies within the gap of the particle at rest, so the
-// triangle does.
-bool isCornerNearAtRest(const Cloth& cloth, Vec3 x, const Vec3* corners) {
-  const float gap = kRestGapInThicknesses * cloth.thickness;
-  const float gap2 = gap * gap;
-  return lengthSquared(corners[0] - x) < gap2 || lengthSquared(corners[1] - x) < gap2 ||
-         lengthSquared(corners[2] - x) < gap2;
-}
-
 // The contacts' order: by the triangle's place among the patches' triangles (QuietPatches), then by
 // particle. Fixed while the cloths are, so that the lists of two steps merge.
 bool contactLess(const SelfContact& a, const SelfContact& b) {
@@ -165,24 +156,10 @@ void sortByParticle(SelfContact* begin, SelfContact* end) {
   }
 }
 
-// Which of the nearby particles' reach boxes overlap `box`: their places in the nearby list, into
-// out. Branch-free over the boxes laid out by side, for the loop runs over every nearby particle for
-// every triangle of the patch.
-std::uint32_t overlapsOfNearby(const NearbyBoxes& boxes, std::uint32_t count, const Aabb& box, std::uint32_t* out) {
-  std::uint32_t found = 0;
-  for (std::uint32_t n = 0; n < count; ++n) {
-    const bool overlaps = (boxes.minX[n] <= box.max.x) & (boxes.maxX[n] >= box.min.x) & (boxes.minY[n] <= box.max.y) &
-                          (boxes.maxY[n] >= box.min.y) & (boxes.minZ[n] <= box.max.z) & (boxes.maxZ[n] >= box.min.z);
-    out[found] = n;
-    found += overlaps ? 1u : 0u;
-  }
-  return found;
-}
-
 // The contacts of one triangle (at `slot` among the patches' triangles) with the particles that may
 // reach it in the step, among the nearby ones of its patch.
 void findTriangleContacts(std::span<const Cloth> cloths, SelfCollision& state, std::uint32_t triangleCloth,
-                          std::uint32_t slot, std::uint32_t nearbyCount) {
+                          std::uint32_t slot) {
   const std::uint32_t triangle = state.patches.patchTriangles[slot];
   const Cloth& owner = cloths[triangleCloth];
   const std::uint32_t* corners = &owner.topology->triangles[3 * triangle];
@@ -201,16 +178,20 @@ void findTriangleContacts(std::span<const Cloth> cloths, SelfCollision& state, s
   const Vec3 cornerRest[3] = {state.rest[first + corners[0]], state.rest[first + corners[1]],
                               state.rest[first + corners[2]]};
   const std::uint32_t begin = state.contactCount;
-  const std::uint32_t overlapCount = overlapsOfNearby(state.nearbyBoxes, nearbyCount, box, state.overlapping.data());
-  for (std::uint32_t o = 0; o < overlapCount; ++o) {
-    const std::uint32_t key = state.nearby[state.overlapping[o]];
+  NearbyQuery query{box, triangleCloth, {cornerRest[0], cornerRest[1], cornerRest[2]}, 0.0f};
+  const float gap = kRestGapInThicknesses * owner.thickness;
+  query.restGap2 = gap * gap;
+  const std::uint32_t passCount = filterNearby(state.nearby, query, state.overlapping.data());
+  for (std::uint32_t o = 0; o < passCount; ++o) {
+    const std::uint32_t key = state.nearby.key[state.overlapping[o]];
     const std::uint32_t particleCloth = state.keyCloth[key];
     const std::uint32_t particle = key - state.clothFirst[particleCloth];
     const Cloth& cloth = cloths[particleCloth];
     if (cloth.asleep && owner.asleep) continue;
     const bool sameCloth = particleCloth == triangleCloth;
+    // (filterNearby left out its own cloth's particles next to a corner at rest: these too, unless
+    // the cloth has no thickness.)
     if (sameCloth && (particle == corners[0] || particle == corners[1] || particle == corners[2])) continue;
-    if (sameCloth && isCornerNearAtRest(cloth, state.rest[key], cornerRest)) continue;
     const Vec3 x = positionOf(cloth.particles, particle);
     // Relative to the triangle's mean motion, the particle moves along rel, and the triangle's
     // points stray from that mean by at most spread: the pair can meet in the step only if the
@@ -236,21 +217,12 @@ void findTriangleContacts(std::span<const Cloth> cloths, SelfCollision& state, s
 // of the patch's sweep finds the particles near it, and each triangle looks among those.
 void findPatchContacts(std::span<const Cloth> cloths, SelfCollision& state, std::uint32_t patch) {
   const QuietPatches& patches = state.patches;
-  std::uint32_t nearbyCount = 0;
-  NearbyBoxes& boxes = state.nearbyBoxes;
+  state.nearby.count = 0;
   state.hash.forEachOverlap(patches.sweep[patch], [&](std::uint32_t key) {
-    const Aabb& reach = state.reach[key];
-    state.nearby[nearbyCount] = key;
-    boxes.minX[nearbyCount] = reach.min.x;
-    boxes.minY[nearbyCount] = reach.min.y;
-    boxes.minZ[nearbyCount] = reach.min.z;
-    boxes.maxX[nearbyCount] = reach.max.x;
-    boxes.maxY[nearbyCount] = reach.max.y;
-    boxes.maxZ[nearbyCount] = reach.max.z;
-    ++nearbyCount;
+    state.nearby.add(key, state.keyCloth[key], state.reach[key], state.rest[key]);
   });
   for (std::uint32_t slot = patches.patchStart[patch]; slot < patches.patchStart[patch + 1]; ++slot) {
-    findTriangleContacts(cloths, state, patches.patchCloth[patch], slot, nearbyCount);
+    findTriangleContacts(cloths, state, patches.patchCloth[patch], slot);
   }
 }
 
@@ -278,11 +250,8 @@ void sizeKeys(SelfCollision& state, std::uint32_t count) {
   state.position = AlignedArray<Vec3>(count);
   state.heading = AlignedArray<Vec3>(count);
   state.rest = AlignedArray<Vec3>(count);
-  state.nearby = AlignedArray<std::uint32_t>(count, Unfilled{});
+  state.nearby.reserve(count);
   state.overlapping = AlignedArray<std::uint32_t>(count, Unfilled{});
-  for (AlignedArray<float>* side : {&state.nearbyBoxes.minX, &state.nearbyBoxes.minY, &state.nearbyBoxes.minZ,
-                                    &state.nearbyBoxes.maxX, &state.nearbyBoxes.maxY, &state.nearbyBoxes.maxZ})
-    *side = AlignedArray<float>(count, Unfilled{});
   state.hash.reserve(count);
   state.contacts = AlignedArray<SelfContact>(kContactsPerParticle * count, Unfilled{});
   state.previous = AlignedArray<SelfContact>(kContactsPerParticle * count, Unfilled{});

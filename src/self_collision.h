@@ -34,6 +34,7 @@
 
 #include "aligned_array.h"
 #include "cloth.h"
+#include "nearby_filter.h"
 #include "particle_hash.h"
 #include "quiet_patches.h"
 
@@ -50,11 +51,6 @@ struct SelfContact {
   Vec3 normal;
 };
 
-// The reach boxes of the particles a patch's query found, by side.
-struct NearbyBoxes {
-  AlignedArray<float> minX, minY, minZ, maxX, maxY, maxZ;
-};
-
 // Candidates of the step and the scratch that finds them, sized by reserveSelfCollision.
 struct SelfCollision {
   std::vector<std::uint32_t> clothFirst;    // per cloth: its first key (UINT32_MAX: not colliding)
@@ -67,9 +63,8 @@ struct SelfCollision {
   AlignedArray<float> slack;                // per key: how far it may stray from that path
   AlignedArray<Vec3> heading;               // per key: where it is heading by the step's end
   AlignedArray<Vec3> rest;                  // per key: its rest position (restPositionOf)
-  AlignedArray<std::uint32_t> nearby;       // the keys a patch's query found
-  NearbyBoxes nearbyBoxes;                  // and their reach boxes
-  AlignedArray<std::uint32_t> overlapping;  // which of them a triangle's box overlaps (places in nearby)
+  NearbyParticles nearby;                   // the particles a patch's query found
+  AlignedArray<std::uint32_t> overlapping;  // which of them may meet a triangle (places in nearby)
   QuietPatches patches;                     // where no contact can be: their triangles are not looked at
   ParticleHash hash;
   AlignedArray<SelfContact> contacts, previous;  // this step's and the last step's, sorted

@@ -1,0 +1,94 @@
+// Self-collision's first pair test (src/nearby_filter.h): of the particles near a patch, it keeps
+// exactly those whose reach boxes overlap the triangle's sweep and that do not lie within the rest gap
+// of a corner of their own cloth's triangle, in ascending order, and every SIMD level keeps the same.
+
+#include "nearby_filter.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+#include "drape/simd.h"
+
+namespace drape {
+namespace {
+
+// Boxes scattered round the query's, so that some overlap it on every side and some miss it by a
+// hair; rest positions round its corners, some within the gap; two cloths.
+NearbyParticles randomNearby(std::uint32_t count, unsigned seed, NearbyQuery& query) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f), size(0.0f, 0.5f);
+  query.box = {{-0.3f, -0.2f, -0.1f}, {0.3f, 0.2f, 0.1f}};
+  query.cloth = 1;
+  query.rest[0] = {0.0f, 0.0f, 0.0f};
+  query.rest[1] = {0.1f, 0.0f, 0.0f};
+  query.rest[2] = {0.0f, 0.1f, 0.0f};
+  query.restGap2 = 0.05f * 0.05f;
+  NearbyParticles nearby;
+  nearby.reserve(count);
+  for (std::uint32_t k = 0; k < count; ++k) {
+    const Vec3 extent{size(random), size(random), size(random)};
+    const Vec3 low = Vec3{unit(random), unit(random), unit(random)} * 0.6f - extent * 0.5f;
+    const Aabb box{low, low + extent};
+    const Vec3 rest = query.rest[k % 3] + Vec3{unit(random), unit(random), unit(random)} * 0.06f;
+    nearby.add(1000 + k, k % 2, box, rest);
+  }
+  return nearby;
+}
+
+bool overlaps(const NearbyParticles& p, std::uint32_t n, const Aabb& box) {
+  return Aabb{{p.minX[n], p.minY[n], p.minZ[n]}, {p.maxX[n], p.maxY[n], p.maxZ[n]}}.overlaps(box);
+}
+
+bool nearAtRest(const NearbyParticles& p, std::uint32_t n, const NearbyQuery& q) {
+  for (const Vec3& corner : q.rest) {
+    if (lengthSquared(corner - Vec3{p.restX[n], p.restY[n], p.restZ[n]}) < q.restGap2) return true;
+  }
+  return false;
+}
+
+TEST(NearbyFilter, KeepsTheOverlappingParticlesNotNextToTheTriangleAtRestInOrder) {
+  NearbyQuery query;
+  const NearbyParticles nearby = randomNearby(1000, 7, query);
+  std::vector<std::uint32_t> out(nearby.count);
+  const std::uint32_t found = filterNearbyScalar(nearby, query, out.data());
+  std::vector<std::uint32_t> expected;
+  int leftOutAtRest = 0;
+  for (std::uint32_t n = 0; n < nearby.count; ++n) {
+    if (!overlaps(nearby, n, query.box)) continue;
+    if (nearby.cloth[n] == query.cloth && nearAtRest(nearby, n, query)) {
+      ++leftOutAtRest;
+      continue;
+    }
+    expected.push_back(n);
+  }
+  out.resize(found);
+  EXPECT_EQ(out, expected);
+  EXPECT_GT(leftOutAtRest, 20) << "the rest gap must be tested, or the case is too easy";
+  EXPECT_GT(expected.size(), 100u);
+  EXPECT_LT(expected.size(), 900u);
+}
+
+// Every count from 0 to 40 (whole SIMD blocks and their tails) and every level: the same places.
+TEST(NearbyFilter, EveryLevelKeepsTheSameParticles) {
+  const SimdLevel widest = detectedSimdLevel();
+  for (std::uint32_t count = 0; count <= 40; ++count) {
+    NearbyQuery query;
+    NearbyParticles nearby = randomNearby(count, 100 + count, query);
+    std::vector<std::uint32_t> reference(count + 1), got(count + 1);
+    const std::uint32_t expected = filterNearbyScalar(nearby, query, reference.data());
+    reference.resize(expected);
+    for (SimdLevel level : {SimdLevel::Scalar, SimdLevel::Avx2, SimdLevel::Avx512}) {
+      if (setSimdLevel(level) != level) continue;
+      got.assign(count + 1, 0);
+      const std::uint32_t found = filterNearby(nearby, query, got.data());
+      got.resize(found);
+      EXPECT_EQ(got, reference) << simdLevelName(level) << ", " << count << " particles";
+    }
+  }
+  setSimdLevel(widest);
+}
+
+}  // namespace
+}  // namespace drape
