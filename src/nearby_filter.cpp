@@ -10,8 +10,8 @@
 namespace drape {
 namespace {
 
-// Whether nearby particle n passes: its box overlaps, and it is of another cloth or no corner of the
-// triangle lies within the rest gap of it.
+// Whether nearby particle n passes: its box overlaps, it is of another cloth or no corner of the
+// triangle lies within the rest gap of it, and its path may reach the triangle.
 bool passes(const NearbyParticles& p, const NearbyQuery& q, std::uint32_t n) {
   const bool overlaps = (p.minX[n] <= q.box.max.x) & (p.maxX[n] >= q.box.min.x) & (p.minY[n] <= q.box.max.y) &
                         (p.maxY[n] >= q.box.min.y) & (p.minZ[n] <= q.box.max.z) & (p.maxZ[n] >= q.box.min.z);
@@ -20,7 +20,8 @@ bool passes(const NearbyParticles& p, const NearbyQuery& q, std::uint32_t n) {
     const float dx = corner.x - p.restX[n], dy = corner.y - p.restY[n], dz = corner.z - p.restZ[n];
     near = near | ((dx * dx + dy * dy) + dz * dz < q.restGap2);
   }
-  return overlaps & !((p.cloth[n] == q.cloth) & near);
+  if (!(overlaps & !((p.cloth[n] == q.cloth) & near))) return false;
+  return mayReach(q, {p.x[n], p.y[n], p.z[n]}, {p.moveX[n], p.moveY[n], p.moveZ[n]}, p.thickness[n]);
 }
 
 std::uint32_t filterFrom(const NearbyParticles& p, const NearbyQuery& q, std::uint32_t begin, std::uint32_t* out,
@@ -34,6 +35,108 @@ std::uint32_t filterFrom(const NearbyParticles& p, const NearbyQuery& q, std::ui
 
 #ifdef DRAPE_X86_64
 
+// mayReach's constants, in every lane.
+struct PathLanes512 {
+  __m512 moveX, moveY, moveZ, spread, thickness, slackOfTravel, slackOfThickness;
+  __m512 boxLoX, boxLoY, boxLoZ, boxHiX, boxHiY, boxHiZ;
+  __attribute__((target("avx512f"))) explicit PathLanes512(const NearbyQuery& q)
+      : moveX(_mm512_set1_ps(q.cornerMove.x)),
+        moveY(_mm512_set1_ps(q.cornerMove.y)),
+        moveZ(_mm512_set1_ps(q.cornerMove.z)),
+        spread(_mm512_set1_ps(q.spread)),
+        thickness(_mm512_set1_ps(q.thickness)),
+        slackOfTravel(_mm512_set1_ps(q.slackOfTravel)),
+        slackOfThickness(_mm512_set1_ps(q.slackOfThickness)),
+        boxLoX(_mm512_set1_ps(q.cornerBox.min.x)),
+        boxLoY(_mm512_set1_ps(q.cornerBox.min.y)),
+        boxLoZ(_mm512_set1_ps(q.cornerBox.min.z)),
+        boxHiX(_mm512_set1_ps(q.cornerBox.max.x)),
+        boxHiY(_mm512_set1_ps(q.cornerBox.max.y)),
+        boxHiZ(_mm512_set1_ps(q.cornerBox.max.z)) {}
+};
+
+// mayReach for 16 particles from n on, in mayReach's order of operations (min and max with its
+// operands' order, so that ties and signed zeros go the same way).
+__attribute__((target("avx512f"))) __mmask16 mayReachAvx512(const NearbyParticles& p, std::uint32_t n,
+                                                            const PathLanes512& q) {
+  const __m512 x = _mm512_loadu_ps(p.x.data() + n), y = _mm512_loadu_ps(p.y.data() + n),
+               z = _mm512_loadu_ps(p.z.data() + n);
+  const __m512 rx = _mm512_sub_ps(_mm512_loadu_ps(p.moveX.data() + n), q.moveX),
+               ry = _mm512_sub_ps(_mm512_loadu_ps(p.moveY.data() + n), q.moveY),
+               rz = _mm512_sub_ps(_mm512_loadu_ps(p.moveZ.data() + n), q.moveZ);
+  const __m512 length =
+      _mm512_sqrt_ps(_mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(rx, rx), _mm512_mul_ps(ry, ry)), _mm512_mul_ps(rz, rz)));
+  const __m512 mine = _mm512_loadu_ps(p.thickness.data() + n);
+  const __m512 thickness = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(mine, q.thickness, _CMP_GT_OQ), q.thickness, mine);
+  const __m512 within =
+      _mm512_add_ps(_mm512_add_ps(_mm512_add_ps(thickness, q.spread), _mm512_mul_ps(q.slackOfTravel, length)),
+                    _mm512_mul_ps(q.slackOfThickness, thickness));
+  const __m512 tx = _mm512_add_ps(x, rx), ty = _mm512_add_ps(y, ry), tz = _mm512_add_ps(z, rz);
+  // (to < x ? to : x) and (x < to ? to : x), as mayReach.
+  const __m512 loX = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(tx, x, _CMP_LT_OQ), x, tx),
+               loY = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(ty, y, _CMP_LT_OQ), y, ty),
+               loZ = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(tz, z, _CMP_LT_OQ), z, tz);
+  const __m512 hiX = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(x, tx, _CMP_LT_OQ), x, tx),
+               hiY = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(y, ty, _CMP_LT_OQ), y, ty),
+               hiZ = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(z, tz, _CMP_LT_OQ), z, tz);
+  __mmask16 meets = _mm512_cmp_ps_mask(_mm512_sub_ps(loX, within), q.boxHiX, _CMP_LE_OQ);
+  meets &= _mm512_cmp_ps_mask(q.boxLoX, _mm512_add_ps(hiX, within), _CMP_LE_OQ);
+  meets &= _mm512_cmp_ps_mask(_mm512_sub_ps(loY, within), q.boxHiY, _CMP_LE_OQ);
+  meets &= _mm512_cmp_ps_mask(q.boxLoY, _mm512_add_ps(hiY, within), _CMP_LE_OQ);
+  meets &= _mm512_cmp_ps_mask(_mm512_sub_ps(loZ, within), q.boxHiZ, _CMP_LE_OQ);
+  meets &= _mm512_cmp_ps_mask(q.boxLoZ, _mm512_add_ps(hiZ, within), _CMP_LE_OQ);
+  return meets;
+}
+
+// The same in 8 lanes.
+struct PathLanes256 {
+  __m256 moveX, moveY, moveZ, spread, thickness, slackOfTravel, slackOfThickness;
+  __m256 boxLoX, boxLoY, boxLoZ, boxHiX, boxHiY, boxHiZ;
+  __attribute__((target("avx2"))) explicit PathLanes256(const NearbyQuery& q)
+      : moveX(_mm256_set1_ps(q.cornerMove.x)),
+        moveY(_mm256_set1_ps(q.cornerMove.y)),
+        moveZ(_mm256_set1_ps(q.cornerMove.z)),
+        spread(_mm256_set1_ps(q.spread)),
+        thickness(_mm256_set1_ps(q.thickness)),
+        slackOfTravel(_mm256_set1_ps(q.slackOfTravel)),
+        slackOfThickness(_mm256_set1_ps(q.slackOfThickness)),
+        boxLoX(_mm256_set1_ps(q.cornerBox.min.x)),
+        boxLoY(_mm256_set1_ps(q.cornerBox.min.y)),
+        boxLoZ(_mm256_set1_ps(q.cornerBox.min.z)),
+        boxHiX(_mm256_set1_ps(q.cornerBox.max.x)),
+        boxHiY(_mm256_set1_ps(q.cornerBox.max.y)),
+        boxHiZ(_mm256_set1_ps(q.cornerBox.max.z)) {}
+};
+
+__attribute__((target("avx2"))) __m256 mayReachAvx2(const NearbyParticles& p, std::uint32_t n, const PathLanes256& q) {
+  const __m256 x = _mm256_loadu_ps(p.x.data() + n), y = _mm256_loadu_ps(p.y.data() + n),
+               z = _mm256_loadu_ps(p.z.data() + n);
+  const __m256 rx = _mm256_sub_ps(_mm256_loadu_ps(p.moveX.data() + n), q.moveX),
+               ry = _mm256_sub_ps(_mm256_loadu_ps(p.moveY.data() + n), q.moveY),
+               rz = _mm256_sub_ps(_mm256_loadu_ps(p.moveZ.data() + n), q.moveZ);
+  const __m256 length =
+      _mm256_sqrt_ps(_mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(rx, rx), _mm256_mul_ps(ry, ry)), _mm256_mul_ps(rz, rz)));
+  const __m256 mine = _mm256_loadu_ps(p.thickness.data() + n);
+  const __m256 thickness = _mm256_blendv_ps(q.thickness, mine, _mm256_cmp_ps(mine, q.thickness, _CMP_GT_OQ));
+  const __m256 within =
+      _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(thickness, q.spread), _mm256_mul_ps(q.slackOfTravel, length)),
+                    _mm256_mul_ps(q.slackOfThickness, thickness));
+  const __m256 tx = _mm256_add_ps(x, rx), ty = _mm256_add_ps(y, ry), tz = _mm256_add_ps(z, rz);
+  const __m256 loX = _mm256_blendv_ps(x, tx, _mm256_cmp_ps(tx, x, _CMP_LT_OQ)),
+               loY = _mm256_blendv_ps(y, ty, _mm256_cmp_ps(ty, y, _CMP_LT_OQ)),
+               loZ = _mm256_blendv_ps(z, tz, _mm256_cmp_ps(tz, z, _CMP_LT_OQ));
+  const __m256 hiX = _mm256_blendv_ps(x, tx, _mm256_cmp_ps(x, tx, _CMP_LT_OQ)),
+               hiY = _mm256_blendv_ps(y, ty, _mm256_cmp_ps(y, ty, _CMP_LT_OQ)),
+               hiZ = _mm256_blendv_ps(z, tz, _mm256_cmp_ps(z, tz, _CMP_LT_OQ));
+  __m256 meets = _mm256_cmp_ps(_mm256_sub_ps(loX, within), q.boxHiX, _CMP_LE_OQ);
+  meets = _mm256_and_ps(meets, _mm256_cmp_ps(q.boxLoX, _mm256_add_ps(hiX, within), _CMP_LE_OQ));
+  meets = _mm256_and_ps(meets, _mm256_cmp_ps(_mm256_sub_ps(loY, within), q.boxHiY, _CMP_LE_OQ));
+  meets = _mm256_and_ps(meets, _mm256_cmp_ps(q.boxLoY, _mm256_add_ps(hiY, within), _CMP_LE_OQ));
+  meets = _mm256_and_ps(meets, _mm256_cmp_ps(_mm256_sub_ps(loZ, within), q.boxHiZ, _CMP_LE_OQ));
+  meets = _mm256_and_ps(meets, _mm256_cmp_ps(q.boxLoZ, _mm256_add_ps(hiZ, within), _CMP_LE_OQ));
+  return meets;
+}
+
 __attribute__((target("avx512f"))) std::uint32_t filterNearbyAvx512(const NearbyParticles& p, const NearbyQuery& q,
                                                                     std::uint32_t* out) {
   const __m512 loX = _mm512_set1_ps(q.box.min.x), loY = _mm512_set1_ps(q.box.min.y), loZ = _mm512_set1_ps(q.box.min.z);
@@ -41,6 +144,7 @@ __attribute__((target("avx512f"))) std::uint32_t filterNearbyAvx512(const Nearby
   const __m512 gap2 = _mm512_set1_ps(q.restGap2);
   const __m512i cloth = _mm512_set1_epi32(static_cast<int>(q.cloth));
   const __m512i lanes = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  const PathLanes512 path(q);
   std::uint32_t found = 0, n = 0;
   for (; n + 16 <= p.count; n += 16) {
     __mmask16 pass = _mm512_cmp_ps_mask(_mm512_loadu_ps(p.minX.data() + n), hiX, _CMP_LE_OQ);
@@ -62,6 +166,8 @@ __attribute__((target("avx512f"))) std::uint32_t filterNearbyAvx512(const Nearby
     }
     const __mmask16 same = _mm512_cmpeq_epi32_mask(_mm512_loadu_si512(p.cloth.data() + n), cloth);
     pass &= static_cast<__mmask16>(~(same & near));
+    if (pass == 0) continue;
+    pass &= mayReachAvx512(p, n, path);
     const __m512i places = _mm512_add_epi32(lanes, _mm512_set1_epi32(static_cast<int>(n)));
     _mm512_mask_compressstoreu_epi32(out + found, pass, places);
     found += static_cast<std::uint32_t>(__builtin_popcount(pass));
@@ -75,6 +181,7 @@ __attribute__((target("avx2"))) std::uint32_t filterNearbyAvx2(const NearbyParti
   const __m256 hiX = _mm256_set1_ps(q.box.max.x), hiY = _mm256_set1_ps(q.box.max.y), hiZ = _mm256_set1_ps(q.box.max.z);
   const __m256 gap2 = _mm256_set1_ps(q.restGap2);
   const __m256i cloth = _mm256_set1_epi32(static_cast<int>(q.cloth));
+  const PathLanes256 path(q);
   std::uint32_t found = 0, n = 0;
   for (; n + 8 <= p.count; n += 8) {
     __m256 pass = _mm256_cmp_ps(_mm256_loadu_ps(p.minX.data() + n), hiX, _CMP_LE_OQ);
@@ -97,6 +204,8 @@ __attribute__((target("avx2"))) std::uint32_t filterNearbyAvx2(const NearbyParti
     const __m256 same = _mm256_castsi256_ps(
         _mm256_cmpeq_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p.cloth.data() + n)), cloth));
     pass = _mm256_andnot_ps(_mm256_and_ps(same, near), pass);
+    if (_mm256_movemask_ps(pass) == 0) continue;
+    pass = _mm256_and_ps(pass, mayReachAvx2(p, n, path));
     for (auto bits = static_cast<unsigned>(_mm256_movemask_ps(pass)); bits != 0; bits &= bits - 1) {
       out[found++] = n + static_cast<std::uint32_t>(__builtin_ctz(bits));
     }
@@ -111,7 +220,8 @@ __attribute__((target("avx2"))) std::uint32_t filterNearbyAvx2(const NearbyParti
 void NearbyParticles::reserve(std::uint32_t capacity) {
   key = AlignedArray<std::uint32_t>(capacity, Unfilled{});
   cloth = AlignedArray<std::uint32_t>(capacity, Unfilled{});
-  for (AlignedArray<float>* side : {&minX, &minY, &minZ, &maxX, &maxY, &maxZ, &restX, &restY, &restZ}) {
+  for (AlignedArray<float>* side : {&minX, &minY, &minZ, &maxX, &maxY, &maxZ, &restX, &restY, &restZ, &x, &y, &z,
+                                    &moveX, &moveY, &moveZ, &thickness}) {
     *side = AlignedArray<float>(capacity, Unfilled{});
   }
   count = 0;

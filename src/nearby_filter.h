@@ -1,6 +1,7 @@
 #pragma once
-// The first test of self-collision's pairs (self_collision.h): of the particles near a patch, those
-// whose reach boxes overlap one triangle's sweep and that do not lie next to it at rest. It runs for
+// The first tests of self-collision's pairs (self_collision.h): of the particles near a patch, those
+// whose reach boxes overlap one triangle's sweep, that do not lie next to it at rest, and whose path
+// relative to the triangle comes near where it is (self_collision.cpp says why). It runs for
 // every nearby particle of every triangle of a patch that is not quiet, so it is laid out by side and
 // done in SIMD lanes where the machine has them; every level keeps the same particles in the same
 // order (only comparisons and exact-order arithmetic).
@@ -12,38 +13,75 @@
 
 namespace drape {
 
-// The particles a patch's query found, by side: their reach boxes, rest positions and cloths.
+// What the tests read of one particle.
+struct NearbyParticle {
+  std::uint32_t key = 0, cloth = 0;
+  Aabb reach;              // where it may reach in the step
+  Vec3 rest;               // its rest position
+  Vec3 position;           // at the step's start
+  Vec3 move;               // predicted over the step (in the search's frame)
+  float thickness = 0.0f;  // its cloth's
+};
+
+// The particles a patch's query found, by side.
 struct NearbyParticles {
   AlignedArray<std::uint32_t> key, cloth;
   AlignedArray<float> minX, minY, minZ, maxX, maxY, maxZ;
   AlignedArray<float> restX, restY, restZ;
+  AlignedArray<float> x, y, z, moveX, moveY, moveZ, thickness;
   std::uint32_t count = 0;
 
   // Room for `capacity` particles (a query meets each at most once).
   void reserve(std::uint32_t capacity);
-  void add(std::uint32_t k, std::uint32_t clothOfK, const Aabb& reach, Vec3 rest) {
-    key[count] = k;
-    cloth[count] = clothOfK;
-    minX[count] = reach.min.x;
-    minY[count] = reach.min.y;
-    minZ[count] = reach.min.z;
-    maxX[count] = reach.max.x;
-    maxY[count] = reach.max.y;
-    maxZ[count] = reach.max.z;
-    restX[count] = rest.x;
-    restY[count] = rest.y;
-    restZ[count] = rest.z;
-    ++count;
+  void add(const NearbyParticle& p) {
+    const std::uint32_t n = count++;
+    key[n] = p.key;
+    cloth[n] = p.cloth;
+    minX[n] = p.reach.min.x;
+    minY[n] = p.reach.min.y;
+    minZ[n] = p.reach.min.z;
+    maxX[n] = p.reach.max.x;
+    maxY[n] = p.reach.max.y;
+    maxZ[n] = p.reach.max.z;
+    restX[n] = p.rest.x;
+    restY[n] = p.rest.y;
+    restZ[n] = p.rest.z;
+    x[n] = p.position.x;
+    y[n] = p.position.y;
+    z[n] = p.position.z;
+    moveX[n] = p.move.x;
+    moveY[n] = p.move.y;
+    moveZ[n] = p.move.z;
+    thickness[n] = p.thickness;
   }
 };
 
-// One triangle's side of the test.
+// One triangle's side of the tests.
 struct NearbyQuery {
-  Aabb box;                 // where the triangle may be in the step
+  Aabb box;                 // where the triangle may be in the step (its corners' sweeps)
   std::uint32_t cloth = 0;  // its cloth
   Vec3 rest[3];             // its corners at rest
   float restGap2 = 0.0f;    // squared: a particle of its cloth this near a corner at rest is left out
+  Aabb cornerBox;           // the box of its corners now
+  Vec3 cornerMove;          // the mean of its corners' moves
+  float spread = 0.0f;      // how far a corner's move strays from that mean
+  float thickness = 0.0f;   // its cloth's
+  float slackOfTravel = 0.0f, slackOfThickness = 0.0f;  // self_collision.cpp's
 };
+
+// Whether a particle's path relative to the triangle (along move - cornerMove) comes within the
+// pair's thickness, the corners' spread and the slack of where the triangle is now (its corners'
+// box): the pair may meet in the step only then.
+inline bool mayReach(const NearbyQuery& q, Vec3 x, Vec3 move, float particleThickness) {
+  const Vec3 rel = move - q.cornerMove;
+  const float thickness = particleThickness > q.thickness ? particleThickness : q.thickness;
+  const float within = thickness + q.spread + q.slackOfTravel * length(rel) + q.slackOfThickness * thickness;
+  const Vec3 to = x + rel;
+  const Aabb path{{to.x < x.x ? to.x : x.x, to.y < x.y ? to.y : x.y, to.z < x.z ? to.z : x.z},
+                  {x.x < to.x ? to.x : x.x, x.y < to.y ? to.y : x.y, x.z < to.z ? to.z : x.z}};
+  const Aabb grown{path.min - Vec3{within, within, within}, path.max + Vec3{within, within, within}};
+  return grown.overlaps(q.cornerBox);
+}
 
 // Writes the places (in `nearby`) of the particles that pass, ascending, to out; returns how many.
 std::uint32_t filterNearby(const NearbyParticles& nearby, const NearbyQuery& query, std::uint32_t* out);

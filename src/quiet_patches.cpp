@@ -69,8 +69,9 @@ void makePatches(const Cloth& cloth, std::uint32_t clothIndex, std::uint32_t& pa
 }
 
 // Each patch's neighbours among the patches of one cloth (from firstPatch on), through the
-// particles they share.
-void findNeighbours(QuietPatches& patches, const Cloth& cloth, std::uint32_t firstPatch, std::uint32_t endPatch) {
+// particles they share, and its particles (appended to particleStart and particles).
+void findNeighbours(QuietPatches& patches, const Cloth& cloth, std::uint32_t firstPatch, std::uint32_t endPatch,
+                    std::vector<std::uint32_t>& particleStart, std::vector<std::uint32_t>& particles) {
   const ClothTopology& topology = *cloth.topology;
   std::vector<std::vector<std::uint32_t>> patchesOf(cloth.particles.size());
   for (std::uint32_t p = firstPatch; p < endPatch; ++p) {
@@ -81,6 +82,15 @@ void findNeighbours(QuietPatches& patches, const Cloth& cloth, std::uint32_t fir
         if (list.empty() || list.back() != p) list.push_back(p);
       }
     }
+  }
+  // Each patch's particles, ascending: the particles in order, each appended to its patches.
+  std::vector<std::vector<std::uint32_t>> members(endPatch - firstPatch);
+  for (std::uint32_t k = 0; k < patchesOf.size(); ++k) {
+    for (std::uint32_t p : patchesOf[k]) members[p - firstPatch].push_back(k);
+  }
+  for (const std::vector<std::uint32_t>& list : members) {
+    particles.insert(particles.end(), list.begin(), list.end());
+    particleStart.push_back(static_cast<std::uint32_t>(particles.size()));
   }
   std::vector<std::vector<std::uint32_t>> around(endPatch - firstPatch);
   for (const std::vector<std::uint32_t>& list : patchesOf) {
@@ -145,35 +155,34 @@ void normalsOfTriangles(QuietPatches& patches, const Cloth& cloth, std::uint32_t
 
 // A patch's mean normal, the cosine its neighbours' axes must reach (QuietPatches::neighbourCos) and
 // the box of where its particles may reach.
-void boundPatch(QuietPatches& patches, std::uint32_t patch, const Cloth& cloth, std::uint32_t clothFirst,
-                const ParticleBounds& particles) {
-  const Aabb* sweep = particles.sweep;
-  const Aabb* reach = particles.reach;
-  const ClothTopology& topology = *cloth.topology;
+void boundPatch(QuietPatches& patches, std::uint32_t patch, std::uint32_t clothFirst, const ParticleBounds& particles) {
   const std::uint32_t first = patches.triangleFirst[patches.patchCloth[patch]];
   const std::uint32_t begin = patches.patchStart[patch], end = patches.patchStart[patch + 1];
-  Vec3 sum{}, moves{};
-  Aabb box = kEmptyBox, swept = kEmptyBox;
+  Vec3 sum{};
   for (std::uint32_t i = begin; i < end; ++i) {
     const std::uint32_t t = patches.patchTriangles[i];
     sum += patches.normalNow[first + t] + patches.normalHeading[first + t];
-    const std::uint32_t* c = &topology.triangles[3 * t];
-    moves += particles.move[clothFirst + c[0]] + particles.move[clothFirst + c[1]] + particles.move[clothFirst + c[2]];
-    box = unionOf(unionOf(box, reach[clothFirst + c[0]]), unionOf(reach[clothFirst + c[1]], reach[clothFirst + c[2]]));
-    swept =
-        unionOf(unionOf(swept, sweep[clothFirst + c[0]]), unionOf(sweep[clothFirst + c[1]], sweep[clothFirst + c[2]]));
   }
+  const std::uint32_t* members = patches.patchParticles.data() + patches.particleStart[patch];
+  const std::uint32_t memberCount = patches.particleStart[patch + 1] - patches.particleStart[patch];
+  Vec3 moves{};
+  Aabb swept = kEmptyBox;
+  for (std::uint32_t i = 0; i < memberCount; ++i) {
+    const std::uint32_t key = clothFirst + members[i];
+    moves += particles.move[key];
+    swept = unionOf(swept, particles.sweep[key]);
+  }
+  // The particles' reach boxes are their sweeps grown by the thickest thickness.
+  const Vec3 grow{particles.thickest, particles.thickest, particles.thickest};
+  const Aabb box{swept.min - grow, swept.max + grow};
   patches.box[patch] = box;
   patches.sweep[patch] = swept;
-  const Vec3 meanMove = moves * (1.0f / static_cast<float>(3 * (end - begin)));
+  const Vec3 meanMove = moves * (1.0f / static_cast<float>(std::max(memberCount, 1u)));
   Aabb drift = kEmptyBox;
-  for (std::uint32_t i = begin; i < end; ++i) {
-    const std::uint32_t* c = &topology.triangles[3 * patches.patchTriangles[i]];
-    for (int e = 0; e < 3; ++e) {
-      const std::uint32_t key = clothFirst + c[e];
-      const Vec3 x = particles.position[key];
-      drift = unionOf(drift, boxOf(x, x + (particles.move[key] - meanMove), particles.slack[key]));
-    }
+  for (std::uint32_t i = 0; i < memberCount; ++i) {
+    const std::uint32_t key = clothFirst + members[i];
+    const Vec3 x = particles.position[key];
+    drift = unionOf(drift, boxOf(x, x + (particles.move[key] - meanMove), particles.slack[key]));
   }
   patches.meanMove[patch] = meanMove;
   patches.drift[patch] = drift;
@@ -227,12 +236,17 @@ void reserveQuietPatches(QuietPatches& patches, std::span<const Cloth> cloths,
   std::copy(clothOfPatch.begin(), clothOfPatch.end(), patches.patchCloth.data());
   patches.neighbourStart.assign(1, 0u);
   patches.neighbours.clear();
+  std::vector<std::uint32_t> particleStart(1, 0u), particles;
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
     if (clothFirst[c] == UINT32_MAX) continue;
     std::uint32_t end = patches.patchFirst[c];
     while (end < patchCount && patches.patchCloth[end] == c) ++end;
-    findNeighbours(patches, cloths[c], patches.patchFirst[c], end);
+    findNeighbours(patches, cloths[c], patches.patchFirst[c], end, particleStart, particles);
   }
+  patches.particleStart = AlignedArray<std::uint32_t>(particleStart.size());
+  std::copy(particleStart.begin(), particleStart.end(), patches.particleStart.data());
+  patches.patchParticles = AlignedArray<std::uint32_t>(particles.size());
+  std::copy(particles.begin(), particles.end(), patches.patchParticles.data());
   patches.normalNow = AlignedArray<Vec3>(triangleCount);
   patches.normalHeading = AlignedArray<Vec3>(triangleCount);
   patches.axis = AlignedArray<Vec3>(patchCount);
@@ -257,7 +271,7 @@ void findQuietPatches(QuietPatches& patches, std::span<const Cloth> cloths, std:
   double sideSum = 0.0, sweepSum = 0.0;
   for (std::uint32_t p = 0; p < patches.patchCount; ++p) {
     const std::uint32_t c = patches.patchCloth[p];
-    boundPatch(patches, p, cloths[c], clothFirst[c], particles);
+    boundPatch(patches, p, clothFirst[c], particles);
     sideSum += largestSide(patches.box[p]);
     sweepSum += largestSide(patches.sweep[p]);
   }

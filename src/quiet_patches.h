@@ -43,6 +43,9 @@ struct QuietPatches {
   // and ascending. A triangle's place in patchTriangles is its slot (SelfContact::slot).
   AlignedArray<std::uint32_t> patchStart, patchTriangles;
   AlignedArray<std::uint32_t> patchCloth;  // per patch: its cloth
+  // The particles of patch p (its triangles' corners): patchParticles[particleStart[p] ..
+  // particleStart[p + 1]), numbered per cloth and ascending.
+  AlignedArray<std::uint32_t> particleStart, patchParticles;
   // Patches sharing a particle with patch p (itself not included): neighbours[neighbourStart[p] ..
   // neighbourStart[p + 1]), ascending.
   std::vector<std::uint32_t> neighbourStart, neighbours;

@@ -178,9 +178,17 @@ void findTriangleContacts(std::span<const Cloth> cloths, SelfCollision& state, s
   const Vec3 cornerRest[3] = {state.rest[first + corners[0]], state.rest[first + corners[1]],
                               state.rest[first + corners[2]]};
   const std::uint32_t begin = state.contactCount;
-  NearbyQuery query{box, triangleCloth, {cornerRest[0], cornerRest[1], cornerRest[2]}, 0.0f};
   const float gap = kRestGapInThicknesses * owner.thickness;
-  query.restGap2 = gap * gap;
+  const NearbyQuery query{box,
+                          triangleCloth,
+                          {cornerRest[0], cornerRest[1], cornerRest[2]},
+                          gap * gap,
+                          cornerBox,
+                          cornerMove,
+                          spread,
+                          owner.thickness,
+                          kSlackOfTravel,
+                          kSlackOfThickness};
   const std::uint32_t passCount = filterNearby(state.nearby, query, state.overlapping.data());
   for (std::uint32_t o = 0; o < passCount; ++o) {
     const std::uint32_t key = state.nearby.key[state.overlapping[o]];
@@ -195,11 +203,12 @@ void findTriangleContacts(std::span<const Cloth> cloths, SelfCollision& state, s
     const Vec3 x = positionOf(cloth.particles, particle);
     // Relative to the triangle's mean motion, the particle moves along rel, and the triangle's
     // points stray from that mean by at most spread: the pair can meet in the step only if the
-    // particle's path comes within the thickness, spread and slack of the triangle where it is now.
+    // particle's path comes within the thickness, spread and slack of the triangle where it is now
+    // (`within`).
     const Vec3 rel = state.move[key] - cornerMove;
     const float thickness = pairThickness(cloth, owner);
     const float within = thickness + spread + kSlackOfTravel * length(rel) + kSlackOfThickness * thickness;
-    if (!boxOf(x, x + rel, within).overlaps(cornerBox)) continue;
+    // (filterNearby tested the path's box against the corners' box: mayReach.)
     if (std::fabs(dot(x - a, unitNormal)) > within + std::fabs(dot(rel, unitNormal))) continue;
     if (distanceToTriangle(a, b, c, x) > within + length(rel)) continue;
     if (sameCloth && isNearAtRest(cloth, state.rest[key], cornerRest)) continue;
@@ -219,7 +228,9 @@ void findPatchContacts(std::span<const Cloth> cloths, SelfCollision& state, std:
   const QuietPatches& patches = state.patches;
   state.nearby.count = 0;
   state.hash.forEachOverlap(patches.sweep[patch], [&](std::uint32_t key) {
-    state.nearby.add(key, state.keyCloth[key], state.reach[key], state.rest[key]);
+    const std::uint32_t cloth = state.keyCloth[key];
+    state.nearby.add(
+        {key, cloth, state.reach[key], state.rest[key], state.position[key], state.move[key], cloths[cloth].thickness});
   });
   for (std::uint32_t slot = patches.patchStart[patch]; slot < patches.patchStart[patch + 1]; ++slot) {
     findTriangleContacts(cloths, state, patches.patchCloth[patch], slot);

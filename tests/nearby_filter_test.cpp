@@ -1,11 +1,13 @@
-// Self-collision's first pair test (src/nearby_filter.h): of the particles near a patch, it keeps
-// exactly those whose reach boxes overlap the triangle's sweep and that do not lie within the rest gap
-// of a corner of their own cloth's triangle, in ascending order, and every SIMD level keeps the same.
+// Self-collision's first pair tests (src/nearby_filter.h): of the particles near a patch, they keep
+// exactly those whose reach boxes overlap the triangle's sweep, that do not lie within the rest gap
+// of a corner of their own cloth's triangle and whose path relative to the triangle comes near its
+// corners, in ascending order, and every SIMD level keeps the same.
 
 #include "nearby_filter.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -25,20 +27,41 @@ NearbyParticles randomNearby(std::uint32_t count, unsigned seed, NearbyQuery& qu
   query.rest[1] = {0.1f, 0.0f, 0.0f};
   query.rest[2] = {0.0f, 0.1f, 0.0f};
   query.restGap2 = 0.05f * 0.05f;
+  query.cornerBox = {{-0.2f, -0.1f, -0.05f}, {0.2f, 0.1f, 0.05f}};
+  query.cornerMove = {0.1f, 0.0f, -0.05f};
+  query.spread = 0.02f;
+  query.thickness = 0.03f;
+  query.slackOfTravel = 0.1f;
+  query.slackOfThickness = 0.25f;
   NearbyParticles nearby;
   nearby.reserve(count);
   for (std::uint32_t k = 0; k < count; ++k) {
     const Vec3 extent{size(random), size(random), size(random)};
     const Vec3 low = Vec3{unit(random), unit(random), unit(random)} * 0.6f - extent * 0.5f;
     const Aabb box{low, low + extent};
-    const Vec3 rest = query.rest[k % 3] + Vec3{unit(random), unit(random), unit(random)} * 0.06f;
-    nearby.add(1000 + k, k % 2, box, rest);
+    const Vec3 rest = query.rest[k % 3] + Vec3{unit(random), unit(random), unit(random)} * 0.05f;
+    const Vec3 position = Vec3{unit(random), unit(random), unit(random)} * 0.3f;
+    const Vec3 move = Vec3{unit(random), unit(random), unit(random)} * 0.3f;
+    nearby.add({1000 + k, k % 2, box, rest, position, move, k % 3 == 0 ? 0.05f : 0.01f});
   }
   return nearby;
 }
 
 bool overlaps(const NearbyParticles& p, std::uint32_t n, const Aabb& box) {
   return Aabb{{p.minX[n], p.minY[n], p.minZ[n]}, {p.maxX[n], p.maxY[n], p.maxZ[n]}}.overlaps(box);
+}
+
+// The particle's path relative to the triangle, grown by the thickness, the spread and the slack,
+// meets the corners' box.
+bool pathMeets(const NearbyParticles& p, std::uint32_t n, const NearbyQuery& q) {
+  const Vec3 x{p.x[n], p.y[n], p.z[n]};
+  const Vec3 rel = Vec3{p.moveX[n], p.moveY[n], p.moveZ[n]} - q.cornerMove;
+  const float thickness = std::max(p.thickness[n], q.thickness);
+  const float within = thickness + q.spread + q.slackOfTravel * length(rel) + q.slackOfThickness * thickness;
+  const Vec3 to = x + rel;
+  const Aabb path{{std::min(x.x, to.x) - within, std::min(x.y, to.y) - within, std::min(x.z, to.z) - within},
+                  {std::max(x.x, to.x) + within, std::max(x.y, to.y) + within, std::max(x.z, to.z) + within}};
+  return path.overlaps(q.cornerBox);
 }
 
 bool nearAtRest(const NearbyParticles& p, std::uint32_t n, const NearbyQuery& q) {
@@ -54,11 +77,15 @@ TEST(NearbyFilter, KeepsTheOverlappingParticlesNotNextToTheTriangleAtRestInOrder
   std::vector<std::uint32_t> out(nearby.count);
   const std::uint32_t found = filterNearbyScalar(nearby, query, out.data());
   std::vector<std::uint32_t> expected;
-  int leftOutAtRest = 0;
+  int leftOutAtRest = 0, leftOutByPath = 0;
   for (std::uint32_t n = 0; n < nearby.count; ++n) {
     if (!overlaps(nearby, n, query.box)) continue;
     if (nearby.cloth[n] == query.cloth && nearAtRest(nearby, n, query)) {
       ++leftOutAtRest;
+      continue;
+    }
+    if (!pathMeets(nearby, n, query)) {
+      ++leftOutByPath;
       continue;
     }
     expected.push_back(n);
@@ -66,7 +93,8 @@ TEST(NearbyFilter, KeepsTheOverlappingParticlesNotNextToTheTriangleAtRestInOrder
   out.resize(found);
   EXPECT_EQ(out, expected);
   EXPECT_GT(leftOutAtRest, 20) << "the rest gap must be tested, or the case is too easy";
-  EXPECT_GT(expected.size(), 100u);
+  EXPECT_GT(leftOutByPath, 20) << "and the path";
+  EXPECT_GT(expected.size(), 40u);
   EXPECT_LT(expected.size(), 900u);
 }
 
