@@ -24,6 +24,9 @@ bool passes(const NearbyParticles& p, const NearbyQuery& q, std::uint32_t n) {
   return mayReach(q, {p.x[n], p.y[n], p.z[n]}, {p.moveX[n], p.moveY[n], p.moveZ[n]}, p.thickness[n]);
 }
 
+// The widest SIMD block.
+constexpr std::uint32_t kLanes = 16;
+
 std::uint32_t filterFrom(const NearbyParticles& p, const NearbyQuery& q, std::uint32_t begin, std::uint32_t* out,
                          std::uint32_t found) {
   for (std::uint32_t n = begin; n < p.count; ++n) {
@@ -146,7 +149,7 @@ __attribute__((target("avx512f"))) std::uint32_t filterNearbyAvx512(const Nearby
   const __m512i lanes = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   const PathLanes512 path(q);
   std::uint32_t found = 0, n = 0;
-  for (; n + 16 <= p.count; n += 16) {
+  for (; n + 16 <= p.lanesEnd; n += 16) {
     __mmask16 pass = _mm512_cmp_ps_mask(_mm512_loadu_ps(p.minX.data() + n), hiX, _CMP_LE_OQ);
     pass &= _mm512_cmp_ps_mask(_mm512_loadu_ps(p.maxX.data() + n), loX, _CMP_GE_OQ);
     pass &= _mm512_cmp_ps_mask(_mm512_loadu_ps(p.minY.data() + n), hiY, _CMP_LE_OQ);
@@ -183,7 +186,7 @@ __attribute__((target("avx2"))) std::uint32_t filterNearbyAvx2(const NearbyParti
   const __m256i cloth = _mm256_set1_epi32(static_cast<int>(q.cloth));
   const PathLanes256 path(q);
   std::uint32_t found = 0, n = 0;
-  for (; n + 8 <= p.count; n += 8) {
+  for (; n + 8 <= p.lanesEnd; n += 8) {
     __m256 pass = _mm256_cmp_ps(_mm256_loadu_ps(p.minX.data() + n), hiX, _CMP_LE_OQ);
     pass = _mm256_and_ps(pass, _mm256_cmp_ps(_mm256_loadu_ps(p.maxX.data() + n), loX, _CMP_GE_OQ));
     pass = _mm256_and_ps(pass, _mm256_cmp_ps(_mm256_loadu_ps(p.minY.data() + n), hiY, _CMP_LE_OQ));
@@ -217,14 +220,27 @@ __attribute__((target("avx2"))) std::uint32_t filterNearbyAvx2(const NearbyParti
 
 }  // namespace
 
+void NearbyParticles::padLanes() {
+  constexpr float kFar = 1e30f;
+  const std::uint32_t end = (count + kLanes - 1) / kLanes * kLanes;
+  for (std::uint32_t n = count; n < end; ++n) {
+    key[n] = cloth[n] = 0;
+    minX[n] = minY[n] = minZ[n] = kFar;
+    maxX[n] = maxY[n] = maxZ[n] = -kFar;
+    restX[n] = restY[n] = restZ[n] = x[n] = y[n] = z[n] = moveX[n] = moveY[n] = moveZ[n] = thickness[n] = 0.0f;
+  }
+  lanesEnd = end;
+}
+
 void NearbyParticles::reserve(std::uint32_t capacity) {
+  capacity += kLanes;
   key = AlignedArray<std::uint32_t>(capacity, Unfilled{});
   cloth = AlignedArray<std::uint32_t>(capacity, Unfilled{});
   for (AlignedArray<float>* side : {&minX, &minY, &minZ, &maxX, &maxY, &maxZ, &restX, &restY, &restZ, &x, &y, &z,
                                     &moveX, &moveY, &moveZ, &thickness}) {
     *side = AlignedArray<float>(capacity, Unfilled{});
   }
-  count = 0;
+  clear();
 }
 
 std::uint32_t filterNearbyScalar(const NearbyParticles& nearby, const NearbyQuery& query, std::uint32_t* out) {

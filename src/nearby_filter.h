@@ -30,11 +30,19 @@ struct NearbyParticles {
   AlignedArray<float> restX, restY, restZ;
   AlignedArray<float> x, y, z, moveX, moveY, moveZ, thickness;
   std::uint32_t count = 0;
+  // count, or count rounded up to whole SIMD blocks by padLanes: the SIMD kernels run to here.
+  std::uint32_t lanesEnd = 0;
 
-  // Room for `capacity` particles (a query meets each at most once).
+  // Room for `capacity` particles (a query meets each at most once), and the padding.
   void reserve(std::uint32_t capacity);
+  // Starts a new list.
+  void clear() { count = lanesEnd = 0; }
+  // Fills the last SIMD block with particles that pass no test (an empty reach box), so that the
+  // kernels need no scalar tail.
+  void padLanes();
   void add(const NearbyParticle& p) {
     const std::uint32_t n = count++;
+    lanesEnd = count;
     key[n] = p.key;
     cloth[n] = p.cloth;
     minX[n] = p.reach.min.x;

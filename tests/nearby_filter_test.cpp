@@ -109,10 +109,13 @@ TEST(NearbyFilter, EveryLevelKeepsTheSameParticles) {
     reference.resize(expected);
     for (SimdLevel level : {SimdLevel::Scalar, SimdLevel::Avx2, SimdLevel::Avx512}) {
       if (setSimdLevel(level) != level) continue;
-      got.assign(count + 1, 0);
-      const std::uint32_t found = filterNearby(nearby, query, got.data());
-      got.resize(found);
-      EXPECT_EQ(got, reference) << simdLevelName(level) << ", " << count << " particles";
+      for (bool padded : {false, true}) {
+        if (padded) nearby.padLanes();
+        got.assign(count + 16, 0);
+        const std::uint32_t found = filterNearby(nearby, query, got.data());
+        got.resize(found);
+        EXPECT_EQ(got, reference) << simdLevelName(level) << ", " << count << " particles, padded " << padded;
+      }
     }
   }
   setSimdLevel(widest);
