@@ -13,14 +13,14 @@ namespace {
 // Whether nearby particle n passes: its box overlaps, it is of another cloth or no corner of the
 // triangle lies within the rest gap of it, and its path may reach the triangle.
 bool passes(const NearbyParticles& p, const NearbyQuery& q, std::uint32_t n) {
-  const bool overlaps = (p.minX[n] <= q.box.max.x) & (p.maxX[n] >= q.box.min.x) & (p.minY[n] <= q.box.max.y) &
-                        (p.maxY[n] >= q.box.min.y) & (p.minZ[n] <= q.box.max.z) & (p.maxZ[n] >= q.box.min.z);
-  bool near = false;
-  for (const Vec3& corner : q.rest) {
-    const float dx = corner.x - p.restX[n], dy = corner.y - p.restY[n], dz = corner.z - p.restZ[n];
-    near = near | ((dx * dx + dy * dy) + dz * dz < q.restGap2);
+  const Aabb reach{{p.minX[n], p.minY[n], p.minZ[n]}, {p.maxX[n], p.maxY[n], p.maxZ[n]}};
+  if (!reach.overlaps(q.box)) return false;
+  if (p.cloth[n] == q.cloth) {
+    for (const Vec3& corner : q.rest) {
+      const float dx = corner.x - p.restX[n], dy = corner.y - p.restY[n], dz = corner.z - p.restZ[n];
+      if ((dx * dx + dy * dy) + dz * dz < q.restGap2) return false;
+    }
   }
-  if (!(overlaps & !((p.cloth[n] == q.cloth) & near))) return false;
   return mayReach(q, {p.x[n], p.y[n], p.z[n]}, {p.moveX[n], p.moveY[n], p.moveZ[n]}, p.thickness[n]);
 }
 

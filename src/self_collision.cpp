@@ -226,12 +226,13 @@ void findTriangleContacts(std::span<const Cloth> cloths, SelfCollision& state, s
 // of the patch's sweep finds the particles near it, and each triangle looks among those.
 void findPatchContacts(std::span<const Cloth> cloths, SelfCollision& state, std::uint32_t patch) {
   const QuietPatches& patches = state.patches;
-  state.nearby.count = 0;
+  state.nearby.clear();
   state.hash.forEachOverlap(patches.sweep[patch], [&](std::uint32_t key) {
     const std::uint32_t cloth = state.keyCloth[key];
     state.nearby.add(
         {key, cloth, state.reach[key], state.rest[key], state.position[key], state.move[key], cloths[cloth].thickness});
   });
+  state.nearby.padLanes();
   for (std::uint32_t slot = patches.patchStart[patch]; slot < patches.patchStart[patch + 1]; ++slot) {
     findTriangleContacts(cloths, state, patches.patchCloth[patch], slot);
   }
