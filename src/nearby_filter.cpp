@@ -175,6 +175,10 @@ __attribute__((target("avx512f"))) std::uint32_t filterNearbyAvx512(const Nearby
     _mm512_mask_compressstoreu_epi32(out + found, pass, places);
     found += static_cast<std::uint32_t>(__builtin_popcount(pass));
   }
+  // Clean upper halves before the portable tail and the SSE code after: without it GCC may jump to
+  // the tail with them dirty, and every SSE instruction after pays for the merge (the aerodynamics of a
+  // curtain ran 3 times slower).
+  _mm256_zeroupper();
   return filterFrom(p, q, n, out, found);
 }
 
@@ -213,6 +217,10 @@ __attribute__((target("avx2"))) std::uint32_t filterNearbyAvx2(const NearbyParti
       out[found++] = n + static_cast<std::uint32_t>(__builtin_ctz(bits));
     }
   }
+  // Clean upper halves before the portable tail and the SSE code after: without it GCC may jump to
+  // the tail with them dirty, and every SSE instruction after pays for the merge (the aerodynamics of a
+  // curtain ran 3 times slower).
+  _mm256_zeroupper();
   return filterFrom(p, q, n, out, found);
 }
 

@@ -104,6 +104,26 @@ TEST(SelfCollision, AFoldingDropCrossesItselfWithoutItAndHardlyWithIt) {
   EXPECT_LE(most[1], 5);
 }
 
+// The same drop at one substep of 10 sweeps (the defaults): the cloth moves 3 spacings a step as it
+// meets the ball, and self-collision, whose candidates come from one search per step, still leaves
+// some pairs crossed (docs/physics.md, "Self-collision", says why), but far fewer than without it.
+TEST(SelfCollision, AFoldingDropAtOneSubstepCrossesItselfFarLessWithIt) {
+  int most[2] = {0, 0};
+  for (int on = 0; on <= 1; ++on) {
+    World world = pileWorld(1, 10);
+    ClothDef def = flatCloth(48, 1.2f, on == 1);
+    def.origin = {-0.5f, 1.2f, -0.2f};
+    def.axisV = {0.0f, -0.906f, 0.423f};
+    world.addCloth(def);
+    for (int step = 1; step <= 120; ++step) {
+      world.step();
+      if (step % 15 == 0) most[on] = std::max(most[on], intersectingTrianglePairs(world));
+    }
+  }
+  EXPECT_GT(most[0], 400);
+  EXPECT_LT(most[1], most[0] / 4);
+}
+
 // Two curtains 6 cm apart, hung by their top rows in an 8 m/s wind: the light one upwind is blown
 // into the heavy one behind it and presses on it, and no triangle of one passes through the other's.
 TEST(SelfCollision, CurtainsBlownIntoEachOtherDoNotInterpenetrate) {
