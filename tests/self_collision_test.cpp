@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -83,14 +84,12 @@ INSTANTIATE_TEST_SUITE_P(Settings, ClothPile,
                                            PileCase{40, 2, 5, 0.004f}),  // a thin cloth: 0.16 of the spacing
                          pileCaseName);
 
-// A cloth dropped 25 degrees from upright onto the ball folds onto itself. Without self-collision
-// dozens of triangle pairs pass through each other; with it, at the scenes' settings (4 x 4),
-// almost none. (Not none: a fold this fast leaves 3 pairs crossed at their edges, which particle-
-// triangle contacts do not see; docs/physics.md, "Self-collision", says where it stands.)
-TEST(SelfCollision, AFoldingDropCrossesItselfWithoutItAndHardlyWithIt) {
-  int most[2] = {0, 0};
+// The most triangle pairs through each other, at any quarter second of 2 s, of a 48 x 48 cloth dropped
+// 25 degrees from upright onto the ball: [0] without self-collision, [1] with it.
+std::array<int, 2> foldingDropCrossings(int substeps, int iterations) {
+  std::array<int, 2> most{0, 0};
   for (int on = 0; on <= 1; ++on) {
-    World world = pileWorld(4, 4);
+    World world = pileWorld(substeps, iterations);
     ClothDef def = flatCloth(48, 1.2f, on == 1);
     def.origin = {-0.5f, 1.2f, -0.2f};
     def.axisV = {0.0f, -0.906f, 0.423f};  // 25 degrees from the vertical
@@ -100,6 +99,15 @@ TEST(SelfCollision, AFoldingDropCrossesItselfWithoutItAndHardlyWithIt) {
       if (step % 15 == 0) most[on] = std::max(most[on], intersectingTrianglePairs(world));
     }
   }
+  return most;
+}
+
+// A cloth dropped 25 degrees from upright onto the ball folds onto itself. Without self-collision
+// dozens of triangle pairs pass through each other; with it, at the scenes' settings (4 x 4),
+// almost none. (Not none: a fold this fast leaves 3 pairs crossed at their edges, which particle-
+// triangle contacts do not see; docs/physics.md, "Self-collision", says where it stands.)
+TEST(SelfCollision, AFoldingDropCrossesItselfWithoutItAndHardlyWithIt) {
+  const std::array<int, 2> most = foldingDropCrossings(4, 4);
   EXPECT_GT(most[0], 40);
   EXPECT_LE(most[1], 5);
 }
@@ -108,18 +116,7 @@ TEST(SelfCollision, AFoldingDropCrossesItselfWithoutItAndHardlyWithIt) {
 // meets the ball, and self-collision, whose candidates come from one search per step, still leaves
 // some pairs crossed (docs/physics.md, "Self-collision", says why), but far fewer than without it.
 TEST(SelfCollision, AFoldingDropAtOneSubstepCrossesItselfFarLessWithIt) {
-  int most[2] = {0, 0};
-  for (int on = 0; on <= 1; ++on) {
-    World world = pileWorld(1, 10);
-    ClothDef def = flatCloth(48, 1.2f, on == 1);
-    def.origin = {-0.5f, 1.2f, -0.2f};
-    def.axisV = {0.0f, -0.906f, 0.423f};
-    world.addCloth(def);
-    for (int step = 1; step <= 120; ++step) {
-      world.step();
-      if (step % 15 == 0) most[on] = std::max(most[on], intersectingTrianglePairs(world));
-    }
-  }
+  const std::array<int, 2> most = foldingDropCrossings(1, 10);
   EXPECT_GT(most[0], 400);
   EXPECT_LT(most[1], most[0] / 4);
 }
