@@ -9,7 +9,9 @@
 namespace drape {
 namespace {
 
-constexpr float kSmoothAngle = 1.0471976f;  // 60 degrees: the spread of a smooth neighbourhood's normals
+// 60 degrees, the spread of a smooth neighbourhood's normals: its cosine and sine.
+constexpr float kCosSmooth = 0.5f;
+constexpr float kSinSmooth = 0.8660254f;
 // A patch's side: a resting particle's box reaches 1.25 thicknesses round it (self_collision.cpp's
 // slack), and a patch's particles stray from its cube by up to an edge (its triangles are placed by
 // their centres), so the boxes of two patches a patch apart at rest stay apart when the cube is
@@ -202,9 +204,12 @@ void boundPatch(QuietPatches& patches, std::uint32_t patch, std::uint32_t clothF
     least = std::min(least, lengthSquared(now) > 0.0f ? dot(axis, now) : -1.0f);
     least = std::min(least, lengthSquared(next) > 0.0f ? dot(axis, next) : -1.0f);
   }
-  const float halfAngle = std::acos(std::clamp(least, -1.0f, 1.0f));
+  // With h the half angle (cos h = least): smooth while h <= 60 degrees, and then the neighbours'
+  // axes must be within 60 - h of this one: cos(60 - h) = cos 60 cos h + sin 60 sin h.
   patches.axis[patch] = axis;
-  patches.neighbourCos[patch] = halfAngle <= kSmoothAngle ? std::cos(kSmoothAngle - halfAngle) : 2.0f;
+  const float cosine = std::clamp(least, -1.0f, 1.0f);
+  patches.neighbourCos[patch] =
+      cosine >= kCosSmooth ? kCosSmooth * cosine + kSinSmooth * std::sqrt(1.0f - cosine * cosine) : 2.0f;
 }
 
 }  // namespace

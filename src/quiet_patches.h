@@ -4,9 +4,9 @@
 // curved cloth hanging by itself is quiet everywhere, and costs a pass over its triangles' normals.
 //
 // The patches are self-collision's own, small ones: the triangles whose centre at rest lies in one
-// cube of side max(kPatchSideInThicknesses thicknesses, kPatchSideInEdges rest edges). Small, so
-// that a fold or a wrinkle leaves most of the cloth round it quiet; as wide as the reach of a
-// resting particle on either side, so that two patches that share no particle lie apart at rest.
+// cube, 3 thicknesses and 2 mean rest edges wide (quiet_patches.cpp). Small, so that a fold or a
+// wrinkle leaves most of the cloth round it quiet; wider than the reach of a resting particle on
+// either side, so that two patches that share no particle lie apart at rest.
 //
 // A patch P is quiet when
 // - its *neighbourhood* (P and the patches that share a particle with it) is smooth: every triangle
@@ -76,9 +76,8 @@ struct ParticleBounds {
   const Vec3* move;       // predicted over the step, in a frame common to all
   const float* slack;     // how far it may stray from that path
   const Aabb* sweep;      // the box of the path, grown by the slack
-  const Aabb* reach;      // the sweep grown by `thickest`
   const Vec3* heading;    // where it is heading by the step's end
-  float thickest = 0.0f;  // the thickest self-colliding cloth's thickness
+  float thickest = 0.0f;  // the thickest self-colliding cloth's thickness: a reach box is the sweep grown by it
 };
 
 // Marks the quiet patches of the step and bounds every patch.

@@ -306,9 +306,8 @@ void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, int substep
     if (isColliding(state, c)) thickest = std::max(thickest, cloths[c].thickness);
   }
   sweepParticles(cloths, state, frame, substeps, thickest);
-  const ParticleBounds bounds{
-      state.position.data(), state.move.data(), state.slack.data(), state.sweep.data(), state.reach.data(),
-      state.heading.data(),  thickest};
+  const ParticleBounds bounds{state.position.data(), state.move.data(),    state.slack.data(),
+                              state.sweep.data(),    state.heading.data(), thickest};
   findQuietPatches(state.patches, cloths, state.clothFirst, bounds);
   // Cells somewhat smaller than a query (a patch's sweep and a resting particle's reach on either
   // side); particles that reach up to twice as far as a resting one are points in it.
