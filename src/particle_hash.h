@@ -28,7 +28,9 @@ class ParticleHash {
   // than pointReach from its position is a point entry; any other, a box entry.
   void build(const Vec3* positions, const Aabb* boxes, std::uint32_t count, float cell, float pointReach);
 
-  // Calls visit(k) once for every particle whose box overlaps `box`, in a fixed order.
+  // Calls visit(k) once for every particle whose box overlaps `box`, in a fixed order: never twice,
+  // even where a box particle's cells share a bucket (fuzz/load_and_step_fuzz found a patch's query
+  // meeting a particle twice and overrunning the list sized for each once).
   template <typename Visit>
   void forEachOverlap(const Aabb& box, Visit&& visit) const;
 
@@ -84,6 +86,9 @@ void ParticleHash::forEachOverlap(const Aabb& box, Visit&& visit) const {
           if ((entry & kBoxEntry) == 0) {
             if (!(cellOf(positions_[k]) == here)) continue;  // another cell's, sharing the bucket
           } else {
+            // A box particle's cells that share a bucket leave it there more than once, side by side
+            // (it inserts its cells one after another, and the sort keeps their order): once only.
+            if (e > cellStart_[bucket] && entries_[e - 1] == entry) continue;
             const Vec3 start{std::max(reach.min.x, box.min.x), std::max(reach.min.y, box.min.y),
                              std::max(reach.min.z, box.min.z)};
             if (!(cellOf(start) == here)) continue;  // met in the cell where the overlap begins

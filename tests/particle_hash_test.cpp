@@ -1,0 +1,51 @@
+// The spatial hash of self-collision (src/particle_hash.h): a query meets every particle whose box
+// overlaps it exactly once, points and boxes alike, from wherever in a box particle's cells it starts.
+// (The case fuzz/load_and_step_fuzz found, a box particle met twice where two of its cells share a
+// bucket, is replayed from fuzz/corpus/load_and_step/self_collision_thick_small_cloth.json.)
+
+#include "particle_hash.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace drape {
+namespace {
+
+TEST(ParticleHash, AQueryMeetsEachOverlappingParticleOnce) {
+  // One fast particle whose box spans 5 x 5 x 4 cells, 100 cells in a table of 512 buckets (so some
+  // share one), and 40 resting ones in a row beside it.
+  std::vector<Vec3> positions{{0.0f, 0.0f, 0.0f}};
+  std::vector<Aabb> boxes{{{0.0f, 0.0f, 0.0f}, {0.45f, 0.45f, 0.35f}}};
+  for (int k = 0; k < 40; ++k) {
+    const Vec3 p{-1.0f + 0.05f * static_cast<float>(k), 0.2f, 0.2f};
+    positions.push_back(p);
+    boxes.push_back({p - Vec3{0.01f, 0.01f, 0.01f}, p + Vec3{0.01f, 0.01f, 0.01f}});
+  }
+  const auto count = static_cast<std::uint32_t>(positions.size());
+  ParticleHash hash;
+  hash.reserve(count);
+  hash.build(positions.data(), boxes.data(), count, 0.1f, 0.02f);
+  // Queries starting in each of the fast particle's cells: a cell whose bucket holds another of its
+  // cells would meet it twice.
+  std::vector<Aabb> queries{{{-2.0f, -2.0f, -2.0f}, {2.0f, 2.0f, 2.0f}}, {{-0.5f, 0.0f, 0.0f}, {0.1f, 0.4f, 0.4f}}};
+  for (int i = 0; i < 5; ++i) {
+    for (int j = 0; j < 5; ++j) {
+      for (int k = 0; k < 4; ++k) {
+        const Vec3 corner{0.1f * static_cast<float>(i) + 0.05f, 0.1f * static_cast<float>(j) + 0.05f,
+                          0.1f * static_cast<float>(k) + 0.05f};
+        queries.push_back({corner, corner + Vec3{0.3f, 0.3f, 0.3f}});
+      }
+    }
+  }
+  for (const Aabb& query : queries) {
+    std::vector<int> met(count, 0);
+    hash.forEachOverlap(query, [&](std::uint32_t k) { ++met[k]; });
+    for (std::uint32_t k = 0; k < count; ++k) {
+      ASSERT_EQ(met[k], boxes[k].overlaps(query) ? 1 : 0) << "particle " << k;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace drape
