@@ -51,6 +51,25 @@ TriangleFrame frameOf(Vec3 a, Vec3 b, Vec3 c) {
   return t;
 }
 
+// The ball round a triangle's corners, about their mean: a point farther than its radius from the
+// centre is at least that much less away from every point of the triangle.
+struct TriangleBall {
+  Vec3 centre;
+  float radius = 0.0f;
+};
+
+TriangleBall ballOf(Vec3 a, Vec3 b, Vec3 c) {
+  const Vec3 centre = (a + b + c) * (1.0f / 3.0f);
+  const float radius2 = std::max({lengthSquared(a - centre), lengthSquared(b - centre), lengthSquared(c - centre)});
+  return {centre, std::sqrt(radius2)};
+}
+
+// Whether a point may lie within `distance` of a triangle, by its ball.
+bool mayBeWithin(const TriangleBall& ball, Vec3 x, float distance) {
+  const float within = ball.radius + distance;
+  return lengthSquared(x - ball.centre) < within * within;
+}
+
 // A particle's height over a triangle's plane, and the barycentric weights of its foot there.
 struct Footing {
   float height = 0.0f;  // along the unit normal (b - a) x (c - a)
@@ -267,6 +286,7 @@ void sizeKeys(SelfCollision& state, std::uint32_t count) {
   state.hash.reserve(count);
   state.contacts = AlignedArray<SelfContact>(kContactsPerParticle * count, Unfilled{});
   state.previous = AlignedArray<SelfContact>(kContactsPerParticle * count, Unfilled{});
+  state.active = AlignedArray<std::uint32_t>(kContactsPerParticle * count, Unfilled{});
 }
 
 }  // namespace
@@ -279,7 +299,7 @@ void reserveSelfCollision(SelfCollision& state, std::span<const Cloth> cloths) {
     state.clothFirst[c] = count;
     count += static_cast<std::uint32_t>(cloths[c].particles.size());
   }
-  state.contactCount = state.previousCount = 0;
+  state.contactCount = state.previousCount = state.activeCount = 0;
   state.overflowed = false;
   reserveQuietPatches(state.patches, cloths, state.clothFirst);
   if (count != state.keyCount || state.keyCloth.size() != count) sizeKeys(state, count);
@@ -295,7 +315,7 @@ void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, int substep
                       void (*wake)(void* context, std::uint32_t cloth), void* context) {
   std::swap(state.contacts, state.previous);
   state.previousCount = state.contactCount;
-  state.contactCount = 0;
+  state.contactCount = state.activeCount = 0;
   state.overflowed = false;
   if (!state.any()) return;
   bool anyAwake = false;
@@ -326,24 +346,76 @@ void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, int substep
   }
 }
 
+namespace {
+
+// A triangle at the start of a substep, for telling cheaply which of its contacts may push in it:
+// the ball round its corners, and how they move in the substep (their mean displacement x - x_prev,
+// the integration's prediction, and how far the farthest strays from it).
+struct TriangleReach {
+  TriangleBall ball;
+  Vec3 meanMove;
+  float spread = 0.0f;
+};
+
+TriangleReach reachOf(const ParticleArrays& q, const std::uint32_t* corners) {
+  const TriangleBall ball = ballOf(previousOf(q, corners[0]), previousOf(q, corners[1]), previousOf(q, corners[2]));
+  const Vec3 d0 = displacementOf(q, corners[0]), d1 = displacementOf(q, corners[1]), d2 = displacementOf(q, corners[2]);
+  const Vec3 mean = (d0 + d1 + d2) * (1.0f / 3.0f);
+  const float spread2 = std::max({lengthSquared(d0 - mean), lengthSquared(d1 - mean), lengthSquared(d2 - mean)});
+  return {ball, mean, std::sqrt(spread2)};
+}
+
+// Whether a particle (at `start` when the substep starts, moving by `move` in it) may come within
+// the thickness of the triangle in the substep. The sweeps move the pair from its inertial
+// prediction by what links and contacts do, taken to be no more than the prediction itself: so it
+// may close by twice the relative displacement predicted and the corners' spread, and by a quarter
+// of the thickness for what contacts pass along.
+bool mayPushInSubstep(const TriangleReach& t, Vec3 start, Vec3 move, float thickness) {
+  const float approach = 2.0f * (length(move - t.meanMove) + t.spread) + kSlackOfThickness * thickness;
+  return mayBeWithin(t.ball, start, thickness + approach);
+}
+
+// A contact whose side is not known: it was too far from its triangle to keep one (it is decided
+// again by the sign of its height when it comes near).
+constexpr float kSideUnknown = 0.0f;
+
+}  // namespace
+
 void updateSelfContactSides(std::span<const Cloth> cloths, SelfCollision& state) {
-  std::uint32_t framed = UINT32_MAX;  // the slot whose frame is at hand
+  std::uint32_t reached = UINT32_MAX, framed = UINT32_MAX;  // the slots whose reach and frame are at hand
+  TriangleReach reach;
   TriangleFrame frame;
+  state.activeCount = 0;
   for (std::uint32_t i = 0; i < state.contactCount; ++i) {
     SelfContact& contact = state.contacts[i];
     const Cloth& owner = cloths[contact.triangleCloth];
     const Cloth& cloth = cloths[contact.particleCloth];
+    const std::uint32_t* corners = &owner.topology->triangles[3 * contact.triangle];
+    const ParticleArrays& q = owner.particles;
+    if (contact.slot != reached) {
+      reach = reachOf(q, corners);
+      reached = contact.slot;
+    }
+    const Vec3 start = previousOf(cloth.particles, contact.particle);
+    const float thickness = pairThickness(cloth, owner);
+    // Too far to meet in this substep, it cannot come through the face in it either: the side it
+    // had tells nothing then, and it is decided afresh when the particle comes near.
+    if (!mayPushInSubstep(reach, start, displacementOf(cloth.particles, contact.particle), thickness)) {
+      contact.side = kSideUnknown;
+      continue;
+    }
     if (contact.slot != framed) {
-      const std::uint32_t* corners = &owner.topology->triangles[3 * contact.triangle];
-      const ParticleArrays& q = owner.particles;
       frame = frameOf(previousOf(q, corners[0]), previousOf(q, corners[1]), previousOf(q, corners[2]));
       framed = contact.slot;
     }
-    const Footing f = footingOf(frame, previousOf(cloth.particles, contact.particle));
-    if (!f.valid) continue;
-    const float thickness = pairThickness(cloth, owner);
+    const Footing f = footingOf(frame, start);
+    if (!f.valid) {  // a collapsed triangle: the solve looks again if it knows a side
+      if (contact.side != kSideUnknown) state.active[state.activeCount++] = i;
+      continue;
+    }
+    state.active[state.activeCount++] = i;
     const float side = dot(f.normal, contact.normal) >= 0.0f ? contact.side : -contact.side;
-    if (!isOverFace(f) || side * f.height < -kGiveUpDepthInThicknesses * thickness) {
+    if (contact.side == kSideUnknown || !isOverFace(f) || side * f.height < -kGiveUpDepthInThicknesses * thickness) {
       contact.side = f.height >= 0.0f ? 1.0f : -1.0f;
     } else if (dot(f.normal, contact.normal) < 0.0f) {
       contact.side = -contact.side;  // the triangle folded over since: the same side of the cloth
@@ -402,8 +474,9 @@ float solveSelfContacts(std::span<Cloth> cloths, const SelfCollision& state) {
   float deepest = 0.0f;
   std::uint32_t framed = UINT32_MAX;  // the slot whose frame is at hand (none after a push)
   TriangleFrame frame;
-  for (std::uint32_t i = 0; i < state.contactCount; ++i) {
-    const SelfContact& contact = state.contacts[i];
+  TriangleBall ball;
+  for (std::uint32_t a = 0; a < state.activeCount; ++a) {
+    const SelfContact& contact = state.contacts[state.active[a]];
     Cloth& owner = cloths[contact.triangleCloth];
     Cloth& cloth = cloths[contact.particleCloth];
     const std::uint32_t* corners = &owner.topology->triangles[3 * contact.triangle];
@@ -412,6 +485,7 @@ float solveSelfContacts(std::span<Cloth> cloths, const SelfCollision& state) {
     const std::uint32_t ia = corners[0], ib = corners[1], ic = corners[2], ix = contact.particle;
     if (contact.slot != framed) {
       frame = frameOf(positionOf(q, ia), positionOf(q, ib), positionOf(q, ic));
+      ball = ballOf(frame.a, frame.b, frame.c);
       framed = contact.slot;
     }
     if (!frame.valid) continue;
@@ -419,8 +493,9 @@ float solveSelfContacts(std::span<Cloth> cloths, const SelfCollision& state) {
     const float thickness = pairThickness(cloth, owner);
     const float side = dot(frame.normal, contact.normal) >= 0.0f ? contact.side : -contact.side;
     // A thickness or more out on its side, the particle is clear of the face and of every point of
-    // the triangle beyond its edges (no nearer than the plane): most contacts end here.
-    if (heightOver(frame, x) * side >= thickness) continue;
+    // the triangle beyond its edges (no nearer than the plane); a thickness out of the triangle's
+    // ball, it is clear of all of it: most contacts end here.
+    if (heightOver(frame, x) * side >= thickness || !mayBeWithin(ball, x, thickness)) continue;
     const Footing f = footingOf(frame, x);
     const SelfPush push = pushOf(frame.a, frame.b, frame.c, x, side, thickness, f);
     if (!(push.depth > 0.0f)) continue;

@@ -12,13 +12,18 @@
 // motion can bring a particle to a triangle), with slack for what the step may add. A pair whose
 // distance at the step's start exceeds the thickness plus both travels cannot meet in the step.
 //
+// At the start of each substep, the contacts that may push in it are chosen: those whose particle
+// lies, round the ball of the triangle's corners, within the thickness plus twice the pair's relative
+// displacement predicted for the substep (the sweeps may change it by as much again) and a quarter
+// thickness. Only those are projected in its sweeps.
+//
 // The side a particle keeps is decided where it cannot have come through the face: when the pair is
-// first found, and at the start of each substep where the particle's foot lies outside the triangle
-// (it may have gone round an edge), by the sign of its height over the triangle's plane. Over the
-// face it keeps the side it had, from the previous substep or, through a merge of the sorted
-// candidate lists, from the previous step, however deep it is on the other side. So a particle that
-// a substep carried through a triangle is pushed back, however fast it moved, even when one
-// substep's sweeps could not undo all of it.
+// first found, at the start of each substep where the particle's foot lies outside the triangle (it
+// may have gone round an edge), and where the pair was too far apart to meet in the substep before,
+// by the sign of its height over the triangle's plane. Over the face it keeps the side it had, from
+// the previous substep or, through a merge of the sorted candidate lists, from the previous step,
+// however deep it is on the other side. So a particle that a substep carried through a triangle is
+// pushed back, however fast it moved, even when one substep's sweeps could not undo all of it.
 //
 // Pairs that lie within pi/2 thicknesses of each other at rest are left out: a fold of two layers a
 // thickness apart needs half a circle of that diameter, pi/2 thicknesses of cloth, so closer pairs
@@ -69,6 +74,10 @@ struct SelfCollision {
   ParticleHash hash;
   AlignedArray<SelfContact> contacts, previous;  // this step's and the last step's, sorted
   std::uint32_t contactCount = 0, previousCount = 0;
+  // The contacts that may push in this substep (places in contacts, in its order), chosen at its
+  // start by updateSelfContactSides: the others are too far apart to meet in it.
+  AlignedArray<std::uint32_t> active;
+  std::uint32_t activeCount = 0;
   bool overflowed = false;  // some candidates did not fit and were dropped
   bool any() const { return keyCount > 0; }
 };
@@ -83,10 +92,11 @@ void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, int substep
                       void (*wake)(void* context, std::uint32_t cloth), void* context);
 
 // At the start of a substep (after integration, whose previous positions are the substep's start):
-// decides each contact's side where the particle cannot have come through the face.
+// decides each contact's side where the particle cannot have come through the face, and chooses
+// the contacts that may push in the substep (SelfCollision::active).
 void updateSelfContactSides(std::span<const Cloth> cloths, SelfCollision& state);
 
-// One Gauss-Seidel pass over the contacts. Returns the deepest penetration of the thickness found,
+// One Gauss-Seidel pass over the substep's active contacts. Returns the deepest penetration of the thickness found,
 // relative to it (0 when none).
 float solveSelfContacts(std::span<Cloth> cloths, const SelfCollision& state);
 

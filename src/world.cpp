@@ -339,7 +339,7 @@ float World::State::relaxationSweep(float dt, float& maxViolation, bool closing)
     if (cloth.asleep) continue;
     maxViolation = std::max(maxViolation, solveClothConstraints(cloth, dt, def.solver.sqrtApproximation, pool));
   }
-  const float selfDepth = selfCollision.contactCount > 0 ? solveSelfContacts(cloths, selfCollision) : 0.0f;
+  const float selfDepth = selfCollision.activeCount > 0 ? solveSelfContacts(cloths, selfCollision) : 0.0f;
   carryFreeCloth(cloths, spheres, contacts);
   for (Cloth& cloth : cloths) {
     if (!cloth.asleep) solveClothColliderContacts(cloth, colliders);
