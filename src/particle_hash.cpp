@@ -19,7 +19,7 @@ float reachFrom(const Aabb& box, Vec3 p) {
 // cells it does not cover. reserve and build both size by it (a world of one patch once wrote past
 // the table, found by fuzz/load_and_step_fuzz).
 std::size_t bucketsFor(std::uint32_t particles) {
-  return std::bit_ceil(std::max<std::size_t>(8 * static_cast<std::size_t>(particles), 16));
+  return std::bit_ceil(std::max<std::size_t>(2 * static_cast<std::size_t>(particles), 16));
 }
 
 }  // namespace

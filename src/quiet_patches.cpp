@@ -127,6 +127,51 @@ bool mayMeet(const QuietPatches& patches, std::uint32_t p, std::uint32_t q, floa
   return grown.overlaps(unionOf(theirs, translated(theirs, patches.meanMove[q] - patches.meanMove[p])));
 }
 
+// A quiet patch p whose box overlaps that of patch q, not its neighbour, is not quiet when their
+// particles may meet.
+void testOverlap(QuietPatches& patches, std::uint32_t p, std::uint32_t q, float thickness) {
+  if (patches.quiet[p] && !isNeighbour(patches, p, q) && mayMeet(patches, p, q, thickness)) patches.quiet[p] = 0;
+}
+
+// The axis along which the patches' centres spread farthest.
+int widestAxis(const QuietPatches& patches) {
+  Aabb centres = kEmptyBox;
+  for (std::uint32_t p = 0; p < patches.patchCount; ++p)
+    centres = unionOf(centres, boxOf(patches.centre[p], patches.centre[p], 0.0f));
+  const Vec3 side = centres.max - centres.min;
+  return side.x >= side.y && side.x >= side.z ? 0 : (side.y >= side.z ? 1 : 2);
+}
+
+float along(const Vec3& v, int axis) { return axis == 0 ? v.x : (axis == 1 ? v.y : v.z); }
+
+// Tests every pair of patches whose boxes overlap, once (testOverlap both ways): the boxes are
+// sorted by their low ends along the widest axis (insertion sort from the last step's order, which
+// moves little), and each is swept against those that start before it ends. The quiet flags that
+// come out do not depend on the order of the tests.
+void markOverlapping(QuietPatches& patches, float thickness) {
+  const int axis = widestAxis(patches);
+  std::uint32_t* order = patches.order.data();
+  const auto low = [&](std::uint32_t p) { return std::pair{along(patches.box[p].min, axis), p}; };
+  for (std::uint32_t i = 1; i < patches.patchCount; ++i) {
+    const std::uint32_t p = order[i];
+    const auto key = low(p);
+    std::uint32_t j = i;
+    for (; j > 0 && key < low(order[j - 1]); --j) order[j] = order[j - 1];
+    order[j] = p;
+  }
+  for (std::uint32_t i = 0; i < patches.patchCount; ++i) {
+    const std::uint32_t p = order[i];
+    const float end = along(patches.box[p].max, axis);
+    for (std::uint32_t j = i + 1; j < patches.patchCount; ++j) {
+      const std::uint32_t q = order[j];
+      if (!(along(patches.box[q].min, axis) <= end)) break;
+      if (!(patches.quiet[p] || patches.quiet[q]) || !patches.box[p].overlaps(patches.box[q])) continue;
+      testOverlap(patches, p, q, thickness);
+      testOverlap(patches, q, p, thickness);
+    }
+  }
+}
+
 bool isSmooth(const QuietPatches& patches, std::uint32_t p) {
   if (patches.neighbourCos[p] > 1.0f) return false;
   for (std::uint32_t n = patches.neighbourStart[p]; n < patches.neighbourStart[p + 1]; ++n) {
@@ -262,7 +307,8 @@ void reserveQuietPatches(QuietPatches& patches, std::span<const Cloth> cloths,
   patches.meanMove = AlignedArray<Vec3>(patchCount);
   patches.drift = AlignedArray<Aabb>(patchCount);
   patches.quiet = AlignedArray<std::uint8_t>(patchCount);
-  patches.hash.reserve(patchCount);
+  patches.order = AlignedArray<std::uint32_t>(patchCount, Unfilled{});
+  for (std::uint32_t p = 0; p < patchCount; ++p) patches.order[p] = p;
 }
 
 void findQuietPatches(QuietPatches& patches, std::span<const Cloth> cloths, std::span<const std::uint32_t> clothFirst,
@@ -273,25 +319,16 @@ void findQuietPatches(QuietPatches& patches, std::span<const Cloth> cloths, std:
     if (clothFirst[c] != UINT32_MAX)
       normalsOfTriangles(patches, cloths[c], clothFirst[c], patches.triangleFirst[c], particles.heading);
   }
-  double sideSum = 0.0, sweepSum = 0.0;
+  double sweepSum = 0.0;
   for (std::uint32_t p = 0; p < patches.patchCount; ++p) {
     const std::uint32_t c = patches.patchCloth[p];
     boundPatch(patches, p, clothFirst[c], particles);
-    sideSum += largestSide(patches.box[p]);
     sweepSum += largestSide(patches.sweep[p]);
   }
   patches.meanSweepSide = static_cast<float>(sweepSum / patches.patchCount);
   for (std::uint32_t p = 0; p < patches.patchCount; ++p) patches.quiet[p] = isSmooth(patches, p) ? 1 : 0;
   // Patches that overlap one that is not their neighbour (or of another cloth) are not quiet.
-  const auto meanSide = static_cast<float>(sideSum / patches.patchCount);
-  patches.hash.build(patches.centre.data(), patches.box.data(), patches.patchCount, std::max(meanSide, 1e-6f),
-                     0.5f * meanSide);
-  for (std::uint32_t p = 0; p < patches.patchCount; ++p) {
-    if (patches.quiet[p] == 0) continue;
-    patches.hash.forEachOverlap(patches.box[p], [&](std::uint32_t q) {
-      if (q != p && !isNeighbour(patches, p, q) && mayMeet(patches, p, q, particles.thickest)) patches.quiet[p] = 0;
-    });
-  }
+  markOverlapping(patches, particles.thickest);
 }
 
 }  // namespace drape

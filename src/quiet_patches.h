@@ -13,9 +13,9 @@
 //   normal there, at the step's start and where the step is heading, lies within 60 degrees of P's
 //   mean normal; and
 // - no other patch's particles may come within the thickness of P's in the step. Boxes of where the
-//   particles may reach (a hash of them finds the pairs) say so for most; a pair of patches whose
-//   boxes overlap is looked at again in the frame moving with P: a cloth that swings, or two patches
-//   that slide along together, sweep wide boxes but come no nearer.
+//   particles may reach (sorted and swept along one axis to find the pairs) say so for most; a pair
+//   of patches whose boxes overlap is looked at again in the frame moving with P: a cloth that
+//   swings, or two patches that slide along together, sweep wide boxes but come no nearer.
 // A smooth neighbourhood is a height field over the plane normal to P's mean normal (Volino and
 // Magnenat-Thalmann 1994; Provot 1997: a surface whose normals lie within a cone of less than 90
 // degrees, and small enough that it cannot wind round, does not meet itself). A particle there
@@ -29,7 +29,6 @@
 
 #include "aligned_array.h"
 #include "cloth.h"
-#include "particle_hash.h"
 
 namespace drape {
 
@@ -63,7 +62,9 @@ struct QuietPatches {
   AlignedArray<Aabb> drift;     // where its particles may go in the frame moving by meanMove
   float meanSweepSide = 0.0f;   // the mean over the patches of their sweep's largest side
   AlignedArray<std::uint8_t> quiet;
-  ParticleHash hash;
+  // The patches by the low ends of their boxes along the widest axis (sorted every step from the
+  // last step's order).
+  AlignedArray<std::uint32_t> order;
 };
 
 // Makes the patches of the cloths whose clothFirst is set, and finds each one's neighbours.
