@@ -50,9 +50,9 @@ class ParticleHash {
                    (static_cast<std::uint32_t>(c.z) * 83492791u);
     return h & bucketMask_;
   }
-  bool isPoint(std::uint32_t k) const;
-  // Entries the particles need at this cell size (a point particle 1, a box one its cells).
-  std::uint64_t entriesNeeded(const Aabb* boxes, std::uint32_t count) const;
+  // Writes every particle's entries (bucket and key, in the particles' order) to the pending arrays
+  // at this cell size: false when they do not fit.
+  bool collectEntries(std::uint32_t count, std::uint32_t& pending);
 
   static constexpr float kFarthestCell = 1 << 20;
   static constexpr std::uint32_t kBoxEntry = 1u << 31;  // set on the key of a box particle's entries
