@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Frames per second of the interactive demo: each seed scene for 600 frames under Xvfb (Mesa llvmpipe
 # unless the machine has a GPU the X server uses), shots every simulated second, no vsync, 1280x720.
-# Prints one `demo: scene=... fps=... sim_ms_per_step=... renderer=... size=...` line per scene.
+# Prints the `demo: scene=... fps=... sim_ms_per_step=... renderer=... size=...` lines of each scene.
 #   bench/demo_fps.sh [path/to/drape]      (default: build/release/apps/drape/drape)
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -3,8 +3,11 @@
 // - pile: a 64 x 64 cloth, 1 m square, dropped flat from 0.8 m onto a ball of radius 0.2 m on the
 //   ground (tests/self_collision_test.cpp's ClothPile): the 180 timed steps are the whole drop, its
 //   fall, the impact and the settling into folds, so the figure is the mean over all of it.
-// - curtain: an N x N curtain, 2 m square, hung by its top row in a gusting breeze, with little of
-//   it touching itself: after kSettleSteps, kTimedSteps are timed.
+// - curtain: the seed scenes' N x N curtain, 2 m square, hung by its top corners in a gusting
+//   breeze: after kSettleSteps, kTimedSteps are timed. It has no bending links, so at 256 x 256 its
+//   slack top crumples into folds finer than its 1 cm thickness and about 8,000 pairs touch.
+// - bending_curtain: the same with its skip-one bending links, which hang it in smooth folds: little
+//   touches itself (the case of "little touching").
 // The settings are the scenes' (4 substeps of 4 sweeps) and curtain::worldDef's for the curtain.
 
 #include <benchmark/benchmark.h>
@@ -44,7 +47,7 @@ void pile(benchmark::State& state) {
   setStepCounters(state, clothStepFigures(world, id, curtain::nowSeconds() - start, 4));
 }
 
-void hangingCurtain(benchmark::State& state) {
+void hangCurtain(benchmark::State& state, bool bend) {
   const int n = static_cast<int>(state.range(0));
   drape::WorldDef def = curtain::worldDef(1);
   drape::AirDef air;
@@ -52,7 +55,7 @@ void hangingCurtain(benchmark::State& state) {
   air.gust.amplitude = 0.5f;
   def.air = air;
   drape::World world(def);
-  drape::ClothDef cloth = curtain::clothDef(n, false);
+  drape::ClothDef cloth = curtain::clothDef(n, bend);
   cloth.selfCollision = state.range(1) != 0;
   const drape::ClothId id = world.addCloth(cloth);
   for (int step = 0; step < kSettleSteps; ++step) world.step();
@@ -60,6 +63,9 @@ void hangingCurtain(benchmark::State& state) {
   for (auto _ : state) world.step();
   setStepCounters(state, clothStepFigures(world, id, curtain::nowSeconds() - start, curtain::kIterations));
 }
+
+void hangingCurtain(benchmark::State& state) { hangCurtain(state, false); }
+void bendingCurtain(benchmark::State& state) { hangCurtain(state, true); }
 
 BENCHMARK(pile)
     ->Name("self_collision/pile")
@@ -70,6 +76,13 @@ BENCHMARK(pile)
     ->UseRealTime();
 BENCHMARK(hangingCurtain)
     ->Name("self_collision/curtain")
+    ->ArgNames({"n", "on"})
+    ->ArgsProduct({{64, 256}, {0, 1}})
+    ->Iterations(kTimedSteps)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(bendingCurtain)
+    ->Name("self_collision/bending_curtain")
     ->ArgNames({"n", "on"})
     ->ArgsProduct({{64, 256}, {0, 1}})
     ->Iterations(kTimedSteps)

@@ -8,7 +8,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev libtinyobjloader-dev libtinygltf-dev
   libgtest-dev libgmock-dev libbenchmark-dev libbullet-dev
   libglfw3-dev libimgui-dev libepoxy-dev libegl-dev libgl1-mesa-dri libstb-dev
-  xvfb xauth mesa-utils ffmpeg
+  xvfb xauth xdotool mesa-utils ffmpeg
 )
 
 missing=()

@@ -48,6 +48,12 @@ add_test(NAME demo_steps_per_frame_matches_run_dump
     -DWORK_DIR=${DEMO_TEST_DIR}/determinism -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/demo_determinism.cmake)
 
+# The switches' keys and a drag, pressed in the window by xdotool (which CI installs, like Xvfb).
+add_test(NAME demo_window_keys_and_drag
+  COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" sh ${CMAKE_CURRENT_SOURCE_DIR}/demo_window_input_test.sh
+    $<TARGET_FILE:drape_cli>
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 set_tests_properties(demo_window_runs_net_scene demo_non_finite_state_exits_with_one
-  demo_steps_per_frame_matches_run_dump PROPERTIES
+  demo_steps_per_frame_matches_run_dump demo_window_keys_and_drag PROPERTIES
   ENVIRONMENT "${DEMO_TEST_ENVIRONMENT}" TIMEOUT 300)

@@ -52,6 +52,8 @@ void printReport(const drape_demo::DemoReport& report) {
       "demo: scene=%s frames=%lld seconds=%.1f fps=%.1f sim_ms_per_step=%.2f renderer=\"%s\" size=%dx%d msaa=%d\n",
       report.scenePath.c_str(), static_cast<long long>(report.frames), report.seconds, fps, report.simulationMsPerStep,
       report.renderer.c_str(), report.width, report.height, report.msaaSamples);
+  std::printf("demo: cloths=%d self_collision=%d tearing=%d air=%s grabs=%lld\n", report.cloths, report.selfColliding,
+              report.tearing, report.air ? "yes" : "no", static_cast<long long>(report.grabs));
   std::fflush(stdout);
 }
 

@@ -235,6 +235,14 @@ class DemoApp {
     report.renderer = renderer_ != nullptr ? drape_render::Renderer::rendererName() : "";
     if (window_ != nullptr) glfwGetFramebufferSize(window_, &report.width, &report.height);
     report.msaaSamples = controls_.msaaSamples;
+    const drape::World& world = session_->sceneWorld.world;
+    report.cloths = world.clothCount();
+    for (int i = 0; i < world.clothCount(); ++i) {
+      report.selfColliding += world.selfCollision(world.clothId(i)) ? 1 : 0;
+      report.tearing += world.tearing(world.clothId(i)) ? 1 : 0;
+    }
+    report.air = world.def().air.has_value();
+    report.grabs = grabs_;
     return outcome;
   }
 
@@ -718,6 +726,7 @@ class DemoApp {
         drape_render::pickParticle(session_->sceneWorld.world, ray, reach);
     if (!pick) return false;
     grab_.emplace(session_->world(), pick->cloth, pick->particle, -ray.direction);
+    ++grabs_;
     return true;
   }
 
@@ -776,6 +785,7 @@ class DemoApp {
   double nextAutofireTime_ = 0.0;
   DragMode drag_ = DragMode::None;
   std::optional<ParticleDrag> grab_;
+  std::int64_t grabs_ = 0;  // particles grabbed in the run (DemoReport::grabs)
   double cursorX_ = 0.0;
   double cursorY_ = 0.0;
   std::int64_t frames_ = 0;

@@ -46,6 +46,12 @@ struct DemoReport {
   int width = 0;                     ///< framebuffer width at the end, pixels
   int height = 0;                    ///< framebuffer height at the end, pixels
   int msaaSamples = 0;               ///< anti-aliasing samples per pixel at the end (0: off)
+  // What the world does at the end, as the switches left it (a test presses their keys in a window).
+  int cloths = 0;          ///< cloths in the world
+  int selfColliding = 0;   ///< of them, those with self-collision on (World::selfCollision)
+  int tearing = 0;         ///< those that tear now (World::tearing)
+  bool air = false;        ///< whether the world has air (WorldDef::air; the wind switch removes it)
+  std::int64_t grabs = 0;  ///< particles grabbed with the mouse during the run
 };
 
 /// The end of a demo run.
