@@ -19,6 +19,8 @@ constexpr float kSinSmooth = 0.8660254f;
 constexpr float kPatchSideInThicknesses = 3.0f;
 constexpr float kPatchSideInEdges = 2.0f;
 constexpr float kFarthestCube = 1 << 30;
+// Patches of the second ring whose particles lie this near at rest are neighbours too.
+constexpr float kTouchingInThicknesses = 2.0f;
 
 float meanRestEdge(const Cloth& cloth) {
   const ClothTopology& topology = *cloth.topology;
@@ -94,12 +96,31 @@ void findNeighbours(QuietPatches& patches, const Cloth& cloth, std::uint32_t fir
     particles.insert(particles.end(), list.begin(), list.end());
     particleStart.push_back(static_cast<std::uint32_t>(particles.size()));
   }
+  // The patches sharing a particle with each (itself included).
   std::vector<std::vector<std::uint32_t>> around(endPatch - firstPatch);
   for (const std::vector<std::uint32_t>& list : patchesOf) {
     for (std::uint32_t p : list) around[p - firstPatch].insert(around[p - firstPatch].end(), list.begin(), list.end());
   }
+  for (std::vector<std::uint32_t>& list : around) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  // And those of theirs that touch it at rest: patches meeting at a corner may share no particle
+  // (where the triangles' diagonals run the other way), yet lie against each other.
+  std::vector<Aabb> restBox(endPatch - firstPatch, kEmptyBox);
+  for (std::uint32_t k = 0; k < patchesOf.size(); ++k) {
+    const Vec3 r = restPositionOf(cloth, k);
+    for (std::uint32_t p : patchesOf[k]) restBox[p - firstPatch] = unionOf(restBox[p - firstPatch], boxOf(r, r, 0.0f));
+  }
+  const float touch = kTouchingInThicknesses * cloth.thickness;
   for (std::uint32_t k = 0; k < around.size(); ++k) {
-    std::vector<std::uint32_t>& list = around[k];
+    std::vector<std::uint32_t> list = around[k];
+    const Aabb near = grownBy(restBox[k], touch);
+    for (std::uint32_t q : around[k]) {
+      for (std::uint32_t r : around[q - firstPatch]) {
+        if (near.overlaps(restBox[r - firstPatch])) list.push_back(r);
+      }
+    }
     std::sort(list.begin(), list.end());
     list.erase(std::unique(list.begin(), list.end()), list.end());
     for (std::uint32_t q : list) {

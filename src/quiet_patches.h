@@ -6,10 +6,14 @@
 // The patches are self-collision's own, small ones: the triangles whose centre at rest lies in one
 // cube, 3 thicknesses and 2 mean rest edges wide (quiet_patches.cpp). Small, so that a fold or a
 // wrinkle leaves most of the cloth round it quiet; wider than the reach of a resting particle on
-// either side, so that two patches that share no particle lie apart at rest.
+// either side, so that two patches that are not neighbours lie apart at rest. A patch's neighbours
+// are those that share a particle with it, and those of theirs that lie within two thicknesses of it
+// at rest: two patches meeting at a corner where the triangles' diagonals run the other way share
+// no particle, yet touch (before they counted as neighbours, a lattice of such corners kept 15 % of a
+// smooth 256 x 256 curtain's patches from being quiet).
 //
 // A patch P is quiet when
-// - its *neighbourhood* (P and the patches that share a particle with it) is smooth: every triangle
+// - its *neighbourhood* (P and its neighbours) is smooth: every triangle
 //   normal there, at the step's start and where the step is heading, lies within 60 degrees of P's
 //   mean normal; and
 // - no other patch's particles may come within the thickness of P's in the step. Boxes of where the
@@ -45,8 +49,8 @@ struct QuietPatches {
   // The particles of patch p (its triangles' corners): patchParticles[particleStart[p] ..
   // particleStart[p + 1]), numbered per cloth and ascending.
   AlignedArray<std::uint32_t> particleStart, patchParticles;
-  // Patches sharing a particle with patch p (itself not included): neighbours[neighbourStart[p] ..
-  // neighbourStart[p + 1]), ascending.
+  // Patch p's neighbours (itself not included; the header says which): neighbours[neighbourStart[p]
+  // .. neighbourStart[p + 1]), ascending.
   std::vector<std::uint32_t> neighbourStart, neighbours;
   // Per triangle, refreshed every step: its unit normals at the step's start and where it is heading
   // (zero for a collapsed triangle).
