@@ -32,9 +32,11 @@ void ParticleHash::reserve(std::uint32_t particles) {
   pendingKey_ = AlignedArray<std::uint32_t>(entries, Unfilled{});
 }
 
-void ParticleHash::build(const Vec3* positions, const Aabb* boxes, std::uint32_t count, float cell, float pointReach) {
+void ParticleHash::build(const Vec3* positions, const Aabb* boxes, std::uint32_t count, float cell, float pointReach,
+                         const std::uint8_t* only) {
   positions_ = positions;
   boxes_ = boxes;
+  only_ = only;
   pointLimit_ = pointReach;
   cell_ = cell;
   inverseCell_ = 1.0f / cell_;
@@ -62,6 +64,7 @@ bool ParticleHash::collectEntries(std::uint32_t count, std::uint32_t& pending) {
   pointReach_ = 0.0f;
   const auto room = static_cast<std::uint32_t>(entries_.size());
   for (std::uint32_t k = 0; k < count; ++k) {
+    if (only_ != nullptr && only_[k] == 0) continue;
     const float reach = reachFrom(boxes_[k], positions_[k]);
     if (reach <= pointLimit_) {
       pointReach_ = std::max(pointReach_, reach);

@@ -25,8 +25,10 @@ class ParticleHash {
 
   // Inserts particles 0 .. count - 1 at positions[k] with reach boxes[k], in cells of at least
   // `cell` metres (larger if the box entries would not fit). A particle whose box reaches no farther
-  // than pointReach from its position is a point entry; any other, a box entry.
-  void build(const Vec3* positions, const Aabb* boxes, std::uint32_t count, float cell, float pointReach);
+  // than pointReach from its position is a point entry; any other, a box entry. With `only`, the
+  // particles k with only[k] == 0 are left out.
+  void build(const Vec3* positions, const Aabb* boxes, std::uint32_t count, float cell, float pointReach,
+             const std::uint8_t* only = nullptr);
 
   // Calls visit(k) once for every particle whose box overlaps `box`, in a fixed order: never twice,
   // even where a box particle's cells share a bucket (fuzz/load_and_step_fuzz found a patch's query
@@ -62,6 +64,7 @@ class ParticleHash {
   AlignedArray<std::uint32_t> pendingBucket_, pendingKey_;
   const Vec3* positions_ = nullptr;
   const Aabb* boxes_ = nullptr;
+  const std::uint8_t* only_ = nullptr;
   std::uint32_t bucketMask_ = 0;
   float cell_ = 1.0f, inverseCell_ = 1.0f;
   float pointLimit_ = 0.0f;  // farthest a point particle's box may reach from its position

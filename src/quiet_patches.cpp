@@ -19,6 +19,9 @@ constexpr float kSinSmooth = 0.8660254f;
 constexpr float kPatchSideInThicknesses = 3.0f;
 constexpr float kPatchSideInEdges = 2.0f;
 constexpr float kFarthestCube = 1 << 30;
+// Room for this many overlapping pairs a patch (a patch's box overlaps its neighbours' and, where
+// the cloth folds, a few more); past it every patch counts as reached.
+constexpr std::size_t kOverlapsPerPatch = 16;
 // Patches of the second ring whose particles lie this near at rest are neighbours too.
 constexpr float kTouchingInThicknesses = 2.0f;
 
@@ -151,7 +154,7 @@ bool mayMeet(const QuietPatches& patches, std::uint32_t p, std::uint32_t q, floa
 // A quiet patch p whose box overlaps that of patch q, not its neighbour, is not quiet when their
 // particles may meet.
 void testOverlap(QuietPatches& patches, std::uint32_t p, std::uint32_t q, float thickness) {
-  if (patches.quiet[p] && !isNeighbour(patches, p, q) && mayMeet(patches, p, q, thickness)) patches.quiet[p] = 0;
+  if (patches.quiet[p] && mayMeet(patches, p, q, thickness)) patches.quiet[p] = 0;
 }
 
 // The axis along which the patches' centres spread farthest.
@@ -168,8 +171,10 @@ float along(const Vec3& v, int axis) { return axis == 0 ? v.x : (axis == 1 ? v.y
 // Tests every pair of patches whose boxes overlap, once (testOverlap both ways): the boxes are
 // sorted by their low ends along the widest axis (insertion sort from the last step's order, which
 // moves little), and each is swept against those that start before it ends. The quiet flags that
-// come out do not depend on the order of the tests.
-void markOverlapping(QuietPatches& patches, float thickness) {
+// come out do not depend on the order of the tests. Returns how many overlapping pairs with a quiet
+// end it met (those that fit are in QuietPatches::overlapping).
+std::size_t markOverlapping(QuietPatches& patches, float thickness) {
+  std::size_t pairCount = 0;  // pairs with an end quiet while swept
   const int axis = widestAxis(patches);
   std::uint32_t* order = patches.order.data();
   const auto low = [&](std::uint32_t p) { return std::pair{along(patches.box[p].min, axis), p}; };
@@ -187,9 +192,29 @@ void markOverlapping(QuietPatches& patches, float thickness) {
       const std::uint32_t q = order[j];
       if (!(along(patches.box[q].min, axis) <= end)) break;
       if (!(patches.quiet[p] || patches.quiet[q]) || !patches.box[p].overlaps(patches.box[q])) continue;
+      // Kept for markReached: whether one of the two ends up not quiet is known after the sweep.
+      if (pairCount < patches.overlapping.size()) patches.overlapping[pairCount] = {p, q};
+      ++pairCount;
+      if (isNeighbour(patches, p, q)) continue;  // (both ways: a neighbour's neighbour is itself)
       testOverlap(patches, p, q, thickness);
       testOverlap(patches, q, p, thickness);
     }
+  }
+  return pairCount;
+}
+
+// Which patches hold particles that a search of the patches that are not quiet may meet: those
+// patches, and every patch whose box overlaps one of them (QuietPatches::reached).
+void markReached(QuietPatches& patches, std::size_t pairCount) {
+  std::uint8_t* reached = patches.reached.data();
+  for (std::uint32_t p = 0; p < patches.patchCount; ++p) reached[p] = patches.quiet[p] ? 0 : 1;
+  if (pairCount > patches.overlapping.size()) {  // more pairs than room: every patch may be met
+    std::fill(reached, reached + patches.patchCount, std::uint8_t{1});
+    return;
+  }
+  for (std::size_t i = 0; i < pairCount; ++i) {
+    const auto [p, q] = patches.overlapping[i];
+    if (!patches.quiet[p] || !patches.quiet[q]) reached[p] = reached[q] = 1;
   }
 }
 
@@ -207,29 +232,23 @@ Vec3 unitOrZero(Vec3 v) {
   return length2 > 0.0f ? v * (1.0f / std::sqrt(length2)) : Vec3{};
 }
 
-// Every triangle's unit normals, at the step's start and where it is heading.
-void normalsOfTriangles(QuietPatches& patches, const Cloth& cloth, std::uint32_t clothFirst, std::uint32_t first,
-                        const Vec3* heading) {
-  const ClothTopology& topology = *cloth.topology;
-  const ParticleArrays& p = cloth.particles;
-  for (std::uint32_t t = 0; t < topology.triangleCount(); ++t) {
-    const std::uint32_t* c = &topology.triangles[3 * t];
-    const Vec3 a = positionOf(p, c[0]), b = positionOf(p, c[1]), d = positionOf(p, c[2]);
-    const Vec3 ha = heading[clothFirst + c[0]], hb = heading[clothFirst + c[1]], hd = heading[clothFirst + c[2]];
-    patches.normalNow[first + t] = unitOrZero(cross(b - a, d - a));
-    patches.normalHeading[first + t] = unitOrZero(cross(hb - ha, hd - ha));
-  }
-}
-
 // A patch's mean normal, the cosine its neighbours' axes must reach (QuietPatches::neighbourCos) and
 // the box of where its particles may reach.
-void boundPatch(QuietPatches& patches, std::uint32_t patch, std::uint32_t clothFirst, const ParticleBounds& particles) {
-  const std::uint32_t first = patches.triangleFirst[patches.patchCloth[patch]];
+void boundPatch(QuietPatches& patches, std::uint32_t patch, const Cloth& cloth, std::uint32_t clothFirst,
+                const ParticleBounds& particles) {
   const std::uint32_t begin = patches.patchStart[patch], end = patches.patchStart[patch + 1];
+  // Its triangles' unit normals, at the step's start and where it is heading (by slot: the patch's
+  // own stretch of the arrays, still in cache for the second pass below).
+  const ParticleArrays& p = cloth.particles;
+  const Vec3* heading = particles.heading + clothFirst;
   Vec3 sum{};
   for (std::uint32_t i = begin; i < end; ++i) {
-    const std::uint32_t t = patches.patchTriangles[i];
-    sum += patches.normalNow[first + t] + patches.normalHeading[first + t];
+    const std::uint32_t* c = &cloth.topology->triangles[3 * patches.patchTriangles[i]];
+    const Vec3 a = positionOf(p, c[0]), b = positionOf(p, c[1]), d = positionOf(p, c[2]);
+    const Vec3 ha = heading[c[0]], hb = heading[c[1]], hd = heading[c[2]];
+    patches.normalNow[i] = unitOrZero(cross(b - a, d - a));
+    patches.normalHeading[i] = unitOrZero(cross(hb - ha, hd - ha));
+    sum += patches.normalNow[i] + patches.normalHeading[i];
   }
   const std::uint32_t* members = patches.patchParticles.data() + patches.particleStart[patch];
   const std::uint32_t memberCount = patches.particleStart[patch + 1] - patches.particleStart[patch];
@@ -265,8 +284,7 @@ void boundPatch(QuietPatches& patches, std::uint32_t patch, std::uint32_t clothF
   // A collapsed triangle has no normal (zero): it counts as pointing anywhere.
   float least = 1.0f;
   for (std::uint32_t i = begin; i < end; ++i) {
-    const std::uint32_t t = patches.patchTriangles[i];
-    const Vec3 now = patches.normalNow[first + t], next = patches.normalHeading[first + t];
+    const Vec3 now = patches.normalNow[i], next = patches.normalHeading[i];
     least = std::min(least, lengthSquared(now) > 0.0f ? dot(axis, now) : -1.0f);
     least = std::min(least, lengthSquared(next) > 0.0f ? dot(axis, next) : -1.0f);
   }
@@ -329,6 +347,8 @@ void reserveQuietPatches(QuietPatches& patches, std::span<const Cloth> cloths,
   patches.drift = AlignedArray<Aabb>(patchCount);
   patches.quiet = AlignedArray<std::uint8_t>(patchCount);
   patches.order = AlignedArray<std::uint32_t>(patchCount, Unfilled{});
+  patches.overlapping = AlignedArray<QuietPatches::Pair>(kOverlapsPerPatch * patchCount, Unfilled{});
+  patches.reached = AlignedArray<std::uint8_t>(patchCount);
   for (std::uint32_t p = 0; p < patchCount; ++p) patches.order[p] = p;
 }
 
@@ -336,20 +356,16 @@ void findQuietPatches(QuietPatches& patches, std::span<const Cloth> cloths, std:
                       const ParticleBounds& particles) {
   patches.meanSweepSide = 0.0f;
   if (patches.patchCount == 0) return;
-  for (std::uint32_t c = 0; c < cloths.size(); ++c) {
-    if (clothFirst[c] != UINT32_MAX)
-      normalsOfTriangles(patches, cloths[c], clothFirst[c], patches.triangleFirst[c], particles.heading);
-  }
   double sweepSum = 0.0;
   for (std::uint32_t p = 0; p < patches.patchCount; ++p) {
     const std::uint32_t c = patches.patchCloth[p];
-    boundPatch(patches, p, clothFirst[c], particles);
+    boundPatch(patches, p, cloths[c], clothFirst[c], particles);
     sweepSum += largestSide(patches.sweep[p]);
   }
   patches.meanSweepSide = static_cast<float>(sweepSum / patches.patchCount);
   for (std::uint32_t p = 0; p < patches.patchCount; ++p) patches.quiet[p] = isSmooth(patches, p) ? 1 : 0;
   // Patches that overlap one that is not their neighbour (or of another cloth) are not quiet.
-  markOverlapping(patches, particles.thickest);
+  markReached(patches, markOverlapping(patches, particles.thickest));
 }
 
 }  // namespace drape

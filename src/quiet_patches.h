@@ -52,8 +52,8 @@ struct QuietPatches {
   // Patch p's neighbours (itself not included; the header says which): neighbours[neighbourStart[p]
   // .. neighbourStart[p + 1]), ascending.
   std::vector<std::uint32_t> neighbourStart, neighbours;
-  // Per triangle, refreshed every step: its unit normals at the step's start and where it is heading
-  // (zero for a collapsed triangle).
+  // Per slot (a triangle's place in patchTriangles), refreshed every step: its unit normals at the
+  // step's start and where it is heading (zero for a collapsed triangle).
   AlignedArray<Vec3> normalNow, normalHeading;
   // Per patch, refreshed every step.
   AlignedArray<Vec3> axis, centre;
@@ -69,6 +69,14 @@ struct QuietPatches {
   // The patches by the low ends of their boxes along the widest axis (sorted every step from the
   // last step's order).
   AlignedArray<std::uint32_t> order;
+  // Per patch, refreshed every step: 1 when a particle of it may be met by a search of the patches
+  // that are not quiet (it is one of them, or its box overlaps one's), so that the search's hash
+  // holds these particles alone.
+  AlignedArray<std::uint8_t> reached;
+  struct Pair {
+    std::uint32_t p = 0, q = 0;
+  };
+  AlignedArray<Pair> overlapping;  // scratch: pairs of patches whose boxes overlap
 };
 
 // Makes the patches of the cloths whose clothFirst is set, and finds each one's neighbours.

@@ -271,6 +271,21 @@ void rememberSides(SelfCollision& state) {
   }
 }
 
+// The particles a query of a patch that is not quiet may meet: those of the patches it reaches
+// (QuietPatches::reached). The hash holds these alone; a cloth hanging quiet but for a fold hashes
+// the particles round the fold.
+void markHashed(SelfCollision& state) {
+  const QuietPatches& patches = state.patches;
+  std::copy(state.unpatched.data(), state.unpatched.data() + state.keyCount, state.hashed.data());
+  for (std::uint32_t p = 0; p < patches.patchCount; ++p) {
+    if (!patches.reached[p]) continue;
+    const std::uint32_t first = state.clothFirst[patches.patchCloth[p]];
+    for (std::uint32_t i = patches.particleStart[p]; i < patches.particleStart[p + 1]; ++i) {
+      state.hashed[first + patches.patchParticles[i]] = 1;
+    }
+  }
+}
+
 void sizeKeys(SelfCollision& state, std::uint32_t count) {
   state.keyCount = count;
   state.keyCloth = AlignedArray<std::uint32_t>(count);
@@ -284,6 +299,8 @@ void sizeKeys(SelfCollision& state, std::uint32_t count) {
   state.nearby.reserve(count);
   state.overlapping = AlignedArray<std::uint32_t>(count, Unfilled{});
   state.hash.reserve(count);
+  state.hashed = AlignedArray<std::uint8_t>(count);
+  state.unpatched = AlignedArray<std::uint8_t>(count);
   state.contacts = AlignedArray<SelfContact>(kContactsPerParticle * count, Unfilled{});
   state.previous = AlignedArray<SelfContact>(kContactsPerParticle * count, Unfilled{});
   state.active = AlignedArray<std::uint32_t>(kContactsPerParticle * count, Unfilled{});
@@ -303,6 +320,15 @@ void reserveSelfCollision(SelfCollision& state, std::span<const Cloth> cloths) {
   state.overflowed = false;
   reserveQuietPatches(state.patches, cloths, state.clothFirst);
   if (count != state.keyCount || state.keyCloth.size() != count) sizeKeys(state, count);
+  // A particle on no triangle is in no patch: every hash holds it.
+  std::fill(state.unpatched.data(), state.unpatched.data() + count, std::uint8_t{1});
+  const QuietPatches& patches = state.patches;
+  for (std::uint32_t p = 0; p < patches.patchCount; ++p) {
+    const std::uint32_t first = state.clothFirst[patches.patchCloth[p]];
+    for (std::uint32_t i = patches.particleStart[p]; i < patches.particleStart[p + 1]; ++i) {
+      state.unpatched[first + patches.patchParticles[i]] = 0;
+    }
+  }
   // Rest positions change with the topology (a tear splits particles), which calls this again.
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
     if (!isColliding(state, c)) continue;
@@ -333,7 +359,9 @@ void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, int substep
   // side); particles that reach up to twice as far as a resting one are points in it.
   const float resting = (1.0f + kSlackOfThickness) * thickest;
   const float cell = 0.7f * (state.patches.meanSweepSide + 2.0f * resting);
-  state.hash.build(state.position.data(), state.reach.data(), state.keyCount, std::max(cell, 1e-6f), 2.0f * resting);
+  markHashed(state);
+  state.hash.build(state.position.data(), state.reach.data(), state.keyCount, std::max(cell, 1e-6f), 2.0f * resting,
+                   state.hashed.data());
   for (std::uint32_t p = 0; p < state.patches.patchCount; ++p) {
     if (!state.patches.quiet[p]) findPatchContacts(cloths, state, p);
   }

@@ -72,6 +72,8 @@ struct SelfCollision {
   AlignedArray<std::uint32_t> overlapping;  // which of them may meet a triangle (places in nearby)
   QuietPatches patches;                     // where no contact can be: their triangles are not looked at
   ParticleHash hash;
+  AlignedArray<std::uint8_t> hashed;             // per key: whether the step's hash holds it (QuietPatches::reached)
+  AlignedArray<std::uint8_t> unpatched;          // per key: 1 for a particle on no triangle (in no patch)
   AlignedArray<SelfContact> contacts, previous;  // this step's and the last step's, sorted
   std::uint32_t contactCount = 0, previousCount = 0;
   // The contacts that may push in this substep (places in contacts, in its order), chosen at its

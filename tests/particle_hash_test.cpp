@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <vector>
 
 namespace drape {
@@ -43,6 +44,34 @@ TEST(ParticleHash, AQueryMeetsEachOverlappingParticleOnce) {
     hash.forEachOverlap(query, [&](std::uint32_t k) { ++met[k]; });
     for (std::uint32_t k = 0; k < count; ++k) {
       ASSERT_EQ(met[k], boxes[k].overlaps(query) ? 1 : 0) << "particle " << k;
+    }
+  }
+}
+
+// With a mask (ParticleHash::build's `only`), the left-out particles are never met and the others
+// exactly as without it: self-collision hashes only the particles near patches that are not quiet.
+TEST(ParticleHash, AMaskLeavesOutItsParticlesAndNoOther) {
+  std::vector<Vec3> positions;
+  std::vector<Aabb> boxes;
+  std::vector<std::uint8_t> only;
+  for (int k = 0; k < 60; ++k) {
+    const Vec3 p{0.03f * static_cast<float>(k % 10), 0.03f * static_cast<float>(k / 10), 0.0f};
+    const float reach = k % 7 == 0 ? 0.2f : 0.01f;  // some fast particles, in several cells
+    positions.push_back(p);
+    boxes.push_back({p - Vec3{reach, reach, reach}, p + Vec3{reach, reach, reach}});
+    only.push_back(k % 3 == 0 ? 0 : 1);
+  }
+  const auto count = static_cast<std::uint32_t>(positions.size());
+  ParticleHash hash;
+  hash.reserve(count);
+  hash.build(positions.data(), boxes.data(), count, 0.05f, 0.02f, only.data());
+  for (int q = 0; q < 20; ++q) {
+    const Vec3 corner{0.015f * static_cast<float>(q) - 0.05f, 0.01f * static_cast<float>(q), -0.01f};
+    const Aabb query{corner, corner + Vec3{0.05f, 0.05f, 0.02f}};
+    std::vector<int> met(count, 0);
+    hash.forEachOverlap(query, [&](std::uint32_t k) { ++met[k]; });
+    for (std::uint32_t k = 0; k < count; ++k) {
+      ASSERT_EQ(met[k], only[k] != 0 && boxes[k].overlaps(query) ? 1 : 0) << "particle " << k << ", query " << q;
     }
   }
 }

@@ -2,7 +2,7 @@
 // whatever its resolution and thickness (patches meeting at a corner where the triangles' diagonals
 // run the other way share no particle, but touch: they are neighbours, and must not make each other
 // look reachable), and a fold brings patches that lie apart at rest together, which keeps them from
-// being quiet.
+// being quiet and makes the patches round them reached (QuietPatches::reached, the search's hash).
 
 #include "quiet_patches.h"
 
@@ -100,6 +100,20 @@ TEST(QuietPatches, AClothFoldedFlatOnItselfIsNotQuietWhereItsLayersMeet) {
   ASSERT_GT(single, 0);
   EXPECT_EQ(overlappedQuiet, 0);
   EXPECT_EQ(singleQuiet, single);
+  // The search of the patches that are not quiet meets particles of those and of every patch whose
+  // box overlaps one of theirs: all of them are reached, and the single layer's far end is not.
+  int reachedFar = 0;
+  for (std::uint32_t p = 0; p < patches.patchCount; ++p) {
+    bool near = !patches.quiet[p];
+    for (std::uint32_t q = 0; q < patches.patchCount && !near; ++q) {
+      near = !patches.quiet[q] && patches.box[p].overlaps(patches.box[q]);
+    }
+    if (near) {
+      EXPECT_TRUE(patches.reached[p]) << "patch " << p;
+    }
+    if (patches.centre[p].x < -0.8f) reachedFar += patches.reached[p] ? 1 : 0;
+  }
+  EXPECT_EQ(reachedFar, 0);
 }
 
 }  // namespace
