@@ -21,12 +21,6 @@ inline Aabb unionOf(const Aabb& a, const Aabb& b) {
           {std::max(a.max.x, b.max.x), std::max(a.max.y, b.max.y), std::max(a.max.z, b.max.z)}};
 }
 
-// The box grown by `grow` on every side.
-inline Aabb grownBy(const Aabb& box, float grow) {
-  const Vec3 g{grow, grow, grow};
-  return {box.min - g, box.max + g};
-}
-
 inline float largestSide(const Aabb& box) {
   return std::max({box.max.x - box.min.x, box.max.y - box.min.y, box.max.z - box.min.z});
 }

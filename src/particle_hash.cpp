@@ -36,7 +36,6 @@ void ParticleHash::build(const Vec3* positions, const Aabb* boxes, std::uint32_t
                          const std::uint8_t* only) {
   positions_ = positions;
   boxes_ = boxes;
-  only_ = only;
   pointLimit_ = pointReach;
   cell_ = cell;
   inverseCell_ = 1.0f / cell_;
@@ -46,7 +45,7 @@ void ParticleHash::build(const Vec3* positions, const Aabb* boxes, std::uint32_t
   // (Boxes of a non-finite state span the clamped range whatever the cell: give up after a while.)
   std::uint32_t pending = 0;
   for (int doubling = 0; doubling <= 32; ++doubling) {
-    if (collectEntries(count, pending) || doubling == 32) break;
+    if (collectEntries(count, only, pending) || doubling == 32) break;
     cell_ *= 2.0f;
     inverseCell_ = 1.0f / cell_;
   }
@@ -59,12 +58,12 @@ void ParticleHash::build(const Vec3* positions, const Aabb* boxes, std::uint32_t
   cellStart_[0] = 0;
 }
 
-bool ParticleHash::collectEntries(std::uint32_t count, std::uint32_t& pending) {
+bool ParticleHash::collectEntries(std::uint32_t count, const std::uint8_t* only, std::uint32_t& pending) {
   pending = 0;
   pointReach_ = 0.0f;
   const auto room = static_cast<std::uint32_t>(entries_.size());
   for (std::uint32_t k = 0; k < count; ++k) {
-    if (only_ != nullptr && only_[k] == 0) continue;
+    if (only != nullptr && only[k] == 0) continue;
     const float reach = reachFrom(boxes_[k], positions_[k]);
     if (reach <= pointLimit_) {
       pointReach_ = std::max(pointReach_, reach);

@@ -52,9 +52,9 @@ class ParticleHash {
                    (static_cast<std::uint32_t>(c.z) * 83492791u);
     return h & bucketMask_;
   }
-  // Writes every particle's entries (bucket and key, in the particles' order) to the pending arrays
-  // at this cell size: false when they do not fit.
-  bool collectEntries(std::uint32_t count, std::uint32_t& pending);
+  // Writes the entries (bucket and key, in the particles' order) of every particle that `only` keeps
+  // to the pending arrays at this cell size: false when they do not fit.
+  bool collectEntries(std::uint32_t count, const std::uint8_t* only, std::uint32_t& pending);
 
   static constexpr float kFarthestCell = 1 << 20;
   static constexpr std::uint32_t kBoxEntry = 1u << 31;  // set on the key of a box particle's entries
@@ -64,7 +64,6 @@ class ParticleHash {
   AlignedArray<std::uint32_t> pendingBucket_, pendingKey_;
   const Vec3* positions_ = nullptr;
   const Aabb* boxes_ = nullptr;
-  const std::uint8_t* only_ = nullptr;
   std::uint32_t bucketMask_ = 0;
   float cell_ = 1.0f, inverseCell_ = 1.0f;
   float pointLimit_ = 0.0f;  // farthest a point particle's box may reach from its position

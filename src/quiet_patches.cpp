@@ -75,6 +75,13 @@ void makePatches(const Cloth& cloth, std::uint32_t clothIndex, std::uint32_t& pa
   }
 }
 
+// Whether two boxes come within `distance` of each other along every axis (the same both ways round,
+// so that neighbours are neighbours of each other).
+bool areWithin(const Aabb& a, const Aabb& b, float distance) {
+  return a.min.x - b.max.x <= distance && b.min.x - a.max.x <= distance && a.min.y - b.max.y <= distance &&
+         b.min.y - a.max.y <= distance && a.min.z - b.max.z <= distance && b.min.z - a.max.z <= distance;
+}
+
 // Each patch's neighbours among the patches of one cloth (from firstPatch on), through the
 // particles they share, and its particles (appended to particleStart and particles).
 void findNeighbours(QuietPatches& patches, const Cloth& cloth, std::uint32_t firstPatch, std::uint32_t endPatch,
@@ -118,10 +125,9 @@ void findNeighbours(QuietPatches& patches, const Cloth& cloth, std::uint32_t fir
   const float touch = kTouchingInThicknesses * cloth.thickness;
   for (std::uint32_t k = 0; k < around.size(); ++k) {
     std::vector<std::uint32_t> list = around[k];
-    const Aabb near = grownBy(restBox[k], touch);
     for (std::uint32_t q : around[k]) {
       for (std::uint32_t r : around[q - firstPatch]) {
-        if (near.overlaps(restBox[r - firstPatch])) list.push_back(r);
+        if (areWithin(restBox[k], restBox[r - firstPatch], touch)) list.push_back(r);
       }
     }
     std::sort(list.begin(), list.end());
@@ -195,7 +201,7 @@ std::size_t markOverlapping(QuietPatches& patches, float thickness) {
       // Kept for markReached: whether one of the two ends up not quiet is known after the sweep.
       if (pairCount < patches.overlapping.size()) patches.overlapping[pairCount] = {p, q};
       ++pairCount;
-      if (isNeighbour(patches, p, q)) continue;  // (both ways: a neighbour's neighbour is itself)
+      if (isNeighbour(patches, p, q)) continue;  // (q's neighbours hold p too)
       testOverlap(patches, p, q, thickness);
       testOverlap(patches, q, p, thickness);
     }
