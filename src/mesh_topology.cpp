@@ -63,7 +63,10 @@ std::vector<std::uint32_t> weldVertices(const std::vector<Vec3>& positions, floa
   std::sort(sorted.begin(), sorted.end());
   struct KeyHash {
     std::size_t operator()(const Key& k) const {
-      return std::hash<std::int64_t>()(k[0] * 73856093 ^ k[1] * 19349663 ^ k[2] * 83492791);
+      // In unsigned arithmetic, which wraps: a cell index reaches 2^50, and a signed product that
+      // overflows is undefined (fuzz/mesh_file_fuzz found one).
+      const auto mix = [](std::int64_t c, std::uint64_t prime) { return static_cast<std::uint64_t>(c) * prime; };
+      return std::hash<std::uint64_t>()(mix(k[0], 73856093u) ^ mix(k[1], 19349663u) ^ mix(k[2], 83492791u));
     }
   };
   std::unordered_map<Key, std::pair<std::size_t, std::size_t>, KeyHash> cells;  // key -> range of sorted
