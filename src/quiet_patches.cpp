@@ -6,10 +6,6 @@
 
 #include "boxes.h"
 
-#ifdef __SSE2__
-#include <emmintrin.h>
-#endif
-
 namespace drape {
 namespace {
 
@@ -237,58 +233,9 @@ bool isSmooth(const QuietPatches& patches, std::uint32_t p) {
   return true;
 }
 
-[[maybe_unused]] Vec3 unitOrZero(Vec3 v) {
+Vec3 unitOrZero(Vec3 v) {
   const float length2 = lengthSquared(v);
   return length2 > 0.0f ? v * (1.0f / std::sqrt(length2)) : Vec3{};
-}
-
-// Makes the n vectors (x[i], y[i], z[i]) unit, as unitOrZero would one by one (a zero or non-finite
-// length gives zero), four at a time where SSE2 is (x86-64 always has it): the same operations in the
-// same order, whose results IEEE arithmetic fixes. n is a multiple of 4.
-void normalise(float* x, float* y, float* z, std::uint32_t n) {
-#ifdef __SSE2__
-  const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
-  for (std::uint32_t i = 0; i < n; i += 4) {
-    const __m128 vx = _mm_loadu_ps(x + i), vy = _mm_loadu_ps(y + i), vz = _mm_loadu_ps(z + i);
-    const __m128 length2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(vx, vx), _mm_mul_ps(vy, vy)), _mm_mul_ps(vz, vz));
-    const __m128 some = _mm_cmpgt_ps(length2, zero);
-    const __m128 inverse = _mm_div_ps(one, _mm_sqrt_ps(length2));
-    _mm_storeu_ps(x + i, _mm_and_ps(some, _mm_mul_ps(vx, inverse)));
-    _mm_storeu_ps(y + i, _mm_and_ps(some, _mm_mul_ps(vy, inverse)));
-    _mm_storeu_ps(z + i, _mm_and_ps(some, _mm_mul_ps(vz, inverse)));
-  }
-#else
-  for (std::uint32_t i = 0; i < n; ++i) {
-    const Vec3 unit = unitOrZero({x[i], y[i], z[i]});
-    x[i] = unit.x, y[i] = unit.y, z[i] = unit.z;
-  }
-#endif
-}
-
-// The unit normals of the triangles at slots begin .. end, at the step's start (normalNow) and where
-// they are heading (normalHeading): zero for a collapsed one. The cross products go to a block of
-// side arrays and are normalised there in SIMD lanes (a square root and a division a normal, one at a
-// time, were most of the quiet pass).
-void normalsOfPatch(QuietPatches& patches, std::uint32_t begin, std::uint32_t end, const Cloth& cloth,
-                    const Vec3* heading) {
-  constexpr std::uint32_t kBlock = 16;
-  const ParticleArrays& p = cloth.particles;
-  float x[2 * kBlock] = {}, y[2 * kBlock] = {}, z[2 * kBlock] = {};
-  for (std::uint32_t from = begin; from < end; from += kBlock) {
-    const std::uint32_t count = std::min(kBlock, end - from);
-    for (std::uint32_t i = 0; i < count; ++i) {
-      const std::uint32_t* c = &cloth.topology->triangles[3 * patches.patchTriangles[from + i]];
-      const Vec3 a = positionOf(p, c[0]), b = positionOf(p, c[1]), d = positionOf(p, c[2]);
-      const Vec3 now = cross(b - a, d - a), next = cross(heading[c[1]] - heading[c[0]], heading[c[2]] - heading[c[0]]);
-      x[i] = now.x, y[i] = now.y, z[i] = now.z;
-      x[kBlock + i] = next.x, y[kBlock + i] = next.y, z[kBlock + i] = next.z;
-    }
-    normalise(x, y, z, 2 * kBlock);
-    for (std::uint32_t i = 0; i < count; ++i) {
-      patches.normalNow[from + i] = {x[i], y[i], z[i]};
-      patches.normalHeading[from + i] = {x[kBlock + i], y[kBlock + i], z[kBlock + i]};
-    }
-  }
 }
 
 // A patch's mean normal, the cosine its neighbours' axes must reach (QuietPatches::neighbourCos) and
@@ -298,9 +245,17 @@ void boundPatch(QuietPatches& patches, std::uint32_t patch, const Cloth& cloth, 
   const std::uint32_t begin = patches.patchStart[patch], end = patches.patchStart[patch + 1];
   // Its triangles' unit normals, at the step's start and where it is heading (by slot: the patch's
   // own stretch of the arrays, still in cache for the second pass below).
-  normalsOfPatch(patches, begin, end, cloth, particles.heading + clothFirst);
+  const ParticleArrays& p = cloth.particles;
+  const Vec3* heading = particles.heading + clothFirst;
   Vec3 sum{};
-  for (std::uint32_t i = begin; i < end; ++i) sum += patches.normalNow[i] + patches.normalHeading[i];
+  for (std::uint32_t i = begin; i < end; ++i) {
+    const std::uint32_t* c = &cloth.topology->triangles[3 * patches.patchTriangles[i]];
+    const Vec3 a = positionOf(p, c[0]), b = positionOf(p, c[1]), d = positionOf(p, c[2]);
+    const Vec3 ha = heading[c[0]], hb = heading[c[1]], hd = heading[c[2]];
+    patches.normalNow[i] = unitOrZero(cross(b - a, d - a));
+    patches.normalHeading[i] = unitOrZero(cross(hb - ha, hd - ha));
+    sum += patches.normalNow[i] + patches.normalHeading[i];
+  }
   const std::uint32_t* members = patches.patchParticles.data() + patches.particleStart[patch];
   const std::uint32_t memberCount = patches.particleStart[patch + 1] - patches.particleStart[patch];
   Vec3 moves{};
