@@ -54,6 +54,8 @@ add_test(NAME demo_window_keys_and_drag
     $<TARGET_FILE:drape_cli>
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+# One at a time: two `xvfb-run -a` starting together race for the same display number, and the one
+# that loses can fail to clean up after itself (exit 5: a clean-clone CI run saw it).
 set_tests_properties(demo_window_runs_net_scene demo_non_finite_state_exits_with_one
   demo_steps_per_frame_matches_run_dump demo_window_keys_and_drag PROPERTIES
-  ENVIRONMENT "${DEMO_TEST_ENVIRONMENT}" TIMEOUT 300)
+  ENVIRONMENT "${DEMO_TEST_ENVIRONMENT}" TIMEOUT 300 RESOURCE_LOCK xvfb)
