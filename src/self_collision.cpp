@@ -400,7 +400,10 @@ TriangleReach reachOf(const ParticleArrays& q, const std::uint32_t* corners) {
 // of the thickness for what contacts pass along.
 bool mayPushInSubstep(const TriangleReach& t, Vec3 start, Vec3 move, float thickness) {
   const float approach = 2.0f * (length(move - t.meanMove) + t.spread) + kSlackOfThickness * thickness;
-  return mayBeWithin(t.ball, start, thickness + approach);
+  // Over the face and through it by less than the depth given up on, it must be pushed back
+  // however it moves: farther than that depth from the ball, it is not over the face within it.
+  const float giveUp = kGiveUpDepthInThicknesses * thickness;
+  return mayBeWithin(t.ball, start, std::max(thickness + approach, giveUp));
 }
 
 // A contact whose side is not known: it was too far from its triangle to keep one (it is decided
@@ -521,9 +524,11 @@ float solveSelfContacts(std::span<Cloth> cloths, const SelfCollision& state) {
     const float thickness = pairThickness(cloth, owner);
     const float side = dot(frame.normal, contact.normal) >= 0.0f ? contact.side : -contact.side;
     // A thickness or more out on its side, the particle is clear of the face and of every point of
-    // the triangle beyond its edges (no nearer than the plane); a thickness out of the triangle's
-    // ball, it is clear of all of it: most contacts end here.
-    if (heightOver(frame, x) * side >= thickness || !mayBeWithin(ball, x, thickness)) continue;
+    // the triangle beyond its edges (no nearer than the plane); on its side and a thickness out of
+    // the triangle's ball, it is clear of all of it: most contacts end here. (Through the plane it
+    // is pushed back over the face however deep it went, so the ball cannot rule it out.)
+    const float height = heightOver(frame, x) * side;
+    if (height >= thickness || (height >= 0.0f && !mayBeWithin(ball, x, thickness))) continue;
     const Footing f = footingOf(frame, x);
     const SelfPush push = pushOf(frame.a, frame.b, frame.c, x, side, thickness, f);
     if (!(push.depth > 0.0f)) continue;

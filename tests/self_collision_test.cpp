@@ -179,6 +179,44 @@ TEST(SelfCollision, ClothDroppedFastOntoClothStaysOnTop) {
   EXPECT_EQ(intersectingTrianglePairs(world), 0);
 }
 
+// A small light cloth dropped from 5 m (10 m/s, 17 cm a step at one substep) onto a heavy net
+// pinned by its corners, with no ground to stop it: over the net it stays on it. Its particles are
+// carried far through the net's triangles within the substep, and over a face a contact pushes back
+// however deep the particle went (a cull of the solve by the triangle's ball once let the whole cloth
+// fall through); without self-collision it does fall through.
+TEST(SelfCollision, AClothFallingFastOntoANetStaysOnItAtOneSubstep) {
+  for (int on = 0; on <= 1; ++on) {
+    World world(test::makeWorldDef(10, 1, 1e-3f));
+    ClothDef net = test::makeSheet(24, 1.0f, 0.0f, PinPattern::Corners);
+    net.mass = 5.0f;
+    net.selfCollision = on == 1;
+    ClothDef falling = test::makeSheet(12, 0.5f, 5.0f, PinPattern::None);
+    falling.origin.x += 0.013f;  // not straight above the net's particles
+    falling.origin.z += 0.017f;
+    falling.mass = 0.1f;
+    falling.selfCollision = on == 1;
+    const ClothId netId = world.addCloth(net);
+    const ClothId fallingId = world.addCloth(falling);
+    for (int step = 0; step < 90; ++step) world.step();  // it lands at step 61
+    const ClothView n = world.cloth(netId), f = world.cloth(fallingId);
+    const float netLowest = *std::min_element(n.y.begin(), n.y.end());
+    int over = 0, under = 0;  // of its particles within the net's inner part (seen from above)
+    for (std::size_t k = 0; k < f.x.size(); ++k) {
+      if (std::fabs(f.x[k]) > 0.45f || std::fabs(f.z[k]) > 0.45f) continue;
+      ++over;
+      under += f.y[k] < netLowest ? 1 : 0;
+    }
+    if (on == 0) {
+      EXPECT_GT(over, 0);
+      EXPECT_EQ(under, over) << "without self-collision it falls through";
+    } else {
+      EXPECT_GT(over, 50);
+      EXPECT_EQ(under, 0);
+      EXPECT_EQ(intersectingTrianglePairs(world), 0);
+    }
+  }
+}
+
 // Two free cloths, one 5 mm over the other and 1 cm thick, in no gravity: they push apart to a
 // thickness, and their total momentum stays zero (the pushes on a particle and the triangle under
 // it are equal and opposite, shared by mass).
