@@ -15,7 +15,8 @@
 // At the start of each substep, the contacts that may push in it are chosen: those whose particle
 // lies, round the ball of the triangle's corners, within the thickness plus twice the pair's relative
 // displacement predicted for the substep (the sweeps may change it by as much again) and a quarter
-// thickness. Only those are projected in its sweeps.
+// thickness, or within the depth a tangle is given up at (a particle through the face by less must
+// be pushed back, however it moves). Only those are projected in its sweeps.
 //
 // The side a particle keeps is decided where it cannot have come through the face: when the pair is
 // first found, at the start of each substep where the particle's foot lies outside the triangle (it
