@@ -237,12 +237,14 @@ std::vector<std::uint32_t> nearestPinsAlongGrid(const ClothDef& def, const Cloth
   return anchor;
 }
 
+// Most particle-pin distances a search of the pins measures.
+constexpr std::size_t kExhaustiveBudget = std::size_t{1} << 26;
+
 // For every particle, the pin of `group` nearest to it at rest. The cloth is flat at rest, so the
 // straight distance is the distance along the cloth: a small group is searched exhaustively, a
 // large one (a pinned row of a big cloth) by Dijkstra along the grid.
 std::vector<std::uint32_t> nearestPinsOf(const ClothDef& def, const ClothTopology& topology,
                                          const std::vector<std::uint32_t>& group, const std::vector<Vec3>& rest) {
-  constexpr std::size_t kExhaustiveBudget = std::size_t{1} << 26;  // particle-pin distances
   if (group.size() * rest.size() > kExhaustiveBudget) return nearestPinsAlongGrid(def, topology, group);
   std::vector<std::uint32_t> anchor(rest.size());
   for (std::size_t k = 0; k < rest.size(); ++k) {
@@ -256,6 +258,64 @@ std::vector<std::uint32_t> nearestPinsOf(const ClothDef& def, const ClothTopolog
     }
   }
   return anchor;
+}
+
+// For every particle k, the pin of `group` on the far side of k from its nearest pin a = near[k]
+// (dot(q - k, a - k) < 0 at rest) that makes the thinnest lens with a: the least
+// |k - q| + |k - a| - |a - q|, which is 0 where k lies on the straight line between them. Where there
+// is none (a curtain pinned along its top), and for the pins, the particle's nearest pin. A search
+// over more than kExhaustiveBudget particle-pin pairs takes every s-th pin of the group only, s the
+// least that keeps within it: the pin found is then within s pins of the thinnest lens's.
+std::vector<std::uint32_t> pinsAcross(const std::vector<std::uint32_t>& group, const std::vector<std::uint32_t>& near,
+                                      const std::vector<Vec3>& rest) {
+  const std::size_t stride = (group.size() * rest.size() + kExhaustiveBudget - 1) / kExhaustiveBudget;
+  std::vector<std::uint32_t> across(near);
+  for (std::size_t k = 0; k < rest.size(); ++k) {
+    if (near[k] == k) continue;
+    const Vec3 toA = rest[near[k]] - rest[k];
+    float thinnest = std::numeric_limits<float>::infinity();
+    for (std::size_t g = 0; g < group.size(); g += stride) {
+      const std::uint32_t q = group[g];
+      const Vec3 toQ = rest[q] - rest[k];
+      if (!(dot(toQ, toA) < 0.0f)) continue;
+      const float slack = length(toQ) - length(rest[q] - rest[near[k]]);  // less |k - a|, the same for every q
+      if (slack < thinnest) {
+        thinnest = slack;
+        across[k] = q;
+      }
+    }
+  }
+  return across;
+}
+
+// How much shorter than the rest distance tethers to pins on either side are. Rounding of the two
+// lengths and of the anchors' positions leaves a lens round a particle on the line between its pins
+// that is not a point but a disc about sqrt(2 |k - a| eps) across (0.5 mm on a 2 m net), in which it
+// wandered freely: a net held flat jittered by that much, and a ball on it at 0.1 m/s at 8 substeps.
+// Shortened by 2^-16 (15 micrometres a metre, under the links' tolerance), the two balls miss each
+// other by more than rounding, and the particle goes to the point of the line between them.
+constexpr float kAcrossTetherShortening = 1.0f - 1.0f / 65536.0f;
+
+// Lays two tether layers where all pins are one group and some particle has a pin across (above):
+// each particle tethered to its nearest pin and to its pin across. Each tether allows its straight
+// rest distance, so a particle on the line between the two can be nowhere else, and one beside it
+// only in a thin lens: a net pinned round its border is held flat, as an inextensible net pinned
+// there is, in every sweep. With its nearest pin alone it sagged under a load by what the sweeps
+// could not pull back within the step (a 1 kg ball on a 2 m, 32 x 32 net pinned round its border:
+// 13 cm at 1 x 10, and it ploughed the dimple along, stopping 35 % short of where Coulomb friction
+// says). Returns false, laying nothing, where no particle has a pin across.
+bool layTethersAcross(ClothTopology& topology, const std::vector<std::uint32_t>& group,
+                      const std::vector<std::uint32_t>& near, const std::vector<Vec3>& rest) {
+  const std::vector<std::uint32_t> across = pinsAcross(group, near, rest);
+  if (across == near) return false;
+  const auto anchorOf = [&](std::size_t layer, std::uint32_t k) { return layer == 0 ? near[k] : across[k]; };
+  layTethers(
+      topology, rest.size(), 2, anchorOf, [](std::size_t layer, std::uint32_t) { return layer; },
+      [&](std::size_t layer, std::uint32_t k) {
+        if (layer == 1 && across[k] == near[k]) return std::numeric_limits<float>::infinity();  // no pin across
+        return length(rest[k] - rest[anchorOf(layer, k)]) * kAcrossTetherShortening;
+      });
+  return true;
 }
 
 // Tethers each free particle to the nearest pin of each of its kMaxTetherLayers nearest groups of
@@ -279,7 +339,7 @@ void buildTethers(const ClothDef& def, ClothTopology& topology) {
     rest[k] = gridPosition(def, static_cast<int>(k % nu), static_cast<int>(k / nu));
   std::vector<std::vector<std::uint32_t>> nearest;
   for (const auto& group : groups) nearest.push_back(nearestPinsOf(def, topology, group, rest));
-
+  if (groups.size() == 1 && layTethersAcross(topology, groups[0], nearest[0], rest)) return;
   layTethers(
       topology, count, groups.size(), [&](std::size_t g, std::uint32_t k) { return nearest[g][k]; },
       [&](std::size_t g, std::uint32_t k) { return lengthSquared(rest[k] - rest[nearest[g][k]]); },

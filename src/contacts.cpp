@@ -302,7 +302,8 @@ float closeContacts(std::span<Cloth> cloths, SpherePool& spheres, ContactSet& co
   const PushScratch scratch{contacts.scratch.data(), contacts.corners.data()};
   const float free = pushSphereAndFreeClothApart(cloths, spheres, sphere, contacts.clothContacts.data(), own, scratch,
                                                  contacts.predicted[sphere]);
-  const float held = pushSphereOutOfHeldCloth(cloths, spheres, sphere, contacts.clothContacts.data(), own, scratch);
+  const float held = pushSphereOutOfHeldCloth(cloths, spheres, sphere, contacts.clothContacts.data(), own, scratch,
+                                              contacts.predicted[sphere]);
   return std::max(free, held);
 }
 
@@ -322,6 +323,7 @@ float solveSphereCloth(std::span<Cloth> cloths, SpherePool& spheres, ContactSet&
   for (std::uint32_t sphere = 0; sphere < spheres.slotsInUse; ++sphere) {
     const std::span<const std::uint32_t> own = contacts.clothContactsOf(sphere);
     if (own.empty()) continue;
+    retakeContactPlanes(cloths, spheres, sphere, contacts.clothContacts.data(), own);
     const float depth = closing ? closeContacts(cloths, spheres, contacts, sphere)
                                 : projectWithSplitMass(cloths, spheres, contacts, sphere);
     deepest = std::max(deepest, depth);

@@ -113,6 +113,29 @@ Vec3 contactPointMotion(const Cloth& cloth, const SphereClothContact& contact) {
   return motion;
 }
 
+// The contact plane tangent to the sphere where it is now, at the triangle as it is now (see
+// retakeContactPlanes for when); false, leaving the contact as it was, where it may not be retaken.
+bool retakeContactPlane(const Cloth& cloth, Vec3 centre, Vec3 startCentre, float reach, SphereClothContact& contact) {
+  const ParticleArrays& p = cloth.particles;
+  const std::uint32_t* corners = &cloth.topology->triangles[3 * static_cast<std::size_t>(contact.triangle)];
+  // A hit rather than a slide, or the sphere is behind the plane (it went through the cloth).
+  if (lengthSquared(centre - startCentre - contactPointMotion(cloth, contact)) > reach * reach) return false;
+  if (!(dot(centre - contactPoint(cloth, contact), contact.normal) > 0.0f)) return false;
+  const Vec3 a = positionOf(p, corners[0]), b = positionOf(p, corners[1]), c = positionOf(p, corners[2]);
+  const Vec3 a0 = previousPosition(p, corners[0]), b0 = previousPosition(p, corners[1]),
+             c0 = previousPosition(p, corners[2]);
+  const float sideBefore = dot(startCentre - a0, cross(b0 - a0, c0 - a0));
+  const float sideNow = dot(centre - a, cross(b - a, c - a));
+  if (!((sideBefore > 0.0f && sideNow > 0.0f) || (sideBefore < 0.0f && sideNow < 0.0f))) return false;
+  const ClosestPoint closest = closestOnTriangle(a, b, c, centre);
+  const Vec3 offset = centre - closest.point;
+  const float distance = length(offset);
+  if (!(distance > 1e-6f) || !(dot(offset, contact.normal) > 0.0f)) return false;
+  std::copy(std::begin(closest.weights), std::end(closest.weights), contact.weights);
+  contact.normal = offset / distance;
+  return true;
+}
+
 // Position-based Coulomb friction (Mueller et al. 2014): of the sphere's slide over the substep
 // relative to the cloth under it (`relative`, across the unit normal n), removes at most friction x
 // the normal push. Returns the change of the relative motion.
@@ -125,6 +148,15 @@ Vec3 frictionMove(Vec3 relative, Vec3 n, float pushed, float friction) {
 }
 
 }  // namespace
+
+void retakeContactPlanes(std::span<const Cloth> cloths, const SpherePool& spheres, std::uint32_t sphere,
+                         SphereClothContact* all, std::span<const std::uint32_t> contacts) {
+  const Vec3 centre = spheres.position(sphere), startCentre = spheres.previousPosition(sphere);
+  for (std::uint32_t i : contacts) {
+    const Cloth& cloth = cloths[all[i].cloth];
+    retakeContactPlane(cloth, centre, startCentre, spheres.radius[sphere] + cloth.thickness, all[i]);
+  }
+}
 
 float sphereClothDepth(const Cloth& cloth, const SpherePool& spheres, const SphereClothContact& contact) {
   const float reach = spheres.radius[contact.sphere] + cloth.thickness;
@@ -238,7 +270,7 @@ std::size_t gatherFreePatch(std::span<const Cloth> cloths, const SphereClothCont
 
 float pushSphereOutOfHeldCloth(std::span<const Cloth> cloths, SpherePool& spheres, std::uint32_t sphere,
                                const SphereClothContact* all, std::span<const std::uint32_t> contacts,
-                               PushScratch scratch) {
+                               PushScratch scratch, Vec3 predicted) {
   float* depth = scratch.floats + contacts.size();
   const float deepest = depthsOf(cloths, spheres, all, contacts, true, depth);
   if (deepest <= 0.0f) return 0.0f;
@@ -255,11 +287,17 @@ float pushSphereOutOfHeldCloth(std::span<const Cloth> cloths, SpherePool& sphere
     friction += cloth.friction * multipliers[i];
     total += multipliers[i];
   }
-  if (total > 0.0f) {
-    const Vec3 sphereMotion = spheres.position(sphere) + move - spheres.previousPosition(sphere);
-    const float pushed = length(move);
-    if (pushed > 0.0f)
-      move += frictionMove(sphereMotion - clothMotion / total, move / pushed, pushed, friction / total);
+  const float pushed = length(move);
+  if (total > 0.0f && pushed > 0.0f) {
+    // Coulomb's bound is the normal push of the whole substep, from where integration put the
+    // sphere: the sweeps before this one pushed it too, and this one's alone is whatever they left
+    // (bounded by this sweep's push alone, the light balls of tests/taut_net_test.cpp slid up to 2.2
+    // times as far as Coulomb says).
+    const Vec3 n = move / pushed;
+    const Vec3 position = spheres.position(sphere) + move;
+    const float normal = std::max(pushed, dot(position - predicted, n));
+    const Vec3 sphereMotion = position - spheres.previousPosition(sphere);
+    move += frictionMove(sphereMotion - clothMotion / total, n, normal, friction / total);
   }
   spheres.moveBy(sphere, move);
   return deepest;

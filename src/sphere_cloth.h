@@ -55,6 +55,19 @@ ClosestPoint closestOnTriangle(Vec3 a, Vec3 b, Vec3 c, Vec3 x);
 SphereClothContact makeSphereClothContact(const Cloth& cloth, std::uint32_t clothIndex, std::uint32_t triangle,
                                           const SpherePool& spheres, std::uint32_t sphere);
 
+// Re-takes the sphere's contact planes all[contacts[i]] where the sphere and the triangles are now,
+// at the start of each sweep: the plane tangent to the sphere at its triangle's closest point. A
+// plane from the start of the substep is tangent where the sphere was: one of a triangle just ahead
+// of a sphere sliding over the cloth is tilted back against its motion, and pushing out of it
+// braked the sphere and threw it up (a ball sliding at 2 m/s stopped 25 % short of where Coulomb
+// friction says, on a taut net and on cloth lying on a box, at 1 x 10). A plane is kept as it is
+// where the sphere is behind it or on the other side of the triangle's plane than it started (it
+// went through the cloth: only the start knows the side it came from), where the new normal would
+// face the other way, or where the sphere moved further than radius + thickness relative to the
+// triangle in the substep (a hit, which the start planes catch however fast).
+void retakeContactPlanes(std::span<const Cloth> cloths, const SpherePool& spheres, std::uint32_t sphere,
+                         SphereClothContact* all, std::span<const std::uint32_t> contacts);
+
 // How far the sphere is inside radius + thickness of the contact's plane now (negative: clear).
 float sphereClothDepth(const Cloth& cloth, const SpherePool& spheres, const SphereClothContact& contact);
 
@@ -79,7 +92,7 @@ struct PushScratch {
 // the cloth's coefficient. Returns the deepest penetration met, relative to radius + thickness.
 float pushSphereOutOfHeldCloth(std::span<const Cloth> cloths, SpherePool& spheres, std::uint32_t sphere,
                                const SphereClothContact* all, std::span<const std::uint32_t> contacts,
-                               PushScratch scratch);
+                               PushScratch scratch, Vec3 predicted);
 
 // Separates the sphere from free cloth (no pins): the shortest displacement that clears its contacts
 // with such cloth is shared between the sphere and the patch of particles under it (every corner of

@@ -425,8 +425,10 @@ void World::State::holdSplitCopies(std::uint32_t cloth, std::uint32_t before) {
     for (std::size_t k = 0; k < splitFrom.size(); ++k) {
       const auto found = std::find(attachment.particles.begin(), attachment.particles.begin() + held, splitFrom[k]);
       if (found == attachment.particles.begin() + held) continue;
+      // The index first: pushing onto `particles` may move it, and `found` with it.
+      const auto original = static_cast<std::size_t>(found - attachment.particles.begin());
       attachment.particles.push_back(before + static_cast<std::uint32_t>(k));
-      attachment.local.push_back(attachment.local[static_cast<std::size_t>(found - attachment.particles.begin())]);
+      attachment.local.push_back(attachment.local[original]);
     }
   }
 }

@@ -327,14 +327,15 @@ TEST(Colliders, ABallDroppedOnClothLyingOnABoxRestsThere) {
 }
 
 // A ball set sliding at 2 m/s on a free cloth lying on a box (the box's friction holds the cloth)
-// stops where the cloth's Coulomb friction says, v^2 / (2 mu g): within 5 % at 4 substeps of 2 sweeps
-// (measured 4.7 % short), 15 % at 2 x 5 (11 %) and 30 % at 1 x 10 (25 % short: the ball hops on the
-// cloth at 1 substep, and each landing's push adds to the friction's bound), whatever its mass.
-TEST(Colliders, ABallSlidingOnClothOnABoxStopsNearTheCoulombDistance) {
+// stops where the cloth's Coulomb friction says, v^2 / (2 mu g), within 2 % at 4 x 2, 2 x 5 and
+// 1 x 10, whatever its mass (measured within 0.1 %). With the contact planes from the start of the
+// substep it stopped 4.7, 14 and 25 % short: the planes of the triangles just ahead of the ball
+// were tilted back against it, braked it and threw it up (sphere_cloth.h, retakeContactPlanes).
+TEST(Colliders, ABallSlidingOnClothOnABoxStopsAtTheCoulombDistance) {
   const float mu = 0.5f, speed = 2.0f, radius = 0.1f;
   const float expected = speed * speed / (2.0f * mu * 9.81f);
   for (auto [substeps, iterations, tolerance] :
-       {std::tuple{4, 2, 0.05f}, std::tuple{2, 5, 0.15f}, std::tuple{1, 10, 0.3f}}) {
+       {std::tuple{4, 2, 0.02f}, std::tuple{2, 5, 0.02f}, std::tuple{1, 10, 0.02f}}) {
     float first = 0.0f;
     for (float mass : {0.1f, 1.0f, 10.0f}) {
       World world(worldForColliders(iterations, substeps));

@@ -86,7 +86,7 @@ std::uint64_t largeClothHash(int threads, drape::SimdLevel level) {
 }
 
 TEST(DeterminismHash, ALargeClothSplitBetweenThreadsHasOneFixedHash) {
-  constexpr std::uint64_t kExpected = 12424725617224235209u;
+  constexpr std::uint64_t kExpected = 1861259612564690007u;
   for (const drape::SimdLevel level : {drape::SimdLevel::Scalar, drape::SimdLevel::Avx2, drape::SimdLevel::Avx512}) {
     if (static_cast<int>(level) > static_cast<int>(drape::detectedSimdLevel())) continue;
     for (const int threads : {1, 2, 3}) {
@@ -96,7 +96,7 @@ TEST(DeterminismHash, ALargeClothSplitBetweenThreadsHasOneFixedHash) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SeedScenes, DeterminismHash,
-                         testing::Values(std::pair{"hanging.json", std::uint64_t{8312427243655266926u}},
-                                         std::pair{"net.json", std::uint64_t{8037040809276965606u}}));
+                         testing::Values(std::pair{"hanging.json", std::uint64_t{13636582764464549461u}},
+                                         std::pair{"net.json", std::uint64_t{5557791012533764613u}}));
 
 }  // namespace

@@ -1,0 +1,101 @@
+// A net pinned round its border is taut: with rigid links it cannot sag, so a ball lies on it as on
+// a table and slides to where Coulomb friction stops it, v^2 / (2 mu g), whatever its weight, the
+// net's resolution and the relaxation's settings (issue 12, item 3). What makes that hold at few
+// sweeps: the tethers to the pins on either side of each particle (cloth_topology.cpp), which hold
+// the net flat in every sweep, and contact planes re-taken where the sphere is in each sweep
+// (sphere_cloth.h, retakeContactPlanes), which keep the planes ahead of a sliding ball from braking
+// it; and friction bounded by the normal push of the whole substep.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <ostream>
+#include <tuple>
+
+#include "test_support.h"
+
+namespace drape {
+namespace {
+
+struct Settings {
+  int substeps, iterations;
+  friend void PrintTo(Settings s, std::ostream* out) { *out << s.substeps << " x " << s.iterations; }
+};
+
+// A 2 m net, 1 kg, N x N, pinned round its border at y = 1, no ground.
+ClothDef tautNet(int resolution, float friction) {
+  ClothDef def = test::makeSheet(resolution, 2.0f, 1.0f, PinPattern::None);
+  def.pinned = test::borderParticles(resolution);
+  def.friction = friction;
+  return def;
+}
+
+class TautNet : public testing::TestWithParam<std::tuple<int, float, Settings>> {};
+
+// A ball of radius 0.1 m set sliding at 2 m/s on the net stops where Coulomb says (0.408 m for
+// mu = 0.5), within 5 % (measured -0.2 to +1.9 % over these 36 cases; before, on the 32 x 32 net at
+// 1 x 10: 35 % short, ploughing a 13 cm dimple along, and still 32 % short on a net held flat, braked
+// by the contact planes from the start of the substep). The ball weighs from 25 to 2,500 times the
+// particles it lies on.
+TEST_P(TautNet, ABallSlidingOnItStopsWhereCoulombSays) {
+  const auto [resolution, mass, settings] = GetParam();
+  const float mu = 0.5f, speed = 2.0f, radius = 0.1f;
+  World world(test::makeWorldDef(settings.iterations, settings.substeps));
+  const ClothDef net = tautNet(resolution, mu);
+  world.addCloth(net);
+  const Vec3 start{-0.4f, 1.0f + net.thickness + radius, 0.0f};
+  const SphereId ball = world.addSphere({start, {speed, 0.0f, 0.0f}, radius, mass});
+  for (int step = 0; step < 120; ++step) world.step();  // 2 s; Coulomb stops it in 0.41 s
+  const SphereState end = world.sphere(ball);
+  const float expected = speed * speed / (2.0f * mu * 9.81f);
+  EXPECT_NEAR(end.position.x - start.x, expected, 0.05f * expected);
+  EXPECT_LT(length(end.velocity), 1e-3f);
+  EXPECT_NEAR(end.position.y, start.y, 1e-3f) << "on the net, which does not sag";
+}
+
+INSTANTIATE_TEST_SUITE_P(AnyResolutionWeightAndSettings, TautNet,
+                         testing::Combine(testing::Values(16, 32, 64), testing::Values(0.1f, 1.0f, 10.0f),
+                                          testing::Values(Settings{1, 10}, Settings{2, 5}, Settings{4, 2},
+                                                          Settings{8, 10})));
+
+// A 10 kg ball resting on the net for 2 s: no particle leaves the net's plane by more than a
+// tenth of a millimetre, at 1 x 10 and at 8 x 10 (before: 13 cm and 3 cm under a 1 kg ball, and at 8
+// substeps the net jittered by 0.25 mm in the lens that rounding left round each particle).
+TEST(TautNet, StaysFlatUnderAHeavyBall) {
+  for (const Settings settings : {Settings{1, 10}, Settings{8, 10}}) {
+    World world(test::makeWorldDef(settings.iterations, settings.substeps));
+    const ClothDef net = tautNet(32, 0.5f);
+    const ClothId cloth = world.addCloth(net);
+    const float radius = 0.1f;
+    const SphereId ball = world.addSphere({{0.1f, 1.0f + net.thickness + radius, 0.0f}, {}, radius, 10.0f});
+    float farthest = 0.0f;
+    for (int step = 0; step < 120; ++step) {
+      world.step();
+      const ClothView view = world.cloth(cloth);
+      for (float y : view.y) farthest = std::max(farthest, std::fabs(y - 1.0f));
+    }
+    EXPECT_LT(farthest, 1e-4f) << settings.substeps << " x " << settings.iterations;
+    EXPECT_NEAR(world.sphere(ball).position.y, 1.0f + net.thickness + radius, 1e-4f);
+    EXPECT_LT(length(world.sphere(ball).velocity), 1e-3f) << "at rest: nothing for it to jitter in";
+  }
+}
+
+// A curtain pinned along its top has no pin across: it still swings and hangs as before, a particle
+// free to move round its pin (here: pushed sideways by a ball, the curtain gives).
+TEST(TautNet, ACurtainPinnedAlongItsTopStillGives) {
+  World world(test::makeWorldDef(10, 1));
+  world.setGravity({});
+  const ClothId cloth = world.addCloth(test::makeCurtain(30, 2.0f, 2.0f, PinPattern::FirstRow));
+  world.addSphere({{0.0f, 1.0f, 0.5f}, {0.0f, 0.0f, -5.0f}, 0.1f, 1.0f});
+  float deepest = 0.0f;
+  for (int step = 0; step < 30; ++step) {
+    world.step();
+    const ClothView view = world.cloth(cloth);
+    deepest = std::min(deepest, *std::min_element(view.z.begin(), view.z.end()));
+  }
+  EXPECT_LT(deepest, -0.1f) << "the ball pushed the curtain back";
+}
+
+}  // namespace
+}  // namespace drape

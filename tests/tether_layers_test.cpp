@@ -1,0 +1,56 @@
+// Which pins a grid cloth's tethers go to (cloth_topology.cpp, buildTethers): a particle is tethered
+// to its nearest pin, and to the nearest pin of a second group or, where all pins are one group, to
+// the pin across from it that makes the thinnest lens. A net pinned round its border is then held at
+// its rest shape: each particle lies on the line between its two pins.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cloth_topology.h"
+#include "test_support.h"
+
+namespace drape {
+namespace {
+
+ClothTopology topologyOf(const ClothDef& def) { return buildGridTopology(def); }
+
+TEST(TetherLayers, AParticleOfANetPinnedRoundItsBorderIsTetheredAcrossItsRowOrColumn) {
+  const int n = 12;
+  ClothDef def = test::makeSheet(n, 2.0f, 1.0f, PinPattern::None);
+  def.pinned = test::borderParticles(n);
+  const ClothTopology topology = topologyOf(def);
+  ASSERT_EQ(topology.tetherLayers, 2);
+  const auto count = static_cast<std::uint32_t>(n * n);
+  const float spacing = 2.0f / static_cast<float>(n - 1);
+  for (int j = 1; j < n - 1; ++j) {
+    for (int i = 1; i < n - 1; ++i) {
+      const std::uint32_t k = topology.particleIndex(i, j);
+      const std::uint32_t a = topology.tetherAnchor[k], b = topology.tetherAnchor[count + k];
+      const int ai = static_cast<int>(a) % n, aj = static_cast<int>(a) / n;
+      const int bi = static_cast<int>(b) % n, bj = static_cast<int>(b) / n;
+      // The two pins lie on opposite borders, in the particle's row or its column.
+      const bool row = aj == j && bj == j && ((ai == 0 && bi == n - 1) || (ai == n - 1 && bi == 0));
+      const bool column = ai == i && bi == i && ((aj == 0 && bj == n - 1) || (aj == n - 1 && bj == 0));
+      EXPECT_TRUE(row || column) << i << ", " << j;
+      // Their lengths add up to a little less than the distance between the pins: a point lens.
+      const float between = spacing * static_cast<float>(n - 1);
+      const float sum = topology.tetherLength[k] + topology.tetherLength[count + k];
+      EXPECT_LT(sum, between) << i << ", " << j;
+      EXPECT_GT(sum, between * (1.0f - 1e-4f)) << i << ", " << j;
+    }
+  }
+}
+
+TEST(TetherLayers, ACurtainPinnedAlongItsTopHasOneLayerAndANetPinnedAtItsCornersTwo) {
+  EXPECT_EQ(topologyOf(test::makeCurtain(12, 2.0f, 2.0f, PinPattern::FirstRow)).tetherLayers, 1);
+  // Four groups: the nearest two corners, as before (the seed net's pocket).
+  const ClothTopology corners = topologyOf(test::makeSheet(12, 2.0f, 1.0f, PinPattern::Corners));
+  ASSERT_EQ(corners.tetherLayers, 2);
+  const std::uint32_t k = corners.particleIndex(3, 4), count = 144;
+  EXPECT_EQ(corners.tetherAnchor[k], corners.particleIndex(0, 0));
+  EXPECT_EQ(corners.tetherAnchor[count + k], corners.particleIndex(0, 11));
+}
+
+}  // namespace
+}  // namespace drape
