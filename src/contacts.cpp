@@ -277,8 +277,8 @@ float projectWithSplitMass(std::span<Cloth> cloths, SpherePool& spheres, Contact
   float* touches = contacts.scratch.data();
   int touching = 0;
   for (std::size_t i = 0; i < own.size(); ++i) {
-    const SphereClothContact& contact = contacts.clothContacts[own[i]];
-    touches[i] = sphereClothDepth(cloths[contact.cloth], spheres, contact);
+    SphereClothContact& contact = contacts.clothContacts[own[i]];
+    touches[i] = retakenDepth(cloths[contact.cloth], spheres, contact);
     if (touches[i] > 0.0f) ++touching;
   }
   if (touching == 0) return 0.0f;
@@ -323,7 +323,6 @@ float solveSphereCloth(std::span<Cloth> cloths, SpherePool& spheres, ContactSet&
   for (std::uint32_t sphere = 0; sphere < spheres.slotsInUse; ++sphere) {
     const std::span<const std::uint32_t> own = contacts.clothContactsOf(sphere);
     if (own.empty()) continue;
-    retakeContactPlanes(cloths, spheres, sphere, contacts.clothContacts.data(), own);
     const float depth = closing ? closeContacts(cloths, spheres, contacts, sphere)
                                 : projectWithSplitMass(cloths, spheres, contacts, sphere);
     deepest = std::max(deepest, depth);

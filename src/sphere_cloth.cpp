@@ -113,29 +113,6 @@ Vec3 contactPointMotion(const Cloth& cloth, const SphereClothContact& contact) {
   return motion;
 }
 
-// The contact plane tangent to the sphere where it is now, at the triangle as it is now (see
-// retakeContactPlanes for when); false, leaving the contact as it was, where it may not be retaken.
-bool retakeContactPlane(const Cloth& cloth, Vec3 centre, Vec3 startCentre, float reach, SphereClothContact& contact) {
-  const ParticleArrays& p = cloth.particles;
-  const std::uint32_t* corners = &cloth.topology->triangles[3 * static_cast<std::size_t>(contact.triangle)];
-  // A hit rather than a slide, or the sphere is behind the plane (it went through the cloth).
-  if (lengthSquared(centre - startCentre - contactPointMotion(cloth, contact)) > reach * reach) return false;
-  if (!(dot(centre - contactPoint(cloth, contact), contact.normal) > 0.0f)) return false;
-  const Vec3 a = positionOf(p, corners[0]), b = positionOf(p, corners[1]), c = positionOf(p, corners[2]);
-  const Vec3 a0 = previousPosition(p, corners[0]), b0 = previousPosition(p, corners[1]),
-             c0 = previousPosition(p, corners[2]);
-  const float sideBefore = dot(startCentre - a0, cross(b0 - a0, c0 - a0));
-  const float sideNow = dot(centre - a, cross(b - a, c - a));
-  if (!((sideBefore > 0.0f && sideNow > 0.0f) || (sideBefore < 0.0f && sideNow < 0.0f))) return false;
-  const ClosestPoint closest = closestOnTriangle(a, b, c, centre);
-  const Vec3 offset = centre - closest.point;
-  const float distance = length(offset);
-  if (!(distance > 1e-6f) || !(dot(offset, contact.normal) > 0.0f)) return false;
-  std::copy(std::begin(closest.weights), std::end(closest.weights), contact.weights);
-  contact.normal = offset / distance;
-  return true;
-}
-
 // Position-based Coulomb friction (Mueller et al. 2014): of the sphere's slide over the substep
 // relative to the cloth under it (`relative`, across the unit normal n), removes at most friction x
 // the normal push. Returns the change of the relative motion.
@@ -149,18 +126,41 @@ Vec3 frictionMove(Vec3 relative, Vec3 n, float pushed, float friction) {
 
 }  // namespace
 
-void retakeContactPlanes(std::span<const Cloth> cloths, const SpherePool& spheres, std::uint32_t sphere,
-                         SphereClothContact* all, std::span<const std::uint32_t> contacts) {
-  const Vec3 centre = spheres.position(sphere), startCentre = spheres.previousPosition(sphere);
-  for (std::uint32_t i : contacts) {
-    const Cloth& cloth = cloths[all[i].cloth];
-    retakeContactPlane(cloth, centre, startCentre, spheres.radius[sphere] + cloth.thickness, all[i]);
-  }
-}
-
 float sphereClothDepth(const Cloth& cloth, const SpherePool& spheres, const SphereClothContact& contact) {
   const float reach = spheres.radius[contact.sphere] + cloth.thickness;
   return reach - dot(spheres.position(contact.sphere) - contactPoint(cloth, contact), contact.normal);
+}
+
+float retakenDepth(const Cloth& cloth, const SpherePool& spheres, SphereClothContact& contact) {
+  const ParticleArrays& p = cloth.particles;
+  const std::uint32_t* corners = &cloth.topology->triangles[3 * static_cast<std::size_t>(contact.triangle)];
+  const std::uint32_t sphere = contact.sphere;
+  const Vec3 centre = spheres.position(sphere);
+  const float reach = spheres.radius[sphere] + cloth.thickness;
+  const float height = dot(centre - contactPoint(cloth, contact), contact.normal);
+  // Clear of the plane, which is tangent to the triangle: clear of the triangle too. Behind it: the
+  // sphere went through the cloth, and only the plane knows the side it came from.
+  if (height >= reach || !(height > 0.0f)) return reach - height;
+  // A hit rather than a slide: relative to the triangle, the sphere moved by more than its reach in
+  // the substep, or by more than a quarter of it towards or away from the plane.
+  const Vec3 startCentre = spheres.previousPosition(sphere);
+  const Vec3 relative = centre - startCentre - contactPointMotion(cloth, contact);
+  if (lengthSquared(relative) > reach * reach || std::fabs(dot(relative, contact.normal)) > 0.25f * reach)
+    return reach - height;
+  // On the other side of the triangle's plane than it started: through the cloth beside it.
+  const Vec3 a = positionOf(p, corners[0]), b = positionOf(p, corners[1]), c = positionOf(p, corners[2]);
+  const Vec3 a0 = previousPosition(p, corners[0]), b0 = previousPosition(p, corners[1]),
+             c0 = previousPosition(p, corners[2]);
+  const float sideBefore = dot(startCentre - a0, cross(b0 - a0, c0 - a0));
+  const float sideNow = dot(centre - a, cross(b - a, c - a));
+  if (!((sideBefore > 0.0f && sideNow > 0.0f) || (sideBefore < 0.0f && sideNow < 0.0f))) return reach - height;
+  const ClosestPoint closest = closestOnTriangle(a, b, c, centre);
+  const Vec3 offset = centre - closest.point;
+  const float distance = length(offset);
+  if (!(distance > 1e-6f) || !(dot(offset, contact.normal) > 0.0f)) return reach - height;  // facing away
+  std::copy(std::begin(closest.weights), std::end(closest.weights), contact.weights);
+  contact.normal = offset / distance;
+  return reach - distance;
 }
 
 float projectSphereClothContact(Cloth& cloth, const SpherePool& spheres, const SphereClothContact& contact,
@@ -239,13 +239,13 @@ Vec3 shortestPushOut(const SphereClothContact* all, std::span<const std::uint32_
 
 // The depth of each contact with a cloth that is (held = true) or is not held by pins, -1 for the
 // others; returns the deepest, relative to radius + thickness.
-float depthsOf(std::span<const Cloth> cloths, const SpherePool& spheres, const SphereClothContact* all,
+float depthsOf(std::span<const Cloth> cloths, const SpherePool& spheres, SphereClothContact* all,
                std::span<const std::uint32_t> contacts, bool held, float* depth) {
   float deepest = 0.0f;
   for (std::size_t i = 0; i < contacts.size(); ++i) {
-    const SphereClothContact& contact = all[contacts[i]];
+    SphereClothContact& contact = all[contacts[i]];
     const Cloth& cloth = cloths[contact.cloth];
-    depth[i] = cloth.isHeld() == held ? sphereClothDepth(cloth, spheres, contact) : -1.0f;
+    depth[i] = cloth.isHeld() == held ? retakenDepth(cloth, spheres, contact) : -1.0f;
     deepest = std::max(deepest, depth[i] / (spheres.radius[contact.sphere] + cloth.thickness));
   }
   return deepest;
@@ -269,8 +269,8 @@ std::size_t gatherFreePatch(std::span<const Cloth> cloths, const SphereClothCont
 }  // namespace
 
 float pushSphereOutOfHeldCloth(std::span<const Cloth> cloths, SpherePool& spheres, std::uint32_t sphere,
-                               const SphereClothContact* all, std::span<const std::uint32_t> contacts,
-                               PushScratch scratch, Vec3 predicted) {
+                               SphereClothContact* all, std::span<const std::uint32_t> contacts, PushScratch scratch,
+                               Vec3 predicted) {
   float* depth = scratch.floats + contacts.size();
   const float deepest = depthsOf(cloths, spheres, all, contacts, true, depth);
   if (deepest <= 0.0f) return 0.0f;
@@ -304,8 +304,8 @@ float pushSphereOutOfHeldCloth(std::span<const Cloth> cloths, SpherePool& sphere
 }
 
 float pushSphereAndFreeClothApart(std::span<Cloth> cloths, SpherePool& spheres, std::uint32_t sphere,
-                                  const SphereClothContact* all, std::span<const std::uint32_t> contacts,
-                                  PushScratch scratch, Vec3 predicted) {
+                                  SphereClothContact* all, std::span<const std::uint32_t> contacts, PushScratch scratch,
+                                  Vec3 predicted) {
   float* depth = scratch.floats + contacts.size();
   const float deepest = depthsOf(cloths, spheres, all, contacts, false, depth);
   // The closest contact: a sphere the sweeps before this one already pushed clear still rests on the

@@ -55,21 +55,21 @@ ClosestPoint closestOnTriangle(Vec3 a, Vec3 b, Vec3 c, Vec3 x);
 SphereClothContact makeSphereClothContact(const Cloth& cloth, std::uint32_t clothIndex, std::uint32_t triangle,
                                           const SpherePool& spheres, std::uint32_t sphere);
 
-// Re-takes the sphere's contact planes all[contacts[i]] where the sphere and the triangles are now,
-// at the start of each sweep: the plane tangent to the sphere at its triangle's closest point. A
-// plane from the start of the substep is tangent where the sphere was: one of a triangle just ahead
-// of a sphere sliding over the cloth is tilted back against its motion, and pushing out of it
-// braked the sphere and threw it up (a ball sliding at 2 m/s stopped 25 % short of where Coulomb
-// friction says, on a taut net and on cloth lying on a box, at 1 x 10). A plane is kept as it is
-// where the sphere is behind it or on the other side of the triangle's plane than it started (it
-// went through the cloth: only the start knows the side it came from), where the new normal would
-// face the other way, or where the sphere moved further than radius + thickness relative to the
-// triangle in the substep (a hit, which the start planes catch however fast).
-void retakeContactPlanes(std::span<const Cloth> cloths, const SpherePool& spheres, std::uint32_t sphere,
-                         SphereClothContact* all, std::span<const std::uint32_t> contacts);
-
 // How far the sphere is inside radius + thickness of the contact's plane now (negative: clear).
 float sphereClothDepth(const Cloth& cloth, const SpherePool& spheres, const SphereClothContact& contact);
+
+// sphereClothDepth, after re-taking the contact's plane where the sphere and the triangle are now
+// if the sphere presses it: the plane tangent to the sphere at the triangle's closest point. Each
+// sweep takes its depths this way. A plane from the start of the substep is tangent where the sphere
+// was: one of a triangle just ahead of a sphere sliding over the cloth is tilted back against its
+// motion, and pushing out of it braked the sphere and threw it up (a ball sliding at 2 m/s stopped
+// 25 % short of where Coulomb friction says, on a taut net and on cloth lying on a box, at 1 x 10).
+// The plane is kept where the sphere is behind it or on the other side of the triangle's plane than
+// it started (it went through the cloth: only the start knows the side it came from), where the new
+// normal would face the other way, and where the sphere moved, relative to the triangle, by more than
+// radius + thickness in the substep or by more than a quarter of that along the normal (a hit, which
+// the start planes catch however fast).
+float retakenDepth(const Cloth& cloth, const SpherePool& spheres, SphereClothContact& contact);
 
 // Projects one contact, moving the cloth's corners and adding the sphere's share of the correction
 // to sphereMove (the caller moves the sphere): sphereInverseMass is the sphere's inverse mass times
@@ -91,8 +91,8 @@ struct PushScratch {
 // shock propagation treats what supports a stack (Guendelman et al. 2003); then Coulomb friction with
 // the cloth's coefficient. Returns the deepest penetration met, relative to radius + thickness.
 float pushSphereOutOfHeldCloth(std::span<const Cloth> cloths, SpherePool& spheres, std::uint32_t sphere,
-                               const SphereClothContact* all, std::span<const std::uint32_t> contacts,
-                               PushScratch scratch, Vec3 predicted);
+                               SphereClothContact* all, std::span<const std::uint32_t> contacts, PushScratch scratch,
+                               Vec3 predicted);
 
 // Separates the sphere from free cloth (no pins): the shortest displacement that clears its contacts
 // with such cloth is shared between the sphere and the patch of particles under it (every corner of
@@ -103,8 +103,8 @@ float pushSphereOutOfHeldCloth(std::span<const Cloth> cloths, SpherePool& sphere
 // the normal push of the whole substep (what the contacts pushed the sphere from `predicted`, where
 // integration put it).
 float pushSphereAndFreeClothApart(std::span<Cloth> cloths, SpherePool& spheres, std::uint32_t sphere,
-                                  const SphereClothContact* all, std::span<const std::uint32_t> contacts,
-                                  PushScratch scratch, Vec3 predicted);
+                                  SphereClothContact* all, std::span<const std::uint32_t> contacts, PushScratch scratch,
+                                  Vec3 predicted);
 
 // Carries free cloth along with a sphere that drags the patch under it ahead of the rest: a coarse
 // correction of two bodies. A light cloth hit by a heavy sphere lags behind the patch the sphere

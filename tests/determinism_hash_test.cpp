@@ -86,7 +86,7 @@ std::uint64_t largeClothHash(int threads, drape::SimdLevel level) {
 }
 
 TEST(DeterminismHash, ALargeClothSplitBetweenThreadsHasOneFixedHash) {
-  constexpr std::uint64_t kExpected = 1861259612564690007u;
+  constexpr std::uint64_t kExpected = 11080399757844345322u;
   for (const drape::SimdLevel level : {drape::SimdLevel::Scalar, drape::SimdLevel::Avx2, drape::SimdLevel::Avx512}) {
     if (static_cast<int>(level) > static_cast<int>(drape::detectedSimdLevel())) continue;
     for (const int threads : {1, 2, 3}) {
@@ -96,7 +96,7 @@ TEST(DeterminismHash, ALargeClothSplitBetweenThreadsHasOneFixedHash) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SeedScenes, DeterminismHash,
-                         testing::Values(std::pair{"hanging.json", std::uint64_t{13636582764464549461u}},
-                                         std::pair{"net.json", std::uint64_t{5557791012533764613u}}));
+                         testing::Values(std::pair{"hanging.json", std::uint64_t{4734669328142953821u}},
+                                         std::pair{"net.json", std::uint64_t{11800847266078267786u}}));
 
 }  // namespace
