@@ -4,9 +4,9 @@
 // (radius 0.06 m, 10 g; the net weighs 8 kg, so that even at N = 256 a particle is an eightieth of
 // a ball: a much lighter one lets a ball push through the relaxation's 10 sweeps) start in a square
 // grid just above it and are dropped. One substep, 10 sweeps, dt = 1/60, as the curtain. After
-// kSettleSteps (the balls land and come to rest in the sagging net) kTimedSteps are timed; the
-// `contacts` counter is the mean number of candidate contacts (sphere-triangle and sphere-sphere)
-// per step. The marginal cost of a contact is
+// kSettleSteps (the balls land and come to rest on the net, which its tethers across hold flat)
+// kTimedSteps are timed; the `contacts` counter is the mean number of candidate contacts
+// (sphere-triangle and sphere-sphere) per step. The marginal cost of a contact is
 //     (ms_per_step(K balls) - ms_per_step(0 balls)) / contacts,
 // which should be about the same for every N if the broad phase only visits patches near balls.
 
