@@ -288,14 +288,6 @@ std::vector<std::uint32_t> pinsAcross(const std::vector<std::uint32_t>& group, c
   return across;
 }
 
-// How much shorter than the rest distance tethers to pins on either side are. Rounding of the two
-// lengths and of the anchors' positions leaves a lens round a particle on the line between its pins
-// that is not a point but a disc about sqrt(2 |k - a| eps) across (0.5 mm on a 2 m net), in which it
-// wandered freely: a net held flat jittered by that much, and a ball on it at 0.1 m/s at 8 substeps.
-// Shortened by 2^-16 (15 micrometres a metre, under the links' tolerance), the two balls miss each
-// other by more than rounding, and the particle goes to the point of the line between them.
-constexpr float kAcrossTetherShortening = 1.0f - 1.0f / 65536.0f;
-
 // Lays two tether layers where all pins are one group and some particle has a pin across (above):
 // each particle tethered to its nearest pin and to its pin across. Each tether allows its straight
 // rest distance, so a particle on the line between the two can be nowhere else, and one beside it
@@ -313,7 +305,7 @@ bool layTethersAcross(ClothTopology& topology, const std::vector<std::uint32_t>&
       topology, rest.size(), 2, anchorOf, [](std::size_t layer, std::uint32_t) { return layer; },
       [&](std::size_t layer, std::uint32_t k) {
         if (layer == 1 && across[k] == near[k]) return std::numeric_limits<float>::infinity();  // no pin across
-        return length(rest[k] - rest[anchorOf(layer, k)]) * kAcrossTetherShortening;
+        return length(rest[k] - rest[anchorOf(layer, k)]);
       });
   return true;
 }
@@ -339,11 +331,13 @@ void buildTethers(const ClothDef& def, ClothTopology& topology) {
     rest[k] = gridPosition(def, static_cast<int>(k % nu), static_cast<int>(k / nu));
   std::vector<std::vector<std::uint32_t>> nearest;
   for (const auto& group : groups) nearest.push_back(nearestPinsOf(def, topology, group, rest));
-  if (groups.size() == 1 && layTethersAcross(topology, groups[0], nearest[0], rest)) return;
-  layTethers(
-      topology, count, groups.size(), [&](std::size_t g, std::uint32_t k) { return nearest[g][k]; },
-      [&](std::size_t g, std::uint32_t k) { return lengthSquared(rest[k] - rest[nearest[g][k]]); },
-      [&](std::size_t g, std::uint32_t k) { return length(rest[k] - rest[nearest[g][k]]); });
+  if (groups.size() != 1 || !layTethersAcross(topology, groups[0], nearest[0], rest)) {
+    layTethers(
+        topology, count, groups.size(), [&](std::size_t g, std::uint32_t k) { return nearest[g][k]; },
+        [&](std::size_t g, std::uint32_t k) { return lengthSquared(rest[k] - rest[nearest[g][k]]); },
+        [&](std::size_t g, std::uint32_t k) { return length(rest[k] - rest[nearest[g][k]]); });
+  }
+  shortenTethersOnLines(topology, rest);
 }
 
 std::vector<ClothPatch> buildPatches(const ClothDef& def) {
@@ -450,6 +444,24 @@ void buildTileRuns(ClothTopology& topology) {
       c = end;
     }
     DRAPE_ASSERT(c == batch.end, "a batch's constraints are in the order of their tiles");
+  }
+}
+
+void shortenTethersOnLines(ClothTopology& topology, const std::vector<Vec3>& rest) {
+  if (topology.tetherLayers != 2) return;
+  constexpr float kShortening = 1.0f - 1.0f / 1048576.0f;
+  const std::size_t count = rest.size();
+  const auto far = [](Vec3 u, Vec3 v) {
+    const double dx = double{u.x} - v.x, dy = double{u.y} - v.y, dz = double{u.z} - v.z;
+    return std::sqrt(dx * dx + dy * dy + dz * dz);
+  };
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::uint32_t a = topology.tetherAnchor[k], b = topology.tetherAnchor[count + k];
+    if (!std::isfinite(topology.tetherLength[k]) || !std::isfinite(topology.tetherLength[count + k])) continue;
+    const double between = far(rest[a], rest[b]);
+    if (far(rest[k], rest[a]) + far(rest[k], rest[b]) - between > 1e-9 * between) continue;  // off the line
+    topology.tetherLength[k] *= kShortening;
+    topology.tetherLength[count + k] *= kShortening;
   }
 }
 

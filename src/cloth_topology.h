@@ -174,6 +174,18 @@ void layTethers(ClothTopology& topology, std::size_t particles, std::size_t grou
   }
 }
 
+// Shortens by 2^-20 (a micrometre a metre, far under the links' tolerance) both tethers of each
+// particle that lies at rest on the straight line between its two anchors (an edge between two
+// pinned corners, a row of a net pinned round its border). Such a particle can be nowhere else, but
+// rounding of the two lengths and of the anchors' positions left it a disc about sqrt(2 r eps)
+// across (0.5 mm on a 2 m net), in which it wandered until its links saw the stretch, second order
+// in the move: the edge of a sheet pinned at its corners jittered at 1e-4 m / h (24 m/s at 1e-5 s
+// steps), and a net pinned round its border, with a ball on it, at 0.1 m/s at 8 substeps. Shortened,
+// the two balls miss each other by more than rounding, and the particle goes to the point of the line
+// between them. A particle off the line keeps its lens (near a corner the lens of the rows under the
+// pins is thinner than such a shortening). `rest` holds the particles' rest positions.
+void shortenTethersOnLines(ClothTopology& topology, const std::vector<Vec3>& rest);
+
 // Builds constraints (in grid order, which is cache friendly and fixed), triangles and patches.
 // tileRows 0 takes defaultTileRows; any height gives the same simulation, only its speed changes.
 ClothTopology buildGridTopology(const ClothDef& def, int tileRows = 0);

@@ -729,6 +729,7 @@ void buildTethers(const MeshLinks& links, const std::vector<Vec3>& positions, co
   layTethers(
       topology, positions.size(), groups.size(), [&](std::size_t g, std::uint32_t k) { return anchors[g][k]; }, along,
       along);
+  shortenTethersOnLines(topology, positions);
 }
 
 // ---- Masses ----------------------------------------------------------------------------------------

@@ -86,7 +86,7 @@ std::uint64_t largeClothHash(int threads, drape::SimdLevel level) {
 }
 
 TEST(DeterminismHash, ALargeClothSplitBetweenThreadsHasOneFixedHash) {
-  constexpr std::uint64_t kExpected = 11080399757844345322u;
+  constexpr std::uint64_t kExpected = 1828050623649496581u;
   for (const drape::SimdLevel level : {drape::SimdLevel::Scalar, drape::SimdLevel::Avx2, drape::SimdLevel::Avx512}) {
     if (static_cast<int>(level) > static_cast<int>(drape::detectedSimdLevel())) continue;
     for (const int threads : {1, 2, 3}) {
@@ -97,6 +97,6 @@ TEST(DeterminismHash, ALargeClothSplitBetweenThreadsHasOneFixedHash) {
 
 INSTANTIATE_TEST_SUITE_P(SeedScenes, DeterminismHash,
                          testing::Values(std::pair{"hanging.json", std::uint64_t{4734669328142953821u}},
-                                         std::pair{"net.json", std::uint64_t{11800847266078267786u}}));
+                                         std::pair{"net.json", std::uint64_t{2653775249954800525u}}));
 
 }  // namespace

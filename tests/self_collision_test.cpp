@@ -197,7 +197,9 @@ TEST(SelfCollision, AClothFallingFastOntoANetStaysOnItAtOneSubstep) {
     falling.selfCollision = on == 1;
     const ClothId netId = world.addCloth(net);
     const ClothId fallingId = world.addCloth(falling);
-    for (int step = 0; step < 90; ++step) world.step();  // it lands at step 61
+    // It lands at step 61; a quarter second later it is still over the net, which it then slides off
+    // over the edge (no friction between cloths).
+    for (int step = 0; step < 76; ++step) world.step();
     const ClothView n = world.cloth(netId), f = world.cloth(fallingId);
     const float netLowest = *std::min_element(n.y.begin(), n.y.end());
     int over = 0, under = 0;  // of its particles within the net's inner part (seen from above)

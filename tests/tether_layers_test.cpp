@@ -5,9 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "cloth_topology.h"
+#include "drape/drape.h"
 #include "test_support.h"
 
 namespace drape {
@@ -50,6 +53,40 @@ TEST(TetherLayers, ACurtainPinnedAlongItsTopHasOneLayerAndANetPinnedAtItsCorners
   const std::uint32_t k = corners.particleIndex(3, 4), count = 144;
   EXPECT_EQ(corners.tetherAnchor[k], corners.particleIndex(0, 0));
   EXPECT_EQ(corners.tetherAnchor[count + k], corners.particleIndex(0, 11));
+}
+
+// The edge of a sheet pinned at its corners lies on the straight line between two pins, and its
+// tethers, a little shorter than at rest (shortenTethersOnLines), hold it at a point of that line:
+// at 1e-4 s steps it does not move (before: rounding left each particle a disc 0.5 mm across, and the
+// edge jittered at 2.5 m/s at 1e-4 s steps, 24 m/s at 1e-5 s), while the rest of the sheet still
+// swings freely below it.
+TEST(TetherLayers, TheEdgeOfASheetPinnedAtItsCornersDoesNotJitterAtShortSteps) {
+  WorldDef def = test::makeWorldDef(10, 1);
+  def.timestep = 1e-4f;
+  World world(def);
+  const int n = 30;
+  const ClothId cloth = world.addCloth(test::makeSheet(n, 2.0f, 1.0f, PinPattern::Corners));
+  std::vector<float> before;
+  float fastestEdge = 0.0f, fastestInside = 0.0f;
+  for (int step = 0; step < 3000; ++step) {
+    before.clear();
+    test::appendPositions(world.cloth(cloth), before);
+    world.step();
+    if (step < 2900) continue;
+    std::vector<float> after;
+    test::appendPositions(world.cloth(cloth), after);
+    const std::size_t count = static_cast<std::size_t>(n) * n;
+    for (std::size_t k = 0; k < count; ++k) {
+      const float dx = after[k] - before[k], dy = after[count + k] - before[count + k],
+                  dz = after[2 * count + k] - before[2 * count + k];
+      const float speed = std::sqrt(dx * dx + dy * dy + dz * dz) / def.timestep;
+      const int i = static_cast<int>(k) % n, j = static_cast<int>(k) / n;
+      float& fastest = (i == 0 || j == 0 || i == n - 1 || j == n - 1) ? fastestEdge : fastestInside;
+      fastest = std::max(fastest, speed);
+    }
+  }
+  EXPECT_LT(fastestEdge, 1e-3f);
+  EXPECT_GT(fastestInside, 0.01f) << "the sheet below the edges still swings";
 }
 
 }  // namespace
