@@ -61,6 +61,7 @@ Cloth makeCloth(const ClothDef& def) {
   cloth.params = {def.structural, def.shear, def.bend};
   cloth.thickness = def.thickness;
   cloth.friction = def.friction;
+  cloth.staticFriction = def.staticFriction < 0.0f ? def.friction : def.staticFriction;
   cloth.selfCollision = def.selfCollision;
   cloth.restSpacingU = def.sizeU / static_cast<float>(def.resolutionU - 1);
   cloth.restSpacingV = def.sizeV / static_cast<float>(def.resolutionV - 1);
@@ -100,6 +101,7 @@ Cloth makeCloth(const MeshClothDef& def) {
   cloth.params = {def.structural, def.shear, def.bend};
   cloth.thickness = def.thickness;
   cloth.friction = def.friction;
+  cloth.staticFriction = def.staticFriction < 0.0f ? def.friction : def.staticFriction;
   cloth.selfCollision = def.selfCollision;
   cloth.restPosition = mesh.positions;
   cloth.windPerPressure = static_cast<float>(mesh.area / mass);

@@ -54,7 +54,8 @@ struct Cloth {
   AlignedArray<float> lambda;
   std::array<ConstraintParams, kConstraintKindCount> params;
   float thickness = 0.0f;        // metres
-  float friction = 0.0f;         // Coulomb coefficient against spheres
+  float friction = 0.0f;         // Coulomb coefficient against spheres (kinetic)
+  float staticFriction = 0.0f;   // and static
   float windPerPressure = 0.0f;  // acceleration per unit of wind pressure: area / mass (m^2/kg)
   float spacing = 0.0f;          // shortest rest length of its links, metres: what a hit may travel in a substep
   // Self-collision (self_collision.h): on or off, and where its particles are at rest, to leave out

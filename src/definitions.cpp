@@ -81,6 +81,8 @@ const char* checkClothDef(const ClothDef& def) {
   if (!isMass(def.mass)) return "mass must be from kMinMass to kMaxMass";
   if (!(std::isfinite(def.thickness) && def.thickness >= 0.0f)) return "thickness must be >= 0";
   if (!(std::isfinite(def.friction) && def.friction >= 0.0f)) return "friction must be >= 0";
+  if (!(def.staticFriction <= kMaxFriction) || std::isnan(def.staticFriction))
+    return "staticFriction must be at most kMaxFriction (negative: the same as friction)";
   for (const GridIndex& pin : def.pinned) {
     if (pin.i < 0 || pin.i >= def.resolutionU || pin.j < 0 || pin.j >= def.resolutionV)
       return "pinned particle out of range";
@@ -128,6 +130,8 @@ const char* checkMeshClothDef(const MeshClothDef& def) {
   if (!isWithin(def.weldDistance, 0.0f, kMaxClothSize)) return "weldDistance must be from 0 to kMaxClothSize";
   if (!(std::isfinite(def.thickness) && def.thickness >= 0.0f)) return "thickness must be >= 0";
   if (!(std::isfinite(def.friction) && def.friction >= 0.0f)) return "friction must be >= 0";
+  if (!(def.staticFriction <= kMaxFriction) || std::isnan(def.staticFriction))
+    return "staticFriction must be at most kMaxFriction (negative: the same as friction)";
   for (const ConstraintParams* params : {&def.structural, &def.shear, &def.bend}) {
     const char* error = checkConstraintParams(*params);
     if (*error != '\0') return error;

@@ -114,13 +114,16 @@ Vec3 contactPointMotion(const Cloth& cloth, const SphereClothContact& contact) {
 }
 
 // Position-based Coulomb friction (Mueller et al. 2014): of the sphere's slide over the substep
-// relative to the cloth under it (`relative`, across the unit normal n), removes at most friction x
-// the normal push. Returns the change of the relative motion.
-Vec3 frictionMove(Vec3 relative, Vec3 n, float pushed, float friction) {
-  if (pushed <= 0.0f || friction <= 0.0f) return {};
+// relative to the cloth under it (`relative`, across the unit normal n), removes all of it if it is
+// at most staticFriction x the normal push (the sphere sticks), else at most friction x the push.
+// Returns the change of the relative motion.
+Vec3 frictionMove(Vec3 relative, Vec3 n, float pushed, float friction, float staticFriction) {
+  if (pushed <= 0.0f) return {};
   const Vec3 slide = relative - n * dot(relative, n);
   const float sliding = length(slide);
   if (sliding <= 0.0f) return {};
+  if (sliding <= staticFriction * pushed) return slide * -1.0f;
+  if (friction <= 0.0f) return {};
   return slide * -std::min(1.0f, friction * pushed / sliding);
 }
 
@@ -278,13 +281,14 @@ float pushSphereOutOfHeldCloth(std::span<const Cloth> cloths, SpherePool& sphere
   Vec3 move = shortestPushOut(all, contacts, depth, multipliers, spheres.radius[sphere]);
   // The cloth under the sphere: its motion and friction, averaged with the weights of the pushes.
   Vec3 clothMotion{};
-  float friction = 0.0f, total = 0.0f;
+  float friction = 0.0f, staticFriction = 0.0f, total = 0.0f;
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     if (multipliers[i] <= 0.0f) continue;
     const SphereClothContact& contact = all[contacts[i]];
     const Cloth& cloth = cloths[contact.cloth];
     clothMotion += contactPointMotion(cloth, contact) * multipliers[i];
     friction += cloth.friction * multipliers[i];
+    staticFriction += cloth.staticFriction * multipliers[i];
     total += multipliers[i];
   }
   const float pushed = length(move);
@@ -297,7 +301,7 @@ float pushSphereOutOfHeldCloth(std::span<const Cloth> cloths, SpherePool& sphere
     const Vec3 position = spheres.position(sphere) + move;
     const float normal = std::max(pushed, dot(position - predicted, n));
     const Vec3 sphereMotion = position - spheres.previousPosition(sphere);
-    move += frictionMove(sphereMotion - clothMotion / total, n, normal, friction / total);
+    move += frictionMove(sphereMotion - clothMotion / total, n, normal, friction / total, staticFriction / total);
   }
   spheres.moveBy(sphere, move);
   return deepest;
@@ -349,12 +353,13 @@ float pushSphereAndFreeClothApart(std::span<Cloth> cloths, SpherePool& spheres, 
   // push is that of the whole substep, from where integration put the sphere: the sweeps before this
   // one pushed it too, and this one's alone is whatever they left.
   Vec3 patchMotion{};
-  float friction = 0.0f;
+  float friction = 0.0f, staticFriction = 0.0f;
   for (std::size_t c = 0; c < count; ++c) {
     const ParticleArrays& p = particlesOf(patch[c]);
     const std::uint32_t v = indexOf(patch[c]);
     patchMotion += Vec3{p.x[v] - p.previousX[v], p.y[v] - p.previousY[v], p.z[v] - p.previousZ[v]};
     friction += clothOf(patch[c]).friction;
+    staticFriction += clothOf(patch[c]).staticFriction;
   }
   Vec3 sphereMove = move * (1.0f - patchShare), patchMove = move * -patchShare;
   if (count > 0) {
@@ -362,7 +367,8 @@ float pushSphereAndFreeClothApart(std::span<Cloth> cloths, SpherePool& spheres, 
     const Vec3 relative =
         (position - spheres.previousPosition(sphere)) - (patchMotion / static_cast<float>(count) + patchMove);
     const float normal = std::max(pushed, dot(position - predicted, n));
-    const Vec3 change = frictionMove(relative, n, normal, friction / static_cast<float>(count));
+    const float corners = static_cast<float>(count);
+    const Vec3 change = frictionMove(relative, n, normal, friction / corners, staticFriction / corners);
     sphereMove += change * (1.0f - patchShare);
     patchMove -= change * patchShare;
   }

@@ -150,6 +150,7 @@ TEST(SceneFile, AbsentFieldsTakeTheLibraryDefaults) {
   EXPECT_EQ(parsed.mass, cloth.mass);
   EXPECT_EQ(parsed.thickness, cloth.thickness);
   EXPECT_EQ(parsed.friction, cloth.friction);
+  EXPECT_EQ(parsed.staticFriction, cloth.staticFriction);
   EXPECT_TRUE(parsed.pinned.empty());
   EXPECT_EQ(parsed.bend.enabled, cloth.bend.enabled);
   EXPECT_EQ(parsed.shear.stiffness, cloth.shear.stiffness);
@@ -175,6 +176,7 @@ TEST(SceneFile, OptionalWorldAndClothFieldsAreRead) {
   scene["cull_rest_seconds"] = 3;
   scene["cloths"][0]["thickness"] = 0.02;
   scene["cloths"][0]["friction"] = 0.3;
+  scene["cloths"][0]["static_friction"] = 0.7;
   scene["cloths"][0]["structural"] = {{"stiffness", 0.9}};
   scene["cloths"][0]["shear"] = {{"enabled", false}};
   scene["cloths"][0]["bend"] = {{"compliance", 0.001}, {"stiffness", 0.5}};
@@ -192,6 +194,7 @@ TEST(SceneFile, OptionalWorldAndClothFieldsAreRead) {
   const drape::ClothDef& cloth = result.scene->cloths[0].cloth;
   EXPECT_FLOAT_EQ(cloth.thickness, 0.02f);
   EXPECT_FLOAT_EQ(cloth.friction, 0.3f);
+  EXPECT_FLOAT_EQ(cloth.staticFriction, 0.7f);
   EXPECT_FLOAT_EQ(cloth.structural.stiffness, 0.9f);
   EXPECT_TRUE(cloth.structural.enabled);
   EXPECT_FALSE(cloth.shear.enabled);
@@ -669,6 +672,9 @@ TEST(SceneFileErrors, ThicknessAndConstraintParametersAreChecked) {
   scene = validScene();
   scene["cloths"][0]["friction"] = -0.5;
   EXPECT_TRUE(failsAt(scene, "cloths[0].friction", "expected a number >= 0"));
+  scene = validScene();
+  scene["cloths"][0]["static_friction"] = -0.5;
+  EXPECT_TRUE(failsAt(scene, "cloths[0].static_friction", "expected a Coulomb coefficient from 0 to 100"));
   for (const double bad : {0.0, 1.5}) {
     scene = validScene();
     scene["cloths"][0]["shear"] = {{"stiffness", bad}};

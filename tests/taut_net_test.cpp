@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <ostream>
+#include <string>
 #include <tuple>
 
 #include "test_support.h"
@@ -78,6 +79,65 @@ TEST(TautNet, StaysFlatUnderAHeavyBall) {
     EXPECT_LT(farthest, 1e-4f) << settings.substeps << " x " << settings.iterations;
     EXPECT_NEAR(world.sphere(ball).position.y, 1.0f + net.thickness + radius, 1e-4f);
     EXPECT_LT(length(world.sphere(ball).velocity), 1e-3f) << "at rest: nothing for it to jitter in";
+  }
+}
+
+// How far a ball of radius 0.1 m set down at rest on a 3 m net pinned round its border and tilted
+// by `angle` about the x axis slides down the slope in `seconds`.
+float slideDownTiltedNet(float angle, float friction, float staticFriction, int resolution, Settings settings,
+                         float seconds) {
+  World world(test::makeWorldDef(settings.iterations, settings.substeps));
+  ClothDef net = test::makeSheet(resolution, 3.0f, 1.5f, PinPattern::None);
+  net.pinned = test::borderParticles(resolution);
+  const Vec3 down{0.0f, -std::sin(angle), std::cos(angle)};  // along the slope, axisV
+  net.axisV = down;
+  net.origin = Vec3{0.0f, 1.5f, 0.0f} - net.axisU * 1.5f - down * 1.5f;
+  net.friction = friction;
+  net.staticFriction = staticFriction;
+  world.addCloth(net);
+  const Vec3 up = cross(down, net.axisU);  // the net's normal on the ball's side
+  const float radius = 0.1f;
+  const Vec3 start = Vec3{0.0f, 1.5f, 0.0f} + up * (radius + net.thickness);
+  const SphereId ball = world.addSphere({start, {}, radius, 1.0f});
+  const int steps = static_cast<int>(std::lround(seconds * 60.0f));
+  for (int step = 0; step < steps; ++step) world.step();
+  return dot(world.sphere(ball).position - start, down);
+}
+
+// Static and kinetic friction between a sphere and cloth, on a tilted taut net: with mu_static 0.8
+// and mu_kinetic 0.3 a ball set down at rest stays put at 30 degrees (tan 0.58) and at 40 degrees
+// slides as g (sin - 0.3 cos) t^2 / 2 says; with one coefficient of 0.5 it slides at 30 degrees.
+TEST(TautNet, StaticFrictionHoldsABallOnTheSlopeAndKineticFrictionBrakesItsSlide) {
+  const float degree = 3.14159265f / 180.0f, g = 9.81f, t = 0.8f;
+  for (const int resolution : {32, 64}) {
+    for (const Settings settings : {Settings{1, 10}, Settings{4, 2}}) {
+      EXPECT_LT(std::fabs(slideDownTiltedNet(30.0f * degree, 0.3f, 0.8f, resolution, settings, t)), 1e-3f)
+          << resolution << ", " << settings.substeps << " x " << settings.iterations;
+      const float steep = 40.0f * degree;
+      const float kinetic = 0.5f * g * (std::sin(steep) - 0.3f * std::cos(steep)) * t * t;
+      EXPECT_NEAR(slideDownTiltedNet(steep, 0.3f, 0.8f, resolution, settings, t), kinetic, 0.05f * kinetic)
+          << resolution << ", " << settings.substeps << " x " << settings.iterations;
+      const float gentle = 30.0f * degree;
+      const float single = 0.5f * g * (std::sin(gentle) - 0.5f * std::cos(gentle)) * t * t;
+      EXPECT_NEAR(slideDownTiltedNet(gentle, 0.5f, -1.0f, resolution, settings, t), single, 0.05f * single)
+          << resolution << ", " << settings.substeps << " x " << settings.iterations;
+    }
+  }
+}
+
+// The library checks the static coefficient at its boundary, for grids and meshes alike.
+TEST(TautNet, StaticFrictionIsCheckedAtTheBoundary) {
+  ClothDef grid = tautNet(8, 0.5f);
+  EXPECT_STREQ(checkClothDef(grid), "");  // -1 by default: the same as friction
+  for (const float bad : {std::nanf(""), kMaxFriction * 2.0f}) {
+    grid.staticFriction = bad;
+    EXPECT_NE(std::string(checkClothDef(grid)).find("staticFriction"), std::string::npos) << bad;
+    MeshClothDef mesh;
+    mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 0, 1}};
+    mesh.triangles = {0, 1, 2};
+    EXPECT_STREQ(checkMeshClothDef(mesh), "");
+    mesh.staticFriction = bad;
+    EXPECT_NE(std::string(checkMeshClothDef(mesh)).find("staticFriction"), std::string::npos) << bad;
   }
 }
 

@@ -74,6 +74,8 @@ struct NumberRule {
 
 constexpr NumberRule kAnyNumber{"expected a finite number", [](float) { return true; }};
 constexpr NumberRule kNonNegative{"expected a number >= 0", [](float v) { return v >= 0.0f; }};
+constexpr NumberRule kFriction{"expected a Coulomb coefficient from 0 to 100",
+                               [](float v) { return v >= 0.0f && v <= drape::kMaxFriction; }};
 constexpr NumberRule kStiffness{"expected a number in (0, 1]", [](float v) { return v > 0.0f && v <= 1.0f; }};
 constexpr NumberRule kFieldOfView{"expected an angle in degrees in (0, 180)",
                                   [](float v) { return v > 0.0f && v < 180.0f; }};
@@ -609,6 +611,7 @@ NamedCloth readMeshCloth(const ObjectReader& reader, NameRegistry& names, const 
   reader.number("mass", def.mass, kMass);
   reader.number("thickness", def.thickness, kNonNegative);
   reader.number("friction", def.friction, kNonNegative);
+  reader.number("static_friction", def.staticFriction, kFriction);
   reader.number("weld_distance", def.weldDistance, kWeldDistance);
   readConstraintParams(reader, "structural", def.structural);
   readConstraintParams(reader, "shear", def.shear);
@@ -627,16 +630,16 @@ NamedCloth readMeshCloth(const ObjectReader& reader, NameRegistry& names, const 
 NamedCloth readCloth(const Json& value, const std::string& path, NameRegistry& names,
                      const std::filesystem::path& folder) {
   if (value.is_object() && value.contains("mesh")) {
-    const ObjectReader reader(
-        value, path,
-        {"name", "mesh", "transform", "pinned", "attach_to", "mass", "thickness", "friction", "weld_distance",
-         "structural", "shear", "bend", "bend_model", "tethers", "self_collision", "pattern", "checker_squares"});
+    const ObjectReader reader(value, path,
+                              {"name", "mesh", "transform", "pinned", "attach_to", "mass", "thickness", "friction",
+                               "static_friction", "weld_distance", "structural", "shear", "bend", "bend_model",
+                               "tethers", "self_collision", "pattern", "checker_squares"});
     return readMeshCloth(reader, names, folder);
   }
-  const ObjectReader reader(
-      value, path,
-      {"name", "origin", "axis_u", "axis_v", "size", "resolution", "mass", "thickness", "friction", "pinned",
-       "attach_to", "structural", "shear", "bend", "tethers", "self_collision", "pattern", "checker_squares"});
+  const ObjectReader reader(value, path,
+                            {"name", "origin", "axis_u", "axis_v", "size", "resolution", "mass", "thickness",
+                             "friction", "static_friction", "pinned", "attach_to", "structural", "shear", "bend",
+                             "tethers", "self_collision", "pattern", "checker_squares"});
   NamedCloth named;
   named.name = names.claim(reader);
   drape::ClothDef& cloth = named.cloth;
@@ -649,6 +652,7 @@ NamedCloth readCloth(const Json& value, const std::string& path, NameRegistry& n
   reader.number("mass", cloth.mass, kMass);
   reader.number("thickness", cloth.thickness, kNonNegative);
   reader.number("friction", cloth.friction, kNonNegative);
+  reader.number("static_friction", cloth.staticFriction, kFriction);
   if (const Json* pinned = reader.find("pinned")) cloth.pinned = readPinned(*pinned, reader.path("pinned"), cloth);
   readConstraintParams(reader, "structural", cloth.structural);
   readConstraintParams(reader, "shear", cloth.shear);
@@ -708,8 +712,6 @@ constexpr NumberRule kColliderRadius{"expected a radius in metres in (0, 10000]"
                                      [](float v) { return v > 0.0f && v <= drape::kMaxColliderSize; }};
 constexpr NumberRule kColliderLength{"expected a length in metres from 0 to 10000",
                                      [](float v) { return v >= 0.0f && v <= drape::kMaxColliderSize; }};
-constexpr NumberRule kFriction{"expected a Coulomb coefficient from 0 to 100",
-                               [](float v) { return v >= 0.0f && v <= drape::kMaxFriction; }};
 constexpr NumberRule kPeriod{"expected a period in seconds > 0", [](float v) { return v > 0.0f; }};
 
 /// Fields every collider may have, whatever its shape.
