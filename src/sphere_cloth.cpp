@@ -134,30 +134,39 @@ float sphereClothDepth(const Cloth& cloth, const SpherePool& spheres, const Sphe
   return reach - dot(spheres.position(contact.sphere) - contactPoint(cloth, contact), contact.normal);
 }
 
-float retakenDepth(const Cloth& cloth, const SpherePool& spheres, SphereClothContact& contact) {
+namespace {
+
+// Whether the contact's plane may be re-taken where the sphere is now (retakenDepth): the sphere
+// slid over the triangle rather than hit it (relative to the triangle it moved by less than its reach
+// in the substep, and by less than a quarter of that along the normal), and it is on the side of the
+// triangle's plane it started on (not through the cloth beside it).
+bool slidesOver(const Cloth& cloth, const SpherePool& spheres, const SphereClothContact& contact, float reach) {
   const ParticleArrays& p = cloth.particles;
   const std::uint32_t* corners = &cloth.topology->triangles[3 * static_cast<std::size_t>(contact.triangle)];
-  const std::uint32_t sphere = contact.sphere;
-  const Vec3 centre = spheres.position(sphere);
-  const float reach = spheres.radius[sphere] + cloth.thickness;
-  const float height = dot(centre - contactPoint(cloth, contact), contact.normal);
-  // Clear of the plane, which is tangent to the triangle: clear of the triangle too. Behind it: the
-  // sphere went through the cloth, and only the plane knows the side it came from.
-  if (height >= reach || !(height > 0.0f)) return reach - height;
-  // A hit rather than a slide: relative to the triangle, the sphere moved by more than its reach in
-  // the substep, or by more than a quarter of it towards or away from the plane.
-  const Vec3 startCentre = spheres.previousPosition(sphere);
+  const Vec3 centre = spheres.position(contact.sphere), startCentre = spheres.previousPosition(contact.sphere);
   const Vec3 relative = centre - startCentre - contactPointMotion(cloth, contact);
-  if (lengthSquared(relative) > reach * reach || std::fabs(dot(relative, contact.normal)) > 0.25f * reach)
-    return reach - height;
-  // On the other side of the triangle's plane than it started: through the cloth beside it.
+  if (lengthSquared(relative) > reach * reach || std::fabs(dot(relative, contact.normal)) > 0.25f * reach) return false;
   const Vec3 a = positionOf(p, corners[0]), b = positionOf(p, corners[1]), c = positionOf(p, corners[2]);
   const Vec3 a0 = previousPosition(p, corners[0]), b0 = previousPosition(p, corners[1]),
              c0 = previousPosition(p, corners[2]);
   const float sideBefore = dot(startCentre - a0, cross(b0 - a0, c0 - a0));
   const float sideNow = dot(centre - a, cross(b - a, c - a));
-  if (!((sideBefore > 0.0f && sideNow > 0.0f) || (sideBefore < 0.0f && sideNow < 0.0f))) return reach - height;
-  const ClosestPoint closest = closestOnTriangle(a, b, c, centre);
+  return (sideBefore > 0.0f && sideNow > 0.0f) || (sideBefore < 0.0f && sideNow < 0.0f);
+}
+
+}  // namespace
+
+float retakenDepth(const Cloth& cloth, const SpherePool& spheres, SphereClothContact& contact) {
+  const Vec3 centre = spheres.position(contact.sphere);
+  const float reach = spheres.radius[contact.sphere] + cloth.thickness;
+  const float height = dot(centre - contactPoint(cloth, contact), contact.normal);
+  // Clear of the plane: the triangle lay behind it when it was taken, and a new plane would push no
+  // more. Behind it: the sphere went through the cloth, and only this plane knows the side it came from.
+  if (height >= reach || !(height > 0.0f) || !slidesOver(cloth, spheres, contact, reach)) return reach - height;
+  const ParticleArrays& p = cloth.particles;
+  const std::uint32_t* corners = &cloth.topology->triangles[3 * static_cast<std::size_t>(contact.triangle)];
+  const ClosestPoint closest =
+      closestOnTriangle(positionOf(p, corners[0]), positionOf(p, corners[1]), positionOf(p, corners[2]), centre);
   const Vec3 offset = centre - closest.point;
   const float distance = length(offset);
   if (!(distance > 1e-6f) || !(dot(offset, contact.normal) > 0.0f)) return reach - height;  // facing away

@@ -88,8 +88,11 @@ struct PushScratch {
 
 // Moves the sphere, and nothing else, by the shortest displacement that clears its contacts
 // all[contacts[i]] with cloth that pins hold (Cloth::isHeld): such cloth is treated as immovable, as
-// shock propagation treats what supports a stack (Guendelman et al. 2003); then Coulomb friction with
-// the cloth's coefficient. Returns the deepest penetration met, relative to radius + thickness.
+// shock propagation treats what supports a stack (Guendelman et al. 2003); then static and kinetic
+// Coulomb friction with the cloth's coefficients, bounded by the normal push of the whole substep
+// (what the contacts pushed the sphere from `predicted`, where integration put it). The depths are
+// retakenDepth's, which may re-take a contact's plane. Returns the deepest penetration met, relative
+// to radius + thickness.
 float pushSphereOutOfHeldCloth(std::span<const Cloth> cloths, SpherePool& spheres, std::uint32_t sphere,
                                SphereClothContact* all, std::span<const std::uint32_t> contacts, PushScratch scratch,
                                Vec3 predicted);
@@ -98,10 +101,10 @@ float pushSphereOutOfHeldCloth(std::span<const Cloth> cloths, SpherePool& sphere
 // with such cloth is shared between the sphere and the patch of particles under it (every corner of
 // those contacts, moved as one) in inverse proportion to their masses, so momentum is kept and the
 // patch, wider than the point the sphere hit, stays in front of it. A patch that would be pushed
-// behind the ground or another collider (isHeldByColliders) does not move. Then Coulomb friction
-// with the cloth's coefficient between the sphere and the patch, shared the same way and bounded by
-// the normal push of the whole substep (what the contacts pushed the sphere from `predicted`, where
-// integration put it).
+// behind the ground or another collider (isHeldByColliders) does not move. Then static and kinetic
+// Coulomb friction with the cloth's coefficients between the sphere and the patch, shared the same
+// way and bounded by the normal push of the whole substep (what the contacts pushed the sphere from
+// `predicted`, where integration put it). The depths are retakenDepth's, as for held cloth.
 float pushSphereAndFreeClothApart(std::span<Cloth> cloths, SpherePool& spheres, std::uint32_t sphere,
                                   SphereClothContact* all, std::span<const std::uint32_t> contacts, PushScratch scratch,
                                   Vec3 predicted);
