@@ -1,7 +1,7 @@
 #pragma once
 // Sphere-cloth contacts, two-way, against the cloth's triangles.
 //
-// Each candidate (sphere, triangle) found by the broad phase becomes a contact plane fixed for the
+// Each candidate (sphere, triangle) found by the broad phase becomes a contact plane for the
 // substep, computed from where sphere and triangle were at its start: the closest point of the
 // triangle to the sphere's centre (as barycentric weights) and the unit normal from that point to
 // the centre. Every sweep then keeps the centre at least radius + thickness in front of the moving
@@ -15,6 +15,10 @@
 // from (continuous collision without substeps), a cloth sweeping past a sphere is caught the same
 // way, and the normal cannot flip or tilt as corrections bend the triangles within a sweep, which
 // would fling the light particles away from a heavy sphere.
+//
+// Where the sphere slides over the cloth rather than hits it, a sweep re-takes a pressed contact's
+// plane where sphere and triangle are then (retakenDepth): the start plane of a triangle ahead of a
+// sliding sphere is tilted back against its motion and would brake it.
 //
 // The closing sweep of a substep treats a sphere's contacts together instead of one by one: pushed
 // out of cloth that pins hold, which does not move (shock propagation: the pins' support reaches a
