@@ -5,6 +5,7 @@
 #include <functional>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <queue>
 
 #include "drape/assert.h"
@@ -260,30 +261,83 @@ std::vector<std::uint32_t> nearestPinsOf(const ClothDef& def, const ClothTopolog
   return anchor;
 }
 
+// The distance of two points, in double.
+double distanceOf(Vec3 a, Vec3 b) {
+  const double dx = double{a.x} - b.x, dy = double{a.y} - b.y, dz = double{a.z} - b.z;
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+// The pins of a group along the grid's lines, to find the first pin beyond a particle in each of the
+// 8 directions of the grid: per row the pins' i, per column their j, per diagonal (i - j fixed) and
+// anti-diagonal (i + j fixed) their i, each sorted.
+struct PinLines {
+  int nu = 0, nv = 0;
+  std::vector<std::vector<int>> rows, columns, diagonals, antiDiagonals;
+
+  PinLines(const std::vector<std::uint32_t>& group, int resolutionU, int resolutionV)
+      : nu(resolutionU), nv(resolutionV), rows(nv), columns(nu), diagonals(nu + nv), antiDiagonals(nu + nv) {
+    for (std::uint32_t pin : group) {
+      const int i = static_cast<int>(pin) % nu, j = static_cast<int>(pin) / nu;
+      rows[j].push_back(i);
+      columns[i].push_back(j);
+      diagonals[i - j + nv - 1].push_back(i);
+      antiDiagonals[i + j].push_back(i);
+    }
+    for (auto* family : {&rows, &columns, &diagonals, &antiDiagonals})
+      for (std::vector<int>& line : *family) std::sort(line.begin(), line.end());
+  }
+
+  // The first pin beyond (i, j) in each grid direction (up to 8), appended to out as indices.
+  void beyond(int i, int j, std::vector<std::uint32_t>& out) const {
+    const auto index = [&](int pi, int pj) { return static_cast<std::uint32_t>(pj * nu + pi); };
+    const auto both = [&](const std::vector<int>& line, int at, auto&& pinAt) {
+      const auto after = std::upper_bound(line.begin(), line.end(), at);
+      if (after != line.end()) out.push_back(pinAt(*after));
+      const auto before = std::lower_bound(line.begin(), line.end(), at);
+      if (before != line.begin()) out.push_back(pinAt(*(before - 1)));
+    };
+    both(rows[j], i, [&](int pi) { return index(pi, j); });
+    both(columns[i], j, [&](int pj) { return index(i, pj); });
+    both(diagonals[i - j + nv - 1], i, [&](int pi) { return index(pi, pi - (i - j)); });
+    both(antiDiagonals[i + j], i, [&](int pi) { return index(pi, (i + j) - pi); });
+  }
+};
+
 // For every particle k, the pin of `group` on the far side of k from its nearest pin a = near[k]
 // (dot(q - k, a - k) < 0 at rest) that makes the thinnest lens with a: the least
 // |k - q| + |k - a| - |a - q|, which is 0 where k lies on the straight line between them. Where there
 // is none (a curtain pinned along its top), and for the pins, the particle's nearest pin. A search
 // over more than kExhaustiveBudget particle-pin pairs takes every s-th pin of the group only, s the
-// least that keeps within it: the pin found is then within s pins of the thinnest lens's.
+// least that keeps within it, and the first pin beyond the particle in each of the grid's 8
+// directions: a particle on a line between two pins (a row of a net pinned round its border) still
+// finds the one across, and its lens is still a point.
 std::vector<std::uint32_t> pinsAcross(const std::vector<std::uint32_t>& group, const std::vector<std::uint32_t>& near,
-                                      const std::vector<Vec3>& rest) {
+                                      const std::vector<Vec3>& rest, int resolutionU, int resolutionV) {
   const std::size_t stride = (group.size() * rest.size() + kExhaustiveBudget - 1) / kExhaustiveBudget;
-  std::vector<std::uint32_t> across(near);
+  const std::optional<PinLines> lines =
+      stride > 1 ? std::optional<PinLines>(std::in_place, group, resolutionU, resolutionV) : std::nullopt;
+  std::vector<std::uint32_t> across(near), candidates;
   for (std::size_t k = 0; k < rest.size(); ++k) {
     if (near[k] == k) continue;
     const Vec3 toA = rest[near[k]] - rest[k];
-    float thinnest = std::numeric_limits<float>::infinity();
-    for (std::size_t g = 0; g < group.size(); g += stride) {
-      const std::uint32_t q = group[g];
+    double thinnest = std::numeric_limits<double>::infinity();
+    const auto consider = [&](std::uint32_t q) {
       const Vec3 toQ = rest[q] - rest[k];
-      if (!(dot(toQ, toA) < 0.0f)) continue;
-      const float slack = length(toQ) - length(rest[q] - rest[near[k]]);  // less |k - a|, the same for every q
+      if (!(dot(toQ, toA) < 0.0f)) return;
+      // Less |k - a|, the same for every q; in double, so that a pin on the line (slack 0) is not
+      // beaten by rounding by one a hair off it.
+      const double slack = distanceOf(rest[q], rest[k]) - distanceOf(rest[q], rest[near[k]]);
       if (slack < thinnest) {
         thinnest = slack;
         across[k] = q;
       }
+    };
+    if (lines) {
+      candidates.clear();
+      lines->beyond(static_cast<int>(k) % resolutionU, static_cast<int>(k) / resolutionU, candidates);
+      for (std::uint32_t q : candidates) consider(q);
     }
+    for (std::size_t g = 0; g < group.size(); g += stride) consider(group[g]);
   }
   return across;
 }
@@ -298,7 +352,7 @@ std::vector<std::uint32_t> pinsAcross(const std::vector<std::uint32_t>& group, c
 // says). Returns false, laying nothing, where no particle has a pin across.
 bool layTethersAcross(ClothTopology& topology, const std::vector<std::uint32_t>& group,
                       const std::vector<std::uint32_t>& near, const std::vector<Vec3>& rest) {
-  const std::vector<std::uint32_t> across = pinsAcross(group, near, rest);
+  const std::vector<std::uint32_t> across = pinsAcross(group, near, rest, topology.resolutionU, topology.resolutionV);
   if (across == near) return false;
   const auto anchorOf = [&](std::size_t layer, std::uint32_t k) { return layer == 0 ? near[k] : across[k]; };
   layTethers(
@@ -451,15 +505,12 @@ void shortenTethersOnLines(ClothTopology& topology, const std::vector<Vec3>& res
   if (topology.tetherLayers != 2) return;
   constexpr float kShortening = 1.0f - 1.0f / 1048576.0f;
   const std::size_t count = rest.size();
-  const auto far = [](Vec3 u, Vec3 v) {
-    const double dx = double{u.x} - v.x, dy = double{u.y} - v.y, dz = double{u.z} - v.z;
-    return std::sqrt(dx * dx + dy * dy + dz * dz);
-  };
   for (std::size_t k = 0; k < count; ++k) {
     const std::uint32_t a = topology.tetherAnchor[k], b = topology.tetherAnchor[count + k];
     if (!std::isfinite(topology.tetherLength[k]) || !std::isfinite(topology.tetherLength[count + k])) continue;
-    const double between = far(rest[a], rest[b]);
-    if (far(rest[k], rest[a]) + far(rest[k], rest[b]) - between > 1e-9 * between) continue;  // off the line
+    const double between = distanceOf(rest[a], rest[b]);
+    if (distanceOf(rest[k], rest[a]) + distanceOf(rest[k], rest[b]) - between > 1e-9 * between)
+      continue;  // off the line
     topology.tetherLength[k] *= kShortening;
     topology.tetherLength[count + k] *= kShortening;
   }

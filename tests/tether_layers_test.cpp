@@ -18,8 +18,12 @@ namespace {
 
 ClothTopology topologyOf(const ClothDef& def) { return buildGridTopology(def); }
 
-TEST(TetherLayers, AParticleOfANetPinnedRoundItsBorderIsTetheredAcrossItsRowOrColumn) {
-  const int n = 12;
+class NetPinnedRoundItsBorder : public testing::TestWithParam<int> {};
+
+// 12 x 12: every pin is searched; 384 x 384 (1,532 pins, 147,456 particles) is past the search's
+// budget, which then takes every 4th pin and the first pin beyond the particle along each grid line.
+TEST_P(NetPinnedRoundItsBorder, EachParticleIsTetheredAcrossItsRowOrColumn) {
+  const int n = GetParam();
   ClothDef def = test::makeSheet(n, 2.0f, 1.0f, PinPattern::None);
   def.pinned = test::borderParticles(n);
   const ClothTopology topology = topologyOf(def);
@@ -35,15 +39,17 @@ TEST(TetherLayers, AParticleOfANetPinnedRoundItsBorderIsTetheredAcrossItsRowOrCo
       // The two pins lie on opposite borders, in the particle's row or its column.
       const bool row = aj == j && bj == j && ((ai == 0 && bi == n - 1) || (ai == n - 1 && bi == 0));
       const bool column = ai == i && bi == i && ((aj == 0 && bj == n - 1) || (aj == n - 1 && bj == 0));
-      EXPECT_TRUE(row || column) << i << ", " << j;
+      ASSERT_TRUE(row || column) << i << ", " << j << ": " << ai << "," << aj << " " << bi << "," << bj;
       // Their lengths add up to a little less than the distance between the pins: a point lens.
       const float between = spacing * static_cast<float>(n - 1);
       const float sum = topology.tetherLength[k] + topology.tetherLength[count + k];
-      EXPECT_LT(sum, between) << i << ", " << j;
-      EXPECT_GT(sum, between * (1.0f - 1e-4f)) << i << ", " << j;
+      ASSERT_LT(sum, between) << i << ", " << j;
+      ASSERT_GT(sum, between * (1.0f - 1e-4f)) << i << ", " << j;
     }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(TetherLayers, NetPinnedRoundItsBorder, testing::Values(12, 384));
 
 TEST(TetherLayers, ACurtainPinnedAlongItsTopHasOneLayerAndANetPinnedAtItsCornersTwo) {
   EXPECT_EQ(topologyOf(test::makeCurtain(12, 2.0f, 2.0f, PinPattern::FirstRow)).tetherLayers, 1);
