@@ -261,12 +261,6 @@ std::vector<std::uint32_t> nearestPinsOf(const ClothDef& def, const ClothTopolog
   return anchor;
 }
 
-// The distance of two points, in double.
-double distanceOf(Vec3 a, Vec3 b) {
-  const double dx = double{a.x} - b.x, dy = double{a.y} - b.y, dz = double{a.z} - b.z;
-  return std::sqrt(dx * dx + dy * dy + dz * dz);
-}
-
 // The pins of a group along the grid's lines, to find the first pin beyond a particle in each of the
 // 8 directions of the grid: per row the pins' i, per column their j, per diagonal (i - j fixed) and
 // anti-diagonal (i + j fixed) their i, each sorted.

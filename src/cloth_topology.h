@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <numeric>
@@ -146,6 +147,12 @@ inline constexpr int kMinTileRows = 2;
 // Rows per tile for a cloth of that resolution: about kTileParticles particles, at least
 // kMinTileRows rows, no more than the cloth has (a small cloth is one tile).
 int defaultTileRows(int resolutionU, int resolutionV);
+
+// The distance of two points, in double (what the topologies measure rest lengths and lenses with).
+inline double distanceOf(Vec3 a, Vec3 b) {
+  const double x = double{b.x} - a.x, y = double{b.y} - a.y, z = double{b.z} - a.z;
+  return std::sqrt(x * x + y * y + z * z);
+}
 
 // Fills the tether layers of `particles` particles from `groups` groups of pins: anchor(g, k) is the
 // pin of group g nearest to particle k, rank(g, k) how near (smaller is nearer; ties go to the

@@ -158,11 +158,6 @@ namespace {
 
 // ---- Particle order and tiles -------------------------------------------------------------------------
 
-double distanceOf(Vec3 a, Vec3 b) {
-  const double x = double{b.x} - a.x, y = double{b.y} - a.y, z = double{b.z} - a.z;
-  return std::sqrt(x * x + y * y + z * z);
-}
-
 float component(Vec3 v, int axis) { return axis == 0 ? v.x : axis == 1 ? v.y : v.z; }
 
 // The median length of the triangles' edges: the mesh's typical spacing.
