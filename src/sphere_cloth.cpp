@@ -136,24 +136,28 @@ float sphereClothDepth(const Cloth& cloth, const SpherePool& spheres, const Sphe
 
 namespace {
 
-// Whether the contact's plane may be re-taken where the sphere is now (retakenDepth): the sphere
-// slid over the triangle rather than hit it (relative to the triangle it moved by less than its reach
-// in the substep, and by less than a quarter of that along the normal), and it is on the side of the
-// triangle's plane it started on (not through the cloth beside it).
+// Whether the contact's plane may be re-taken where the sphere is now (retakenDepth): it is on the
+// side of the triangle's plane it started on (not through the cloth beside it), and it slid along the
+// triangle rather than hit it: relative to the triangle it moved by at most a quarter of its reach
+// across the triangle's plane in the substep, however far along it. (Measured along the contact's
+// own normal, which tilts back for a triangle ahead, a ball sliding at 5 m/s counted as a hit and was
+// braked to 53 % of Coulomb's distance, and with the motion bounded by the reach too, one at 10 m/s.)
+// The face is (b - a) x (c - a) unnormalised: |dot(relative, face)| <= reach / 4 |face|.
 bool slidesOver(const Cloth& cloth, const SpherePool& spheres, const SphereClothContact& contact, float reach) {
   const ParticleArrays& p = cloth.particles;
   const std::uint32_t* corners = &cloth.topology->triangles[3 * static_cast<std::size_t>(contact.triangle)];
   const Vec3 centre = spheres.position(contact.sphere), startCentre = spheres.previousPosition(contact.sphere);
-  const Vec3 relative = centre - startCentre - contactPointMotion(cloth, contact);
-  if (lengthSquared(relative) > reach * reach || std::fabs(dot(relative, contact.normal)) > 0.25f * reach) return false;
   const Vec3 a = positionOf(p, corners[0]), b = positionOf(p, corners[1]), c = positionOf(p, corners[2]);
   const Vec3 a0 = previousPosition(p, corners[0]), b0 = previousPosition(p, corners[1]),
              c0 = previousPosition(p, corners[2]);
+  const Vec3 face = cross(b - a, c - a);
   const float sideBefore = dot(startCentre - a0, cross(b0 - a0, c0 - a0));
-  const float sideNow = dot(centre - a, cross(b - a, c - a));
-  return (sideBefore > 0.0f && sideNow > 0.0f) || (sideBefore < 0.0f && sideNow < 0.0f);
+  const float sideNow = dot(centre - a, face);
+  if (!((sideBefore > 0.0f && sideNow > 0.0f) || (sideBefore < 0.0f && sideNow < 0.0f))) return false;
+  const Vec3 relative = centre - startCentre - contactPointMotion(cloth, contact);
+  const float across = dot(relative, face);
+  return across * across <= 0.0625f * reach * reach * lengthSquared(face);  // (reach / 4)^2
 }
-
 }  // namespace
 
 float retakenDepth(const Cloth& cloth, const SpherePool& spheres, SphereClothContact& contact) {

@@ -71,8 +71,8 @@ float sphereClothDepth(const Cloth& cloth, const SpherePool& spheres, const Sphe
 // The plane is kept where the sphere is behind it or on the other side of the triangle's plane than
 // it started (it went through the cloth: only the start knows the side it came from), where the new
 // normal would face the other way, and where the sphere moved, relative to the triangle, by more than
-// radius + thickness in the substep or by more than a quarter of that along the normal (a hit, which
-// the start planes catch however fast).
+// a quarter of radius + thickness across the triangle's plane in the substep (a hit, which the start
+// planes catch however fast).
 float retakenDepth(const Cloth& cloth, const SpherePool& spheres, SphereClothContact& contact);
 
 // Projects one contact, moving the cloth's corners and adding the sphere's share of the correction

@@ -60,6 +60,34 @@ INSTANTIATE_TEST_SUITE_P(AnyResolutionWeightAndSettings, TautNet,
                                           testing::Values(Settings{1, 10}, Settings{2, 5}, Settings{4, 2},
                                                           Settings{8, 10})));
 
+// Faster slides, 5 and 10 m/s (2.55 and 10.2 m to Coulomb's stop), on a 24 m net (96 x 96, a 25 cm
+// mesh) at 1 x 10 and 4 x 2, 1 and 10 kg: within 5 % too (measured -0.1 to +0.3 %; when re-taking a
+// plane required the motion along the contact's tilted normal to be small, 31 and 71 % short).
+TEST(TautNet, AFasterBallSlidesWhereCoulombSaysToo) {
+  const float mu = 0.5f, radius = 0.1f;
+  for (const float speed : {5.0f, 10.0f}) {
+    for (const Settings settings : {Settings{1, 10}, Settings{4, 2}}) {
+      for (const float mass : {1.0f, 10.0f}) {
+        World world(test::makeWorldDef(settings.iterations, settings.substeps));
+        ClothDef net = test::makeSheet(96, 24.0f, 1.0f, PinPattern::None);
+        net.pinned = test::borderParticles(96);
+        net.mass = 144.0f;
+        net.friction = mu;
+        world.addCloth(net);
+        const float expected = speed * speed / (2.0f * mu * 9.81f);
+        const Vec3 start{-0.5f * expected, 1.0f + net.thickness + radius, 0.0f};
+        const SphereId ball = world.addSphere({start, {speed, 0.0f, 0.0f}, radius, mass});
+        const int steps = static_cast<int>(speed / (mu * 9.81f) * 60.0f) + 30;
+        for (int step = 0; step < steps; ++step) world.step();
+        const SphereState end = world.sphere(ball);
+        EXPECT_NEAR(end.position.x - start.x, expected, 0.05f * expected)
+            << speed << " m/s, " << mass << " kg, " << settings.substeps << " x " << settings.iterations;
+        EXPECT_LT(length(end.velocity), 1e-3f);
+      }
+    }
+  }
+}
+
 // A 10 kg ball resting on the net for 2 s: no particle leaves the net's plane by more than a
 // tenth of a millimetre, at 1 x 10 and at 8 x 10 (before: 13 cm and 3 cm under a 1 kg ball, and at 8
 // substeps the net jittered by 0.25 mm in the lens that rounding left round each particle).
