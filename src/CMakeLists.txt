@@ -7,6 +7,7 @@ add_library(drape
   tearing.cpp
   cloth.cpp
   sleeping.cpp
+  segment_distance.cpp
   self_collision.cpp
   particle_hash.cpp
   nearby_filter.cpp

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "boxes.h"
+#include "segment_distance.h"
 #include "sphere_cloth.h"
 
 namespace drape {
@@ -21,6 +22,9 @@ constexpr float kSlackOfThickness = 0.25f;
 // triangles of the layers above and below it, a few each, and one landing fast on cloth near those
 // along its path (10 m/s onto a 24 x 24 cloth: 11 each).
 constexpr std::uint32_t kContactsPerParticle = 16;
+// A particle that a contact pushed out in the substep and that is no farther than this many
+// thicknesses clear of its triangle since still touches it, for friction.
+constexpr float kTouchingInThicknesses = 0.05f;
 // Pairs closer than this many thicknesses at rest never collide (the header says why).
 constexpr float kRestGapInThicknesses = 2.0f;
 // A particle still this many thicknesses on the wrong side of a triangle at the start of a substep,
@@ -227,14 +231,21 @@ void findTriangleContacts(std::span<const Cloth> cloths, SelfCollision& state, s
     const Vec3 rel = state.move[key] - cornerMove;
     const float thickness = pairThickness(cloth, owner);
     const float within = thickness + spread + kSlackOfTravel * length(rel) + kSlackOfThickness * thickness;
-    // (filterNearby tested the path's box against the corners' box: mayReach.)
+    // (filterNearby tested the path's box against the corners' box: mayReach.) The plane and the
+    // ball round the particle's start tell most pairs apart cheaply; the path itself, swept past the
+    // triangle, the rest of those that move by more than the slack.
+    const float travel = length(rel);
     if (std::fabs(dot(x - a, unitNormal)) > within + std::fabs(dot(rel, unitNormal))) continue;
-    if (distanceToTriangle(a, b, c, x) > within + length(rel)) continue;
+    if (distanceToTriangle(a, b, c, x) > within + travel) continue;
     if (sameCloth && isNearAtRest(cloth, state.rest[key], cornerRest)) continue;
+    if (travel > kSlackOfThickness * thickness &&
+        segmentTriangleDistanceSquared(a, b, c, x, x + rel) > (within + 0.5f * travel) * (within + 0.5f * travel))
+      continue;
     if (state.contactCount == state.contacts.size()) {
       state.overflowed = true;
       continue;
     }
+    if (thickness > 0.0f) state.travelInThicknesses = std::max(state.travelInThicknesses, travel / thickness);
     state.contacts[state.contactCount++] = {
         slot, triangleCloth, triangle, particleCloth, particle, dot(x - a, normal) >= 0.0f ? 1.0f : -1.0f, normal};
   }
@@ -304,6 +315,8 @@ void sizeKeys(SelfCollision& state, std::uint32_t count) {
   state.contacts = AlignedArray<SelfContact>(kContactsPerParticle * count, Unfilled{});
   state.previous = AlignedArray<SelfContact>(kContactsPerParticle * count, Unfilled{});
   state.active = AlignedArray<std::uint32_t>(kContactsPerParticle * count, Unfilled{});
+  state.pushed = AlignedArray<float>(kContactsPerParticle * count, Unfilled{});
+  state.braked = AlignedArray<float>(kContactsPerParticle * count, Unfilled{});
 }
 
 }  // namespace
@@ -337,12 +350,27 @@ void reserveSelfCollision(SelfCollision& state, std::span<const Cloth> cloths) {
   }
 }
 
+namespace {
+
+// A sleeping cloth that an awake one may reach wakes now, to be simulated in this step.
+void wakeReached(std::span<Cloth> cloths, const SelfCollision& state, void (*wake)(void* context, std::uint32_t cloth),
+                 void* context) {
+  for (std::uint32_t i = 0; i < state.contactCount; ++i) {
+    const SelfContact& contact = state.contacts[i];
+    if (cloths[contact.triangleCloth].asleep) wake(context, contact.triangleCloth);
+    if (cloths[contact.particleCloth].asleep) wake(context, contact.particleCloth);
+  }
+}
+
+}  // namespace
+
 void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, int substeps,
                       void (*wake)(void* context, std::uint32_t cloth), void* context) {
   std::swap(state.contacts, state.previous);
   state.previousCount = state.contactCount;
   state.contactCount = state.activeCount = 0;
   state.overflowed = false;
+  state.travelInThicknesses = 0.0f;
   if (!state.any()) return;
   bool anyAwake = false;
   const Vec3 frame = meanStepDisplacement(cloths, state, substeps, anyAwake);
@@ -366,12 +394,7 @@ void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, int substep
     if (!state.patches.quiet[p]) findPatchContacts(cloths, state, p);
   }
   rememberSides(state);
-  // A sleeping cloth that an awake one may reach wakes now, to be simulated in this step.
-  for (std::uint32_t i = 0; i < state.contactCount; ++i) {
-    const SelfContact& contact = state.contacts[i];
-    if (cloths[contact.triangleCloth].asleep) wake(context, contact.triangleCloth);
-    if (cloths[contact.particleCloth].asleep) wake(context, contact.particleCloth);
-  }
+  wakeReached(cloths, state, wake, context);
 }
 
 namespace {
@@ -393,17 +416,42 @@ TriangleReach reachOf(const ParticleArrays& q, const std::uint32_t* corners) {
   return {ball, mean, std::sqrt(spread2)};
 }
 
-// Whether a particle (at `start` when the substep starts, moving by `move` in it) may come within
-// the thickness of the triangle in the substep. The sweeps move the pair from its inertial
-// prediction by what links and contacts do, taken to be no more than the prediction itself: so it
-// may close by twice the relative displacement predicted and the corners' spread, and by a quarter
-// of the thickness for what contacts pass along.
-bool mayPushInSubstep(const TriangleReach& t, Vec3 start, Vec3 move, float thickness) {
-  const float approach = 2.0f * (length(move - t.meanMove) + t.spread) + kSlackOfThickness * thickness;
-  // Over the face and through it by less than the depth given up on, it must be pushed back
-  // however it moves: farther than that depth from the ball, it is not over the face within it.
-  const float giveUp = kGiveUpDepthInThicknesses * thickness;
-  return mayBeWithin(t.ball, start, std::max(thickness + approach, giveUp));
+// How near its triangle a particle (moving by `move` in the substep) must be at the substep's start
+// to come within the thickness in it. The sweeps move the pair from its inertial prediction by what
+// links and contacts do, taken to be no more than the prediction itself: so it may close by twice
+// the relative displacement predicted and the corners' spread, and by a quarter of the thickness
+// for what contacts pass along.
+float pushReach(const TriangleReach& t, Vec3 move, float thickness) {
+  return thickness + 2.0f * (length(move - t.meanMove) + t.spread) + kSlackOfThickness * thickness;
+}
+
+// A particle over the face and through it by less than the depth given up on must be pushed back
+// however it moves: a contact whose particle is on the wrong side reaches at least that far.
+float throughReach(float reach, float thickness) { return std::max(reach, kGiveUpDepthInThicknesses * thickness); }
+
+// The squared altitudes of a triangle onto each corner's opposite edge: a point whose foot has
+// weight w < 0 for a corner lies at least -w times that altitude outside the edge.
+struct EdgeAltitudes {
+  float squared[3] = {0.0f, 0.0f, 0.0f};
+};
+
+EdgeAltitudes altitudesOf(const TriangleFrame& t) {
+  EdgeAltitudes h;
+  const float area2 = lengthSquared(t.n);  // (twice the area) squared
+  const float edge2[3] = {lengthSquared(t.c - t.b), lengthSquared(t.a - t.c), lengthSquared(t.b - t.a)};
+  for (int k = 0; k < 3; ++k) h.squared[k] = edge2[k] > 0.0f ? area2 / edge2[k] : 0.0f;
+  return h;
+}
+
+// The least distance, squared, from a particle to the triangle its footing is on: its height, and
+// beyond the edges how far its foot lies outside the farthest edge's line. The ball round the
+// corners bounds it loosely, by the triangle's size; this by the triangle itself.
+float leastDistanceSquared(const EdgeAltitudes& h, const Footing& f) {
+  float outside2 = 0.0f;
+  for (int k = 0; k < 3; ++k) {
+    if (f.weights[k] < 0.0f) outside2 = std::max(outside2, f.weights[k] * f.weights[k] * h.squared[k]);
+  }
+  return f.height * f.height + outside2;
 }
 
 // A contact whose side is not known: it was too far from its triangle to keep one (it is decided
@@ -416,6 +464,7 @@ void updateSelfContactSides(std::span<const Cloth> cloths, SelfCollision& state)
   std::uint32_t reached = UINT32_MAX, framed = UINT32_MAX;  // the slots whose reach and frame are at hand
   TriangleReach reach;
   TriangleFrame frame;
+  EdgeAltitudes altitudes;
   state.activeCount = 0;
   for (std::uint32_t i = 0; i < state.contactCount; ++i) {
     SelfContact& contact = state.contacts[i];
@@ -430,18 +479,30 @@ void updateSelfContactSides(std::span<const Cloth> cloths, SelfCollision& state)
     const Vec3 start = previousOf(cloth.particles, contact.particle);
     const float thickness = pairThickness(cloth, owner);
     // Too far to meet in this substep, it cannot come through the face in it either: the side it
-    // had tells nothing then, and it is decided afresh when the particle comes near.
-    if (!mayPushInSubstep(reach, start, displacementOf(cloth.particles, contact.particle), thickness)) {
+    // had tells nothing then, and it is decided afresh when the particle comes near. The ball round
+    // the corners tells most such cheaply; the triangle itself, the rest.
+    const float within = pushReach(reach, displacementOf(cloth.particles, contact.particle), thickness);
+    if (!mayBeWithin(reach.ball, start, throughReach(within, thickness))) {
       contact.side = kSideUnknown;
       continue;
     }
     if (contact.slot != framed) {
       frame = frameOf(previousOf(q, corners[0]), previousOf(q, corners[1]), previousOf(q, corners[2]));
+      altitudes = altitudesOf(frame);
       framed = contact.slot;
     }
     const Footing f = footingOf(frame, start);
     if (!f.valid) {  // a collapsed triangle: the solve looks again if it knows a side
       if (contact.side != kSideUnknown) state.active[state.activeCount++] = i;
+      continue;
+    }
+    // On the side it keeps (or one not yet decided, which it will be on), it may push only from
+    // within reach; on the other, from within the depth given up on too.
+    const bool wrongSide = contact.side != kSideUnknown &&
+                           (dot(f.normal, contact.normal) >= 0.0f ? contact.side : -contact.side) * f.height < 0.0f;
+    const float farthest = wrongSide ? throughReach(within, thickness) : within;
+    if (leastDistanceSquared(altitudes, f) > farthest * farthest) {
+      contact.side = kSideUnknown;
       continue;
     }
     state.active[state.activeCount++] = i;
@@ -453,16 +514,20 @@ void updateSelfContactSides(std::span<const Cloth> cloths, SelfCollision& state)
     }
     contact.normal = f.normal;
   }
+  std::fill(state.pushed.data(), state.pushed.data() + state.activeCount, 0.0f);
+  std::fill(state.braked.data(), state.braked.data() + state.activeCount, 0.0f);
 }
 
 namespace {
 
 // Where a contact pushes: the unit direction from the triangle to the particle, how far short of
-// the thickness the particle is along it, and the weights of the triangle's point it pushes from.
+// the thickness the particle is along it (negative: how far clear), and the weights of the
+// triangle's point it pushes from.
 struct SelfPush {
   Vec3 direction;
   float depth = 0.0f;  // > 0 when the particle must move
   float weights[3] = {0.0f, 0.0f, 0.0f};
+  bool valid = false;  // false where the contact keeps nothing (going round an edge, or on the point)
 };
 
 // Over the face, the particle keeps its side of the plane, a thickness out: C = side (x - a).n -
@@ -475,21 +540,22 @@ SelfPush pushOf(Vec3 a, Vec3 b, Vec3 c, Vec3 x, float side, float thickness, con
   SelfPush push;
   const float height = f.height * side;
   if (isOverFace(f)) {
-    if (height >= thickness) return push;
     push.direction = f.normal * side;
     push.depth = thickness - height;
     for (int k = 0; k < 3; ++k) push.weights[k] = f.weights[k];
+    push.valid = true;
     return push;
   }
   if (height < 0.0f) return push;
   const ClosestPoint nearest = closestOnTriangle(a, b, c, x);
   const Vec3 away = x - nearest.point;
   const float distance2 = lengthSquared(away);
-  if (!(distance2 > 0.0f) || distance2 >= thickness * thickness) return push;
+  if (!(distance2 > 0.0f)) return push;
   const float distance = std::sqrt(distance2);
   push.direction = away * (1.0f / distance);
   push.depth = thickness - distance;
   for (int k = 0; k < 3; ++k) push.weights[k] = nearest.weights[k];
+  push.valid = true;
   return push;
 }
 
@@ -499,11 +565,77 @@ void moveBy(ParticleArrays& arrays, std::uint32_t k, Vec3 by) {
   arrays.z[k] += by.z;
 }
 
+// The inverse masses a contact shares its moves by: the particle's, its triangle's corners' weighted
+// by the point's weights, and the constraint's denominator.
+struct ContactMasses {
+  float particle = 0.0f;
+  float corner[3] = {0.0f, 0.0f, 0.0f};
+  float denominator = 0.0f;
+};
+
+ContactMasses massesOf(float particleInverseMass, const float* cornerInverseMass, const std::uint32_t* corners,
+                       const float* weights) {
+  ContactMasses m;
+  m.particle = particleInverseMass;
+  m.denominator = particleInverseMass;
+  for (int k = 0; k < 3; ++k) {
+    m.corner[k] = cornerInverseMass[corners[k]];
+    m.denominator += m.corner[k] * weights[k] * weights[k];
+  }
+  return m;
+}
+
+// Moves the particle and the triangle's point by `relative` apart, shared out by their inverse
+// masses. The weights sum to 1, so the moves of the four points cancel: momentum is kept.
+void moveApart(ParticleArrays& p, std::uint32_t particle, ParticleArrays& q, const std::uint32_t* corners,
+               const float* weights, const ContactMasses& m, Vec3 relative) {
+  const Vec3 move = relative * (1.0f / m.denominator);
+  moveBy(p, particle, move * m.particle);
+  for (int k = 0; k < 3; ++k) moveBy(q, corners[k], move * (-m.corner[k] * weights[k]));
+}
+
+// Where a particle went in the substep so far: x - x_prev.
+Vec3 substepMotionOf(const ParticleArrays& p, std::uint32_t k) {
+  return {p.x[k] - p.previousX[k], p.y[k] - p.previousY[k], p.z[k] - p.previousZ[k]};
+}
+
+struct FrictionCoefficients {
+  float kinetic = 0.0f, stuck = 0.0f;
+};
+
+// Coulomb friction on what the particle slid over the triangle's point in the substep so far,
+// bounded by how far the contact pushed the two apart in it (`pushed`): all of the slide while it is
+// within the static coefficient times the push (the particle sticks), else as much as the kinetic
+// coefficient times the push allows, less what earlier sweeps took off (`braked`), so a slide is
+// braked once however many sweeps look at it. Returns whether it moved them.
+bool holdByFriction(ParticleArrays& p, std::uint32_t particle, ParticleArrays& q, const std::uint32_t* corners,
+                    const SelfPush& push, const ContactMasses& masses, float pushed, float& braked,
+                    FrictionCoefficients mu) {
+  if (!(pushed > 0.0f)) return false;
+  Vec3 under{};  // the triangle's point's motion in the substep
+  for (int k = 0; k < 3; ++k) under += substepMotionOf(q, corners[k]) * push.weights[k];
+  const Vec3 slid = substepMotionOf(p, particle) - under;
+  const Vec3 slide = slid - push.direction * dot(slid, push.direction);
+  const float sliding = length(slide);
+  if (!(sliding > 0.0f)) return false;
+  // Whether it sticks is told by the slide friction found, what is left of it and what it took off.
+  const float removed =
+      sliding + braked <= mu.stuck * pushed ? sliding : std::min(sliding, std::max(0.0f, mu.kinetic * pushed - braked));
+  if (!(removed > 0.0f)) return false;
+  moveApart(p, particle, q, corners, push.weights, masses, slide * (-removed / sliding));
+  braked += removed;
+  return true;
+}
+
+// The coefficient between two cloths: the geometric mean of theirs (as Box2D and Jolt combine
+// friction), so a cloth with none slides on any other.
+float pairFriction(float a, float b) { return std::sqrt(a * b); }
+
 }  // namespace
 
-float solveSelfContacts(std::span<Cloth> cloths, const SelfCollision& state) {
+float solveSelfContacts(std::span<Cloth> cloths, SelfCollision& state) {
   float deepest = 0.0f;
-  std::uint32_t framed = UINT32_MAX;  // the slot whose frame is at hand (none after a push)
+  std::uint32_t framed = UINT32_MAX;  // the slot whose frame is at hand (none after a move)
   TriangleFrame frame;
   TriangleBall ball;
   for (std::uint32_t a = 0; a < state.activeCount; ++a) {
@@ -523,27 +655,30 @@ float solveSelfContacts(std::span<Cloth> cloths, const SelfCollision& state) {
     const Vec3 x = positionOf(p, ix);
     const float thickness = pairThickness(cloth, owner);
     const float side = dot(frame.normal, contact.normal) >= 0.0f ? contact.side : -contact.side;
+    float& pushed = state.pushed[a];  // how far it pushed the two apart in the substep's sweeps so far
     // A thickness or more out on its side, the particle is clear of the face and of every point of
     // the triangle beyond its edges (no nearer than the plane); on its side and a thickness out of
-    // the triangle's ball, it is clear of all of it: most contacts end here. (Through the plane it
-    // is pushed back over the face however deep it went, so the ball cannot rule it out.)
+    // the triangle's ball, it is clear of all of it: most contacts end here, but for those that
+    // pushed in the substep, whose friction may still hold. (Through the plane it is pushed back
+    // over the face however deep it went, so the ball cannot rule it out.)
     const float height = heightOver(frame, x) * side;
-    if (height >= thickness || (height >= 0.0f && !mayBeWithin(ball, x, thickness))) continue;
+    if (pushed == 0.0f && (height >= thickness || (height >= 0.0f && !mayBeWithin(ball, x, thickness)))) continue;
     const Footing f = footingOf(frame, x);
     const SelfPush push = pushOf(frame.a, frame.b, frame.c, x, side, thickness, f);
-    if (!(push.depth > 0.0f)) continue;
-    // The weights sum to 1, so the pushes on the four points cancel: momentum is kept.
-    const float w0 = push.weights[0], w1 = push.weights[1], w2 = push.weights[2];
-    const float mx = p.inverseMass[ix], ma = q.inverseMass[ia], mb = q.inverseMass[ib], mc = q.inverseMass[ic];
-    const float denominator = mx + ma * w0 * w0 + mb * w1 * w1 + mc * w2 * w2;
-    if (!(denominator > 0.0f)) continue;
-    const Vec3 move = push.direction * (push.depth / denominator);
-    moveBy(p, ix, move * mx);
-    moveBy(q, ia, move * (-ma * w0));
-    moveBy(q, ib, move * (-mb * w1));
-    moveBy(q, ic, move * (-mc * w2));
-    framed = UINT32_MAX;  // the corners moved
-    if (thickness > 0.0f) deepest = std::max(deepest, push.depth / thickness);
+    // Clear by more than a touch, a particle that was pushed has left the triangle.
+    if (!push.valid || push.depth < -kTouchingInThicknesses * thickness) continue;
+    const ContactMasses masses = massesOf(p.inverseMass[ix], q.inverseMass.data(), corners, push.weights);
+    if (!(masses.denominator > 0.0f)) continue;
+    if (push.depth > 0.0f) {
+      moveApart(p, ix, q, corners, push.weights, masses, push.direction * push.depth);
+      pushed += push.depth;
+      if (thickness > 0.0f) deepest = std::max(deepest, push.depth / thickness);
+    }
+    if (holdByFriction(
+            p, ix, q, corners, push, masses, pushed, state.braked[a],
+            {pairFriction(cloth.friction, owner.friction), pairFriction(cloth.staticFriction, owner.staticFriction)}) ||
+        push.depth > 0.0f)
+      framed = UINT32_MAX;  // the corners moved
   }
   return deepest;
 }

@@ -81,7 +81,14 @@ struct SelfCollision {
   // start by updateSelfContactSides: the others are too far apart to meet in it.
   AlignedArray<std::uint32_t> active;
   std::uint32_t activeCount = 0;
+  // Per active contact, over the substep's sweeps so far: how far it pushed its particle and
+  // triangle apart, which bounds its friction, and how much of their slide its friction took off.
+  AlignedArray<float> pushed, braked;
   bool overflowed = false;  // some candidates did not fit and were dropped
+  // The farthest a candidate's particle moves relative to its triangle in the step, as predicted,
+  // in the pair's thicknesses (pairs of cloths with no thickness left out): what the step's
+  // substeps must cut small enough (World's planSubsteps).
+  float travelInThicknesses = 0.0f;
   bool any() const { return keyCount > 0; }
 };
 
@@ -99,8 +106,10 @@ void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, int substep
 // the contacts that may push in the substep (SelfCollision::active).
 void updateSelfContactSides(std::span<const Cloth> cloths, SelfCollision& state);
 
-// One Gauss-Seidel pass over the substep's active contacts. Returns the deepest penetration of the thickness found,
-// relative to it (0 when none).
-float solveSelfContacts(std::span<Cloth> cloths, const SelfCollision& state);
+// One Gauss-Seidel pass over the substep's active contacts, with Coulomb friction between the
+// cloths (position-based, Mueller et al. 2014; a pair's coefficients are the geometric means of its
+// cloths', as Box2D and Jolt combine friction). Returns the deepest penetration of the thickness
+// found, relative to it (0 when none).
+float solveSelfContacts(std::span<Cloth> cloths, SelfCollision& state);
 
 }  // namespace drape

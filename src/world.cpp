@@ -116,6 +116,13 @@ namespace {
 // which a sphere would travel further than this many of its cloth's links per substep is cut into
 // more substeps (Small Steps, Macklin et al. 2019).
 constexpr float kImpactTravelInLinks = 3.0f;
+// A particle may move relative to a triangle it may meet by at most this many of their thickness in
+// a substep. Farther, the sweeps of one substep push it back from where it went through a fold by
+// more than the thickness while its links pull it on, and the two fight: a 64 x 64 cloth dropped on
+// a ball at 1 x 10 tore its links to 5 times their length and boiled at 3 m/s for ever. The step is
+// cut into more substeps instead (as for a fast hit), which only pairs that move fast past each
+// other ask for: a cloth falling or swinging as a whole has no such candidates.
+constexpr float kSelfTravelInThicknesses = 0.75f;
 // Most substeps an impact may cut a step into: bounds the cost of a step to about this many
 // substeps of the settings' sweeps (the sweeps are shared between the substeps, at least 2 each).
 constexpr int kMostImpactSubsteps = 64;
@@ -172,6 +179,9 @@ SubstepPlan World::State::planSubsteps() const {
       substeps = std::max(substeps, needed < kMostImpactSubsteps ? static_cast<int>(needed) : kMostImpactSubsteps);
     }
   }
+  // Written so that a NaN or infinite travel asks for the most.
+  const float selfNeeded = std::ceil(selfCollision.travelInThicknesses / kSelfTravelInThicknesses);
+  substeps = std::max(substeps, selfNeeded < kMostImpactSubsteps ? static_cast<int>(selfNeeded) : kMostImpactSubsteps);
   if (substeps == base) return {base, def.solver.iterations};
   const int sweeps = base * def.solver.iterations;
   const int least = std::min(def.solver.iterations, 2);

@@ -113,12 +113,99 @@ TEST(SelfCollision, AFoldingDropCrossesItselfWithoutItAndHardlyWithIt) {
 }
 
 // The same drop at one substep of 10 sweeps (the defaults): the cloth moves 3 spacings a step as it
-// meets the ball, and self-collision, whose candidates come from one search per step, still leaves
-// some pairs crossed (docs/physics.md, "Self-collision", says why), but far fewer than without it.
-TEST(SelfCollision, AFoldingDropAtOneSubstepCrossesItselfFarLessWithIt) {
+// meets the ball. Self-collision cuts the steps in which candidate pairs move fast past each other
+// into substeps of at most a thickness of relative motion each (World's planSubsteps), so it crosses
+// itself as little as at 4 x 4. (Before, it left 117 pairs crossed; and a 64 x 64 cloth, below,
+// tangled into 93,000 crossed pairs with its links at 5 times their length.)
+TEST(SelfCollision, AFoldingDropAtOneSubstepHardlyCrossesItselfEither) {
   const std::array<int, 2> most = foldingDropCrossings(1, 10);
   EXPECT_GT(most[0], 400);
-  EXPECT_LT(most[1], most[0] / 4);
+  EXPECT_LE(most[1], 5);
+}
+
+struct FoldCase {
+  int resolution, substeps, iterations;
+  float height;  // of the cloth's top edge, metres: 1.2 meets the ball at 3 m/s, 3 at 7 m/s
+};
+
+class FastFold : public ::testing::TestWithParam<FoldCase> {};
+
+std::string foldCaseName(const ::testing::TestParamInfo<FoldCase>& param) {
+  std::string name = "n";
+  name += std::to_string(param.param.resolution);
+  name += "_";
+  name += std::to_string(param.param.substeps);
+  name += "x";
+  name += std::to_string(param.param.iterations);
+  name += "_from_";
+  name += std::to_string(static_cast<int>(param.param.height * 10.0f));
+  name += "dm";
+  return name;
+}
+
+// A 64 x 64 cloth dropped 25 degrees from upright onto the ball, from 1.2 m and from 3 m, at the
+// defaults (1 x 10) and the scenes' settings (4 x 4): at no quarter second of 2 s are more than 5
+// triangle pairs through each other, no link is stretched to twice its length, and 10 s after the
+// drop it lies still (its fastest particle under 5 cm/s). Measured: 0 to 3 pairs, links at most
+// 1.57 times their length, 0.6 to 1.7 cm/s. Before substeps were planned for self-collision, all
+// four tangled (82,000 to 111,000 pairs), tore their links to 6 to 8 times their length and still
+// boiled at 2.8 to 18 m/s after 10 s.
+TEST_P(FastFold, StaysUntangledAndComesToRest) {
+  const FoldCase c = GetParam();
+  World world = pileWorld(c.substeps, c.iterations);
+  ClothDef def = flatCloth(c.resolution, c.height, true);
+  def.origin = {-0.5f, c.height, -0.2f};
+  def.axisV = {0.0f, -0.906f, 0.423f};  // 25 degrees from the vertical
+  const ClothId id = world.addCloth(def);
+  const float spacing = 1.0f / static_cast<float>(c.resolution - 1);
+  int most = 0;
+  float longest = 0.0f;
+  for (int step = 1; step <= 600; ++step) {
+    world.step();
+    if (step > 120) continue;
+    if (step % 15 == 0) most = std::max(most, intersectingTrianglePairs(world));
+    const ClothView v = world.cloth(id);
+    for (int j = 0; j < c.resolution; ++j) {
+      for (int i = 0; i + 1 < c.resolution; ++i) {
+        const std::size_t a = static_cast<std::size_t>(j * c.resolution + i), b = a + 1;
+        longest = std::max(longest, length(Vec3{v.x[a] - v.x[b], v.y[a] - v.y[b], v.z[a] - v.z[b]}) / spacing);
+      }
+    }
+  }
+  EXPECT_LE(most, 5);
+  EXPECT_LT(longest, 2.0f);
+  const ClothView v = world.cloth(id);
+  float fastest = 0.0f;
+  for (std::size_t k = 0; k < v.x.size(); ++k) {
+    const Vec3 d{v.x[k] - v.previousX[k], v.y[k] - v.previousY[k], v.z[k] - v.previousZ[k]};
+    fastest = std::max(fastest, length(d) / world.substepSeconds());
+  }
+  EXPECT_LT(fastest, 0.05f);
+}
+
+INSTANTIATE_TEST_SUITE_P(DefaultsAndScenes, FastFold,
+                         ::testing::Values(FoldCase{64, 1, 10, 1.2f}, FoldCase{64, 4, 4, 1.2f},
+                                           FoldCase{64, 1, 10, 3.0f}, FoldCase{64, 4, 4, 3.0f}),
+                         foldCaseName);
+
+// Only pairs that move fast past each other cut a step into substeps: a cloth falling flat (no
+// candidates) keeps the settings' substeps, the fold onto the ball gets more while it folds, and the
+// pile lying still is back at the settings'.
+TEST(SelfCollision, FastPairsAloneCutTheStepIntoSubsteps) {
+  World world = pileWorld(1, 10);
+  ClothDef def = flatCloth(48, 1.2f, true);
+  def.origin = {-0.5f, 1.2f, -0.2f};
+  def.axisV = {0.0f, -0.906f, 0.423f};
+  world.addCloth(def);
+  int most = 0;
+  for (int step = 1; step <= 300; ++step) {
+    const StepResult result = world.step();
+    if (step <= 5 || step > 280) {
+      EXPECT_EQ(result.substeps, 1) << "step " << step;
+    }
+    most = std::max(most, result.substeps);
+  }
+  EXPECT_GE(most, 4);
 }
 
 // Two curtains 6 cm apart, hung by their top rows in an 8 m/s wind: the light one upwind is blown

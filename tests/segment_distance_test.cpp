@@ -1,0 +1,82 @@
+// Distances from a segment (src/segment_distance.h), which self-collision's candidates are swept
+// with: against dense samples along the segments, for random and for degenerate cases.
+
+#include "segment_distance.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "sphere_cloth.h"
+
+namespace drape {
+namespace {
+
+constexpr int kSamples = 1000;
+
+Vec3 randomPoint(std::mt19937& random) {
+  std::uniform_real_distribution<float> along(-1.0f, 1.0f);
+  return {along(random), along(random), along(random)};
+}
+
+// The least distance from the points p0 + (p1 - p0) k / kSamples to the triangle: no more than the
+// true distance plus half a sample's spacing, and no less than the true distance.
+float sampledSegmentTriangle(Vec3 a, Vec3 b, Vec3 c, Vec3 p0, Vec3 p1) {
+  float best = INFINITY;
+  for (int k = 0; k <= kSamples; ++k) {
+    const Vec3 x = p0 + (p1 - p0) * (static_cast<float>(k) / kSamples);
+    best = std::min(best, length(closestOnTriangle(a, b, c, x).point - x));
+  }
+  return best;
+}
+
+TEST(SegmentDistance, SegmentToTriangleMatchesSamplesAlongTheSegment) {
+  std::mt19937 random(7);
+  for (int trial = 0; trial < 3000; ++trial) {
+    const Vec3 a = randomPoint(random), b = randomPoint(random), c = randomPoint(random), p0 = randomPoint(random);
+    Vec3 p1 = randomPoint(random);
+    if (trial % 5 == 0) p1 = p0 + (p1 - p0) * 0.01f;  // short: nearly a point
+    const float exact = std::sqrt(segmentTriangleDistanceSquared(a, b, c, p0, p1));
+    const float sampled = sampledSegmentTriangle(a, b, c, p0, p1);
+    EXPECT_LE(exact, sampled + 1e-5f) << trial;
+    EXPECT_GE(exact, sampled - 0.5f * length(p1 - p0) / kSamples - 1e-5f) << trial;
+  }
+}
+
+TEST(SegmentDistance, ASegmentThroughTheFaceIsAtNoDistance) {
+  const Vec3 a{0.0f, 0.0f, 0.0f}, b{1.0f, 0.0f, 0.0f}, c{0.0f, 1.0f, 0.0f};
+  EXPECT_EQ(segmentTriangleDistanceSquared(a, b, c, {0.2f, 0.2f, -1.0f}, {0.2f, 0.2f, 1.0f}), 0.0f);
+  // Past the face's edge, it passes at the distance to the edge; a point sits at its own distance.
+  EXPECT_NEAR(segmentTriangleDistanceSquared(a, b, c, {0.5f, -0.3f, -1.0f}, {0.5f, -0.3f, 1.0f}), 0.09f, 1e-6f);
+  EXPECT_NEAR(segmentTriangleDistanceSquared(a, b, c, {0.2f, 0.2f, 0.5f}, {0.2f, 0.2f, 0.5f}), 0.25f, 1e-6f);
+  // In the triangle's plane, across it.
+  EXPECT_EQ(segmentTriangleDistanceSquared(a, b, c, {-1.0f, 0.3f, 0.0f}, {2.0f, 0.3f, 0.0f}), 0.0f);
+}
+
+TEST(SegmentDistance, BetweenSegmentsMatchesSamplesOfBoth) {
+  std::mt19937 random(11);
+  constexpr int kSteps = 300;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Vec3 p0 = randomPoint(random), q0 = randomPoint(random);
+    Vec3 p1 = randomPoint(random), q1 = randomPoint(random);
+    if (trial % 4 == 0) p1 = p0;              // a point and a segment
+    if (trial % 7 == 0) q1 = q0 + (p1 - p0);  // parallel
+    float sampled = INFINITY;
+    for (int i = 0; i <= kSteps; ++i) {
+      for (int j = 0; j <= kSteps; ++j) {
+        const float s = static_cast<float>(i) / kSteps, t = static_cast<float>(j) / kSteps;
+        sampled = std::min(sampled, length(p0 + (p1 - p0) * s - (q0 + (q1 - q0) * t)));
+      }
+    }
+    const float exact = std::sqrt(segmentsDistanceSquared(p0, p1, q0, q1));
+    const float spacing = (length(p1 - p0) + length(q1 - q0)) / kSteps;
+    EXPECT_LE(exact, sampled + 1e-5f) << trial;
+    EXPECT_GE(exact, sampled - spacing - 1e-5f) << trial;
+  }
+  EXPECT_EQ(segmentsDistanceSquared({1.0f, 2.0f, 3.0f}, {1.0f, 2.0f, 3.0f}, {1.0f, 2.0f, 4.0f}, {1.0f, 2.0f, 4.0f}),
+            1.0f);
+}
+
+}  // namespace
+}  // namespace drape
