@@ -18,6 +18,11 @@ namespace {
 // little around it). What this misses is caught by the side a pair keeps once found.
 constexpr float kSlackOfTravel = 0.1f;
 constexpr float kSlackOfThickness = 0.25f;
+// A pair is a candidate where the particle's path, swept past the triangle, comes within the reach
+// and this share of its length: the sweeps may bend a path (contacts with colliders turn it), and a
+// pair seen keeps its side from step to step. (With none, a thin cloth piled at 2 x 5 crossed
+// itself in 29 pairs.)
+constexpr float kSlackOfPath = 0.5f;
 // Room for this many contacts per self-colliding particle: a particle in a pile lies near the
 // triangles of the layers above and below it, a few each, and one landing fast on cloth near those
 // along its path (10 m/s onto a 24 x 24 cloth: 11 each).
@@ -238,13 +243,16 @@ void findTriangleContacts(std::span<const Cloth> cloths, SelfCollision& state, s
     if (std::fabs(dot(x - a, unitNormal)) > within + std::fabs(dot(rel, unitNormal))) continue;
     if (distanceToTriangle(a, b, c, x) > within + travel) continue;
     if (sameCloth && isNearAtRest(cloth, state.rest[key], cornerRest)) continue;
-    if (travel > kSlackOfThickness * thickness &&
-        segmentTriangleDistanceSquared(a, b, c, x, x + rel) > (within + 0.5f * travel) * (within + 0.5f * travel))
-      continue;
+    if (travel > kSlackOfThickness * thickness) {
+      const float loose = within + kSlackOfPath * travel;
+      if (segmentTriangleDistanceSquared(a, b, c, x, x + rel) > loose * loose) continue;
+    }
     if (state.contactCount == state.contacts.size()) {
       state.overflowed = true;
       continue;
     }
+    // Every candidate asks for substeps short enough for its motion, not only those whose straight
+    // path comes within reach: a thin cloth piled at 2 x 5 crossed itself in 26 pairs with those alone.
     if (thickness > 0.0f) state.travelInThicknesses = std::max(state.travelInThicknesses, travel / thickness);
     state.contacts[state.contactCount++] = {
         slot, triangleCloth, triangle, particleCloth, particle, dot(x - a, normal) >= 0.0f ? 1.0f : -1.0f, normal};
