@@ -146,10 +146,10 @@ std::string foldCaseName(const ::testing::TestParamInfo<FoldCase>& param) {
 // A 64 x 64 cloth dropped 25 degrees from upright onto the ball, from 1.2 m and from 3 m, at the
 // defaults (1 x 10) and the scenes' settings (4 x 4): at no quarter second of 2 s are more than 5
 // triangle pairs through each other, no link is stretched to twice its length, and 10 s after the
-// drop it lies still (its fastest particle under 10 cm/s, where it was 3 to 18 m/s). Measured: 0 to
-// 3 pairs, links at most 1.6 times their length, 0.8 to 3.9 cm/s. Before substeps were planned for self-collision, all
-// four tangled (82,000 to 111,000 pairs), tore their links to 6 to 8 times their length and still
-// boiled at 2.8 to 18 m/s after 10 s.
+// drop it lies still (its fastest particle under 10 cm/s). Measured: 0 to 3 pairs, links at most 1.6
+// times their length, 0.8 to 3.9 cm/s. Before substeps were planned for self-collision, all four
+// tangled (82,000 to 111,000 pairs), tore their links to 6 to 8 times their length and still boiled
+// at 2.8 to 18 m/s after 10 s.
 TEST_P(FastFold, StaysUntangledAndComesToRest) {
   const FoldCase c = GetParam();
   World world = pileWorld(c.substeps, c.iterations);
