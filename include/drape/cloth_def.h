@@ -74,11 +74,12 @@ struct ClothDef {
   float mass = 1.0f;        ///< total mass, kilograms (kMinMass to kMaxMass, limits.h), shared equally by the particles
   float thickness = 0.01f;  ///< collision thickness against spheres and the ground, metres (>= 0)
   /// Coulomb friction coefficient (>= 0) between the cloth and the spheres on it, held by pins or
-  /// free: a ball sliding on the cloth is slowed by it (kinetic friction).
+  /// free: a ball sliding on the cloth is slowed by it (kinetic friction). With selfCollision, also
+  /// between the cloth and other such cloth, its own folds included (the pair's geometric mean).
   float friction = 0.5f;
   /// Coulomb coefficient of static friction (at most kMaxFriction) between the cloth and the
   /// spheres on it: a ball resting on it does not start sliding while tan(slope) < staticFriction.
-  /// Negative: the same as friction.
+  /// With selfCollision, also between cloths, as friction. Negative: the same as friction.
   float staticFriction = -1.0f;
   std::vector<GridIndex> pinned;            ///< particles with infinite mass (they never move)
   ConstraintParams structural;              ///< stretch constraints

@@ -52,7 +52,7 @@ struct MeshClothDef {
   std::vector<std::uint32_t> pinned;       ///< vertices with infinite mass (they never move)
   float weldDistance = 1e-6f;              ///< vertices closer than this are one particle, metres (>= 0)
   float thickness = 0.01f;                 ///< collision thickness against spheres and the ground, metres (>= 0)
-  float friction = 0.5f;                   ///< Coulomb coefficient against spheres on the cloth (as ClothDef)
+  float friction = 0.5f;                   ///< Coulomb coefficient against spheres and cloth (as ClothDef)
   float staticFriction = -1.0f;            ///< static friction against them (as ClothDef; negative: friction)
   bool selfCollision = false;              ///< collides with itself and other such cloths (as ClothDef)
   ConstraintParams structural;             ///< links along the edges
