@@ -21,6 +21,7 @@ add_library(drape
   interleaved_simd.cpp
   dihedral_bend.cpp
   tether_lens.cpp
+  triangle_normals.cpp
   sphere_grid.cpp
   contacts.cpp
   sphere_cloth.cpp
@@ -53,7 +54,8 @@ set_target_properties(drape PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # GCC 12 reports its own AVX-512 intrinsics (_mm512_undefined_ps inside gathers and reductions) as
 # "(maybe) uninitialized"; a known false positive of the compiler's headers, not of our code.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(distance_simd.cpp interleaved_simd.cpp tether_lens.cpp nearby_filter.cpp PROPERTIES COMPILE_OPTIONS
+  set_source_files_properties(distance_simd.cpp interleaved_simd.cpp tether_lens.cpp nearby_filter.cpp triangle_normals.cpp
+                              PROPERTIES COMPILE_OPTIONS
                               "-Wno-maybe-uninitialized;-Wno-uninitialized")
 endif()
 # Bounds are min / max reductions over positions; letting the compiler reorder them vectorises the

@@ -5,6 +5,7 @@
 #include <tuple>
 
 #include "boxes.h"
+#include "triangle_normals.h"
 
 namespace drape {
 namespace {
@@ -233,28 +234,34 @@ bool isSmooth(const QuietPatches& patches, std::uint32_t p) {
   return true;
 }
 
-Vec3 unitOrZero(Vec3 v) {
-  const float length2 = lengthSquared(v);
-  return length2 > 0.0f ? v * (1.0f / std::sqrt(length2)) : Vec3{};
+// Every slot's unit normals at the step's start and where it is heading, a cloth's slots at a time
+// (they are consecutive: its patches are), so that the SIMD lanes run full.
+void unitNormalsOfSlots(QuietPatches& patches, std::span<const Cloth> cloths, std::span<const std::uint32_t> clothFirst,
+                        const ParticleBounds& particles) {
+  const TriangleCorners corners{patches.cornerA.data(), patches.cornerB.data(), patches.cornerC.data()};
+  for (std::uint32_t c = 0; c < cloths.size(); ++c) {
+    if (clothFirst[c] == UINT32_MAX) continue;
+    std::uint32_t end = patches.patchFirst[c];
+    while (end < patches.patchCount && patches.patchCloth[end] == c) ++end;
+    const std::uint32_t begin = patches.patchStart[patches.patchFirst[c]], stop = patches.patchStart[end];
+    const ParticleArrays& p = cloths[c].particles;
+    unitNormals({p.x.data(), p.y.data(), p.z.data()}, corners, begin, stop, patches.nowX.data(), patches.nowY.data(),
+                patches.nowZ.data());
+    const std::uint32_t first = clothFirst[c];
+    unitNormals({particles.headingX + first, particles.headingY + first, particles.headingZ + first}, corners, begin,
+                stop, patches.headingX.data(), patches.headingY.data(), patches.headingZ.data());
+  }
 }
 
 // A patch's mean normal, the cosine its neighbours' axes must reach (QuietPatches::neighbourCos) and
 // the box of where its particles may reach.
-void boundPatch(QuietPatches& patches, std::uint32_t patch, const Cloth& cloth, std::uint32_t clothFirst,
-                const ParticleBounds& particles) {
+void boundPatch(QuietPatches& patches, std::uint32_t patch, std::uint32_t clothFirst, const ParticleBounds& particles) {
   const std::uint32_t begin = patches.patchStart[patch], end = patches.patchStart[patch + 1];
-  // Its triangles' unit normals, at the step's start and where it is heading (by slot: the patch's
-  // own stretch of the arrays, still in cache for the second pass below).
-  const ParticleArrays& p = cloth.particles;
-  const Vec3* heading = particles.heading + clothFirst;
+  // Its triangles' unit normals, at the step's start and where it is heading (unitNormalsOfSlots).
   Vec3 sum{};
   for (std::uint32_t i = begin; i < end; ++i) {
-    const std::uint32_t* c = &cloth.topology->triangles[3 * patches.patchTriangles[i]];
-    const Vec3 a = positionOf(p, c[0]), b = positionOf(p, c[1]), d = positionOf(p, c[2]);
-    const Vec3 ha = heading[c[0]], hb = heading[c[1]], hd = heading[c[2]];
-    patches.normalNow[i] = unitOrZero(cross(b - a, d - a));
-    patches.normalHeading[i] = unitOrZero(cross(hb - ha, hd - ha));
-    sum += patches.normalNow[i] + patches.normalHeading[i];
+    sum += Vec3{patches.nowX[i], patches.nowY[i], patches.nowZ[i]} +
+           Vec3{patches.headingX[i], patches.headingY[i], patches.headingZ[i]};
   }
   const std::uint32_t* members = patches.patchParticles.data() + patches.particleStart[patch];
   const std::uint32_t memberCount = patches.particleStart[patch + 1] - patches.particleStart[patch];
@@ -290,7 +297,8 @@ void boundPatch(QuietPatches& patches, std::uint32_t patch, const Cloth& cloth, 
   // A collapsed triangle has no normal (zero): it counts as pointing anywhere.
   float least = 1.0f;
   for (std::uint32_t i = begin; i < end; ++i) {
-    const Vec3 now = patches.normalNow[i], next = patches.normalHeading[i];
+    const Vec3 now{patches.nowX[i], patches.nowY[i], patches.nowZ[i]};
+    const Vec3 next{patches.headingX[i], patches.headingY[i], patches.headingZ[i]};
     least = std::min(least, lengthSquared(now) > 0.0f ? dot(axis, now) : -1.0f);
     least = std::min(least, lengthSquared(next) > 0.0f ? dot(axis, next) : -1.0f);
   }
@@ -342,8 +350,22 @@ void reserveQuietPatches(QuietPatches& patches, std::span<const Cloth> cloths,
   std::copy(particleStart.begin(), particleStart.end(), patches.particleStart.data());
   patches.patchParticles = AlignedArray<std::uint32_t>(particles.size());
   std::copy(particles.begin(), particles.end(), patches.patchParticles.data());
-  patches.normalNow = AlignedArray<Vec3>(triangleCount);
-  patches.normalHeading = AlignedArray<Vec3>(triangleCount);
+  patches.cornerA = AlignedArray<std::uint32_t>(triangleCount);
+  patches.cornerB = AlignedArray<std::uint32_t>(triangleCount);
+  patches.cornerC = AlignedArray<std::uint32_t>(triangleCount);
+  for (std::uint32_t p = 0; p < patchCount; ++p) {
+    const ClothTopology& topology = *cloths[patches.patchCloth[p]].topology;
+    for (std::uint32_t slot = patches.patchStart[p]; slot < patches.patchStart[p + 1]; ++slot) {
+      const std::uint32_t* c = &topology.triangles[3 * patches.patchTriangles[slot]];
+      patches.cornerA[slot] = c[0];
+      patches.cornerB[slot] = c[1];
+      patches.cornerC[slot] = c[2];
+    }
+  }
+  for (AlignedArray<float>* side :
+       {&patches.nowX, &patches.nowY, &patches.nowZ, &patches.headingX, &patches.headingY, &patches.headingZ}) {
+    *side = AlignedArray<float>(triangleCount);
+  }
   patches.axis = AlignedArray<Vec3>(patchCount);
   patches.centre = AlignedArray<Vec3>(patchCount);
   patches.neighbourCos = AlignedArray<float>(patchCount);
@@ -362,10 +384,10 @@ void findQuietPatches(QuietPatches& patches, std::span<const Cloth> cloths, std:
                       const ParticleBounds& particles) {
   patches.meanSweepSide = 0.0f;
   if (patches.patchCount == 0) return;
+  unitNormalsOfSlots(patches, cloths, clothFirst, particles);
   double sweepSum = 0.0;
   for (std::uint32_t p = 0; p < patches.patchCount; ++p) {
-    const std::uint32_t c = patches.patchCloth[p];
-    boundPatch(patches, p, cloths[c], clothFirst[c], particles);
+    boundPatch(patches, p, clothFirst[patches.patchCloth[p]], particles);
     sweepSum += largestSide(patches.sweep[p]);
   }
   patches.meanSweepSide = static_cast<float>(sweepSum / patches.patchCount);

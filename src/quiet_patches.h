@@ -52,9 +52,11 @@ struct QuietPatches {
   // Patch p's neighbours (itself not included; the header says which): neighbours[neighbourStart[p]
   // .. neighbourStart[p + 1]), ascending.
   std::vector<std::uint32_t> neighbourStart, neighbours;
-  // Per slot (a triangle's place in patchTriangles), refreshed every step: its unit normals at the
-  // step's start and where it is heading (zero for a collapsed triangle).
-  AlignedArray<Vec3> normalNow, normalHeading;
+  // Per slot (a triangle's place in patchTriangles): its corners, numbered per cloth, and, refreshed
+  // every step, its unit normals at the step's start and where it is heading (zero for a collapsed
+  // triangle), by side (triangle_normals.h).
+  AlignedArray<std::uint32_t> cornerA, cornerB, cornerC;
+  AlignedArray<float> nowX, nowY, nowZ, headingX, headingY, headingZ;
   // Per patch, refreshed every step.
   AlignedArray<Vec3> axis, centre;
   // cos(60 degrees - its half angle): a patch whose axis is at least this close to a neighbour's
@@ -85,11 +87,11 @@ void reserveQuietPatches(QuietPatches& patches, std::span<const Cloth> cloths,
 
 // What findQuietPatches reads of the particles, per key (clothFirst[c] + k).
 struct ParticleBounds {
-  const Vec3* position;   // at the step's start
-  const Vec3* move;       // predicted over the step, in a frame common to all
-  const float* slack;     // how far it may stray from that path
-  const Aabb* sweep;      // the box of the path, grown by the slack
-  const Vec3* heading;    // where it is heading by the step's end
+  const Vec3* position;                         // at the step's start
+  const Vec3* move;                             // predicted over the step, in a frame common to all
+  const float* slack;                           // how far it may stray from that path
+  const Aabb* sweep;                            // the box of the path, grown by the slack
+  const float *headingX, *headingY, *headingZ;  // where it is heading by the step's end
   float thickest = 0.0f;  // the thickest self-colliding cloth's thickness: a reach box is the sweep grown by it
 };
 

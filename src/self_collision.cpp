@@ -126,7 +126,10 @@ void sweepParticles(std::span<const Cloth> cloths, SelfCollision& state, Vec3 fr
       const float slack = kSlackOfTravel * travel + thicknessSlack;
       state.move[key] = move;
       state.position[key] = x;
-      state.heading[key] = x + move + frame;
+      const Vec3 heading = x + move + frame;
+      state.headingX[key] = heading.x;
+      state.headingY[key] = heading.y;
+      state.headingZ[key] = heading.z;
       state.slack[key] = slack;
       state.sweep[key] = boxOf(x, x + move, slack);
       state.reach[key] = boxOf(x, x + move, slack + thickest);
@@ -313,7 +316,9 @@ void sizeKeys(SelfCollision& state, std::uint32_t count) {
   state.move = AlignedArray<Vec3>(count);
   state.slack = AlignedArray<float>(count);
   state.position = AlignedArray<Vec3>(count);
-  state.heading = AlignedArray<Vec3>(count);
+  state.headingX = AlignedArray<float>(count);
+  state.headingY = AlignedArray<float>(count);
+  state.headingZ = AlignedArray<float>(count);
   state.rest = AlignedArray<Vec3>(count);
   state.nearby.reserve(count);
   state.overlapping = AlignedArray<std::uint32_t>(count, Unfilled{});
@@ -388,8 +393,8 @@ void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, int substep
     if (isColliding(state, c)) thickest = std::max(thickest, cloths[c].thickness);
   }
   sweepParticles(cloths, state, frame, substeps, thickest);
-  const ParticleBounds bounds{state.position.data(), state.move.data(),    state.slack.data(),
-                              state.sweep.data(),    state.heading.data(), thickest};
+  const ParticleBounds bounds{state.position.data(), state.move.data(),     state.slack.data(),    state.sweep.data(),
+                              state.headingX.data(), state.headingY.data(), state.headingZ.data(), thickest};
   findQuietPatches(state.patches, cloths, state.clothFirst, bounds);
   // Cells somewhat smaller than a query (a patch's sweep and a resting particle's reach on either
   // side); particles that reach up to twice as far as a resting one are points in it.

@@ -59,19 +59,19 @@ struct SelfContact {
 
 // Candidates of the step and the scratch that finds them, sized by reserveSelfCollision.
 struct SelfCollision {
-  std::vector<std::uint32_t> clothFirst;    // per cloth: its first key (UINT32_MAX: not colliding)
-  std::uint32_t keyCount = 0;               // self-colliding particles, of every such cloth
-  AlignedArray<std::uint32_t> keyCloth;     // the cloth of each key
-  AlignedArray<Vec3> position;              // per key: where it is at the step's start
-  AlignedArray<Aabb> sweep;                 // per key: where it may go in the step, with slack
-  AlignedArray<Aabb> reach;                 // per key: sweep grown by the thickest cloth's thickness
-  AlignedArray<Vec3> move;                  // per key: its displacement over the step, predicted, less the frame's
-  AlignedArray<float> slack;                // per key: how far it may stray from that path
-  AlignedArray<Vec3> heading;               // per key: where it is heading by the step's end
-  AlignedArray<Vec3> rest;                  // per key: its rest position (restPositionOf)
-  NearbyParticles nearby;                   // the particles a patch's query found
-  AlignedArray<std::uint32_t> overlapping;  // which of them may meet a triangle (places in nearby)
-  QuietPatches patches;                     // where no contact can be: their triangles are not looked at
+  std::vector<std::uint32_t> clothFirst;  // per cloth: its first key (UINT32_MAX: not colliding)
+  std::uint32_t keyCount = 0;             // self-colliding particles, of every such cloth
+  AlignedArray<std::uint32_t> keyCloth;   // the cloth of each key
+  AlignedArray<Vec3> position;            // per key: where it is at the step's start
+  AlignedArray<Aabb> sweep;               // per key: where it may go in the step, with slack
+  AlignedArray<Aabb> reach;               // per key: sweep grown by the thickest cloth's thickness
+  AlignedArray<Vec3> move;                // per key: its displacement over the step, predicted, less the frame's
+  AlignedArray<float> slack;              // per key: how far it may stray from that path
+  AlignedArray<float> headingX, headingY, headingZ;  // per key: where it is heading by the step's end
+  AlignedArray<Vec3> rest;                           // per key: its rest position (restPositionOf)
+  NearbyParticles nearby;                            // the particles a patch's query found
+  AlignedArray<std::uint32_t> overlapping;           // which of them may meet a triangle (places in nearby)
+  QuietPatches patches;                              // where no contact can be: their triangles are not looked at
   ParticleHash hash;
   AlignedArray<std::uint8_t> hashed;             // per key: whether the step's hash holds it (QuietPatches::reached)
   AlignedArray<std::uint8_t> unpatched;          // per key: 1 for a particle on no triangle (in no patch)

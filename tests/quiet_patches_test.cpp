@@ -21,8 +21,8 @@ namespace {
 // The bounds of a cloth whose particles stand still where they are, as self-collision makes them for
 // a step (self_collision.cpp: a resting particle's sweep is its point grown by a quarter thickness).
 struct StillBounds {
-  std::vector<Vec3> position, move, heading;
-  std::vector<float> slack;
+  std::vector<Vec3> position, move;
+  std::vector<float> headingX, headingY, headingZ, slack;
   std::vector<Aabb> sweep;
   ParticleBounds bounds;
 
@@ -32,11 +32,14 @@ struct StillBounds {
       const Vec3 x{cloth.particles.x[k], cloth.particles.y[k], cloth.particles.z[k]};
       position.push_back(x);
       move.push_back({});
-      heading.push_back(x);
+      headingX.push_back(x.x);
+      headingY.push_back(x.y);
+      headingZ.push_back(x.z);
       slack.push_back(0.25f * cloth.thickness);
       sweep.push_back(boxOf(x, x, 0.25f * cloth.thickness));
     }
-    bounds = {position.data(), move.data(), slack.data(), sweep.data(), heading.data(), cloth.thickness};
+    bounds = {position.data(), move.data(),     slack.data(),    sweep.data(),
+              headingX.data(), headingY.data(), headingZ.data(), cloth.thickness};
   }
 };
 
