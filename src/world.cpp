@@ -119,9 +119,10 @@ constexpr float kImpactTravelInLinks = 3.0f;
 // A particle may move relative to a triangle it may meet by at most this many of their thickness in
 // a substep. Farther, the sweeps of one substep push it back from where it went through a fold by
 // more than the thickness while its links pull it on, and the two fight: a 64 x 64 cloth dropped on
-// a ball at 1 x 10 tore its links to 5 times their length and boiled at 3 m/s for ever. The step is
-// cut into more substeps instead (as for a fast hit), which only pairs that move fast past each
-// other ask for: a cloth falling or swinging as a whole has no such candidates.
+// a ball at 1 x 10 tore its links to 6 times their length and still boiled at 4.6 m/s after 10 s
+// (probes: 1.2 thicknesses a substep boiled, 0.7 did not). The step is cut into more substeps
+// instead (as for a fast hit), which only pairs that move fast past each other ask for: a cloth
+// falling or swinging as a whole has no such candidates.
 constexpr float kSelfTravelInThicknesses = 0.75f;
 // Most substeps an impact may cut a step into: bounds the cost of a step to about this many
 // substeps of the settings' sweeps (the sweeps are shared between the substeps, at least 2 each).

@@ -114,9 +114,9 @@ TEST(SelfCollision, AFoldingDropCrossesItselfWithoutItAndHardlyWithIt) {
 
 // The same drop at one substep of 10 sweeps (the defaults): the cloth moves 3 spacings a step as it
 // meets the ball. Self-collision cuts the steps in which candidate pairs move fast past each other
-// into substeps of at most a thickness of relative motion each (World's planSubsteps), so it crosses
-// itself as little as at 4 x 4. (Before, it left 117 pairs crossed; and a 64 x 64 cloth, below,
-// tangled into 93,000 crossed pairs with its links at 5 times their length.)
+// into substeps of at most 3/4 of a thickness of relative motion each (World's planSubsteps), so it
+// crosses itself as little as at 4 x 4. (Before, it left 117 pairs crossed; and a 64 x 64 cloth,
+// below, tangled into 93,000 crossed pairs with its links at 6 times their length.)
 TEST(SelfCollision, AFoldingDropAtOneSubstepHardlyCrossesItselfEither) {
   const std::array<int, 2> most = foldingDropCrossings(1, 10);
   EXPECT_GT(most[0], 400);
