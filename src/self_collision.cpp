@@ -344,6 +344,7 @@ void reserveSelfCollision(SelfCollision& state, std::span<const Cloth> cloths) {
   }
   state.contactCount = state.previousCount = state.activeCount = 0;
   state.overflowed = false;
+  state.travelInThicknesses = 0.0f;  // no step of a world without self-collision asks for substeps
   reserveQuietPatches(state.patches, cloths, state.clothFirst);
   if (count != state.keyCount || state.keyCloth.size() != count) sizeKeys(state, count);
   // A particle on no triangle is in no patch: every hash holds it.
@@ -687,11 +688,11 @@ float solveSelfContacts(std::span<Cloth> cloths, SelfCollision& state) {
       pushed += push.depth;
       if (thickness > 0.0f) deepest = std::max(deepest, push.depth / thickness);
     }
-    if (holdByFriction(
-            p, ix, q, corners, push, masses, pushed, state.braked[a],
-            {pairFriction(cloth.friction, owner.friction), pairFriction(cloth.staticFriction, owner.staticFriction)}) ||
-        push.depth > 0.0f)
-      framed = UINT32_MAX;  // the corners moved
+    // (Friction only where the contact pushed in the substep: most never do.)
+    const bool braked = pushed > 0.0f && holdByFriction(p, ix, q, corners, push, masses, pushed, state.braked[a],
+                                                        {pairFriction(cloth.friction, owner.friction),
+                                                         pairFriction(cloth.staticFriction, owner.staticFriction)});
+    if (push.depth > 0.0f || braked) framed = UINT32_MAX;  // the corners moved
   }
   return deepest;
 }

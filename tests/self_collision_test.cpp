@@ -68,14 +68,19 @@ TEST_P(ClothPile, PilesUpWithNoTrianglesPassingThroughEachOther) {
   EXPECT_GE(test::lowestParticle(world.cloth(cloth)), -1e-4f);
 }
 
-std::string pileCaseName(const ::testing::TestParamInfo<PileCase>& param) {
+// "n64_1x10": a case's resolution and settings, for its test's name.
+std::string settingsName(int resolution, int substeps, int iterations) {
   std::string name = "n";
-  name += std::to_string(param.param.resolution);
+  name += std::to_string(resolution);
   name += "_";
-  name += std::to_string(param.param.substeps);
+  name += std::to_string(substeps);
   name += "x";
-  name += std::to_string(param.param.iterations);
+  name += std::to_string(iterations);
   return name;
+}
+
+std::string pileCaseName(const ::testing::TestParamInfo<PileCase>& param) {
+  return settingsName(param.param.resolution, param.param.substeps, param.param.iterations);
 }
 
 INSTANTIATE_TEST_SUITE_P(Settings, ClothPile,
@@ -131,12 +136,7 @@ struct FoldCase {
 class FastFold : public ::testing::TestWithParam<FoldCase> {};
 
 std::string foldCaseName(const ::testing::TestParamInfo<FoldCase>& param) {
-  std::string name = "n";
-  name += std::to_string(param.param.resolution);
-  name += "_";
-  name += std::to_string(param.param.substeps);
-  name += "x";
-  name += std::to_string(param.param.iterations);
+  std::string name = settingsName(param.param.resolution, param.param.substeps, param.param.iterations);
   name += "_from_";
   name += std::to_string(static_cast<int>(param.param.height * 10.0f));
   name += "dm";
@@ -206,6 +206,20 @@ TEST(SelfCollision, FastPairsAloneCutTheStepIntoSubsteps) {
     most = std::max(most, result.substeps);
   }
   EXPECT_GE(most, 4);
+}
+
+// Self-collision switched off in the middle of a fast fold leaves no step asking for its substeps.
+TEST(SelfCollision, SwitchedOffMidFoldItAsksForNoSubsteps) {
+  World world = pileWorld(1, 10);
+  ClothDef def = flatCloth(48, 1.2f, true);
+  def.origin = {-0.5f, 1.2f, -0.2f};
+  def.axisV = {0.0f, -0.906f, 0.423f};
+  const ClothId cloth = world.addCloth(def);
+  int step = 0, cut = 1;
+  while (cut == 1 && ++step <= 60) cut = world.step().substeps;
+  ASSERT_GT(cut, 1) << "the fold never asked for substeps: nothing was tested";
+  world.setSelfCollision(cloth, false);
+  EXPECT_EQ(world.step().substeps, 1);
 }
 
 // Two curtains 6 cm apart, hung by their top rows in an 8 m/s wind: the light one upwind is blown
