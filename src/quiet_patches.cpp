@@ -177,7 +177,10 @@ float along(const Vec3& v, int axis) { return axis == 0 ? v.x : (axis == 1 ? v.y
 
 // Tests every pair of patches whose boxes overlap, once (testOverlap both ways): the boxes are
 // sorted by their low ends along the widest axis (insertion sort from the last step's order, which
-// moves little), and each is swept against those that start before it ends. The quiet flags that
+// moves little), and each is swept against those that start before it ends. The boxes are copied in
+// that order first, so that a sweep reads them one after another: a sheet lying across the axis
+// meets a whole column of patches along it, and most fail on the other axes (a 256 x 256 curtain:
+// 109,000 pairs swept, 7,000 overlapping). The quiet flags that
 // come out do not depend on the order of the tests. Returns how many overlapping pairs with a quiet
 // end it met (those that fit are in QuietPatches::overlapping).
 std::size_t markOverlapping(QuietPatches& patches, float thickness) {
@@ -192,13 +195,41 @@ std::size_t markOverlapping(QuietPatches& patches, float thickness) {
     for (; j > 0 && key < low(order[j - 1]); --j) order[j] = order[j - 1];
     order[j] = p;
   }
+  // The boxes in that order, by side: their low ends along the axis, ascending, and the rest.
+  float* lows = patches.sortedLow.data();
   for (std::uint32_t i = 0; i < patches.patchCount; ++i) {
+    const Aabb& box = patches.box[order[i]];
+    lows[i] = along(box.min, axis);
+    patches.sortedMinX[i] = box.min.x, patches.sortedMinY[i] = box.min.y, patches.sortedMinZ[i] = box.min.z;
+    patches.sortedMaxX[i] = box.max.x, patches.sortedMaxY[i] = box.max.y, patches.sortedMaxZ[i] = box.max.z;
+  }
+  std::uint32_t* hits = patches.hits.data();
+  for (std::uint32_t i = 0; i < patches.patchCount; ++i) {
+    const Aabb box = patches.box[order[i]];
+    // Those that start before this one ends along the axis, and of them, those whose boxes
+    // overlap: without branches, as most do not.
+    const auto end = static_cast<std::uint32_t>(
+        std::upper_bound(lows + i + 1, lows + patches.patchCount, along(box.max, axis)) - lows);
+    const float* minX = patches.sortedMinX.data();
+    const float* minY = patches.sortedMinY.data();
+    const float* minZ = patches.sortedMinZ.data();
+    const float* maxX = patches.sortedMaxX.data();
+    const float* maxY = patches.sortedMaxY.data();
+    const float* maxZ = patches.sortedMaxZ.data();
+    std::uint8_t* overlaps = patches.overlaps.data();
+    for (std::uint32_t j = i + 1; j < end; ++j) {
+      overlaps[j] = static_cast<std::uint8_t>((box.min.x <= maxX[j]) & (minX[j] <= box.max.x) & (box.min.y <= maxY[j]) &
+                                              (minY[j] <= box.max.y) & (box.min.z <= maxZ[j]) & (minZ[j] <= box.max.z));
+    }
+    std::uint32_t found = 0;
+    for (std::uint32_t j = i + 1; j < end; ++j) {
+      hits[found] = j;
+      found += overlaps[j];
+    }
     const std::uint32_t p = order[i];
-    const float end = along(patches.box[p].max, axis);
-    for (std::uint32_t j = i + 1; j < patches.patchCount; ++j) {
-      const std::uint32_t q = order[j];
-      if (!(along(patches.box[q].min, axis) <= end)) break;
-      if (!(patches.quiet[p] || patches.quiet[q]) || !patches.box[p].overlaps(patches.box[q])) continue;
+    for (std::uint32_t h = 0; h < found; ++h) {
+      const std::uint32_t q = order[hits[h]];
+      if (!(patches.quiet[p] || patches.quiet[q])) continue;
       // Kept for markReached: whether one of the two ends up not quiet is known after the sweep.
       if (pairCount < patches.overlapping.size()) patches.overlapping[pairCount] = {p, q};
       ++pairCount;
@@ -265,25 +296,27 @@ void boundPatch(QuietPatches& patches, std::uint32_t patch, std::uint32_t clothF
   }
   const std::uint32_t* members = patches.patchParticles.data() + patches.particleStart[patch];
   const std::uint32_t memberCount = patches.particleStart[patch + 1] - patches.particleStart[patch];
+  // One pass over its particles: a particle's sweep is the box of its start and its end grown by its
+  // slack, so the patch's sweep is the union of the boxes round the starts (`starts`) and round the
+  // ends (`ends`); and in the frame moving by the patch's mean move, the ends move back by it.
   Vec3 moves{};
-  Aabb swept = kEmptyBox;
+  Aabb starts = kEmptyBox, ends = kEmptyBox;
   for (std::uint32_t i = 0; i < memberCount; ++i) {
     const std::uint32_t key = clothFirst + members[i];
-    moves += particles.move[key];
-    swept = unionOf(swept, particles.sweep[key]);
+    const Vec3 x = particles.position[key], move = particles.move[key];
+    const float slack = particles.slack[key];
+    moves += move;
+    starts = unionOf(starts, boxOf(x, x, slack));
+    ends = unionOf(ends, boxOf(x + move, x + move, slack));
   }
+  const Aabb swept = unionOf(starts, ends);
   // The particles' reach boxes are their sweeps grown by the thickest thickness.
   const Vec3 grow{particles.thickest, particles.thickest, particles.thickest};
   const Aabb box{swept.min - grow, swept.max + grow};
   patches.box[patch] = box;
   patches.sweep[patch] = swept;
   const Vec3 meanMove = moves * (1.0f / static_cast<float>(std::max(memberCount, 1u)));
-  Aabb drift = kEmptyBox;
-  for (std::uint32_t i = 0; i < memberCount; ++i) {
-    const std::uint32_t key = clothFirst + members[i];
-    const Vec3 x = particles.position[key];
-    drift = unionOf(drift, boxOf(x, x + (particles.move[key] - meanMove), particles.slack[key]));
-  }
+  const Aabb drift = unionOf(starts, translated(ends, Vec3{} - meanMove));
   patches.meanMove[patch] = meanMove;
   patches.drift[patch] = drift;
   patches.centre[patch] = (box.min + box.max) * 0.5f;
@@ -375,6 +408,12 @@ void reserveQuietPatches(QuietPatches& patches, std::span<const Cloth> cloths,
   patches.drift = AlignedArray<Aabb>(patchCount);
   patches.quiet = AlignedArray<std::uint8_t>(patchCount);
   patches.order = AlignedArray<std::uint32_t>(patchCount, Unfilled{});
+  for (AlignedArray<float>* side : {&patches.sortedLow, &patches.sortedMinX, &patches.sortedMinY, &patches.sortedMinZ,
+                                    &patches.sortedMaxX, &patches.sortedMaxY, &patches.sortedMaxZ}) {
+    *side = AlignedArray<float>(patchCount, Unfilled{});
+  }
+  patches.hits = AlignedArray<std::uint32_t>(patchCount, Unfilled{});
+  patches.overlaps = AlignedArray<std::uint8_t>(patchCount, Unfilled{});
   patches.overlapping = AlignedArray<QuietPatches::Pair>(kOverlapsPerPatch * patchCount, Unfilled{});
   patches.reached = AlignedArray<std::uint8_t>(patchCount);
   for (std::uint32_t p = 0; p < patchCount; ++p) patches.order[p] = p;

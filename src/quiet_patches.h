@@ -71,6 +71,11 @@ struct QuietPatches {
   // The patches by the low ends of their boxes along the widest axis (sorted every step from the
   // last step's order).
   AlignedArray<std::uint32_t> order;
+  // Scratch of the sweep: the boxes in that order, by side (sortedLow: their low ends along the
+  // sweep's axis), whether each overlaps the box swept, and the places of those that do.
+  AlignedArray<float> sortedLow, sortedMinX, sortedMinY, sortedMinZ, sortedMaxX, sortedMaxY, sortedMaxZ;
+  AlignedArray<std::uint8_t> overlaps;
+  AlignedArray<std::uint32_t> hits;
   // Per patch, refreshed every step: 1 when a particle of it may be met by a search of the patches
   // that are not quiet (it is one of them, or its box overlaps one's), so that the search's hash
   // holds these particles alone.
@@ -87,10 +92,9 @@ void reserveQuietPatches(QuietPatches& patches, std::span<const Cloth> cloths,
 
 // What findQuietPatches reads of the particles, per key (clothFirst[c] + k).
 struct ParticleBounds {
-  const Vec3* position;                         // at the step's start
-  const Vec3* move;                             // predicted over the step, in a frame common to all
-  const float* slack;                           // how far it may stray from that path
-  const Aabb* sweep;                            // the box of the path, grown by the slack
+  const Vec3* position;  // at the step's start
+  const Vec3* move;      // predicted over the step, in a frame common to all
+  const float* slack;    // how far it may stray from that path: its sweep is its start and end grown by it
   const float *headingX, *headingY, *headingZ;  // where it is heading by the step's end
   float thickest = 0.0f;  // the thickest self-colliding cloth's thickness: a reach box is the sweep grown by it
 };

@@ -109,8 +109,9 @@ bool isColliding(const SelfCollision& state, std::uint32_t cloth) { return state
 // The distance kept between a particle of one cloth and a triangle of another: the thicker's.
 float pairThickness(const Cloth& a, const Cloth& b) { return std::max(a.thickness, b.thickness); }
 
-// Where each self-colliding particle may go in the step, in the frame of the mean displacement.
-void sweepParticles(std::span<const Cloth> cloths, SelfCollision& state, Vec3 frame, int substeps, float thickest) {
+// Where each self-colliding particle may go in the step, in the frame of the mean displacement: what
+// the quiet patches read of every particle (the reach boxes, of those the hash holds, come later).
+void sweepParticles(std::span<const Cloth> cloths, SelfCollision& state, Vec3 frame, int substeps) {
   const auto steps = static_cast<float>(substeps);
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
     if (!isColliding(state, c)) continue;
@@ -122,19 +123,30 @@ void sweepParticles(std::span<const Cloth> cloths, SelfCollision& state, Vec3 fr
       const Vec3 x = positionOf(p, k);
       // A sleeping cloth does not move: in the moving frame it goes back by the frame's motion.
       const Vec3 move = (cloth.asleep ? Vec3{} : displacementOf(p, k) * steps) - frame;
-      const float travel = length(move);
-      const float slack = kSlackOfTravel * travel + thicknessSlack;
       state.move[key] = move;
       state.position[key] = x;
       const Vec3 heading = x + move + frame;
       state.headingX[key] = heading.x;
       state.headingY[key] = heading.y;
       state.headingZ[key] = heading.z;
-      state.slack[key] = slack;
-      state.sweep[key] = boxOf(x, x + move, slack);
-      state.reach[key] = boxOf(x, x + move, slack + thickest);
-      state.keyCloth[key] = c;
+      state.slack[key] = kSlackOfTravel * length(move) + thicknessSlack;
     }
+  }
+}
+
+// Where a particle may go in the step: the box of its path, grown by its slack.
+Aabb sweepOf(const SelfCollision& state, std::uint32_t key) {
+  const Vec3 x = state.position[key];
+  return boxOf(x, x + state.move[key], state.slack[key]);
+}
+
+// The reach boxes of the particles the step's hash holds (SelfCollision::hashed): their sweeps grown
+// by the thickest cloth's thickness.
+void reachHashed(SelfCollision& state, float thickest) {
+  for (std::uint32_t key = 0; key < state.keyCount; ++key) {
+    if (!state.hashed[key]) continue;
+    const Vec3 x = state.position[key];
+    state.reach[key] = boxOf(x, x + state.move[key], state.slack[key] + thickest);
   }
 }
 
@@ -161,8 +173,8 @@ Vec3 meanStepDisplacement(std::span<const Cloth> cloths, const SelfCollision& st
 }
 
 Aabb triangleSweep(const SelfCollision& state, std::uint32_t first, const std::uint32_t* corners) {
-  return unionOf(unionOf(state.sweep[first + corners[0]], state.sweep[first + corners[1]]),
-                 state.sweep[first + corners[2]]);
+  return unionOf(unionOf(sweepOf(state, first + corners[0]), sweepOf(state, first + corners[1])),
+                 sweepOf(state, first + corners[2]));
 }
 
 // Whether a particle (at rest at x) and a triangle of its own cloth (at rest at corners) lie within
@@ -311,7 +323,6 @@ void markHashed(SelfCollision& state) {
 void sizeKeys(SelfCollision& state, std::uint32_t count) {
   state.keyCount = count;
   state.keyCloth = AlignedArray<std::uint32_t>(count);
-  state.sweep = AlignedArray<Aabb>(count);
   state.reach = AlignedArray<Aabb>(count);
   state.move = AlignedArray<Vec3>(count);
   state.slack = AlignedArray<float>(count);
@@ -359,8 +370,10 @@ void reserveSelfCollision(SelfCollision& state, std::span<const Cloth> cloths) {
   // Rest positions change with the topology (a tear splits particles), which calls this again.
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
     if (!isColliding(state, c)) continue;
-    for (std::uint32_t k = 0; k < cloths[c].particles.size(); ++k)
+    for (std::uint32_t k = 0; k < cloths[c].particles.size(); ++k) {
       state.rest[state.clothFirst[c] + k] = restPositionOf(cloths[c], k);
+      state.keyCloth[state.clothFirst[c] + k] = c;
+    }
   }
 }
 
@@ -393,15 +406,17 @@ void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, int substep
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
     if (isColliding(state, c)) thickest = std::max(thickest, cloths[c].thickness);
   }
-  sweepParticles(cloths, state, frame, substeps, thickest);
-  const ParticleBounds bounds{state.position.data(), state.move.data(),     state.slack.data(),    state.sweep.data(),
-                              state.headingX.data(), state.headingY.data(), state.headingZ.data(), thickest};
+  sweepParticles(cloths, state, frame, substeps);
+  const ParticleBounds bounds{
+      state.position.data(), state.move.data(), state.slack.data(), state.headingX.data(), state.headingY.data(),
+      state.headingZ.data(), thickest};
   findQuietPatches(state.patches, cloths, state.clothFirst, bounds);
   // Cells somewhat smaller than a query (a patch's sweep and a resting particle's reach on either
   // side); particles that reach up to twice as far as a resting one are points in it.
   const float resting = (1.0f + kSlackOfThickness) * thickest;
   const float cell = 0.7f * (state.patches.meanSweepSide + 2.0f * resting);
   markHashed(state);
+  reachHashed(state, thickest);
   state.hash.build(state.position.data(), state.reach.data(), state.keyCount, std::max(cell, 1e-6f), 2.0f * resting,
                    state.hashed.data());
   for (std::uint32_t p = 0; p < state.patches.patchCount; ++p) {

@@ -63,10 +63,11 @@ struct SelfCollision {
   std::uint32_t keyCount = 0;             // self-colliding particles, of every such cloth
   AlignedArray<std::uint32_t> keyCloth;   // the cloth of each key
   AlignedArray<Vec3> position;            // per key: where it is at the step's start
-  AlignedArray<Aabb> sweep;               // per key: where it may go in the step, with slack
-  AlignedArray<Aabb> reach;               // per key: sweep grown by the thickest cloth's thickness
-  AlignedArray<Vec3> move;                // per key: its displacement over the step, predicted, less the frame's
-  AlignedArray<float> slack;              // per key: how far it may stray from that path
+  // per key, of those the step's hash holds: where it may go in the step, with slack (its path's box
+  // grown by it), grown by the thickest cloth's thickness
+  AlignedArray<Aabb> reach;
+  AlignedArray<Vec3> move;    // per key: its displacement over the step, predicted, less the frame's
+  AlignedArray<float> slack;  // per key: how far it may stray from that path
   AlignedArray<float> headingX, headingY, headingZ;  // per key: where it is heading by the step's end
   AlignedArray<Vec3> rest;                           // per key: its rest position (restPositionOf)
   NearbyParticles nearby;                            // the particles a patch's query found

@@ -23,7 +23,6 @@ namespace {
 struct StillBounds {
   std::vector<Vec3> position, move;
   std::vector<float> headingX, headingY, headingZ, slack;
-  std::vector<Aabb> sweep;
   ParticleBounds bounds;
 
   explicit StillBounds(const Cloth& cloth) {
@@ -36,10 +35,9 @@ struct StillBounds {
       headingY.push_back(x.y);
       headingZ.push_back(x.z);
       slack.push_back(0.25f * cloth.thickness);
-      sweep.push_back(boxOf(x, x, 0.25f * cloth.thickness));
     }
-    bounds = {position.data(), move.data(),     slack.data(),    sweep.data(),
-              headingX.data(), headingY.data(), headingZ.data(), cloth.thickness};
+    bounds = {position.data(), move.data(),     slack.data(),   headingX.data(),
+              headingY.data(), headingZ.data(), cloth.thickness};
   }
 };
 
