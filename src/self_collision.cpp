@@ -111,8 +111,7 @@ float pairThickness(const Cloth& a, const Cloth& b) { return std::max(a.thicknes
 
 // Where each self-colliding particle may go in the step, in the frame of the mean displacement: what
 // the quiet patches read of every particle (the reach boxes, of those the hash holds, come later).
-void sweepParticles(std::span<const Cloth> cloths, SelfCollision& state, Vec3 frame, int substeps) {
-  const auto steps = static_cast<float>(substeps);
+void sweepParticles(std::span<const Cloth> cloths, SelfCollision& state, Vec3 frame, float horizon) {
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
     if (!isColliding(state, c)) continue;
     const Cloth& cloth = cloths[c];
@@ -122,7 +121,7 @@ void sweepParticles(std::span<const Cloth> cloths, SelfCollision& state, Vec3 fr
       const std::uint32_t key = state.clothFirst[c] + k;
       const Vec3 x = positionOf(p, k);
       // A sleeping cloth does not move: in the moving frame it goes back by the frame's motion.
-      const Vec3 move = (cloth.asleep ? Vec3{} : displacementOf(p, k) * steps) - frame;
+      const Vec3 move = (cloth.asleep ? Vec3{} : displacementOf(p, k) * horizon) - frame;
       state.move[key] = move;
       state.position[key] = x;
       const Vec3 heading = x + move + frame;
@@ -150,9 +149,9 @@ void reachHashed(SelfCollision& state, float thickest) {
   }
 }
 
-// The mean displacement over the step of the awake self-colliding particles (summed in index order
+// The mean displacement over the horizon of the awake self-colliding particles (summed in index order
 // in double: the same bytes every time). Zero when all are asleep.
-Vec3 meanStepDisplacement(std::span<const Cloth> cloths, const SelfCollision& state, int substeps, bool& anyAwake) {
+Vec3 meanDisplacement(std::span<const Cloth> cloths, const SelfCollision& state, float horizon, bool& anyAwake) {
   double sx = 0.0, sy = 0.0, sz = 0.0;
   std::size_t count = 0;
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
@@ -168,7 +167,7 @@ Vec3 meanStepDisplacement(std::span<const Cloth> cloths, const SelfCollision& st
   }
   anyAwake = count > 0;
   if (count == 0) return {};
-  const double scale = static_cast<double>(substeps) / static_cast<double>(count);
+  const double scale = static_cast<double>(horizon) / static_cast<double>(count);
   return {static_cast<float>(sx * scale), static_cast<float>(sy * scale), static_cast<float>(sz * scale)};
 }
 
@@ -391,22 +390,26 @@ void wakeReached(std::span<Cloth> cloths, const SelfCollision& state, void (*wak
 
 }  // namespace
 
-void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, int substeps,
-                      void (*wake)(void* context, std::uint32_t cloth), void* context) {
+void keepLastSelfContacts(SelfCollision& state) {
   std::swap(state.contacts, state.previous);
   state.previousCount = state.contactCount;
+  state.contactCount = state.activeCount = 0;
+}
+
+void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, float horizon, bool stopAtOverflow,
+                      void (*wake)(void* context, std::uint32_t cloth), void* context) {
   state.contactCount = state.activeCount = 0;
   state.overflowed = false;
   state.travelInThicknesses = 0.0f;
   if (!state.any()) return;
   bool anyAwake = false;
-  const Vec3 frame = meanStepDisplacement(cloths, state, substeps, anyAwake);
+  const Vec3 frame = meanDisplacement(cloths, state, horizon, anyAwake);
   if (!anyAwake) return;
   float thickest = 0.0f;
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
     if (isColliding(state, c)) thickest = std::max(thickest, cloths[c].thickness);
   }
-  sweepParticles(cloths, state, frame, substeps);
+  sweepParticles(cloths, state, frame, horizon);
   const ParticleBounds bounds{
       state.position.data(), state.move.data(), state.slack.data(), state.headingX.data(), state.headingY.data(),
       state.headingZ.data(), thickest};
@@ -419,7 +422,7 @@ void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, int substep
   reachHashed(state, thickest);
   state.hash.build(state.position.data(), state.reach.data(), state.keyCount, std::max(cell, 1e-6f), 2.0f * resting,
                    state.hashed.data());
-  for (std::uint32_t p = 0; p < state.patches.patchCount; ++p) {
+  for (std::uint32_t p = 0; p < state.patches.patchCount && !(stopAtOverflow && state.overflowed); ++p) {
     if (!state.patches.quiet[p]) findPatchContacts(cloths, state, p);
   }
   rememberSides(state);

@@ -86,9 +86,9 @@ struct SelfCollision {
   // triangle apart, which bounds its friction, and how much of their slide its friction took off.
   AlignedArray<float> pushed, braked;
   bool overflowed = false;  // some candidates did not fit and were dropped
-  // The farthest a candidate's particle moves relative to its triangle in the step, as predicted,
-  // in the pair's thicknesses (pairs of cloths with no thickness left out): what the step's
-  // substeps must cut small enough (World's planSubsteps).
+  // The farthest a candidate's particle moves relative to its triangle over the search's horizon, as
+  // predicted, in the pair's thicknesses (pairs of cloths with no thickness left out): what the
+  // step's substeps must cut small enough (World's planSubsteps).
   float travelInThicknesses = 0.0f;
   bool any() const { return keyCount > 0; }
 };
@@ -96,10 +96,15 @@ struct SelfCollision {
 // Sizes the scratch for the cloths with selfCollision on (called when that set changes, not in a step).
 void reserveSelfCollision(SelfCollision& state, std::span<const Cloth> cloths);
 
-// Finds the step's candidates from the positions and velocities at its start. substeps: the
-// settings' substeps (x - x_prev is over one of them). Wakes a sleeping cloth that an awake one may
-// reach (wake), so that it is simulated in this step.
-void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, int substeps,
+// Keeps the candidates found last as the previous ones, whose sides the next search's pairs take
+// (called before each search but a retry of the same one).
+void keepLastSelfContacts(SelfCollision& state);
+
+// Finds the candidates of the next `horizon` substeps (x - x_prev is over one; a fraction is a part
+// of one) from the positions and velocities now. Wakes a sleeping cloth that an awake one may reach
+// (wake), so that it is simulated. With stopAtOverflow, it stops at the first candidate that does
+// not fit (SelfCollision::overflowed), for a caller that will search again over a shorter horizon.
+void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, float horizon, bool stopAtOverflow,
                       void (*wake)(void* context, std::uint32_t cloth), void* context);
 
 // At the start of a substep (after integration, whose previous positions are the substep's start):

@@ -87,12 +87,14 @@ struct World::State {
 
   // The stages of one step, in order.
   std::uint32_t fireScheduledCannons();
-  SubstepPlan planSubsteps() const;
+  SubstepPlan planSubsteps(int selfSearches) const;
   void integrate(float dt, double seconds, float from, float to);
   void integrateOneCloth(std::uint32_t cloth, float dt, double seconds, float from, float to);
   void moveAttachedParticles(std::uint32_t cloth, float from, float to);
   void gatherColliderContacts(float from, float to);
-  void findSelfContacts();
+  void findSelfContacts(float horizon, bool stopAtOverflow);
+  int findStepSelfContacts();
+  int findMidStepSelfContacts(int most);
   void relax(float dt, int iterations, StepResult& result);
   float relaxationSweep(float dt, float& maxViolation, bool closing);
   bool isStateFinite() const;
@@ -127,6 +129,9 @@ constexpr float kSelfTravelInThicknesses = 0.75f;
 // Most substeps an impact may cut a step into: bounds the cost of a step to about this many
 // substeps of the settings' sweeps (the sweeps are shared between the substeps, at least 2 each).
 constexpr int kMostImpactSubsteps = 64;
+// Most self-collision searches a step may take when its candidates do not fit: a power of two that
+// divides kMostImpactSubsteps, so that every search starts a whole number of substeps.
+constexpr int kMostSelfSearches = 16;
 
 // Multiplies every displacement x - x_prev + carry by `ratio` (the substep length changed:
 // velocities are kept).
@@ -161,7 +166,7 @@ void checkChangedDef(const WorldDef& def, Change change) {
 // travel more than kImpactTravelInLinks of the cloth's links in a substep: then the step is cut
 // finer, and the settings' sweeps per step are shared between the substeps (at least 2 each, or 1
 // where the settings ask for 1). The engine does this by itself, only in the steps of such a hit.
-SubstepPlan World::State::planSubsteps() const {
+SubstepPlan World::State::planSubsteps(int selfSearches) const {
   const int base = def.solver.substeps;
   int substeps = base;
   for (std::uint32_t k = 0; k < spheres.slotsInUse; ++k) {
@@ -180,9 +185,13 @@ SubstepPlan World::State::planSubsteps() const {
       substeps = std::max(substeps, needed < kMostImpactSubsteps ? static_cast<int>(needed) : kMostImpactSubsteps);
     }
   }
-  // Written so that a NaN or infinite travel asks for the most.
-  const float selfNeeded = std::ceil(selfCollision.travelInThicknesses / kSelfTravelInThicknesses);
+  // Each of the step's self-collision searches needs its share of substeps (the travel is over its
+  // share of the step), and the substeps are cut into equal shares. Written so that a NaN or
+  // infinite travel asks for the most.
+  const float selfNeeded =
+      std::ceil(selfCollision.travelInThicknesses / kSelfTravelInThicknesses) * static_cast<float>(selfSearches);
   substeps = std::max(substeps, selfNeeded < kMostImpactSubsteps ? static_cast<int>(selfNeeded) : kMostImpactSubsteps);
+  substeps = std::min(kMostImpactSubsteps, (substeps + selfSearches - 1) / selfSearches * selfSearches);
   if (substeps == base) return {base, def.solver.iterations};
   const int sweeps = base * def.solver.iterations;
   const int least = std::min(def.solver.iterations, 2);
@@ -308,14 +317,45 @@ void World::State::moveAttachedParticles(std::uint32_t clothIndex, float from, f
   if (moved) updateTetherAnchors(cloth);
 }
 
-// Once per step, before its substeps: the self-collision candidates, waking a sleeping cloth that an
-// awake one may reach.
-void World::State::findSelfContacts() {
+// The self-collision candidates of the next `horizon` substeps (of the length x - x_prev is over),
+// waking a sleeping cloth that an awake one may reach; stopAtOverflow as drape::findSelfContacts.
+void World::State::findSelfContacts(float horizon, bool stopAtOverflow) {
   const auto wake = [](void* context, std::uint32_t cloth) {
     State& s = *static_cast<State*>(context);
     wakeCloth(s.cloths[cloth], s.sleep);
   };
-  drape::findSelfContacts(cloths, selfCollision, def.solver.substeps, wake, this);
+  drape::findSelfContacts(cloths, selfCollision, horizon, stopAtOverflow, wake, this);
+}
+
+// Before the step's substeps: the self-collision candidates of the whole step, or, where they do
+// not fit (a fast fold of a cloth as fine as its thickness: up to 40 candidates a particle, against
+// room for 16), of a half, a quarter, ... of it, until they fit or the share is the
+// kMostSelfSearches-th of the step. Returns how many searches the step takes, each at the start of
+// its share of the substeps (findMidStepSelfContacts).
+int World::State::findStepSelfContacts() {
+  keepLastSelfContacts(selfCollision);
+  const auto base = static_cast<float>(def.solver.substeps);
+  int searches = 1;
+  findSelfContacts(base, true);
+  while (selfCollision.overflowed && searches < kMostSelfSearches) {
+    searches *= 2;
+    findSelfContacts(base / static_cast<float>(searches), searches < kMostSelfSearches);
+  }
+  return searches;
+}
+
+// Within a step cut for self-collision, at the start of a substep: the candidates of the next `most`
+// substeps, or of a half, a quarter, ... of them while they do not fit (a fold gathers pace), one
+// substep at the least. Returns how many substeps they cover: the next search is due after them.
+int World::State::findMidStepSelfContacts(int most) {
+  keepLastSelfContacts(selfCollision);
+  int horizon = most;
+  findSelfContacts(static_cast<float>(horizon), horizon > 1);
+  while (selfCollision.overflowed && horizon > 1) {
+    horizon /= 2;
+    findSelfContacts(static_cast<float>(horizon), horizon > 1);
+  }
+  return horizon;
 }
 
 // seconds: the time at the start of the substep (the gusts'); from and to: the substep's span
@@ -768,14 +808,18 @@ StepResult World::step() {
   StepResult result;
   result.flags |= s.fireScheduledCannons();
   if (s.sleep.sleeping > 0) s.wakeDisturbedBodies();
-  if (s.selfCollision.any()) s.findSelfContacts();
-  const SubstepPlan plan = s.planSubsteps();
+  const int selfSearches = s.selfCollision.any() ? s.findStepSelfContacts() : 1;
+  const SubstepPlan plan = s.planSubsteps(selfSearches);
+  const int substepsPerSearch = plan.substeps / selfSearches;
+  int nextSelfSearch = substepsPerSearch;
   const float ratio = static_cast<float>(s.def.solver.substeps) / static_cast<float>(plan.substeps);
   if (plan.substeps != s.def.solver.substeps) rescaleSubstepVelocities(s.cloths, s.spheres, ratio);
   const float dt = s.def.timestep / static_cast<float>(plan.substeps);
   for (int substep = 0; substep < plan.substeps; ++substep) {
     const float from = static_cast<float>(substep) * dt, to = static_cast<float>(substep + 1) * dt;
     const double seconds = static_cast<double>(s.steps) * s.def.timestep + static_cast<double>(substep) * dt;
+    if (substep == nextSelfSearch)  // the next share of a step cut for self-collision
+      nextSelfSearch += s.findMidStepSelfContacts(std::min(substepsPerSearch, plan.substeps - substep));
     s.integrate(dt, seconds, from, to);
     s.wakeReached(dt, seconds, from, to);  // before contacts: none with a sleeping body
     if (s.selfCollision.contactCount > 0) updateSelfContactSides(s.cloths, s.selfCollision);

@@ -188,6 +188,50 @@ INSTANTIATE_TEST_SUITE_P(DefaultsAndScenes, FastFold,
                                            FoldCase{64, 1, 10, 3.0f}, FoldCase{64, 4, 4, 3.0f}),
                          foldCaseName);
 
+class FineFold : public ::testing::TestWithParam<FoldCase> {};
+
+// The same fold of a cloth as fine as its thickness (96 x 96 over 1 m: links of 1.05 cm, 1 cm
+// thick), at the defaults and the scenes' settings: a particle of it lies near many more triangles
+// (up to about 40 candidates a particle along a fast fold, against room for 16), and a step whose
+// candidates do not fit is searched in halves, quarters, ... of it instead, each share at its own
+// start. No step drops candidates (kStepContactCapacity), at no quarter second of 2 s are more than
+// 5 triangle pairs through each other, and no link is stretched to 2.5 times its length (without
+// self-collision the same drops stretch links to 2.9 and 3.4 times). Measured: 0 to 2 pairs, links
+// at most 1.68, 2.06 and 1.56 times their length. With one search a step, candidates were dropped in
+// 6 to 13 steps, 183 to 321 pairs crossed and links stretched to 2.5 to 2.9 times; with only the
+// first share searched, the 3 m drops crossed in 26 and 64 pairs.
+TEST_P(FineFold, DropsNoCandidatesAndStaysUntangled) {
+  const FoldCase c = GetParam();
+  World world = pileWorld(c.substeps, c.iterations);
+  ClothDef def = flatCloth(c.resolution, c.height, true);
+  def.origin = {-0.5f, c.height, -0.2f};
+  def.axisV = {0.0f, -0.906f, 0.423f};
+  const ClothId id = world.addCloth(def);
+  const float spacing = 1.0f / static_cast<float>(c.resolution - 1);
+  ASSERT_GT(def.thickness, 0.9f * spacing) << "not a cloth as fine as its thickness";
+  int most = 0, dropping = 0;
+  float longest = 0.0f;
+  for (int step = 1; step <= 120; ++step) {
+    if (world.step().flags & kStepContactCapacity) ++dropping;
+    if (step % 15 == 0) most = std::max(most, intersectingTrianglePairs(world));
+    const ClothView v = world.cloth(id);
+    for (int j = 0; j < c.resolution; ++j) {
+      for (int i = 0; i + 1 < c.resolution; ++i) {
+        const std::size_t a = static_cast<std::size_t>(j * c.resolution + i), b = a + 1;
+        longest = std::max(longest, length(Vec3{v.x[a] - v.x[b], v.y[a] - v.y[b], v.z[a] - v.z[b]}) / spacing);
+      }
+    }
+  }
+  EXPECT_EQ(dropping, 0);
+  EXPECT_LE(most, 5);
+  EXPECT_LT(longest, 2.5f);
+}
+
+INSTANTIATE_TEST_SUITE_P(DefaultsAndScenes, FineFold,
+                         ::testing::Values(FoldCase{96, 1, 10, 1.2f}, FoldCase{96, 1, 10, 3.0f},
+                                           FoldCase{96, 4, 4, 3.0f}),
+                         foldCaseName);
+
 // Only pairs that move fast past each other cut a step into substeps: a cloth falling flat (no
 // candidates) keeps the settings' substeps, the fold onto the ball gets more while it folds, and the
 // pile lying still is back at the settings'.
