@@ -5,8 +5,9 @@
 // Bridson, Fedkiw and Anderson (2002) and Mueller et al.'s Position Based Dynamics (2007, 4.4),
 // projected in every sweep of the relaxation next to the links.
 //
-// Once per step the candidates are found with a spatial hash over the particles (Teschner et al.
-// 2003; Mueller, Ten Minute Physics 15), built from how far each particle is about to move in the
+// Once per step (or per share of a step whose candidates would not fit: World's
+// findStepSelfContacts) the candidates are found with a spatial hash over the particles (Teschner et
+// al. 2003; Mueller, Ten Minute Physics 15), built from how far each particle is about to move in the
 // step: its velocity times the step, measured in the frame moving with the mean velocity of the
 // self-colliding particles (a falling or swinging cloth moves mostly as a whole, and only relative
 // motion can bring a particle to a triangle), with slack for what the step may add. A pair whose

@@ -4,9 +4,12 @@
 /// with one fixed time step at a time.
 ///
 /// One step, split into SolverSettings::substeps substeps, runs these stages in this order:
-///  1. fire the cannons whose scripted time has come, and plan the substeps: a step in which a
-///     sphere would travel more than 3 of a cloth's links per substep is cut into more (at most 64),
-///     the settings' sweeps shared between them (at least 2 each) -- StepResult::substeps;
+///  1. fire the cannons whose scripted time has come, find the self-collision candidates of the
+///     step (of its first half, quarter, ... where they would not fit; each later share is searched
+///     at its start), and plan the substeps: a step in which a sphere would travel more than 3 of a
+///     cloth's links per substep, or a self-collision pair more than 3/4 of its thickness, is cut
+///     into more (at most 64), the settings' sweeps shared between them (at least 2 each) --
+///     StepResult::substeps;
 ///  2. per substep: aerodynamics (drag and lift of the air on every cloth triangle, when the world
 ///     has air), integrate (Verlet, gravity, wind, damping), gather contacts (sphere-sphere and
 ///     sphere-cloth candidates from a uniform grid), relax (distance constraints and tethers, then
@@ -38,9 +41,11 @@ namespace drape {
 
 /// Bits of StepResult::flags.
 enum StepFlags : std::uint32_t {
-  kStepNonFinite = 1u << 0,        ///< a position became NaN or infinite; the state is unusable
-  kStepSphereCapacity = 1u << 1,   ///< a scripted shot was refused: maxSpheres live already
-  kStepContactCapacity = 1u << 2,  ///< more contacts than maxContacts; the extra ones were dropped
+  kStepNonFinite = 1u << 0,       ///< a position became NaN or infinite; the state is unusable
+  kStepSphereCapacity = 1u << 1,  ///< a scripted shot was refused: maxSpheres live already
+  /// More contacts than maxContacts, or self-collision candidates that did not fit even a
+  /// sixteenth of the step (or one substep); the extra ones were dropped.
+  kStepContactCapacity = 1u << 2,
 };
 
 /// What one step did.
