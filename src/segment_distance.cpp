@@ -59,4 +59,11 @@ float segmentTriangleDistanceSquared(Vec3 a, Vec3 b, Vec3 c, Vec3 p0, Vec3 p1) {
                    segmentsDistanceSquared(p0, p1, c, a)});
 }
 
+bool isSegmentWithin(Vec3 a, Vec3 b, Vec3 c, Vec3 p0, Vec3 p1, float within2, float startDistance2) {
+  if (startDistance2 <= within2 || passesThrough(a, b, c, p0, p1)) return true;
+  if (lengthSquared(closestOnTriangle(a, b, c, p1).point - p1) <= within2) return true;
+  return segmentsDistanceSquared(p0, p1, a, b) <= within2 || segmentsDistanceSquared(p0, p1, b, c) <= within2 ||
+         segmentsDistanceSquared(p0, p1, c, a) <= within2;
+}
+
 }  // namespace drape

@@ -15,4 +15,9 @@ float segmentsDistanceSquared(Vec3 p0, Vec3 p1, Vec3 q0, Vec3 q1);
 // triangle counts as its edges.
 float segmentTriangleDistanceSquared(Vec3 a, Vec3 b, Vec3 c, Vec3 p0, Vec3 p1);
 
+// Whether segmentTriangleDistanceSquared(a, b, c, p0, p1) <= within2, told by its parts in turn and
+// stopping at the first that is near enough (the same answer: the least of them is within exactly
+// when one is). startDistance2: p0's squared distance to the triangle, as the caller found it.
+bool isSegmentWithin(Vec3 a, Vec3 b, Vec3 c, Vec3 p0, Vec3 p1, float within2, float startDistance2);
+
 }  // namespace drape

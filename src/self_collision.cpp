@@ -255,11 +255,12 @@ void findTriangleContacts(std::span<const Cloth> cloths, SelfCollision& state, s
     // triangle, the rest of those that move by more than the slack.
     const float travel = length(rel);
     if (std::fabs(dot(x - a, unitNormal)) > within + std::fabs(dot(rel, unitNormal))) continue;
-    if (distanceToTriangle(a, b, c, x) > within + travel) continue;
+    const float startDistance2 = lengthSquared(closestOnTriangle(a, b, c, x).point - x);
+    if (std::sqrt(startDistance2) > within + travel) continue;
     if (sameCloth && isNearAtRest(cloth, state.rest[key], cornerRest)) continue;
     if (travel > kSlackOfThickness * thickness) {
       const float loose = within + kSlackOfPath * travel;
-      if (segmentTriangleDistanceSquared(a, b, c, x, x + rel) > loose * loose) continue;
+      if (!isSegmentWithin(a, b, c, x, x + rel, loose * loose, startDistance2)) continue;
     }
     if (state.contactCount == state.contacts.size()) {
       state.overflowed = true;
@@ -523,16 +524,22 @@ void updateSelfContactSides(std::span<const Cloth> cloths, SelfCollision& state)
       altitudes = altitudesOf(frame);
       framed = contact.slot;
     }
-    const Footing f = footingOf(frame, start);
-    if (!f.valid) {  // a collapsed triangle: the solve looks again if it knows a side
+    if (!frame.valid) {  // a collapsed triangle: the solve looks again if it knows a side
       if (contact.side != kSideUnknown) state.active[state.activeCount++] = i;
       continue;
     }
     // On the side it keeps (or one not yet decided, which it will be on), it may push only from
-    // within reach; on the other, from within the depth given up on too.
+    // within reach; on the other, from within the depth given up on too. The height alone bounds
+    // the distance, and tells most apart before the foot's weights are needed.
+    const float height = heightOver(frame, start);
     const bool wrongSide = contact.side != kSideUnknown &&
-                           (dot(f.normal, contact.normal) >= 0.0f ? contact.side : -contact.side) * f.height < 0.0f;
+                           (dot(frame.normal, contact.normal) >= 0.0f ? contact.side : -contact.side) * height < 0.0f;
     const float farthest = wrongSide ? throughReach(within, thickness) : within;
+    if (height * height > farthest * farthest) {
+      contact.side = kSideUnknown;
+      continue;
+    }
+    const Footing f = footingOf(frame, start);
     if (leastDistanceSquared(altitudes, f) > farthest * farthest) {
       contact.side = kSideUnknown;
       continue;

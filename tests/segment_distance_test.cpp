@@ -44,6 +44,27 @@ TEST(SegmentDistance, SegmentToTriangleMatchesSamplesAlongTheSegment) {
   }
 }
 
+// The early-stopping test gives the exact distance's answer for every bound, in random cases and
+// where the segment passes through, ends near, or is nearest at an edge.
+TEST(SegmentDistance, WithinTellsWhatTheDistanceTells) {
+  std::mt19937 random(13);
+  std::uniform_real_distribution<float> bound(0.0f, 1.5f);
+  int within = 0, beyond = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const Vec3 a = randomPoint(random), b = randomPoint(random), c = randomPoint(random), p0 = randomPoint(random);
+    Vec3 p1 = randomPoint(random);
+    if (trial % 5 == 0) p1 = p0 + (p1 - p0) * 0.01f;
+    const float distance2 = segmentTriangleDistanceSquared(a, b, c, p0, p1);
+    const float start2 = lengthSquared(closestOnTriangle(a, b, c, p0).point - p0);
+    const float r = bound(random);
+    const bool expected = distance2 <= r * r;
+    EXPECT_EQ(isSegmentWithin(a, b, c, p0, p1, r * r, start2), expected) << trial;
+    (expected ? within : beyond) += 1;
+  }
+  EXPECT_GT(within, 1000);  // both answers were tested often
+  EXPECT_GT(beyond, 1000);
+}
+
 TEST(SegmentDistance, ASegmentThroughTheFaceIsAtNoDistance) {
   const Vec3 a{0.0f, 0.0f, 0.0f}, b{1.0f, 0.0f, 0.0f}, c{0.0f, 1.0f, 0.0f};
   EXPECT_EQ(segmentTriangleDistanceSquared(a, b, c, {0.2f, 0.2f, -1.0f}, {0.2f, 0.2f, 1.0f}), 0.0f);
