@@ -109,9 +109,73 @@ bool isColliding(const SelfCollision& state, std::uint32_t cloth) { return state
 // The distance kept between a particle of one cloth and a triangle of another: the thicker's.
 float pairThickness(const Cloth& a, const Cloth& b) { return std::max(a.thickness, b.thickness); }
 
-// Where each self-colliding particle may go in the step, in the frame of the mean displacement: what
+// Where a free particle's acceleration takes it over `horizon` substeps of `dt` beyond its velocity:
+// a dt^2 (1 + 2 + ... + horizon), as Verlet integration adds it up.
+Vec3 accelerationOver(Vec3 acceleration, float horizon, float dt) {
+  return acceleration * (dt * dt * 0.5f * horizon * (horizon + 1.0f));
+}
+
+// The mean of what the air accelerates a cloth's free particles by (the last substep's, summed in
+// index order in double). The search predicts a cloth's parts blown as a whole: its links hold the
+// parts together against the differences, which in the folds of a gusting curtain would have asked
+// for substeps its folds never needed (the 256 x 256 bending curtain: 1.08 -> 1.17 substeps a step).
+Vec3 meanAirAcceleration(const Cloth& cloth) {
+  const ParticleArrays& p = cloth.particles;
+  const ClothAirflow& air = cloth.airflow;
+  if (air.accelerationX.size() != p.size()) return {};
+  double sx = 0.0, sy = 0.0, sz = 0.0;
+  std::size_t count = 0;
+  for (std::uint32_t k = 0; k < p.size(); ++k) {
+    if (!(p.inverseMass[k] > 0.0f)) continue;
+    sx += air.accelerationX[k];
+    sy += air.accelerationY[k];
+    sz += air.accelerationZ[k];
+    ++count;
+  }
+  if (count == 0) return {};
+  const double scale = 1.0 / static_cast<double>(count);
+  return {static_cast<float>(sx * scale), static_cast<float>(sy * scale), static_cast<float>(sz * scale)};
+}
+
+// How far each self-colliding particle's velocity and acceleration take it over the horizon
+// (SelfCollision::move, before the frame is taken off), and their mean over the awake ones (summed in
+// index order in double: the same bytes every time), the frame the search measures in. Returns
+// whether any is awake.
+bool predictTravel(std::span<const Cloth> cloths, SelfCollision& state, float horizon, const SelfSearchForces& forces,
+                   Vec3& frame) {
+  double sx = 0.0, sy = 0.0, sz = 0.0;
+  std::size_t count = 0;
+  for (std::uint32_t c = 0; c < cloths.size(); ++c) {
+    if (!isColliding(state, c)) continue;
+    const Cloth& cloth = cloths[c];
+    const ParticleArrays& p = cloth.particles;
+    const std::uint32_t first = state.clothFirst[c];
+    if (cloth.asleep) {  // a sleeping cloth does not move
+      std::fill(state.move.data() + first, state.move.data() + first + p.size(), Vec3{});
+      continue;
+    }
+    const Vec3 pushed = accelerationOver(
+        forces.gravity + forces.wind * cloth.windPerPressure + (forces.air ? meanAirAcceleration(cloth) : Vec3{}),
+        horizon, forces.substepSeconds);
+    for (std::uint32_t k = 0; k < p.size(); ++k) {
+      Vec3 travel = displacementOf(p, k) * horizon;
+      if (p.inverseMass[k] > 0.0f) travel += pushed;
+      state.move[first + k] = travel;
+      sx += travel.x;
+      sy += travel.y;
+      sz += travel.z;
+    }
+    count += p.size();
+  }
+  if (count == 0) return false;
+  const double scale = 1.0 / static_cast<double>(count);
+  frame = {static_cast<float>(sx * scale), static_cast<float>(sy * scale), static_cast<float>(sz * scale)};
+  return true;
+}
+
+// Where each self-colliding particle may go over the horizon, in the frame of the mean travel: what
 // the quiet patches read of every particle (the reach boxes, of those the hash holds, come later).
-void sweepParticles(std::span<const Cloth> cloths, SelfCollision& state, Vec3 frame, float horizon) {
+void sweepParticles(std::span<const Cloth> cloths, SelfCollision& state, Vec3 frame) {
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
     if (!isColliding(state, c)) continue;
     const Cloth& cloth = cloths[c];
@@ -120,11 +184,11 @@ void sweepParticles(std::span<const Cloth> cloths, SelfCollision& state, Vec3 fr
     for (std::uint32_t k = 0; k < p.size(); ++k) {
       const std::uint32_t key = state.clothFirst[c] + k;
       const Vec3 x = positionOf(p, k);
-      // A sleeping cloth does not move: in the moving frame it goes back by the frame's motion.
-      const Vec3 move = (cloth.asleep ? Vec3{} : displacementOf(p, k) * horizon) - frame;
+      const Vec3 travel = state.move[key];
+      const Vec3 move = travel - frame;
       state.move[key] = move;
       state.position[key] = x;
-      const Vec3 heading = x + move + frame;
+      const Vec3 heading = x + travel;
       state.headingX[key] = heading.x;
       state.headingY[key] = heading.y;
       state.headingZ[key] = heading.z;
@@ -147,28 +211,6 @@ void reachHashed(SelfCollision& state, float thickest) {
     const Vec3 x = state.position[key];
     state.reach[key] = boxOf(x, x + state.move[key], state.slack[key] + thickest);
   }
-}
-
-// The mean displacement over the horizon of the awake self-colliding particles (summed in index order
-// in double: the same bytes every time). Zero when all are asleep.
-Vec3 meanDisplacement(std::span<const Cloth> cloths, const SelfCollision& state, float horizon, bool& anyAwake) {
-  double sx = 0.0, sy = 0.0, sz = 0.0;
-  std::size_t count = 0;
-  for (std::uint32_t c = 0; c < cloths.size(); ++c) {
-    if (!isColliding(state, c) || cloths[c].asleep) continue;
-    const ParticleArrays& p = cloths[c].particles;
-    for (std::uint32_t k = 0; k < p.size(); ++k) {
-      const Vec3 d = displacementOf(p, k);
-      sx += d.x;
-      sy += d.y;
-      sz += d.z;
-    }
-    count += p.size();
-  }
-  anyAwake = count > 0;
-  if (count == 0) return {};
-  const double scale = static_cast<double>(horizon) / static_cast<double>(count);
-  return {static_cast<float>(sx * scale), static_cast<float>(sy * scale), static_cast<float>(sz * scale)};
 }
 
 Aabb triangleSweep(const SelfCollision& state, std::uint32_t first, const std::uint32_t* corners) {
@@ -398,19 +440,18 @@ void keepLastSelfContacts(SelfCollision& state) {
 }
 
 void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, float horizon, bool stopAtOverflow,
-                      void (*wake)(void* context, std::uint32_t cloth), void* context) {
+                      const SelfSearchForces& forces, void (*wake)(void* context, std::uint32_t cloth), void* context) {
   state.contactCount = state.activeCount = 0;
   state.overflowed = false;
   state.travelInThicknesses = 0.0f;
   if (!state.any()) return;
-  bool anyAwake = false;
-  const Vec3 frame = meanDisplacement(cloths, state, horizon, anyAwake);
-  if (!anyAwake) return;
+  Vec3 frame;
+  if (!predictTravel(cloths, state, horizon, forces, frame)) return;
   float thickest = 0.0f;
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
     if (isColliding(state, c)) thickest = std::max(thickest, cloths[c].thickness);
   }
-  sweepParticles(cloths, state, frame, horizon);
+  sweepParticles(cloths, state, frame);
   const ParticleBounds bounds{
       state.position.data(), state.move.data(), state.slack.data(), state.headingX.data(), state.headingY.data(),
       state.headingZ.data(), thickest};

@@ -101,12 +101,22 @@ void reserveSelfCollision(SelfCollision& state, std::span<const Cloth> cloths);
 // (called before each search but a retry of the same one).
 void keepLastSelfContacts(SelfCollision& state);
 
+// What accelerates the particles besides their links and contacts, for predicting where they go: a
+// cloth blown hard from rest moves only by it in its first step (a light curtain in a 12 m/s wind
+// covers 12 cm in its first step from rest, and went through the curtain 6 cm behind it unseen).
+struct SelfSearchForces {
+  Vec3 gravity;                 // on every free particle
+  Vec3 wind;                    // WorldDef::wind: a cloth's free particles take it times its windPerPressure
+  bool air = false;             // with WorldDef::air: each cloth's mean airflow acceleration (the last substep's) too
+  float substepSeconds = 0.0f;  // the time x - x_prev is over
+};
+
 // Finds the candidates of the next `horizon` substeps (x - x_prev is over one; a fraction is a part
-// of one) from the positions and velocities now. Wakes a sleeping cloth that an awake one may reach
+// of one) from the positions, velocities and accelerations now. Wakes a sleeping cloth that an awake one may reach
 // (wake), so that it is simulated. With stopAtOverflow, it stops at the first candidate that does
 // not fit (SelfCollision::overflowed), for a caller that will search again over a shorter horizon.
 void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, float horizon, bool stopAtOverflow,
-                      void (*wake)(void* context, std::uint32_t cloth), void* context);
+                      const SelfSearchForces& forces, void (*wake)(void* context, std::uint32_t cloth), void* context);
 
 // At the start of a substep (after integration, whose previous positions are the substep's start):
 // decides each contact's side where the particle cannot have come through the face, and chooses

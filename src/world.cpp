@@ -92,9 +92,10 @@ struct World::State {
   void integrateOneCloth(std::uint32_t cloth, float dt, double seconds, float from, float to);
   void moveAttachedParticles(std::uint32_t cloth, float from, float to);
   void gatherColliderContacts(float from, float to);
-  void findSelfContacts(float horizon, bool stopAtOverflow);
+  void findSelfContacts(float horizon, bool stopAtOverflow, float dt);
   int findStepSelfContacts();
-  int findMidStepSelfContacts(int most);
+  int findMidStepSelfContacts(int most, float dt);
+  void primeAirflow(Cloth& cloth);
   void relax(float dt, int iterations, StepResult& result);
   float relaxationSweep(float dt, float& maxViolation, bool closing);
   bool isStateFinite() const;
@@ -204,6 +205,7 @@ ClothId World::State::addCloth(Cloth&& cloth) {
   if (def.sleep.enabled) reserveSleepState(sleep, cloths.size() + 1, def.maxSpheres);
   const bool selfColliding = cloth.selfCollision;
   cloths.push_back(std::move(cloth));
+  primeAirflow(cloths.back());
   if (selfColliding || selfCollision.any()) reserveSelfCollision(selfCollision, cloths);
   return {static_cast<std::uint32_t>(cloths.size() - 1), 0};
 }
@@ -317,14 +319,16 @@ void World::State::moveAttachedParticles(std::uint32_t clothIndex, float from, f
   if (moved) updateTetherAnchors(cloth);
 }
 
-// The self-collision candidates of the next `horizon` substeps (of the length x - x_prev is over),
-// waking a sleeping cloth that an awake one may reach; stopAtOverflow as drape::findSelfContacts.
-void World::State::findSelfContacts(float horizon, bool stopAtOverflow) {
+// The self-collision candidates of the next `horizon` substeps of dt seconds (the length x - x_prev
+// is over), waking a sleeping cloth that an awake one may reach; stopAtOverflow as
+// drape::findSelfContacts.
+void World::State::findSelfContacts(float horizon, bool stopAtOverflow, float dt) {
   const auto wake = [](void* context, std::uint32_t cloth) {
     State& s = *static_cast<State*>(context);
     wakeCloth(s.cloths[cloth], s.sleep);
   };
-  drape::findSelfContacts(cloths, selfCollision, horizon, stopAtOverflow, wake, this);
+  const SelfSearchForces forces{def.gravity, def.wind, def.air.has_value(), dt};
+  drape::findSelfContacts(cloths, selfCollision, horizon, stopAtOverflow, forces, wake, this);
 }
 
 // Before the step's substeps: the self-collision candidates of the whole step, or, where they do
@@ -336,26 +340,35 @@ int World::State::findStepSelfContacts() {
   keepLastSelfContacts(selfCollision);
   const auto base = static_cast<float>(def.solver.substeps);
   int searches = 1;
-  findSelfContacts(base, true);
+  findSelfContacts(base, true, substepSeconds());
   while (selfCollision.overflowed && searches < kMostSelfSearches) {
     searches *= 2;
-    findSelfContacts(base / static_cast<float>(searches), searches < kMostSelfSearches);
+    findSelfContacts(base / static_cast<float>(searches), searches < kMostSelfSearches, substepSeconds());
   }
   return searches;
 }
 
-// Within a step cut for self-collision, at the start of a substep: the candidates of the next `most`
-// substeps, or of a half, a quarter, ... of them while they do not fit (a fold gathers pace), one
-// substep at the least. Returns how many substeps they cover: the next search is due after them.
-int World::State::findMidStepSelfContacts(int most) {
+// Within a step cut for self-collision, at the start of a substep of dt seconds: the candidates of
+// the next `most` substeps, or of a half, a quarter, ... of them while they do not fit (a fold
+// gathers pace), one substep at the least. Returns how many substeps they cover: the next search is
+// due after them.
+int World::State::findMidStepSelfContacts(int most, float dt) {
   keepLastSelfContacts(selfCollision);
   int horizon = most;
-  findSelfContacts(static_cast<float>(horizon), horizon > 1);
+  findSelfContacts(static_cast<float>(horizon), horizon > 1, dt);
   while (selfCollision.overflowed && horizon > 1) {
     horizon /= 2;
-    findSelfContacts(static_cast<float>(horizon), horizon > 1);
+    findSelfContacts(static_cast<float>(horizon), horizon > 1, dt);
   }
   return horizon;
+}
+
+// The accelerations the air gives a self-colliding cloth now, for self-collision's first search to
+// predict its motion with (every substep computes them again before integrating, from the same
+// state).
+void World::State::primeAirflow(Cloth& cloth) {
+  if (!def.air || !cloth.selfCollision) return;
+  applyAerodynamics(cloth, *def.air, static_cast<double>(steps) * def.timestep, substepSeconds(), pool);
 }
 
 // seconds: the time at the start of the substep (the gusts'); from and to: the substep's span
@@ -819,7 +832,7 @@ StepResult World::step() {
     const float from = static_cast<float>(substep) * dt, to = static_cast<float>(substep + 1) * dt;
     const double seconds = static_cast<double>(s.steps) * s.def.timestep + static_cast<double>(substep) * dt;
     if (substep == nextSelfSearch)  // the next share of a step cut for self-collision
-      nextSelfSearch += s.findMidStepSelfContacts(std::min(substepsPerSearch, plan.substeps - substep));
+      nextSelfSearch += s.findMidStepSelfContacts(std::min(substepsPerSearch, plan.substeps - substep), dt);
     s.integrate(dt, seconds, from, to);
     s.wakeReached(dt, seconds, from, to);  // before contacts: none with a sleeping body
     if (s.selfCollision.contactCount > 0) updateSelfContactSides(s.cloths, s.selfCollision);
@@ -890,6 +903,7 @@ void World::setAir(const std::optional<AirDef>& air) {
     for (Cloth& cloth : state().cloths) makeAirflow(cloth);
   }
   state().def.air = air;
+  for (Cloth& cloth : state().cloths) state().primeAirflow(cloth);
   state().wakeAll();
 }
 
@@ -1017,6 +1031,7 @@ void World::setSelfCollision(ClothId cloth, bool on) {
   if (s.cloths[cloth.index].selfCollision == on) return;
   s.cloths[cloth.index].selfCollision = on;
   reserveSelfCollision(s.selfCollision, s.cloths);
+  s.primeAirflow(s.cloths[cloth.index]);
 }
 
 bool World::selfCollision(ClothId cloth) const {

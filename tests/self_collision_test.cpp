@@ -296,6 +296,46 @@ TEST(SelfCollision, CurtainsBlownIntoEachOtherDoNotInterpenetrate) {
   EXPECT_LT(closest, 0.0f) << "the front curtain must reach into the back one's folds, or nothing was tested";
 }
 
+struct BlownCase {
+  int substeps, iterations;
+};
+
+class LightCurtainBlownFromRest : public ::testing::TestWithParam<BlownCase> {};
+
+// A light curtain (0.1 kg, 32 x 32, 1 m) hung at rest 6 cm in front of a heavy one (5 kg) in a 12
+// m/s wind: the air accelerates it at several hundred m/s^2 from rest, so that it covers 12 cm in its
+// first step with no velocity to predict it by. No triangle of one passes through the other's at any
+// of 12 checks over 2 s, at the scenes' settings and the defaults. When the search predicted motion
+// from velocities alone, 123 to 129 pairs crossed in the first step and stayed crossed.
+TEST_P(LightCurtainBlownFromRest, DoesNotGoThroughTheCurtainBehind) {
+  const BlownCase c = GetParam();
+  WorldDef def = test::makeWorldDef(c.iterations, c.substeps, 1e-3f);
+  AirDef air;
+  air.wind = {0.0f, 0.0f, 12.0f};
+  def.air = air;
+  World world(def);
+  ClothDef front = test::makeCurtain(32, 1.0f, 1.5f, PinPattern::FirstRow, 0.0f);
+  front.mass = 0.1f;
+  front.selfCollision = true;
+  ClothDef back = test::makeCurtain(32, 1.0f, 1.5f, PinPattern::FirstRow, 0.06f);
+  back.mass = 5.0f;
+  back.selfCollision = true;
+  world.addCloth(front);
+  world.addCloth(back);
+  int worst = 0;
+  for (int step = 1; step <= 120; ++step) {
+    world.step();
+    if (step == 1 || step % 10 == 0) worst = std::max(worst, intersectingTrianglePairs(world));
+  }
+  EXPECT_EQ(worst, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(ScenesAndDefaults, LightCurtainBlownFromRest,
+                         ::testing::Values(BlownCase{4, 4}, BlownCase{1, 10}),
+                         [](const ::testing::TestParamInfo<BlownCase>& param) {
+                           return settingsName(32, param.param.substeps, param.param.iterations);
+                         });
+
 // A cloth dropped from 5 m lands at 10 m/s, 0.17 m a step, on a cloth lying on the ground: 17 times
 // the thickness in one step. It stays on top: where it lies over the lower cloth, it is a thickness
 // above it (less the solver's tolerance), and no triangles intersect.
