@@ -308,8 +308,9 @@ struct PinLines {
 std::vector<std::uint32_t> pinsAcross(const std::vector<std::uint32_t>& group, const std::vector<std::uint32_t>& near,
                                       const std::vector<Vec3>& rest, int resolutionU, int resolutionV) {
   const std::size_t stride = (group.size() * rest.size() + kExhaustiveBudget - 1) / kExhaustiveBudget;
-  const std::optional<PinLines> lines =
-      stride > 1 ? std::optional<PinLines>(std::in_place, group, resolutionU, resolutionV) : std::nullopt;
+  const std::optional<PinLines> lines = stride > 1 && resolutionU > 0
+                                            ? std::optional<PinLines>(std::in_place, group, resolutionU, resolutionV)
+                                            : std::nullopt;
   std::vector<std::uint32_t> across(near), candidates;
   for (std::size_t k = 0; k < rest.size(); ++k) {
     if (near[k] == k) continue;
@@ -336,6 +337,8 @@ std::vector<std::uint32_t> pinsAcross(const std::vector<std::uint32_t>& group, c
   return across;
 }
 
+}  // namespace
+
 // Lays two tether layers where all pins are one group and some particle has a pin across (above):
 // each particle tethered to its nearest pin and to its pin across. Each tether allows its straight
 // rest distance, so a particle on the line between the two can be nowhere else, and one beside it
@@ -345,8 +348,9 @@ std::vector<std::uint32_t> pinsAcross(const std::vector<std::uint32_t>& group, c
 // 13 cm at 1 x 10, and it ploughed the dimple along, stopping 35 % short of where Coulomb friction
 // says). Returns false, laying nothing, where no particle has a pin across.
 bool layTethersAcross(ClothTopology& topology, const std::vector<std::uint32_t>& group,
-                      const std::vector<std::uint32_t>& near, const std::vector<Vec3>& rest) {
-  const std::vector<std::uint32_t> across = pinsAcross(group, near, rest, topology.resolutionU, topology.resolutionV);
+                      const std::vector<std::uint32_t>& near, const std::vector<Vec3>& rest, int resolutionU,
+                      int resolutionV) {
+  const std::vector<std::uint32_t> across = pinsAcross(group, near, rest, resolutionU, resolutionV);
   if (across == near) return false;
   const auto anchorOf = [&](std::size_t layer, std::uint32_t k) { return layer == 0 ? near[k] : across[k]; };
   layTethers(
@@ -357,6 +361,8 @@ bool layTethersAcross(ClothTopology& topology, const std::vector<std::uint32_t>&
       });
   return true;
 }
+
+namespace {
 
 // Tethers each free particle to the nearest pin of each of its kMaxTetherLayers nearest groups of
 // pins, nearest group in layer 0 (Kim et al. 2012 attach a particle to every attachment; one per
@@ -379,7 +385,8 @@ void buildTethers(const ClothDef& def, ClothTopology& topology) {
     rest[k] = gridPosition(def, static_cast<int>(k % nu), static_cast<int>(k / nu));
   std::vector<std::vector<std::uint32_t>> nearest;
   for (const auto& group : groups) nearest.push_back(nearestPinsOf(def, topology, group, rest));
-  if (groups.size() != 1 || !layTethersAcross(topology, groups[0], nearest[0], rest)) {
+  if (groups.size() != 1 ||
+      !layTethersAcross(topology, groups[0], nearest[0], rest, def.resolutionU, def.resolutionV)) {
     layTethers(
         topology, count, groups.size(), [&](std::size_t g, std::uint32_t k) { return nearest[g][k]; },
         [&](std::size_t g, std::uint32_t k) { return lengthSquared(rest[k] - rest[nearest[g][k]]); },

@@ -181,6 +181,16 @@ void layTethers(ClothTopology& topology, std::size_t particles, std::size_t grou
   }
 }
 
+// Where all pins are one group (a border, a ring, scattered pins) of a cloth that is flat and convex
+// at rest, so that the straight rest distance between any two of its particles is their distance
+// along it: tethers each particle to its pin near[k] and to the pin on its far side that makes the
+// thinnest lens with that one (cloth_topology.cpp says how it is found; resolutionU and resolutionV
+// of a grid let a big one find the pins beyond a particle along the grid's lines, 0 for a mesh).
+// Returns false, laying nothing, where no particle has a pin across.
+bool layTethersAcross(ClothTopology& topology, const std::vector<std::uint32_t>& group,
+                      const std::vector<std::uint32_t>& near, const std::vector<Vec3>& rest, int resolutionU,
+                      int resolutionV);
+
 // Shortens by 2^-20 (a micrometre a metre, far under the links' tolerance) both tethers of each
 // particle that lies at rest on the straight line between its two anchors (an edge between two
 // pinned corners, a row of a net pinned round its border). Such a particle can be nowhere else, but

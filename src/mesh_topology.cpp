@@ -706,6 +706,71 @@ void nearestPinsAlongSurface(const SurfaceGraph& graph, const std::vector<std::u
   for (std::size_t k = 0; k < count; ++k) distanceOut[k] = static_cast<float>(distance[k]);
 }
 
+// Whether the mesh at rest is a flat, convex sheet: every vertex of a triangle within a
+// hundred-thousandth of the mesh's size of one plane, the triangles all facing one way, and their
+// area that of the convex hull of their corners in that plane (a hole, a notch or a fold makes it
+// less or more). Then the straight distance of any two of its points is their distance along it,
+// and tethers may be measured straight across it (layTethersAcross).
+bool isFlatConvexSheet(const std::vector<Vec3>& positions, const AlignedArray<std::uint32_t>& triangles) {
+  if (triangles.size() < 3) return false;
+  double nx = 0.0, ny = 0.0, nz = 0.0, area = 0.0;
+  const auto vertexOf = [&](std::size_t c) {
+    const Vec3& p = positions[triangles[c]];
+    return std::array<double, 3>{p.x, p.y, p.z};
+  };
+  for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
+    const auto a = vertexOf(t), b = vertexOf(t + 1), c = vertexOf(t + 2);
+    const double e[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, f[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double n[3] = {e[1] * f[2] - e[2] * f[1], e[2] * f[0] - e[0] * f[2], e[0] * f[1] - e[1] * f[0]};
+    nx += n[0], ny += n[1], nz += n[2];
+    area += std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  }
+  const double facing = std::sqrt(nx * nx + ny * ny + nz * nz);
+  if (!(facing > 0.0) || facing < area * (1.0 - 1e-6)) return false;  // (both twice the area)
+  nx /= facing, ny /= facing, nz /= facing;
+  // Two axes in the plane, and every corner's place in it and height over it.
+  const double ux[3] = {std::fabs(nx) < 0.9 ? 1.0 : 0.0, std::fabs(nx) < 0.9 ? 0.0 : 1.0, 0.0};
+  double u[3] = {ux[1] * nz - ux[2] * ny, ux[2] * nx - ux[0] * nz, ux[0] * ny - ux[1] * nx};
+  const double ul = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  for (double& x : u) x /= ul;
+  const double v[3] = {ny * u[2] - nz * u[1], nz * u[0] - nx * u[2], nx * u[1] - ny * u[0]};
+  const auto origin = vertexOf(0);
+  std::vector<std::array<double, 2>> planar;
+  double lowest = std::numeric_limits<double>::infinity(), highest = -lowest, size = 0.0;
+  for (std::size_t c = 0; c < triangles.size(); ++c) {
+    const auto p = vertexOf(c);
+    const double d[3] = {p[0] - origin[0], p[1] - origin[1], p[2] - origin[2]};
+    const double height = d[0] * nx + d[1] * ny + d[2] * nz;
+    lowest = std::min(lowest, height), highest = std::max(highest, height);
+    planar.push_back({d[0] * u[0] + d[1] * u[1] + d[2] * u[2], d[0] * v[0] + d[1] * v[1] + d[2] * v[2]});
+    size = std::max(size, std::hypot(planar.back()[0], planar.back()[1]));
+  }
+  if (highest - lowest > 1e-5 * size) return false;
+  // The convex hull's area (Andrew's monotone chain) against the triangles'.
+  std::sort(planar.begin(), planar.end());
+  planar.erase(std::unique(planar.begin(), planar.end()), planar.end());
+  const auto turn = [](const std::array<double, 2>& o, const std::array<double, 2>& a, const std::array<double, 2>& b) {
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+  };
+  std::vector<std::array<double, 2>> hull;
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::size_t base = hull.size();
+    for (std::size_t i = 0; i < planar.size(); ++i) {
+      const auto& p = planar[pass == 0 ? i : planar.size() - 1 - i];
+      while (hull.size() >= base + 2 && turn(hull[hull.size() - 2], hull.back(), p) <= 0.0) hull.pop_back();
+      hull.push_back(p);
+    }
+    hull.pop_back();
+  }
+  double hullArea = 0.0;  // twice it
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const auto& p = hull[i];
+    const auto& q = hull[(i + 1) % hull.size()];
+    hullArea += p[0] * q[1] - p[1] * q[0];
+  }
+  return std::fabs(std::fabs(hullArea) - area) <= 1e-5 * area;
+}
+
 void buildTethers(const MeshLinks& links, const std::vector<Vec3>& positions, const std::vector<std::uint8_t>& pinned,
                   ClothTopology& topology) {
   std::vector<std::vector<std::uint32_t>> groups = pinGroups(pinned, links);
@@ -720,6 +785,16 @@ void buildTethers(const MeshLinks& links, const std::vector<Vec3>& positions, co
   std::vector<std::vector<std::uint32_t>> anchors(groups.size());
   std::vector<std::vector<float>> distances(groups.size());
   for (std::size_t g = 0; g < groups.size(); ++g) nearestPinsAlongSurface(graph, groups[g], anchors[g], distances[g]);
+  // A flat, convex sheet pinned in one group (round its border, a ring) is held by the pins across
+  // too, as a grid is: along the surface alone, a disc 2 m across pinned at its rim sagged 13 to 18 cm
+  // under its weight and a ball at 1 x 10 and 4 x 2, and the ball slid 4 to 10 % past where Coulomb
+  // friction stops it. (Where the cloth is curved or concave the straight distance to a pin across
+  // is shorter than the way along it, and would pull it straight.)
+  if (groups.size() == 1 && isFlatConvexSheet(positions, topology.triangles) &&
+      layTethersAcross(topology, groups[0], anchors[0], positions, 0, 0)) {
+    shortenTethersOnLines(topology, positions);
+    return;
+  }
   const auto along = [&](std::size_t g, std::uint32_t k) { return distances[g][k]; };
   layTethers(
       topology, positions.size(), groups.size(), [&](std::size_t g, std::uint32_t k) { return anchors[g][k]; }, along,

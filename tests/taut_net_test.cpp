@@ -14,6 +14,7 @@
 #include <string>
 #include <tuple>
 
+#include "mesh_shapes.h"
 #include "test_support.h"
 
 namespace drape {
@@ -59,6 +60,42 @@ INSTANTIATE_TEST_SUITE_P(AnyResolutionWeightAndSettings, TautNet,
                          testing::Combine(testing::Values(16, 32, 64), testing::Values(0.1f, 1.0f, 10.0f),
                                           testing::Values(Settings{1, 10}, Settings{2, 5}, Settings{4, 2},
                                                           Settings{8, 10})));
+
+class TautMeshNet : public testing::TestWithParam<std::tuple<int, float, Settings>> {};
+
+// The same on a net made from a mesh: a disc 2 m across of 8 to 32 jittered rings (valences 4 to 8,
+// no rows), pinned at its rim. A flat, convex mesh pinned in one group is tethered across too
+// (mesh_topology.cpp, isFlatConvexSheet): the ball stops within 7 % of where Coulomb says (measured
+// -1.2 to -5.8 %) and lies within 1 cm of the net's plane (measured 2 to 9 mm). With tethers along
+// the surface alone, the disc sagged 13 to 18 cm under its weight and the ball, which slid 4 to 10 %
+// past Coulomb's stop. A particle of such a mesh lies off the straight line between its two pins,
+// in a lens a few millimetres thick, where a grid's lies on it: hence the wider bound.
+TEST_P(TautMeshNet, ABallSlidingOnItStopsNearWhereCoulombSays) {
+  const auto [rings, mass, settings] = GetParam();
+  const float mu = 0.5f, speed = 2.0f, radius = 0.1f;
+  World world(test::makeWorldDef(settings.iterations, settings.substeps));
+  MeshClothDef net = mesh_shapes::discMesh(rings, 1.0f, 1.0f);
+  net.pinned = mesh_shapes::discRim(rings);
+  net.mass = 1.0f;
+  net.friction = mu;
+  world.addCloth(net);
+  const Vec3 start{-0.4f, 1.0f + net.thickness + radius, 0.0f};
+  const SphereId ball = world.addSphere({start, {speed, 0.0f, 0.0f}, radius, mass});
+  float lowest = start.y;
+  for (int step = 0; step < 120; ++step) {
+    world.step();
+    lowest = std::min(lowest, world.sphere(ball).position.y);
+  }
+  const SphereState end = world.sphere(ball);
+  const float expected = speed * speed / (2.0f * mu * 9.81f);
+  EXPECT_NEAR(end.position.x - start.x, expected, 0.07f * expected);
+  EXPECT_LT(length(end.velocity), 0.01f);
+  EXPECT_LT(start.y - lowest, 0.01f) << "on the net, which hardly sags";
+}
+
+INSTANTIATE_TEST_SUITE_P(AnyResolutionWeightAndSettings, TautMeshNet,
+                         testing::Combine(testing::Values(8, 16, 32), testing::Values(0.1f, 10.0f),
+                                          testing::Values(Settings{1, 10}, Settings{4, 2})));
 
 // Faster slides, 5 and 10 m/s (2.55 and 10.2 m to Coulomb's stop), on a 24 m net (96 x 96, a 25 cm
 // mesh) at 1 x 10 and 4 x 2, 1 and 10 kg: within 5 % too (measured -0.1 to +0.3 %; when re-taking a

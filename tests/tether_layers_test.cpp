@@ -11,6 +11,8 @@
 
 #include "cloth_topology.h"
 #include "drape/drape.h"
+#include "mesh_shapes.h"
+#include "mesh_topology.h"
 #include "test_support.h"
 
 namespace drape {
@@ -93,6 +95,49 @@ TEST(TetherLayers, TheEdgeOfASheetPinnedAtItsCornersDoesNotJitterAtShortSteps) {
   }
   EXPECT_LT(fastestEdge, 1e-3f);
   EXPECT_GT(fastestInside, 0.01f) << "the sheet below the edges still swings";
+}
+
+// A mesh pinned in one group is tethered across only where it is a flat, convex sheet, where the
+// straight distance to any pin is the distance along the cloth: the disc pinned at its rim has two
+// layers, each particle's second pin on the far side of it; the same disc with its rim pinned but a
+// wedge cut out (concave), the quarter cylinder pinned along both its curved edges, and a disc with a
+// fold of one triangle flipped over keep one, along the surface.
+TEST(TetherLayers, AMeshIsTetheredAcrossOnlyWhereItIsFlatAndConvex) {
+  MeshClothDef disc = mesh_shapes::discMesh(8, 1.0f, 1.0f);
+  disc.pinned = mesh_shapes::discRim(8);
+  const MeshCloth flat = buildMeshCloth(disc);
+  ASSERT_EQ(flat.topology.tetherLayers, 2);
+  const std::size_t count = flat.positions.size();
+  int across = 0;
+  for (std::uint32_t k = 0; k < count; ++k) {
+    if (flat.pinned[k]) continue;
+    const Vec3 x = flat.positions[k];
+    const Vec3 a = flat.positions[flat.topology.tetherAnchor[k]],
+               b = flat.positions[flat.topology.tetherAnchor[count + k]];
+    EXPECT_LT(dot(a - x, b - x), 0.0f) << "particle " << k << ": its pins lie on either side of it";
+    ++across;
+  }
+  EXPECT_GT(across, 100);
+
+  MeshClothDef notched = disc;  // drop the triangles whose centre lies in a wedge of 60 degrees
+  notched.triangles.clear();
+  for (std::size_t t = 0; t < disc.triangles.size(); t += 3) {
+    const Vec3 centre = (disc.positions[disc.triangles[t]] + disc.positions[disc.triangles[t + 1]] +
+                         disc.positions[disc.triangles[t + 2]]) *
+                        (1.0f / 3.0f);
+    if (centre.x > 0.05f && std::fabs(centre.z) < 0.5f * centre.x) continue;
+    notched.triangles.insert(notched.triangles.end(), disc.triangles.begin() + t, disc.triangles.begin() + t + 3);
+  }
+  EXPECT_EQ(buildMeshCloth(notched).topology.tetherLayers, 1);
+
+  MeshClothDef strip = mesh_shapes::bentStrip(12, 6, 1.0f, 1.0f);
+  for (std::uint32_t i = 0; i < 12; ++i) strip.pinned.insert(strip.pinned.end(), {i, 5 * 12 + i});
+  for (std::uint32_t j = 1; j + 1 < 6; ++j) strip.pinned.insert(strip.pinned.end(), {j * 12, j * 12 + 11});
+  EXPECT_EQ(buildMeshCloth(strip).topology.tetherLayers, 1);
+
+  MeshClothDef folded = disc;  // one triangle turned the other way round: not one sheet facing one way
+  std::swap(folded.triangles[1], folded.triangles[2]);
+  EXPECT_EQ(buildMeshCloth(folded).topology.tetherLayers, 1);
 }
 
 }  // namespace
