@@ -771,6 +771,42 @@ bool isFlatConvexSheet(const std::vector<Vec3>& positions, const AlignedArray<st
   return std::fabs(std::fabs(hullArea) - area) <= 1e-5 * area;
 }
 
+// Most particle-pin-pin triples thinnestLensPins measures.
+constexpr std::size_t kLensPairBudget = std::size_t{1} << 26;
+
+// For every particle of a flat, convex sheet, the pin of `group` that makes the thinnest lens with a
+// pin on the particle's far side: the least |k - a| + |k - q| - |a - q| over pairs of pins (a, q)
+// with dot(q - k, a - k) < 0 at rest. A grid's particle lies on the line between its nearest pin and
+// the one across its row; a mesh's seldom does, and the pair round it whose line passes nearest it
+// holds it in a thinner lens than its nearest pin and the best across from that. Past
+// kLensPairBudget triples, the first pins of the pairs are every s-th of the group and the nearest,
+// s the least that keeps within it. The nearest pin for the pins.
+std::vector<std::uint32_t> thinnestLensPins(const std::vector<std::uint32_t>& group,
+                                            const std::vector<std::uint32_t>& nearest, const std::vector<Vec3>& rest) {
+  const std::size_t triples = group.size() * group.size() * rest.size();
+  const std::size_t stride = (triples + kLensPairBudget - 1) / kLensPairBudget;
+  std::vector<std::uint32_t> best(nearest);
+  for (std::size_t k = 0; k < rest.size(); ++k) {
+    if (nearest[k] == k) continue;
+    double thinnest = std::numeric_limits<double>::infinity();
+    const auto tryFirst = [&](std::uint32_t a) {
+      const Vec3 toA = rest[a] - rest[k];
+      const double toAk = distanceOf(rest[a], rest[k]);
+      for (std::uint32_t q : group) {
+        if (!(dot(rest[q] - rest[k], toA) < 0.0f)) continue;
+        const double slack = toAk + distanceOf(rest[q], rest[k]) - distanceOf(rest[q], rest[a]);
+        if (slack < thinnest) {
+          thinnest = slack;
+          best[k] = a;
+        }
+      }
+    };
+    tryFirst(nearest[k]);
+    for (std::size_t g = 0; g < group.size(); g += stride) tryFirst(group[g]);
+  }
+  return best;
+}
+
 void buildTethers(const MeshLinks& links, const std::vector<Vec3>& positions, const std::vector<std::uint8_t>& pinned,
                   ClothTopology& topology) {
   std::vector<std::vector<std::uint32_t>> groups = pinGroups(pinned, links);
@@ -791,7 +827,7 @@ void buildTethers(const MeshLinks& links, const std::vector<Vec3>& positions, co
   // friction stops it. (Where the cloth is curved or concave the straight distance to a pin across
   // is shorter than the way along it, and would pull it straight.)
   if (groups.size() == 1 && isFlatConvexSheet(positions, topology.triangles) &&
-      layTethersAcross(topology, groups[0], anchors[0], positions, 0, 0)) {
+      layTethersAcross(topology, groups[0], thinnestLensPins(groups[0], anchors[0], positions), positions, 0, 0)) {
     shortenTethersOnLines(topology, positions);
     return;
   }

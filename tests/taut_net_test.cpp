@@ -64,13 +64,15 @@ INSTANTIATE_TEST_SUITE_P(AnyResolutionWeightAndSettings, TautNet,
 class TautMeshNet : public testing::TestWithParam<std::tuple<int, float, Settings>> {};
 
 // The same on a net made from a mesh: a disc 2 m across of 8 to 32 jittered rings (valences 4 to 8,
-// no rows), pinned at its rim. A flat, convex mesh pinned in one group is tethered across too
-// (mesh_topology.cpp, isFlatConvexSheet): the ball stops within 7 % of where Coulomb says (measured
-// -1.2 to -5.8 %) and lies within 1 cm of the net's plane (measured 2 to 9 mm). With tethers along
-// the surface alone, the disc sagged 13 to 18 cm under its weight and the ball, which slid 4 to 10 %
-// past Coulomb's stop. A particle of such a mesh lies off the straight line between its two pins,
-// in a lens a few millimetres thick, where a grid's lies on it: hence the wider bound.
-TEST_P(TautMeshNet, ABallSlidingOnItStopsNearWhereCoulombSays) {
+// no rows), pinned at its rim. A flat, convex mesh pinned in one group is tethered across too, to
+// the pair of pins whose line passes nearest each particle (mesh_topology.cpp, isFlatConvexSheet and
+// thinnestLensPins): the ball stops within 5 % of where Coulomb says (measured -1.3 to +0.5 %) and
+// lies within 2 mm of the net's plane (measured 0.3 to 1.6 mm); at 4 x 2 the net still breathes
+// under it after 2 s (up to 9 mm/s, 1.4 mm/s after 8 s). With tethers along the surface alone, the
+// disc sagged 13 to 18 cm under its weight and the ball, which slid 4 to 10 % past Coulomb's stop;
+// tethered to its nearest pin and the best across from that one, it sagged 2 to 9 mm and the ball
+// stopped up to 5.8 % short (a particle of a mesh seldom lies on the line from its nearest pin).
+TEST_P(TautMeshNet, ABallSlidingOnItStopsWhereCoulombSays) {
   const auto [rings, mass, settings] = GetParam();
   const float mu = 0.5f, speed = 2.0f, radius = 0.1f;
   World world(test::makeWorldDef(settings.iterations, settings.substeps));
@@ -88,9 +90,9 @@ TEST_P(TautMeshNet, ABallSlidingOnItStopsNearWhereCoulombSays) {
   }
   const SphereState end = world.sphere(ball);
   const float expected = speed * speed / (2.0f * mu * 9.81f);
-  EXPECT_NEAR(end.position.x - start.x, expected, 0.07f * expected);
-  EXPECT_LT(length(end.velocity), 0.01f);
-  EXPECT_LT(start.y - lowest, 0.01f) << "on the net, which hardly sags";
+  EXPECT_NEAR(end.position.x - start.x, expected, 0.05f * expected);
+  EXPECT_LT(length(end.velocity), 0.02f);
+  EXPECT_LT(start.y - lowest, 0.002f) << "on the net, which hardly sags";
 }
 
 INSTANTIATE_TEST_SUITE_P(AnyResolutionWeightAndSettings, TautMeshNet,
