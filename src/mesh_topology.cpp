@@ -771,8 +771,8 @@ bool isFlatConvexSheet(const std::vector<Vec3>& positions, const AlignedArray<st
   return std::fabs(std::fabs(hullArea) - area) <= 1e-5 * area;
 }
 
-// Most particle-pin-pin triples thinnestLensPins measures.
-constexpr std::size_t kLensPairBudget = std::size_t{1} << 26;
+// Most particle-pin-pin triples thinnestLensPins measures (a few tenths of a second).
+constexpr std::size_t kLensPairBudget = std::size_t{1} << 24;
 
 // For every particle of a flat, convex sheet, the pin of `group` that makes the thinnest lens with a
 // pin on the particle's far side: the least |k - a| + |k - q| - |a - q| over pairs of pins (a, q)
@@ -780,11 +780,13 @@ constexpr std::size_t kLensPairBudget = std::size_t{1} << 26;
 // the one across its row; a mesh's seldom does, and the pair round it whose line passes nearest it
 // holds it in a thinner lens than its nearest pin and the best across from that. Past
 // kLensPairBudget triples, the first pins of the pairs are every s-th of the group and the nearest,
-// s the least that keeps within it. The nearest pin for the pins.
+// s the least that keeps within it; where the nearest alone would pass it (the 50,311-vertex disc
+// pinned round its 774 rim vertices), the nearest pin. The nearest pin for the pins.
 std::vector<std::uint32_t> thinnestLensPins(const std::vector<std::uint32_t>& group,
                                             const std::vector<std::uint32_t>& nearest, const std::vector<Vec3>& rest) {
-  const std::size_t triples = group.size() * group.size() * rest.size();
-  const std::size_t stride = (triples + kLensPairBudget - 1) / kLensPairBudget;
+  const std::size_t pairs = group.size() * rest.size();
+  if (2 * pairs > kLensPairBudget) return nearest;
+  const std::size_t stride = (pairs * group.size() + kLensPairBudget - 1) / kLensPairBudget;
   std::vector<std::uint32_t> best(nearest);
   for (std::size_t k = 0; k < rest.size(); ++k) {
     if (nearest[k] == k) continue;

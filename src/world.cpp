@@ -131,8 +131,11 @@ constexpr float kSelfTravelInThicknesses = 0.75f;
 // substeps of the settings' sweeps (the sweeps are shared between the substeps, at least 2 each).
 constexpr int kMostImpactSubsteps = 64;
 // Most self-collision searches a step may take when its candidates do not fit: a power of two that
-// divides kMostImpactSubsteps, so that every search starts a whole number of substeps.
-constexpr int kMostSelfSearches = 16;
+// divides kMostImpactSubsteps, so that every search starts a whole number of substeps. It bounds what
+// a scene that overflows whatever the horizon costs (a fuzzed 7 x 99 cloth, 4 cm thick, exploding
+// on the ground: 14 ms a step with one search, 250 ms with 16 shares halved again within the step,
+// 53 ms with 4 shares), and 4 shares fit the fine folds (FineFold).
+constexpr int kMostSelfSearches = 4;
 
 // Multiplies every displacement x - x_prev + carry by `ratio` (the substep length changed:
 // velocities are kept).
@@ -333,7 +336,7 @@ void World::State::findSelfContacts(float horizon, bool stopAtOverflow, float dt
 
 // Before the step's substeps: the self-collision candidates of the whole step, or, where they do
 // not fit (a fast fold of a cloth as fine as its thickness: up to 40 candidates a particle, against
-// room for 16), of a half, a quarter, ... of it, until they fit or the share is the
+// room for 16), of a half or a quarter of it, until they fit or the share is the
 // kMostSelfSearches-th of the step. Returns how many searches the step takes, each at the start of
 // its share of the substeps (findMidStepSelfContacts).
 int World::State::findStepSelfContacts() {
@@ -349,18 +352,12 @@ int World::State::findStepSelfContacts() {
 }
 
 // Within a step cut for self-collision, at the start of a substep of dt seconds: the candidates of
-// the next `most` substeps, or of a half, a quarter, ... of them while they do not fit (a fold
-// gathers pace), one substep at the least. Returns how many substeps they cover: the next search is
-// due after them.
+// the next `most` substeps (what does not fit is dropped and flagged). Returns how many substeps they
+// cover: the next search is due after them.
 int World::State::findMidStepSelfContacts(int most, float dt) {
   keepLastSelfContacts(selfCollision);
-  int horizon = most;
-  findSelfContacts(static_cast<float>(horizon), horizon > 1, dt);
-  while (selfCollision.overflowed && horizon > 1) {
-    horizon /= 2;
-    findSelfContacts(static_cast<float>(horizon), horizon > 1, dt);
-  }
-  return horizon;
+  findSelfContacts(static_cast<float>(most), false, dt);
+  return most;
 }
 
 // The accelerations the air gives a self-colliding cloth now, for self-collision's first search to

@@ -5,7 +5,7 @@
 ///
 /// One step, split into SolverSettings::substeps substeps, runs these stages in this order:
 ///  1. fire the cannons whose scripted time has come, find the self-collision candidates of the
-///     step (of its first half, quarter, ... where they would not fit; each later share is searched
+///     step (of its first half or quarter where they would not fit; each later share is searched
 ///     at its start), and plan the substeps: a step in which a sphere would travel more than 3 of a
 ///     cloth's links per substep, or a self-collision pair more than 3/4 of its thickness, is cut
 ///     into more (at most 64), the settings' sweeps shared between them (at least 2 each) --
@@ -43,8 +43,8 @@ namespace drape {
 enum StepFlags : std::uint32_t {
   kStepNonFinite = 1u << 0,       ///< a position became NaN or infinite; the state is unusable
   kStepSphereCapacity = 1u << 1,  ///< a scripted shot was refused: maxSpheres live already
-  /// More contacts than maxContacts, or self-collision candidates that did not fit even a
-  /// sixteenth of the step (or one substep); the extra ones were dropped.
+  /// More contacts than maxContacts, or self-collision candidates that did not fit even a quarter
+  /// of the step; the extra ones were dropped.
   kStepContactCapacity = 1u << 2,
 };
 
