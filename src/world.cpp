@@ -94,7 +94,7 @@ struct World::State {
   void gatherColliderContacts(float from, float to);
   void findSelfContacts(float horizon, bool stopAtOverflow, float dt);
   int findStepSelfContacts();
-  int findMidStepSelfContacts(int most, float dt);
+  void findMidStepSelfContacts(int substeps, float dt);
   void primeAirflow(Cloth& cloth);
   void relax(float dt, int iterations, StepResult& result);
   float relaxationSweep(float dt, float& maxViolation, bool closing);
@@ -352,12 +352,10 @@ int World::State::findStepSelfContacts() {
 }
 
 // Within a step cut for self-collision, at the start of a substep of dt seconds: the candidates of
-// the next `most` substeps (what does not fit is dropped and flagged). Returns how many substeps they
-// cover: the next search is due after them.
-int World::State::findMidStepSelfContacts(int most, float dt) {
+// the next `substeps` substeps (what does not fit is dropped and flagged).
+void World::State::findMidStepSelfContacts(int substeps, float dt) {
   keepLastSelfContacts(selfCollision);
-  findSelfContacts(static_cast<float>(most), false, dt);
-  return most;
+  findSelfContacts(static_cast<float>(substeps), false, dt);
 }
 
 // The accelerations the air gives a self-colliding cloth now, for self-collision's first search to
@@ -821,15 +819,14 @@ StepResult World::step() {
   const int selfSearches = s.selfCollision.any() ? s.findStepSelfContacts() : 1;
   const SubstepPlan plan = s.planSubsteps(selfSearches);
   const int substepsPerSearch = plan.substeps / selfSearches;
-  int nextSelfSearch = substepsPerSearch;
   const float ratio = static_cast<float>(s.def.solver.substeps) / static_cast<float>(plan.substeps);
   if (plan.substeps != s.def.solver.substeps) rescaleSubstepVelocities(s.cloths, s.spheres, ratio);
   const float dt = s.def.timestep / static_cast<float>(plan.substeps);
   for (int substep = 0; substep < plan.substeps; ++substep) {
     const float from = static_cast<float>(substep) * dt, to = static_cast<float>(substep + 1) * dt;
     const double seconds = static_cast<double>(s.steps) * s.def.timestep + static_cast<double>(substep) * dt;
-    if (substep == nextSelfSearch)  // the next share of a step cut for self-collision
-      nextSelfSearch += s.findMidStepSelfContacts(std::min(substepsPerSearch, plan.substeps - substep), dt);
+    if (substep > 0 && substep % substepsPerSearch == 0)  // the next share of a step cut for self-collision
+      s.findMidStepSelfContacts(substepsPerSearch, dt);
     s.integrate(dt, seconds, from, to);
     s.wakeReached(dt, seconds, from, to);  // before contacts: none with a sleeping body
     if (s.selfCollision.contactCount > 0) updateSelfContactSides(s.cloths, s.selfCollision);

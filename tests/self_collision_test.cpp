@@ -133,6 +133,27 @@ struct FoldCase {
   float height;  // of the cloth's top edge, metres: 1.2 meets the ball at 3 m/s, 3 at 7 m/s
 };
 
+// A 1 m cloth whose top edge is at `height`, 25 degrees from upright over the ball, so that it
+// folds onto it.
+ClothDef foldingCloth(int resolution, float height) {
+  ClothDef def = flatCloth(resolution, height, true);
+  def.origin = {-0.5f, height, -0.2f};
+  def.axisV = {0.0f, -0.906f, 0.423f};  // 25 degrees from the vertical
+  return def;
+}
+
+// The longest link along the rows of a grid cloth `resolution` particles wide, metres.
+float longestRowLink(const ClothView& v, int resolution) {
+  float longest = 0.0f;
+  for (int j = 0; j < resolution; ++j) {
+    for (int i = 0; i + 1 < resolution; ++i) {
+      const std::size_t a = static_cast<std::size_t>(j * resolution + i), b = a + 1;
+      longest = std::max(longest, length(Vec3{v.x[a] - v.x[b], v.y[a] - v.y[b], v.z[a] - v.z[b]}));
+    }
+  }
+  return longest;
+}
+
 class FastFold : public ::testing::TestWithParam<FoldCase> {};
 
 std::string foldCaseName(const ::testing::TestParamInfo<FoldCase>& param) {
@@ -153,9 +174,7 @@ std::string foldCaseName(const ::testing::TestParamInfo<FoldCase>& param) {
 TEST_P(FastFold, StaysUntangledAndComesToRest) {
   const FoldCase c = GetParam();
   World world = pileWorld(c.substeps, c.iterations);
-  ClothDef def = flatCloth(c.resolution, c.height, true);
-  def.origin = {-0.5f, c.height, -0.2f};
-  def.axisV = {0.0f, -0.906f, 0.423f};  // 25 degrees from the vertical
+  const ClothDef def = foldingCloth(c.resolution, c.height);
   const ClothId id = world.addCloth(def);
   const float spacing = 1.0f / static_cast<float>(c.resolution - 1);
   int most = 0;
@@ -164,13 +183,7 @@ TEST_P(FastFold, StaysUntangledAndComesToRest) {
     world.step();
     if (step > 120) continue;
     if (step % 15 == 0) most = std::max(most, intersectingTrianglePairs(world));
-    const ClothView v = world.cloth(id);
-    for (int j = 0; j < c.resolution; ++j) {
-      for (int i = 0; i + 1 < c.resolution; ++i) {
-        const std::size_t a = static_cast<std::size_t>(j * c.resolution + i), b = a + 1;
-        longest = std::max(longest, length(Vec3{v.x[a] - v.x[b], v.y[a] - v.y[b], v.z[a] - v.z[b]}) / spacing);
-      }
-    }
+    longest = std::max(longest, longestRowLink(world.cloth(id), c.resolution) / spacing);
   }
   EXPECT_LE(most, 5);
   EXPECT_LT(longest, 2.0f);
@@ -203,9 +216,7 @@ class FineFold : public ::testing::TestWithParam<FoldCase> {};
 TEST_P(FineFold, DropsFewCandidatesAndStaysUntangled) {
   const FoldCase c = GetParam();
   World world = pileWorld(c.substeps, c.iterations);
-  ClothDef def = flatCloth(c.resolution, c.height, true);
-  def.origin = {-0.5f, c.height, -0.2f};
-  def.axisV = {0.0f, -0.906f, 0.423f};
+  const ClothDef def = foldingCloth(c.resolution, c.height);
   const ClothId id = world.addCloth(def);
   const float spacing = 1.0f / static_cast<float>(c.resolution - 1);
   ASSERT_GT(def.thickness, 0.9f * spacing) << "not a cloth as fine as its thickness";
@@ -214,13 +225,7 @@ TEST_P(FineFold, DropsFewCandidatesAndStaysUntangled) {
   for (int step = 1; step <= 120; ++step) {
     if (world.step().flags & kStepContactCapacity) ++dropping;
     if (step % 15 == 0) most = std::max(most, intersectingTrianglePairs(world));
-    const ClothView v = world.cloth(id);
-    for (int j = 0; j < c.resolution; ++j) {
-      for (int i = 0; i + 1 < c.resolution; ++i) {
-        const std::size_t a = static_cast<std::size_t>(j * c.resolution + i), b = a + 1;
-        longest = std::max(longest, length(Vec3{v.x[a] - v.x[b], v.y[a] - v.y[b], v.z[a] - v.z[b]}) / spacing);
-      }
-    }
+    longest = std::max(longest, longestRowLink(world.cloth(id), c.resolution) / spacing);
   }
   EXPECT_LE(dropping, 2);
   EXPECT_LE(most, 5);
@@ -237,9 +242,7 @@ INSTANTIATE_TEST_SUITE_P(DefaultsAndScenes, FineFold,
 // pile lying still is back at the settings'.
 TEST(SelfCollision, FastPairsAloneCutTheStepIntoSubsteps) {
   World world = pileWorld(1, 10);
-  ClothDef def = flatCloth(48, 1.2f, true);
-  def.origin = {-0.5f, 1.2f, -0.2f};
-  def.axisV = {0.0f, -0.906f, 0.423f};
+  const ClothDef def = foldingCloth(48, 1.2f);
   world.addCloth(def);
   int most = 0;
   for (int step = 1; step <= 300; ++step) {
@@ -255,9 +258,7 @@ TEST(SelfCollision, FastPairsAloneCutTheStepIntoSubsteps) {
 // Self-collision switched off in the middle of a fast fold leaves no step asking for its substeps.
 TEST(SelfCollision, SwitchedOffMidFoldItAsksForNoSubsteps) {
   World world = pileWorld(1, 10);
-  ClothDef def = flatCloth(48, 1.2f, true);
-  def.origin = {-0.5f, 1.2f, -0.2f};
-  def.axisV = {0.0f, -0.906f, 0.423f};
+  const ClothDef def = foldingCloth(48, 1.2f);
   const ClothId cloth = world.addCloth(def);
   int step = 0, cut = 1;
   while (cut == 1 && ++step <= 60) cut = world.step().substeps;
