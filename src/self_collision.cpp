@@ -398,6 +398,7 @@ void reserveSelfCollision(SelfCollision& state, std::span<const Cloth> cloths) {
   state.contactCount = state.previousCount = state.activeCount = 0;
   state.overflowed = false;
   state.travelInThicknesses = 0.0f;  // no step of a world without self-collision asks for substeps
+  state.stepTravelInThicknesses = 0.0f;
   reserveQuietPatches(state.patches, cloths, state.clothFirst);
   if (count != state.keyCount || state.keyCloth.size() != count) sizeKeys(state, count);
   // A particle on no triangle is in no patch: every hash holds it.

@@ -91,6 +91,9 @@ struct SelfCollision {
   // predicted, in the pair's thicknesses (pairs of cloths with no thickness left out): what the
   // step's substeps must cut small enough (World's planSubsteps).
   float travelInThicknesses = 0.0f;
+  // The same over the last step's searches, per step (a share's times the shares): whether the next
+  // step is searched in shares from the start (World's findStepSelfContacts).
+  float stepTravelInThicknesses = 0.0f;
   bool any() const { return keyCount > 0; }
 };
 

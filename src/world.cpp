@@ -94,7 +94,7 @@ struct World::State {
   void gatherColliderContacts(float from, float to);
   void findSelfContacts(float horizon, bool stopAtOverflow, float dt);
   int findStepSelfContacts();
-  void findMidStepSelfContacts(int substeps, float dt);
+  void findMidStepSelfContacts(int substeps, int searches, float dt);
   void primeAirflow(Cloth& cloth);
   void relax(float dt, int iterations, StepResult& result);
   float relaxationSweep(float dt, float& maxViolation, bool closing);
@@ -136,6 +136,13 @@ constexpr int kMostImpactSubsteps = 64;
 // on the ground: 14 ms a step with one search, 250 ms with 16 shares halved again within the step,
 // 53 ms with 4 shares), and 4 shares fit the fine folds (FineFold).
 constexpr int kMostSelfSearches = 4;
+// A step is searched in shares from the start when the last step's candidates travelled farther than
+// this many of their thickness relative to their triangles in one share: a search looks as far
+// round each triangle as its pairs may travel over its horizon, so its candidates, each looked at in
+// every substep, grow faster than the horizon. The 64 x 64 pile's impact, searched whole: 21,000
+// candidates a step and 8 substeps; in halves and quarters: 4,900 in all and 4 to 5 substeps, 14
+// to 9 ms a step. (Probes: 2 searched its settling in halves too, 6 its impact whole.)
+constexpr float kShareTravelInThicknesses = 3.0f;
 
 // Multiplies every displacement x - x_prev + carry by `ratio` (the substep length changed:
 // velocities are kept).
@@ -334,28 +341,35 @@ void World::State::findSelfContacts(float horizon, bool stopAtOverflow, float dt
   drape::findSelfContacts(cloths, selfCollision, horizon, stopAtOverflow, forces, wake, this);
 }
 
-// Before the step's substeps: the self-collision candidates of the whole step, or, where they do
+// Before the step's substeps: the self-collision candidates of the whole step, or of its first half
+// or quarter where the last step's candidates travelled far (kShareTravelInThicknesses) or these do
 // not fit (a fast fold of a cloth as fine as its thickness: up to 40 candidates a particle, against
-// room for 16), of a half or a quarter of it, until they fit or the share is the
-// kMostSelfSearches-th of the step. Returns how many searches the step takes, each at the start of
-// its share of the substeps (findMidStepSelfContacts).
+// room for 16), halving the share until they fit or it is the kMostSelfSearches-th of the step.
+// Returns how many searches the step takes, each at the start of its share of the substeps
+// (findMidStepSelfContacts).
 int World::State::findStepSelfContacts() {
   keepLastSelfContacts(selfCollision);
   const auto base = static_cast<float>(def.solver.substeps);
   int searches = 1;
-  findSelfContacts(base, true, substepSeconds());
+  while (searches < kMostSelfSearches &&
+         !(selfCollision.stepTravelInThicknesses <= kShareTravelInThicknesses * static_cast<float>(searches)))
+    searches *= 2;  // (written so that a NaN travel asks for the most)
+  findSelfContacts(base / static_cast<float>(searches), searches < kMostSelfSearches, substepSeconds());
   while (selfCollision.overflowed && searches < kMostSelfSearches) {
     searches *= 2;
     findSelfContacts(base / static_cast<float>(searches), searches < kMostSelfSearches, substepSeconds());
   }
+  selfCollision.stepTravelInThicknesses = selfCollision.travelInThicknesses * static_cast<float>(searches);
   return searches;
 }
 
-// Within a step cut for self-collision, at the start of a substep of dt seconds: the candidates of
-// the next `substeps` substeps (what does not fit is dropped and flagged).
-void World::State::findMidStepSelfContacts(int substeps, float dt) {
+// Within a step cut for self-collision into `searches` shares, at the start of a substep of dt
+// seconds: the candidates of the next `substeps` substeps (what does not fit is dropped and flagged).
+void World::State::findMidStepSelfContacts(int substeps, int searches, float dt) {
   keepLastSelfContacts(selfCollision);
   findSelfContacts(static_cast<float>(substeps), false, dt);
+  selfCollision.stepTravelInThicknesses =
+      std::max(selfCollision.stepTravelInThicknesses, selfCollision.travelInThicknesses * static_cast<float>(searches));
 }
 
 // The accelerations the air gives a self-colliding cloth now, for self-collision's first search to
@@ -826,7 +840,7 @@ StepResult World::step() {
     const float from = static_cast<float>(substep) * dt, to = static_cast<float>(substep + 1) * dt;
     const double seconds = static_cast<double>(s.steps) * s.def.timestep + static_cast<double>(substep) * dt;
     if (substep > 0 && substep % substepsPerSearch == 0)  // the next share of a step cut for self-collision
-      s.findMidStepSelfContacts(substepsPerSearch, dt);
+      s.findMidStepSelfContacts(substepsPerSearch, selfSearches, dt);
     s.integrate(dt, seconds, from, to);
     s.wakeReached(dt, seconds, from, to);  // before contacts: none with a sleeping body
     if (s.selfCollision.contactCount > 0) updateSelfContactSides(s.cloths, s.selfCollision);
