@@ -831,6 +831,7 @@ StepResult World::step() {
   result.flags |= s.fireScheduledCannons();
   if (s.sleep.sleeping > 0) s.wakeDisturbedBodies();
   const int selfSearches = s.selfCollision.any() ? s.findStepSelfContacts() : 1;
+  result.selfSearches = s.selfCollision.any() ? selfSearches : 0;
   const SubstepPlan plan = s.planSubsteps(selfSearches);
   const int substepsPerSearch = plan.substeps / selfSearches;
   const float ratio = static_cast<float>(s.def.solver.substeps) / static_cast<float>(plan.substeps);

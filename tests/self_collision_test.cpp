@@ -264,7 +264,29 @@ TEST(SelfCollision, SwitchedOffMidFoldItAsksForNoSubsteps) {
   while (cut == 1 && ++step <= 60) cut = world.step().substeps;
   ASSERT_GT(cut, 1) << "the fold never asked for substeps: nothing was tested";
   world.setSelfCollision(cloth, false);
-  EXPECT_EQ(world.step().substeps, 1);
+  const StepResult off = world.step();
+  EXPECT_EQ(off.substeps, 1);
+  EXPECT_EQ(off.selfSearches, 0);
+}
+
+// A search looks as far round each triangle as its pairs may travel over its horizon, so where they
+// travel far its candidates grow faster than the horizon: the 64 x 64 pile at the scenes' settings
+// is searched whole as it falls flat and once it lies still, and in shares of the step while it
+// folds onto the ball (searched whole, its impact found 21,000 candidates a step and needed 8
+// substeps; in shares, 4,900 in all and 4 to 5), with room for every candidate throughout.
+TEST(SelfCollision, AStepWhosePairsTravelFarIsSearchedInShares) {
+  World world = pileWorld(4, 4);
+  world.addCloth(flatCloth(64, 0.8f, true));
+  int most = 0;
+  for (int step = 1; step <= 180; ++step) {
+    const StepResult result = world.step();
+    EXPECT_EQ(result.flags & kStepContactCapacity, 0u) << "step " << step;
+    if (step <= 15 || step > 60) {
+      EXPECT_EQ(result.selfSearches, 1) << "step " << step;
+    }
+    most = std::max(most, result.selfSearches);
+  }
+  EXPECT_GE(most, 2);
 }
 
 // Two curtains 6 cm apart, hung by their top rows in an 8 m/s wind: the light one upwind is blown

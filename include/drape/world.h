@@ -52,8 +52,13 @@ enum StepFlags : std::uint32_t {
 struct StepResult {
   int iterations = 0;  ///< relaxation sweeps used, the most over this step's substeps
   /// Substeps this step was cut into: SolverSettings::substeps, or more in a step where a sphere
-  /// hits cloth so fast that it would travel more than a few of its links in one substep.
+  /// hits cloth so fast that it would travel more than a few of its links in one substep, or where
+  /// self-colliding cloth moves fast past itself (docs/physics.md, "Self-collision").
   int substeps = 0;
+  /// Self-collision searches of this step: 0 without self-collision, 1 for the whole step, or 2 or 4,
+  /// each over its share of the substeps, in a step whose candidate pairs travelled far relative to
+  /// each other in the last step or do not fit their room.
+  int selfSearches = 0;
   float maxViolation = 0.0f;  ///< largest relative stretch |l - r| / l met in the last sweep
   int contacts = 0;           ///< sphere-sphere plus sphere-cloth candidate contacts, last substep
   int liveSpheres = 0;        ///< active spheres after the step
