@@ -36,6 +36,10 @@ class ParticleHash {
   template <typename Visit>
   void forEachOverlap(const Aabb& box, Visit&& visit) const;
 
+  // The same particles in the same order, written to `out` (room for every particle built; returns
+  // how many): each bucket's entries tested a SIMD block at a time, where the machine has them.
+  std::uint32_t overlapping(const Aabb& box, std::uint32_t* out) const;
+
  private:
   struct Cell {
     int x = 0, y = 0, z = 0;
@@ -55,6 +59,15 @@ class ParticleHash {
   // Writes the entries (bucket and key, in the particles' order) of every particle that `only` keeps
   // to the pending arrays at this cell size: false when they do not fit.
   bool collectEntries(std::uint32_t count, const std::uint8_t* only, std::uint32_t& pending);
+  // Lays the placed entries out by side for the SIMD scans (entryKey and the rest below).
+  void layOutEntries(std::size_t bucketCount);
+#if defined(__x86_64__) || defined(_M_X64)
+  std::uint32_t overlappingAvx512(const Aabb& box, std::uint32_t* out) const;
+  std::uint32_t overlappingAvx2(const Aabb& box, std::uint32_t* out) const;
+#endif
+  // Whether a box particle's entry at `here` is where its overlap with `box` begins (forEachOverlap's
+  // test).
+  bool beginsHere(std::uint32_t e, const Aabb& box, Cell here) const;
 
   static constexpr float kFarthestCell = 1 << 20;
   static constexpr std::uint32_t kBoxEntry = 1u << 31;  // set on the key of a box particle's entries
@@ -62,6 +75,13 @@ class ParticleHash {
   AlignedArray<std::uint32_t> cellStart_;  // bucket b holds entries [cellStart_[b], cellStart_[b + 1])
   AlignedArray<std::uint32_t> entries_;    // particle keys (kBoxEntry for a box particle), by bucket
   AlignedArray<std::uint32_t> pendingBucket_, pendingKey_;
+  // The entries by side, in their order (padded by a SIMD block): the particle, its box (empty for
+  // a box particle's entry that repeats the one before it in its bucket: met once only), and the
+  // cell of a point particle's position (kBoxCell for a box particle's entry).
+  AlignedArray<std::uint32_t> entryKey_;
+  AlignedArray<float> entryMinX_, entryMinY_, entryMinZ_, entryMaxX_, entryMaxY_, entryMaxZ_;
+  AlignedArray<std::int32_t> entryCellX_, entryCellY_, entryCellZ_;
+  static constexpr std::int32_t kBoxCell = INT32_MIN;  // below every clamped coordinate
   const Vec3* positions_ = nullptr;
   const Aabb* boxes_ = nullptr;
   std::uint32_t bucketMask_ = 0;

@@ -322,11 +322,13 @@ void findTriangleContacts(std::span<const Cloth> cloths, SelfCollision& state, s
 void findPatchContacts(std::span<const Cloth> cloths, SelfCollision& state, std::uint32_t patch) {
   const QuietPatches& patches = state.patches;
   state.nearby.clear();
-  state.hash.forEachOverlap(patches.sweep[patch], [&](std::uint32_t key) {
+  const std::uint32_t metCount = state.hash.overlapping(patches.sweep[patch], state.met.data());
+  for (std::uint32_t i = 0; i < metCount; ++i) {
+    const std::uint32_t key = state.met[i];
     const std::uint32_t cloth = state.keyCloth[key];
     state.nearby.add(
         {key, cloth, state.reach[key], state.rest[key], state.position[key], state.move[key], cloths[cloth].thickness});
-  });
+  }
   state.nearby.padLanes();
   for (std::uint32_t slot = patches.patchStart[patch]; slot < patches.patchStart[patch + 1]; ++slot) {
     findTriangleContacts(cloths, state, patches.patchCloth[patch], slot);
@@ -375,6 +377,7 @@ void sizeKeys(SelfCollision& state, std::uint32_t count) {
   state.rest = AlignedArray<Vec3>(count);
   state.nearby.reserve(count);
   state.overlapping = AlignedArray<std::uint32_t>(count, Unfilled{});
+  state.met = AlignedArray<std::uint32_t>(count, Unfilled{});
   state.hash.reserve(count);
   state.hashed = AlignedArray<std::uint8_t>(count);
   state.unpatched = AlignedArray<std::uint8_t>(count);

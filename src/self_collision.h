@@ -71,6 +71,7 @@ struct SelfCollision {
   AlignedArray<float> slack;  // per key: how far it may stray from that path
   AlignedArray<float> headingX, headingY, headingZ;  // per key: where it is heading by the step's end
   AlignedArray<Vec3> rest;                           // per key: its rest position (restPositionOf)
+  AlignedArray<std::uint32_t> met;                   // the keys a patch's query of the hash met
   NearbyParticles nearby;                            // the particles a patch's query found
   AlignedArray<std::uint32_t> overlapping;           // which of them may meet a triangle (places in nearby)
   QuietPatches patches;                              // where no contact can be: their triangles are not looked at

@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "drape/simd.h"
+
 namespace drape {
 namespace {
 
@@ -72,6 +74,49 @@ TEST(ParticleHash, AMaskLeavesOutItsParticlesAndNoOther) {
     hash.forEachOverlap(query, [&](std::uint32_t k) { ++met[k]; });
     for (std::uint32_t k = 0; k < count; ++k) {
       ASSERT_EQ(met[k], only[k] != 0 && boxes[k].overlaps(query) ? 1 : 0) << "particle " << k << ", query " << q;
+    }
+  }
+}
+
+// ParticleHash::overlapping scans each bucket a SIMD block at a time: at every level it meets the
+// particles forEachOverlap meets, in the same order (self-collision's candidates follow that order),
+// for point and box particles alike, the box ones' repeated entries met once, and the masked ones not
+// at all.
+TEST(ParticleHash, TheSimdScanMeetsWhatTheScalarQueryMeetsInItsOrder) {
+  std::vector<Vec3> positions;
+  std::vector<Aabb> boxes;
+  std::vector<std::uint8_t> only;
+  for (int k = 0; k < 400; ++k) {
+    // A jittered block of points, 12 a cell along its rows so that buckets hold more than a block.
+    const Vec3 p{0.004f * static_cast<float>(k % 40) + 0.0013f * static_cast<float>(k % 7),
+                 0.01f * static_cast<float>(k / 40), 0.003f * static_cast<float>(k % 3)};
+    const float reach = k % 23 == 0 ? 0.12f : 0.004f;  // fast particles with boxes over many cells
+    positions.push_back(p);
+    boxes.push_back({p - Vec3{reach, reach, 0.5f * reach}, p + Vec3{reach, 0.5f * reach, reach}});
+    only.push_back(k % 11 == 0 ? 0 : 1);
+  }
+  const auto count = static_cast<std::uint32_t>(positions.size());
+  ParticleHash hash;
+  hash.reserve(count);
+  // Cells of 5 cm in a table of 1,024 buckets: the fast particles' boxes share buckets.
+  hash.build(positions.data(), boxes.data(), count, 0.05f, 0.008f, only.data());
+  const SimdLevel detected = detectedSimdLevel();
+  std::vector<std::uint32_t> out(count);
+  for (int q = 0; q < 60; ++q) {
+    const Vec3 corner{0.003f * static_cast<float>(q) - 0.02f, 0.0017f * static_cast<float>(q) - 0.01f, -0.01f};
+    const Aabb query{corner, corner + Vec3{0.03f + 0.001f * static_cast<float>(q), 0.04f, 0.02f}};
+    std::vector<std::uint32_t> expected;
+    hash.forEachOverlap(query, [&](std::uint32_t k) { expected.push_back(k); });
+    for (const SimdLevel level : {SimdLevel::Scalar, SimdLevel::Avx2, SimdLevel::Avx512}) {
+      if (static_cast<int>(level) > static_cast<int>(detected)) continue;
+      setSimdLevel(level);
+      const std::uint32_t found = hash.overlapping(query, out.data());
+      setSimdLevel(detected);
+      ASSERT_EQ(std::vector<std::uint32_t>(out.begin(), out.begin() + found), expected)
+          << "query " << q << " at " << simdLevelName(level);
+    }
+    if (q == 0) {
+      ASSERT_FALSE(expected.empty()) << "the query met nothing: nothing was tested";
     }
   }
 }
