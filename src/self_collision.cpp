@@ -152,13 +152,18 @@ bool predictTravel(std::span<const Cloth> cloths, SelfCollision& state, float ho
     const std::uint32_t first = state.clothFirst[c];
     if (cloth.asleep) {  // a sleeping cloth does not move
       std::fill(state.move.data() + first, state.move.data() + first + p.size(), Vec3{});
+      std::fill(state.displacement.data() + first, state.displacement.data() + first + p.size(), Vec3{});
+      state.push[c] = {};
       continue;
     }
-    const Vec3 pushed = accelerationOver(
-        forces.gravity + forces.wind * cloth.windPerPressure + (forces.air ? meanAirAcceleration(cloth) : Vec3{}),
-        horizon, forces.substepSeconds);
+    const Vec3 acceleration =
+        forces.gravity + forces.wind * cloth.windPerPressure + (forces.air ? meanAirAcceleration(cloth) : Vec3{});
+    const Vec3 pushed = accelerationOver(acceleration, horizon, forces.substepSeconds);
+    state.push[c] = acceleration * (forces.substepSeconds * forces.substepSeconds);
     for (std::uint32_t k = 0; k < p.size(); ++k) {
-      Vec3 travel = displacementOf(p, k) * horizon;
+      const Vec3 displacement = displacementOf(p, k);
+      state.displacement[first + k] = displacement;
+      Vec3 travel = displacement * horizon;
       if (p.inverseMass[k] > 0.0f) travel += pushed;
       state.move[first + k] = travel;
       sx += travel.x;
@@ -180,7 +185,7 @@ void sweepParticles(std::span<const Cloth> cloths, SelfCollision& state, Vec3 fr
     if (!isColliding(state, c)) continue;
     const Cloth& cloth = cloths[c];
     const ParticleArrays& p = cloth.particles;
-    const float thicknessSlack = kSlackOfThickness * cloth.thickness;
+    const float thicknessSlack = (kSlackOfThickness + state.skin) * cloth.thickness;
     for (std::uint32_t k = 0; k < p.size(); ++k) {
       const std::uint32_t key = state.clothFirst[c] + k;
       const Vec3 x = positionOf(p, k);
@@ -272,7 +277,7 @@ void findTriangleContacts(std::span<const Cloth> cloths, SelfCollision& state, s
                           spread,
                           owner.thickness,
                           kSlackOfTravel,
-                          kSlackOfThickness};
+                          kSlackOfThickness + state.skin};
   const std::uint32_t passCount = filterNearby(state.nearby, query, state.overlapping.data());
   for (std::uint32_t o = 0; o < passCount; ++o) {
     const std::uint32_t key = state.nearby.key[state.overlapping[o]];
@@ -291,7 +296,8 @@ void findTriangleContacts(std::span<const Cloth> cloths, SelfCollision& state, s
     // (`within`).
     const Vec3 rel = state.move[key] - cornerMove;
     const float thickness = pairThickness(cloth, owner);
-    const float within = thickness + spread + kSlackOfTravel * length(rel) + kSlackOfThickness * thickness;
+    const float within =
+        thickness + spread + kSlackOfTravel * length(rel) + (kSlackOfThickness + state.skin) * thickness;
     // (filterNearby tested the path's box against the corners' box: mayReach.) The plane and the
     // ball round the particle's start tell most pairs apart cheaply; the path itself, swept past the
     // triangle, the rest of those that move by more than the slack.
@@ -369,6 +375,7 @@ void sizeKeys(SelfCollision& state, std::uint32_t count) {
   state.keyCloth = AlignedArray<std::uint32_t>(count);
   state.reach = AlignedArray<Aabb>(count);
   state.move = AlignedArray<Vec3>(count);
+  state.displacement = AlignedArray<Vec3>(count);
   state.slack = AlignedArray<float>(count);
   state.position = AlignedArray<Vec3>(count);
   state.headingX = AlignedArray<float>(count);
@@ -402,6 +409,8 @@ void reserveSelfCollision(SelfCollision& state, std::span<const Cloth> cloths) {
   state.overflowed = false;
   state.travelInThicknesses = 0.0f;  // no step of a world without self-collision asks for substeps
   state.stepTravelInThicknesses = 0.0f;
+  state.push.assign(cloths.size(), Vec3{});
+  forgetSelfSearch(state);  // its keys and cloths may have changed
   reserveQuietPatches(state.patches, cloths, state.clothFirst);
   if (count != state.keyCount || state.keyCloth.size() != count) sizeKeys(state, count);
   // A particle on no triangle is in no patch: every hash holds it.
@@ -443,8 +452,10 @@ void keepLastSelfContacts(SelfCollision& state) {
   state.contactCount = state.activeCount = 0;
 }
 
-void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, float horizon, bool stopAtOverflow,
+void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, float horizon, float skin, bool stopAtOverflow,
                       const SelfSearchForces& forces, void (*wake)(void* context, std::uint32_t cloth), void* context) {
+  state.horizon = horizon;
+  state.skin = skin;
   state.contactCount = state.activeCount = 0;
   state.overflowed = false;
   state.travelInThicknesses = 0.0f;
@@ -462,17 +473,71 @@ void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, float horiz
   findQuietPatches(state.patches, cloths, state.clothFirst, bounds);
   // Cells somewhat smaller than a query (a patch's sweep and a resting particle's reach on either
   // side); particles that reach up to twice as far as a resting one are points in it.
-  const float resting = (1.0f + kSlackOfThickness) * thickest;
+  const float resting = (1.0f + kSlackOfThickness + state.skin) * thickest;
   const float cell = 0.7f * (state.patches.meanSweepSide + 2.0f * resting);
   markHashed(state);
   reachHashed(state, thickest);
   state.hash.build(state.position.data(), state.reach.data(), state.keyCount, std::max(cell, 1e-6f), 2.0f * resting,
                    state.hashed.data());
+  state.searchedPatches = 0;
   for (std::uint32_t p = 0; p < state.patches.patchCount && !(stopAtOverflow && state.overflowed); ++p) {
-    if (!state.patches.quiet[p]) findPatchContacts(cloths, state, p);
+    if (state.patches.quiet[p]) continue;
+    findPatchContacts(cloths, state, p);
+    ++state.searchedPatches;
   }
   rememberSides(state);
   wakeReached(cloths, state, wake, context);
+}
+
+namespace {
+
+// Where the last search predicted a particle to be `n` substeps after it, less where it was
+// (predictTravel's prediction, which is over its horizon).
+Vec3 predictedTravel(const SelfCollision& state, std::uint32_t cloth, std::uint32_t key, bool free, float n) {
+  Vec3 travel = state.displacement[key] * n;
+  if (free) travel += state.push[cloth] * (0.5f * n * (n + 1.0f));
+  return travel;
+}
+
+// How far a particle is, `elapsed` substeps after the last search, from where it predicted.
+Vec3 predictionError(const SelfCollision& state, const ParticleArrays& p, std::uint32_t cloth, std::uint32_t k,
+                     float elapsed) {
+  const std::uint32_t key = state.clothFirst[cloth] + k;
+  return positionOf(p, k) -
+         (state.position[key] + predictedTravel(state, cloth, key, p.inverseMass[k] > 0.0f, elapsed));
+}
+
+}  // namespace
+
+bool selfSearchHolds(std::span<const Cloth> cloths, const SelfCollision& state, float elapsed, float skin) {
+  if (!state.any() || !(elapsed <= state.horizon)) return false;
+  double sx = 0.0, sy = 0.0, sz = 0.0;
+  std::size_t count = 0;
+  for (std::uint32_t c = 0; c < cloths.size(); ++c) {
+    if (!isColliding(state, c)) continue;
+    const ParticleArrays& p = cloths[c].particles;
+    for (std::uint32_t k = 0; k < p.size(); ++k) {
+      const Vec3 e = predictionError(state, p, c, k, elapsed);
+      sx += e.x;
+      sy += e.y;
+      sz += e.z;
+    }
+    count += p.size();
+  }
+  if (count == 0) return false;
+  const double scale = 1.0 / static_cast<double>(count);
+  const Vec3 mean{static_cast<float>(sx * scale), static_cast<float>(sy * scale), static_cast<float>(sz * scale)};
+  for (std::uint32_t c = 0; c < cloths.size(); ++c) {
+    if (!isColliding(state, c)) continue;
+    const ParticleArrays& p = cloths[c].particles;
+    const float tolerance = skin * cloths[c].thickness;
+    const float tolerance2 = tolerance * tolerance;
+    for (std::uint32_t k = 0; k < p.size(); ++k) {
+      // (written so that a NaN error does not hold)
+      if (!(lengthSquared(predictionError(state, p, c, k, elapsed) - mean) <= tolerance2)) return false;
+    }
+  }
+  return true;
 }
 
 namespace {

@@ -95,6 +95,19 @@ struct SelfCollision {
   // The same over the last step's searches, per step (a share's times the shares): whether the next
   // step is searched in shares from the start (World's findStepSelfContacts).
   float stepTravelInThicknesses = 0.0f;
+  // The last search's prediction, to tell whether its candidates still serve a later step
+  // (selfSearchHolds): its horizon in substeps, the skin it looked round the particles' paths with
+  // besides the slack (in thicknesses), per key the displacement x - x_prev it predicted with, per
+  // cloth what its acceleration adds in a substep (a dt^2; zero for a sleeping cloth).
+  float horizon = 0.0f, skin = 0.0f;
+  AlignedArray<Vec3> displacement;
+  std::vector<Vec3> push;
+  // A search of cloths that move little and as predicted looks ahead over several steps, and its
+  // candidates serve each of them while its prediction holds (World's findStepSelfContacts): the
+  // steps it spans (0 when its prediction no longer counts: the step was searched in shares, or the
+  // world was changed by a call since), how many of them have begun, and what the next one spans.
+  int spanSteps = 0, spanStepsBegun = 0, nextSpanSteps = 1;
+  std::uint32_t searchedPatches = 0;  // the patches the last search looked at (those not quiet)
   bool any() const { return keyCount > 0; }
 };
 
@@ -116,11 +129,28 @@ struct SelfSearchForces {
 };
 
 // Finds the candidates of the next `horizon` substeps (x - x_prev is over one; a fraction is a part
-// of one) from the positions, velocities and accelerations now. Wakes a sleeping cloth that an awake one may reach
+// of one) from the positions, velocities and accelerations now, looking round each particle's
+// predicted path by the slack and `skin` thicknesses more (room for candidates that are to serve
+// several steps: selfSearchHolds). Wakes a sleeping cloth that an awake one may reach
 // (wake), so that it is simulated. With stopAtOverflow, it stops at the first candidate that does
 // not fit (SelfCollision::overflowed), for a caller that will search again over a shorter horizon.
-void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, float horizon, bool stopAtOverflow,
+void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, float horizon, float skin, bool stopAtOverflow,
                       const SelfSearchForces& forces, void (*wake)(void* context, std::uint32_t cloth), void* context);
+
+// Whether every self-colliding particle lies, `elapsed` substeps after the last search, within
+// `skin` thicknesses of where it predicted, relative to the mean of those errors (cloths moving
+// together other than predicted come no nearer each other). With the search's own skin: whether its
+// candidates serve the coming step. It looked round each predicted path by the slack and the skin,
+// so a particle that has strayed by no more than the skin keeps the slack for the step to come, as a
+// fresh search would.
+bool selfSearchHolds(std::span<const Cloth> cloths, const SelfCollision& state, float elapsed, float skin);
+
+// Forgets the last search's prediction: the world changed by more than its motion (a call that
+// moves particles or changes the forces or the substeps).
+inline void forgetSelfSearch(SelfCollision& state) {
+  state.spanSteps = 0;
+  state.nextSpanSteps = 1;
+}
 
 // At the start of a substep (after integration, whose previous positions are the substep's start):
 // decides each contact's side where the particle cannot have come through the face, and chooses

@@ -92,8 +92,9 @@ struct World::State {
   void integrateOneCloth(std::uint32_t cloth, float dt, double seconds, float from, float to);
   void moveAttachedParticles(std::uint32_t cloth, float from, float to);
   void gatherColliderContacts(float from, float to);
-  void findSelfContacts(float horizon, bool stopAtOverflow, float dt);
+  void findSelfContacts(float horizon, bool stopAtOverflow, float dt, float skin = 0.0f);
   int findStepSelfContacts();
+  bool mayLookAhead() const;
   void findMidStepSelfContacts(int substeps, int searches, float dt);
   void primeAirflow(Cloth& cloth);
   void relax(float dt, int iterations, StepResult& result);
@@ -143,6 +144,24 @@ constexpr int kMostSelfSearches = 4;
 // candidates a step and 8 substeps; in halves and quarters: 4,900 in all and 4 to 5 substeps, 14
 // to 9 ms a step. (Probes: 2 searched its settling in halves too, 6 its impact whole.)
 constexpr float kShareTravelInThicknesses = 3.0f;
+// A search may look ahead over up to this many steps (a power of two), and does where the cloths
+// move little and as predicted: its span doubles each time the last one's prediction held to its
+// end (selfSearchHolds), and is one step again where it failed. Its candidates serve each step of it
+// while the prediction holds. A settled pile, whose search is most of what self-collision costs it,
+// is searched once every few steps.
+constexpr int kMostSpanSteps = 4;
+// Only where the last step's candidates travelled no farther than this many of their thickness in
+// a step: over a longer horizon the search looks farther round them, and finds more.
+constexpr float kSpanTravelInThicknesses = 1.0f;
+// How far beyond the slack a search spanning several steps looks round each particle's predicted
+// path, in its cloth's thicknesses: how far a particle may stray from that path before its
+// candidates are searched again. (A settled 64 x 64 pile strays from a step's prediction by 1 to 4
+// mm, a half to 4 tenths of its thickness, in half its steps.)
+constexpr float kSpanSkinInThicknesses = 0.375f;
+// And only where the last search looked at nearly every patch anyway: over a longer horizon the
+// patches sweep wider and fewer are quiet (the 256 x 256 bending curtain, mostly quiet, cost 11.9
+// ms a step searched every step and 13.1 with spans; the settled pile has 2 quiet patches of 255).
+constexpr float kSpanSearchedShare = 0.9f;
 
 // Multiplies every displacement x - x_prev + carry by `ratio` (the substep length changed:
 // velocities are kept).
@@ -199,8 +218,9 @@ SubstepPlan World::State::planSubsteps(int selfSearches) const {
   // Each of the step's self-collision searches needs its share of substeps (the travel is over its
   // share of the step), and the substeps are cut into equal shares. Written so that a NaN or
   // infinite travel asks for the most.
-  const float selfNeeded =
-      std::ceil(selfCollision.travelInThicknesses / kSelfTravelInThicknesses) * static_cast<float>(selfSearches);
+  // (A search spanning several steps predicted the travel over all of them.)
+  const float travel = selfCollision.travelInThicknesses / static_cast<float>(std::max(1, selfCollision.spanSteps));
+  const float selfNeeded = std::ceil(travel / kSelfTravelInThicknesses) * static_cast<float>(selfSearches);
   substeps = std::max(substeps, selfNeeded < kMostImpactSubsteps ? static_cast<int>(selfNeeded) : kMostImpactSubsteps);
   substeps = std::min(kMostImpactSubsteps, (substeps + selfSearches - 1) / selfSearches * selfSearches);
   if (substeps == base) return {base, def.solver.iterations};
@@ -332,34 +352,74 @@ void World::State::moveAttachedParticles(std::uint32_t clothIndex, float from, f
 // The self-collision candidates of the next `horizon` substeps of dt seconds (the length x - x_prev
 // is over), waking a sleeping cloth that an awake one may reach; stopAtOverflow as
 // drape::findSelfContacts.
-void World::State::findSelfContacts(float horizon, bool stopAtOverflow, float dt) {
+void World::State::findSelfContacts(float horizon, bool stopAtOverflow, float dt, float skin) {
   const auto wake = [](void* context, std::uint32_t cloth) {
     State& s = *static_cast<State*>(context);
     wakeCloth(s.cloths[cloth], s.sleep);
   };
   const SelfSearchForces forces{def.gravity, def.wind, def.air.has_value(), dt};
-  drape::findSelfContacts(cloths, selfCollision, horizon, stopAtOverflow, forces, wake, this);
+  drape::findSelfContacts(cloths, selfCollision, horizon, skin, stopAtOverflow, forces, wake, this);
 }
 
-// Before the step's substeps: the self-collision candidates of the whole step, or of its first half
-// or quarter where the last step's candidates travelled far (kShareTravelInThicknesses) or these do
-// not fit (a fast fold of a cloth as fine as its thickness: up to 40 candidates a particle, against
-// room for 16), halving the share until they fit or it is the kMostSelfSearches-th of the step.
-// Returns how many searches the step takes, each at the start of its share of the substeps
-// (findMidStepSelfContacts).
+// Whether the next self-collision search may look ahead over several steps, by what the last one
+// found: its candidates travelled little (kSpanTravelInThicknesses), and it looked at nearly every
+// patch anyway (kSpanSearchedShare).
+bool World::State::mayLookAhead() const {
+  const SelfCollision& self = selfCollision;
+  return self.stepTravelInThicknesses <= kSpanTravelInThicknesses &&
+         static_cast<float>(self.searchedPatches) >= kSpanSearchedShare * static_cast<float>(self.patches.patchCount);
+}
+
+// Before the step's substeps: none where the last search looked ahead over several steps and its
+// prediction still holds (kMostSpanSteps); else the self-collision candidates of the whole step, or
+// of the next 2 or 4 steps where the cloths lie nearly still and move as predicted, or of its first
+// half or quarter where the last step's candidates travelled far (kShareTravelInThicknesses) or
+// these do not fit (a fast fold of a cloth as fine as its thickness: up to 40 candidates a particle,
+// against room for 16), halving the share until they fit or it is the kMostSelfSearches-th of the
+// step. Returns how many searches the step takes (0: none), each at the start of its share of the
+// substeps (findMidStepSelfContacts).
 int World::State::findStepSelfContacts() {
-  keepLastSelfContacts(selfCollision);
+  SelfCollision& self = selfCollision;
   const auto base = static_cast<float>(def.solver.substeps);
+  const float elapsed = base * static_cast<float>(self.spanStepsBegun);
+  if (self.spanSteps > 1 && self.spanStepsBegun < self.spanSteps) {  // within a span: does it still hold?
+    if (selfSearchHolds(cloths, self, elapsed, self.skin)) {
+      ++self.spanStepsBegun;
+      return 0;  // its candidates serve this step too
+    }
+    self.nextSpanSteps = 1;
+  } else if (self.spanSteps > 0 && mayLookAhead()) {
+    // A search ended: would one looking this far ahead, with a span's skin, have held to its end?
+    const bool held = selfSearchHolds(cloths, self, elapsed, kSpanSkinInThicknesses);
+    self.nextSpanSteps = held ? std::min(kMostSpanSteps, 2 * self.spanSteps) : 1;
+  } else {
+    self.nextSpanSteps = 1;
+  }
+  keepLastSelfContacts(self);
+  const int span = mayLookAhead() ? self.nextSpanSteps : 1;
+  if (span > 1) {
+    findSelfContacts(base * static_cast<float>(span), true, substepSeconds(), kSpanSkinInThicknesses);
+    if (!self.overflowed) {
+      self.stepTravelInThicknesses = self.travelInThicknesses / static_cast<float>(span);
+      self.spanSteps = span;
+      self.spanStepsBegun = 1;
+      return 1;
+    }
+  }
   int searches = 1;
   while (searches < kMostSelfSearches &&
-         !(selfCollision.stepTravelInThicknesses <= kShareTravelInThicknesses * static_cast<float>(searches)))
+         !(self.stepTravelInThicknesses <= kShareTravelInThicknesses * static_cast<float>(searches)))
     searches *= 2;  // (written so that a NaN travel asks for the most)
   findSelfContacts(base / static_cast<float>(searches), searches < kMostSelfSearches, substepSeconds());
-  while (selfCollision.overflowed && searches < kMostSelfSearches) {
+  while (self.overflowed && searches < kMostSelfSearches) {
     searches *= 2;
     findSelfContacts(base / static_cast<float>(searches), searches < kMostSelfSearches, substepSeconds());
   }
-  selfCollision.stepTravelInThicknesses = selfCollision.travelInThicknesses * static_cast<float>(searches);
+  self.stepTravelInThicknesses = self.travelInThicknesses * static_cast<float>(searches);
+  // A one-step search's prediction tells whether the next may span two; one of a step searched in
+  // shares predicted nothing of the next.
+  self.spanSteps = searches == 1 ? 1 : 0;
+  self.spanStepsBegun = 1;
   return searches;
 }
 
@@ -722,6 +782,7 @@ AttachmentId World::attach(ClothId cloth, std::span<const int> particles, Collid
 }
 
 AttachmentId World::attach(ClothId cloth, std::span<const int> particles, const Transform& frame) {
+  forgetSelfSearch(state().selfCollision);  // it predicted the motion without this
   State& s = state();
   DRAPE_ASSERT(cloth.index < s.cloths.size(), "no such cloth");
   DRAPE_ASSERT(isFinite(frame.position) && isUnitQuat(frame.rotation),
@@ -752,6 +813,7 @@ Attachment& attachmentOf(std::vector<Attachment>& attachments, AttachmentId id) 
 }  // namespace
 
 void World::moveAttachment(AttachmentId attachment, const Transform& target) {
+  forgetSelfSearch(state().selfCollision);  // it predicted the motion without this
   Attachment& a = attachmentOf(state().attachments, attachment);
   DRAPE_ASSERT(a.collider == UINT32_MAX, "an attachment to a collider moves with the collider (moveCollider)");
   moveFrameTowards(a.frame, target, state().def.timestep);
@@ -764,6 +826,7 @@ Transform World::attachmentTransform(AttachmentId attachment) const {
 }
 
 void World::detach(AttachmentId attachment) {
+  forgetSelfSearch(state().selfCollision);  // it predicted the motion without this
   Attachment& a = attachmentOf(state().attachments, attachment);
   if (!a.active) return;
   a.active = false;
@@ -830,8 +893,8 @@ StepResult World::step() {
   StepResult result;
   result.flags |= s.fireScheduledCannons();
   if (s.sleep.sleeping > 0) s.wakeDisturbedBodies();
-  const int selfSearches = s.selfCollision.any() ? s.findStepSelfContacts() : 1;
-  result.selfSearches = s.selfCollision.any() ? selfSearches : 0;
+  result.selfSearches = s.selfCollision.any() ? s.findStepSelfContacts() : 0;
+  const int selfSearches = std::max(1, result.selfSearches);  // the shares the substeps are cut into
   const SubstepPlan plan = s.planSubsteps(selfSearches);
   const int substepsPerSearch = plan.substeps / selfSearches;
   const float ratio = static_cast<float>(s.def.solver.substeps) / static_cast<float>(plan.substeps);
@@ -868,6 +931,7 @@ StepResult World::step() {
 }
 
 void World::setSolverSettings(const SolverSettings& settings) {
+  forgetSelfSearch(state().selfCollision);  // it predicted the motion without this
   State& s = state();
   checkChangedDef(s.def, [&](WorldDef& def) { def.solver = settings; });
   // Velocities are (x - x_prev) / dt: a new substep length must rescale x - x_prev to keep them.
@@ -895,18 +959,21 @@ void World::setConstraintParams(ClothId cloth, ConstraintKind kind, const Constr
 }
 
 void World::setGravity(Vec3 gravity) {
+  forgetSelfSearch(state().selfCollision);  // it predicted the motion without this
   checkChangedDef(state().def, [&](WorldDef& def) { def.gravity = gravity; });
   state().def.gravity = gravity;
   state().wakeAll();
 }
 
 void World::setWind(Vec3 wind) {
+  forgetSelfSearch(state().selfCollision);  // it predicted the motion without this
   checkChangedDef(state().def, [&](WorldDef& def) { def.wind = wind; });
   state().def.wind = wind;
   state().wakeAll();
 }
 
 void World::setAir(const std::optional<AirDef>& air) {
+  forgetSelfSearch(state().selfCollision);  // it predicted the motion without this
   checkChangedDef(state().def, [&](WorldDef& def) { def.air = air; });
   if (air) {
     for (Cloth& cloth : state().cloths) makeAirflow(cloth);
@@ -917,6 +984,7 @@ void World::setAir(const std::optional<AirDef>& air) {
 }
 
 void World::setDamping(float damping) {
+  forgetSelfSearch(state().selfCollision);  // it predicted the motion without this
   checkChangedDef(state().def, [&](WorldDef& def) { def.damping = damping; });
   state().def.damping = damping;
   state().wakeAll();
@@ -931,6 +999,7 @@ void World::setThreads(int threads) {
 int World::threadCount() const { return state().pool.size(); }
 
 void World::setParticle(ClothId cloth, int index, Vec3 position, bool pinned) {
+  forgetSelfSearch(state().selfCollision);  // it predicted the motion without this
   DRAPE_ASSERT(cloth.index < state().cloths.size(), "no such cloth");
   ParticleArrays& p = state().cloths[cloth.index].particles;
   DRAPE_ASSERT(index >= 0 && static_cast<std::size_t>(index) < p.size(), "particle index out of range");

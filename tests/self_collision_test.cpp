@@ -281,12 +281,68 @@ TEST(SelfCollision, AStepWhosePairsTravelFarIsSearchedInShares) {
   for (int step = 1; step <= 180; ++step) {
     const StepResult result = world.step();
     EXPECT_EQ(result.flags & kStepContactCapacity, 0u) << "step " << step;
-    if (step <= 15 || step > 60) {
-      EXPECT_EQ(result.selfSearches, 1) << "step " << step;
+    if (step <= 15 || step > 60) {  // (0: an earlier search that looked ahead serves the step)
+      EXPECT_LE(result.selfSearches, 1) << "step " << step;
     }
     most = std::max(most, result.selfSearches);
   }
   EXPECT_GE(most, 2);
+}
+
+// A pile lying nearly still moves as its last search predicted, within the skin that search looked
+// round each particle's path with: its candidates then serve the next steps, and the pile is searched
+// once every few steps (the 64 x 64 pile at the scenes' settings: 358 of its first 600 steps are
+// served so, 3 of 4 after 4 s), and it moves to the byte as the same pile searched every step. A
+// ball dropped onto it pushes its cloth off the prediction, and the step after the ball lands
+// searches afresh; a call that moves a particle forgets the prediction. Through all of it, no
+// triangle pair of the pile crosses.
+TEST(SelfCollision, ASettledPileIsSearchedOnceEveryFewStepsUntilSomethingMovesIt) {
+  World world = pileWorld(4, 4);
+  const ClothId cloth = world.addCloth(flatCloth(64, 0.8f, true));
+  // The same pile searched every step: a call setting its solver settings (the same ones) before
+  // each step forgets the last search's prediction.
+  World everyStep = pileWorld(4, 4);
+  everyStep.addCloth(flatCloth(64, 0.8f, true));
+  int served = 0;
+  for (int step = 1; step <= 300; ++step) {
+    if (world.step().selfSearches == 0) ++served;
+    everyStep.setSolverSettings(everyStep.def().solver);
+    ASSERT_GE(everyStep.step().selfSearches, 1);
+  }
+  EXPECT_GE(served, 100) << "of 300 steps";
+  // Its candidates held every pair that came near: it moved to the byte as the pile searched every
+  // step (at 1 x 10 it would not quite: a search over several steps asks for a second substep where
+  // one over a step does not).
+  const ClothView a = world.cloth(cloth), b = everyStep.cloth(cloth);
+  EXPECT_TRUE(std::equal(a.x.begin(), a.x.end(), b.x.begin()) && std::equal(a.y.begin(), a.y.end(), b.y.begin()) &&
+              std::equal(a.z.begin(), a.z.end(), b.z.begin()));
+  EXPECT_EQ(intersectingTrianglePairs(world), 0);
+  SphereDef ball;
+  ball.position = {0.3f, 0.6f, 0.3f};
+  ball.velocity = {0.0f, -3.0f, 0.0f};
+  ball.radius = 0.08f;
+  ball.mass = 2.0f;
+  world.addSphere(ball);
+  bool searchedAfterLanding = false, landed = false;
+  for (int step = 1; step <= 120; ++step) {
+    const StepResult result = world.step();
+    if (landed && !searchedAfterLanding) {
+      searchedAfterLanding = result.selfSearches > 0;
+      EXPECT_TRUE(searchedAfterLanding) << "the step after the ball landed, " << step;
+    }
+    landed = landed || result.contacts > 0;
+    if (step % 15 == 0) {
+      EXPECT_EQ(intersectingTrianglePairs(world), 0) << "step " << step;
+    }
+  }
+  EXPECT_TRUE(landed) << "the ball never touched the pile: nothing was tested";
+  // A particle nudged by a millimetre before each step (within the skin, but by a call): every one
+  // of those steps searches.
+  for (int step = 1; step <= 12; ++step) {
+    const ClothView v = world.cloth(cloth);
+    world.setParticle(cloth, 0, {v.x[0], v.y[0] + 0.001f, v.z[0]}, false);
+    EXPECT_GE(world.step().selfSearches, 1) << "step " << step;
+  }
 }
 
 // Two curtains 6 cm apart, hung by their top rows in an 8 m/s wind: the light one upwind is blown

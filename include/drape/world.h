@@ -55,9 +55,11 @@ struct StepResult {
   /// hits cloth so fast that it would travel more than a few of its links in one substep, or where
   /// self-colliding cloth moves fast past itself (docs/physics.md, "Self-collision").
   int substeps = 0;
-  /// Self-collision searches of this step: 0 without self-collision, 1 for the whole step, or 2 or 4,
-  /// each over its share of the substeps, in a step whose candidate pairs travelled far relative to
-  /// each other in the last step or do not fit their room.
+  /// Self-collision searches of this step: 1 for the whole step (or, where the cloths lie nearly
+  /// still and move as predicted, for the next 2 or 4 steps too), or 2 or 4, each over its share of
+  /// the substeps, in a step whose candidate pairs travelled far relative to each other in the last
+  /// step or do not fit their room; 0 without self-collision, or where an earlier search that looked
+  /// ahead still serves.
   int selfSearches = 0;
   float maxViolation = 0.0f;  ///< largest relative stretch |l - r| / l met in the last sweep
   int contacts = 0;           ///< sphere-sphere plus sphere-cloth candidate contacts, last substep
