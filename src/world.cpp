@@ -151,8 +151,10 @@ constexpr float kShareTravelInThicknesses = 3.0f;
 // is searched once every few steps.
 constexpr int kMostSpanSteps = 4;
 // Only where the last step's candidates travelled no farther than this many of their thickness in
-// a step: over a longer horizon the search looks farther round them, and finds more.
-constexpr float kSpanTravelInThicknesses = 1.0f;
+// a step: over a longer horizon the search looks farther round them, and finds more. (With a whole
+// thickness, scenes/curtains.json, its front curtain pushed into the back one, spent 1.35 ms a step
+// against 1.19 on span searches that then served 8 of 180 steps.)
+constexpr float kSpanTravelInThicknesses = 0.25f;
 // How far beyond the slack a search spanning several steps looks round each particle's predicted
 // path, in its cloth's thicknesses: how far a particle may stray from that path before its
 // candidates are searched again. (A settled 64 x 64 pile strays from a step's prediction by 1 to 4

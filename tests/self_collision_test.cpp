@@ -291,7 +291,7 @@ TEST(SelfCollision, AStepWhosePairsTravelFarIsSearchedInShares) {
 
 // A pile lying nearly still moves as its last search predicted, within the skin that search looked
 // round each particle's path with: its candidates then serve the next steps, and the pile is searched
-// once every few steps (the 64 x 64 pile at the scenes' settings: 358 of its first 600 steps are
+// once every few steps (the 64 x 64 pile at the scenes' settings: 357 of its first 600 steps are
 // served so, 3 of 4 after 4 s), and it moves to the byte as the same pile searched every step. A
 // ball dropped onto it pushes its cloth off the prediction, and the step after the ball lands
 // searches afresh; a call that moves a particle forgets the prediction. Through all of it, no
