@@ -157,8 +157,9 @@ constexpr int kMostSpanSteps = 4;
 constexpr float kSpanTravelInThicknesses = 0.25f;
 // How far beyond the slack a search spanning several steps looks round each particle's predicted
 // path, in its cloth's thicknesses: how far a particle may stray from that path before its
-// candidates are searched again. (A settled 64 x 64 pile strays from a step's prediction by 1 to 4
-// mm, a half to 4 tenths of its thickness, in half its steps.)
+// candidates are searched again. (A settled 64 x 64 pile 1 cm thick strays from a step's
+// prediction by up to 2 mm in half its steps and 4 mm in three quarters; with a skin of a quarter
+// thickness the pile's drop cost 449 ms, with 3/8 443, with a half 451.)
 constexpr float kSpanSkinInThicknesses = 0.375f;
 // And only where the last search looked at nearly every patch anyway: over a longer horizon the
 // patches sweep wider and fewer are quiet (the 256 x 256 bending curtain, mostly quiet, cost 11.9
