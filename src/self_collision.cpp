@@ -109,6 +109,22 @@ bool isColliding(const SelfCollision& state, std::uint32_t cloth) { return state
 // The distance kept between a particle of one cloth and a triangle of another: the thicker's.
 float pairThickness(const Cloth& a, const Cloth& b) { return std::max(a.thickness, b.thickness); }
 
+// A mean of vectors summed in double in the order they come: the same bytes every time.
+struct VectorMean {
+  double x = 0.0, y = 0.0, z = 0.0;
+  std::size_t count = 0;
+  void add(Vec3 v) {
+    x += v.x;
+    y += v.y;
+    z += v.z;
+    ++count;
+  }
+  Vec3 mean() const {
+    const double scale = 1.0 / static_cast<double>(count);
+    return {static_cast<float>(x * scale), static_cast<float>(y * scale), static_cast<float>(z * scale)};
+  }
+};
+
 // Where a free particle's acceleration takes it over `horizon` substeps of `dt` beyond its velocity:
 // a dt^2 (1 + 2 + ... + horizon), as Verlet integration adds it up.
 Vec3 accelerationOver(Vec3 acceleration, float horizon, float dt) {
@@ -123,18 +139,11 @@ Vec3 meanAirAcceleration(const Cloth& cloth) {
   const ParticleArrays& p = cloth.particles;
   const ClothAirflow& air = cloth.airflow;
   if (air.accelerationX.size() != p.size()) return {};
-  double sx = 0.0, sy = 0.0, sz = 0.0;
-  std::size_t count = 0;
+  VectorMean mean;
   for (std::uint32_t k = 0; k < p.size(); ++k) {
-    if (!(p.inverseMass[k] > 0.0f)) continue;
-    sx += air.accelerationX[k];
-    sy += air.accelerationY[k];
-    sz += air.accelerationZ[k];
-    ++count;
+    if (p.inverseMass[k] > 0.0f) mean.add({air.accelerationX[k], air.accelerationY[k], air.accelerationZ[k]});
   }
-  if (count == 0) return {};
-  const double scale = 1.0 / static_cast<double>(count);
-  return {static_cast<float>(sx * scale), static_cast<float>(sy * scale), static_cast<float>(sz * scale)};
+  return mean.count > 0 ? mean.mean() : Vec3{};
 }
 
 // How far each self-colliding particle's velocity and acceleration take it over the horizon
@@ -143,14 +152,13 @@ Vec3 meanAirAcceleration(const Cloth& cloth) {
 // whether any is awake.
 bool predictTravel(std::span<const Cloth> cloths, SelfCollision& state, float horizon, const SelfSearchForces& forces,
                    Vec3& frame) {
-  double sx = 0.0, sy = 0.0, sz = 0.0;
-  std::size_t count = 0;
+  VectorMean mean;
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
     if (!isColliding(state, c)) continue;
     const Cloth& cloth = cloths[c];
     const ParticleArrays& p = cloth.particles;
     const std::uint32_t first = state.clothFirst[c];
-    if (cloth.asleep) {  // a sleeping cloth does not move
+    if (cloth.asleep) {  // a sleeping cloth does not move (nor count in the mean)
       std::fill(state.move.data() + first, state.move.data() + first + p.size(), Vec3{});
       std::fill(state.displacement.data() + first, state.displacement.data() + first + p.size(), Vec3{});
       state.push[c] = {};
@@ -166,15 +174,11 @@ bool predictTravel(std::span<const Cloth> cloths, SelfCollision& state, float ho
       Vec3 travel = displacement * horizon;
       if (p.inverseMass[k] > 0.0f) travel += pushed;
       state.move[first + k] = travel;
-      sx += travel.x;
-      sy += travel.y;
-      sz += travel.z;
+      mean.add(travel);
     }
-    count += p.size();
   }
-  if (count == 0) return false;
-  const double scale = 1.0 / static_cast<double>(count);
-  frame = {static_cast<float>(sx * scale), static_cast<float>(sy * scale), static_cast<float>(sz * scale)};
+  if (mean.count == 0) return false;
+  frame = mean.mean();
   return true;
 }
 
@@ -511,22 +515,15 @@ Vec3 predictionError(const SelfCollision& state, const ParticleArrays& p, std::u
 
 bool selfSearchHolds(std::span<const Cloth> cloths, const SelfCollision& state, float elapsed, float skin) {
   if (!state.any() || !(elapsed <= state.horizon)) return false;
-  double sx = 0.0, sy = 0.0, sz = 0.0;
-  std::size_t count = 0;
+  // (The errors are computed twice, for their mean and against it: cheaper than keeping them.)
+  VectorMean errors;
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
     if (!isColliding(state, c)) continue;
     const ParticleArrays& p = cloths[c].particles;
-    for (std::uint32_t k = 0; k < p.size(); ++k) {
-      const Vec3 e = predictionError(state, p, c, k, elapsed);
-      sx += e.x;
-      sy += e.y;
-      sz += e.z;
-    }
-    count += p.size();
+    for (std::uint32_t k = 0; k < p.size(); ++k) errors.add(predictionError(state, p, c, k, elapsed));
   }
-  if (count == 0) return false;
-  const double scale = 1.0 / static_cast<double>(count);
-  const Vec3 mean{static_cast<float>(sx * scale), static_cast<float>(sy * scale), static_cast<float>(sz * scale)};
+  if (errors.count == 0) return false;
+  const Vec3 mean = errors.mean();
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
     if (!isColliding(state, c)) continue;
     const ParticleArrays& p = cloths[c].particles;

@@ -345,22 +345,36 @@ TEST(SelfCollision, ASettledPileIsSearchedOnceEveryFewStepsUntilSomethingMovesIt
   }
 }
 
-// Two curtains 6 cm apart, hung by their top rows in an 8 m/s wind: the light one upwind is blown
-// into the heavy one behind it and presses on it, and no triangle of one passes through the other's.
-TEST(SelfCollision, CurtainsBlownIntoEachOtherDoNotInterpenetrate) {
-  WorldDef def = test::makeWorldDef(4, 4, 1e-3f);
+// A world at `substeps` x `iterations` with air and a wind of `wind` m/s along z.
+World windyWorld(int substeps, int iterations, float wind) {
+  WorldDef def = test::makeWorldDef(iterations, substeps, 1e-3f);
   AirDef air;
-  air.wind = {0.0f, 0.0f, 8.0f};
+  air.wind = {0.0f, 0.0f, wind};
   def.air = air;
-  World world(def);
+  return World(def);
+}
+
+// Two self-colliding curtains, 32 x 32 over 1 m, hung by their top rows 6 cm apart across the
+// wind: a light one of frontMass kg upwind and a heavy one (5 kg) behind it.
+struct CurtainPair {
+  ClothId front, back;
+};
+CurtainPair addCurtainPair(World& world, float frontMass) {
   ClothDef front = test::makeCurtain(32, 1.0f, 1.5f, PinPattern::FirstRow, 0.0f);
-  front.mass = 0.5f;
+  front.mass = frontMass;
   front.selfCollision = true;
   ClothDef back = test::makeCurtain(32, 1.0f, 1.5f, PinPattern::FirstRow, 0.06f);
   back.mass = 5.0f;
   back.selfCollision = true;
   const ClothId frontId = world.addCloth(front);
-  const ClothId backId = world.addCloth(back);
+  return {frontId, world.addCloth(back)};
+}
+
+// Two curtains 6 cm apart, hung by their top rows in an 8 m/s wind: the light one upwind is blown
+// into the heavy one behind it and presses on it, and no triangle of one passes through the other's.
+TEST(SelfCollision, CurtainsBlownIntoEachOtherDoNotInterpenetrate) {
+  World world = windyWorld(4, 4, 8.0f);
+  const auto [frontId, backId] = addCurtainPair(world, 0.5f);
   int worst = 0;
   float closest = 1.0f;  // least gap between the front curtain's farthest point and the back's nearest
   for (int step = 1; step <= 120; ++step) {
@@ -388,19 +402,8 @@ class LightCurtainBlownFromRest : public ::testing::TestWithParam<BlownCase> {};
 // from velocities alone, 123 to 129 pairs crossed in the first step and stayed crossed.
 TEST_P(LightCurtainBlownFromRest, DoesNotGoThroughTheCurtainBehind) {
   const BlownCase c = GetParam();
-  WorldDef def = test::makeWorldDef(c.iterations, c.substeps, 1e-3f);
-  AirDef air;
-  air.wind = {0.0f, 0.0f, 12.0f};
-  def.air = air;
-  World world(def);
-  ClothDef front = test::makeCurtain(32, 1.0f, 1.5f, PinPattern::FirstRow, 0.0f);
-  front.mass = 0.1f;
-  front.selfCollision = true;
-  ClothDef back = test::makeCurtain(32, 1.0f, 1.5f, PinPattern::FirstRow, 0.06f);
-  back.mass = 5.0f;
-  back.selfCollision = true;
-  world.addCloth(front);
-  world.addCloth(back);
+  World world = windyWorld(c.substeps, c.iterations, 12.0f);
+  addCurtainPair(world, 0.1f);
   int worst = 0;
   for (int step = 1; step <= 120; ++step) {
     world.step();
