@@ -46,6 +46,14 @@ struct ClothTearing {
   bool isOn() const { return !rest.empty(); }
 };
 
+// How a particle of a self-colliding cloth is held in a stack (self_collision.h findStackSupport):
+// the unit direction in which what it lies on pushes back, and through how much: 0 nothing, 1 a
+// collider, n > 1 that many layers of cloth lying one on another on a collider.
+struct StackSupport {
+  Vec3 from;
+  std::uint32_t layer = 0;
+};
+
 struct Cloth {
   std::shared_ptr<const ClothTopology> topology;
   ParticleArrays particles;
@@ -78,6 +86,11 @@ struct Cloth {
   // Its particles' contact planes with colliders in this substep (colliders/collider_contacts.h):
   // room for kMostPlanesPerParticle a particle once the world has a collider, none before.
   ColliderContactList colliderContacts;
+  // Per particle, how the stack it lies in holds it, in a substep where a sphere presses
+  // self-colliding cloth (stacked then; self_collision.h findStackSupport). Sized for self-colliding
+  // cloths only.
+  AlignedArray<StackSupport> stackSupport;
+  bool stacked = false;
   ClothAirflow airflow;  // empty while the world has no air
   ClothTearing tearing;  // empty unless made with a tear threshold
 

@@ -397,11 +397,12 @@ void sizeKeys(SelfCollision& state, std::uint32_t count) {
   state.active = AlignedArray<std::uint32_t>(kContactsPerParticle * count, Unfilled{});
   state.pushed = AlignedArray<float>(kContactsPerParticle * count, Unfilled{});
   state.braked = AlignedArray<float>(kContactsPerParticle * count, Unfilled{});
+  state.touching = AlignedArray<std::uint32_t>(kContactsPerParticle * count, Unfilled{});
 }
 
 }  // namespace
 
-void reserveSelfCollision(SelfCollision& state, std::span<const Cloth> cloths) {
+void reserveSelfCollision(SelfCollision& state, std::span<Cloth> cloths) {
   state.clothFirst.assign(cloths.size(), UINT32_MAX);
   std::uint32_t count = 0;
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
@@ -428,6 +429,8 @@ void reserveSelfCollision(SelfCollision& state, std::span<const Cloth> cloths) {
   }
   // Rest positions change with the topology (a tear splits particles), which calls this again.
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
+    cloths[c].stacked = false;
+    cloths[c].stackSupport = AlignedArray<StackSupport>(isColliding(state, c) ? cloths[c].particles.size() : 0);
     if (!isColliding(state, c)) continue;
     for (std::uint32_t k = 0; k < cloths[c].particles.size(); ++k) {
       state.rest[state.clothFirst[c] + k] = restPositionOf(cloths[c], k);
@@ -827,6 +830,111 @@ float solveSelfContacts(std::span<Cloth> cloths, SelfCollision& state) {
     if (push.depth > 0.0f || braked) framed = UINT32_MAX;  // the corners moved
   }
   return deepest;
+}
+
+namespace {
+
+// A contact touches, for the stack, within this many thicknesses of its own (as a particle lies on a
+// collider within kLyingGapInThicknesses of its plane): layers at rest lie a thickness apart, or a
+// little less where gravity and the sweeps press them together; farther, what lies above falls
+// before it presses.
+constexpr float kStackGapInThicknesses = kLyingGapInThicknesses;
+// A support holds pushes within 60 degrees of its direction: a push along the surface it lies on
+// moves the particle over it, not into it.
+constexpr float kStackHoldsCosine = 0.5f;
+// Sweeps over the touching contacts at most: each takes the support up by a layer or more (a pile
+// of the 64 x 64 test cloth is a few layers deep).
+constexpr int kMostStackSweeps = 16;
+
+// Seeds the stack: the particles of a self-colliding cloth that lie on a collider, held from the
+// collider's normal.
+void seedStackOnColliders(Cloth& cloth) {
+  const ParticleArrays& p = cloth.particles;
+  const float gap = kLyingGapInThicknesses * cloth.thickness;
+  for (std::uint32_t k = 0; k < p.size(); ++k) {
+    const ColliderContact* plane = planeUnder(cloth.colliderContacts, k, positionOf(p, k), gap);
+    cloth.stackSupport[k] = plane != nullptr ? StackSupport{plane->normal, 1} : StackSupport{};
+  }
+}
+
+// The push of an active contact with the positions now (invalid where it keeps nothing).
+SelfPush touchingPush(std::span<const Cloth> cloths, const SelfContact& contact) {
+  const Cloth& owner = cloths[contact.triangleCloth];
+  const Cloth& cloth = cloths[contact.particleCloth];
+  const std::uint32_t* corners = &owner.topology->triangles[3 * contact.triangle];
+  const ParticleArrays& q = owner.particles;
+  const TriangleFrame frame = frameOf(positionOf(q, corners[0]), positionOf(q, corners[1]), positionOf(q, corners[2]));
+  if (!frame.valid || contact.side == kSideUnknown) return {};
+  const float side = dot(frame.normal, contact.normal) >= 0.0f ? contact.side : -contact.side;
+  const Vec3 x = positionOf(cloth.particles, contact.particle);
+  SelfPush push = pushOf(frame.a, frame.b, frame.c, x, side, pairThickness(cloth, owner), footingOf(frame, x));
+  if (push.depth < -kStackGapInThicknesses * pairThickness(cloth, owner)) push.valid = false;
+  return push;
+}
+
+// Carries support across one touching contact, either way: to the particle from the triangle's
+// corners that hold it (half of its weight or more), or to the corners from the particle. Returns
+// whether some particle got a support.
+bool carrySupport(std::span<Cloth> cloths, const SelfContact& contact, const SelfPush& push) {
+  StackSupport* corners = cloths[contact.triangleCloth].stackSupport.data();
+  const std::uint32_t* corner = &cloths[contact.triangleCloth].topology->triangles[3 * contact.triangle];
+  StackSupport& particle = cloths[contact.particleCloth].stackSupport[contact.particle];
+  const Vec3 up = push.direction;  // from the triangle to the particle
+  bool carried = false;
+  if (particle.layer == 0) {
+    float held = 0.0f;
+    std::uint32_t layer = 0;
+    for (int k = 0; k < 3; ++k) {
+      const StackSupport& under = corners[corner[k]];
+      if (under.layer == 0 || dot(under.from, up) <= kStackHoldsCosine) continue;
+      held += push.weights[k];
+      layer = std::max(layer, under.layer);
+    }
+    if (held >= 0.5f) {
+      particle = {up, layer + 1};
+      carried = true;
+    }
+  } else if (dot(particle.from, up) < -kStackHoldsCosine) {
+    for (int k = 0; k < 3; ++k) {
+      StackSupport& over = corners[corner[k]];
+      if (over.layer != 0 || push.weights[k] <= 0.0f) continue;
+      over = {up * -1.0f, particle.layer + 1};
+      carried = true;
+    }
+  }
+  return carried;
+}
+
+}  // namespace
+
+void findStackSupport(std::span<Cloth> cloths, SelfCollision& state, bool pressed) {
+  for (std::uint32_t c = 0; c < cloths.size(); ++c) {
+    cloths[c].stacked = pressed && isColliding(state, c) && !cloths[c].asleep;
+    if (cloths[c].stacked) seedStackOnColliders(cloths[c]);
+  }
+  if (!pressed) return;
+  std::uint32_t count = 0;
+  for (std::uint32_t a = 0; a < state.activeCount; ++a) {
+    const SelfContact& contact = state.contacts[state.active[a]];
+    if (!cloths[contact.triangleCloth].stacked || !cloths[contact.particleCloth].stacked) continue;
+    if (touchingPush(cloths, contact).valid) state.touching[count++] = state.active[a];
+  }
+  // Up the stack a layer or more a sweep, in the list's order and back (a layer's contacts may come
+  // before or after those of the layer it lies on), until no particle gets a support.
+  for (int sweep = 0; sweep < kMostStackSweeps; ++sweep) {
+    bool carried = false;
+    for (std::uint32_t i = 0; i < count; ++i) {
+      const SelfContact& contact = state.contacts[state.touching[sweep % 2 == 0 ? i : count - 1 - i]];
+      carried = carrySupport(cloths, contact, touchingPush(cloths, contact)) || carried;
+    }
+    if (!carried) break;
+  }
+}
+
+bool restsOnStack(const Cloth& cloth, std::uint32_t v, Vec3 n) {
+  if (!cloth.stacked) return false;
+  const StackSupport& support = cloth.stackSupport[v];
+  return support.layer > 1 && dot(support.from, n) > kStackHoldsCosine;
 }
 
 }  // namespace drape

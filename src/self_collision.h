@@ -87,7 +87,8 @@ struct SelfCollision {
   // Per active contact, over the substep's sweeps so far: how far it pushed its particle and
   // triangle apart, which bounds its friction, and how much of their slide its friction took off.
   AlignedArray<float> pushed, braked;
-  bool overflowed = false;  // some candidates did not fit and were dropped
+  AlignedArray<std::uint32_t> touching;  // scratch of findStackSupport: the active contacts that touch
+  bool overflowed = false;               // some candidates did not fit and were dropped
   // The farthest a candidate's particle moves relative to its triangle over the search's horizon, as
   // predicted, in the pair's thicknesses (pairs of cloths with no thickness left out): what the
   // step's substeps must cut small enough (World's planSubsteps).
@@ -112,7 +113,7 @@ struct SelfCollision {
 };
 
 // Sizes the scratch for the cloths with selfCollision on (called when that set changes, not in a step).
-void reserveSelfCollision(SelfCollision& state, std::span<const Cloth> cloths);
+void reserveSelfCollision(SelfCollision& state, std::span<Cloth> cloths);
 
 // Keeps the candidates found last as the previous ones, whose sides the next search's pairs take
 // (called before each search but a retry of the same one).
@@ -156,6 +157,23 @@ inline void forgetSelfSearch(SelfCollision& state) {
 // decides each contact's side where the particle cannot have come through the face, and chooses
 // the contacts that may push in the substep (SelfCollision::active).
 void updateSelfContactSides(std::span<const Cloth> cloths, SelfCollision& state);
+
+// Shock propagation through a stack of cloth (Guendelman, Bridson and Fedkiw 2003), for a substep in
+// which a sphere presses self-colliding cloth (`pressed`; otherwise it only clears every
+// Cloth::stacked, so a step without spheres on such cloth pays nothing for it): which particles lie,
+// through the substep's active contacts that touch (within kStackGapInThicknesses), on layers of
+// cloth that lie in turn on a collider, and from which direction (Cloth::stackSupport). The sphere's
+// pushes treat such a particle as the colliders treat one lying on them (restsOnStack): it does not
+// give way, and the sphere takes the whole push. Without it the sweeps pushed the top layer down
+// onto the next, which gave way as readily, and only the lowest was held: a ball dropped on four
+// sheets lying one on another sank into them and, at 40 m/s, reached the ground through them, with
+// up to 84 triangle pairs left crossed (tests/layered_cloth_impact_test.cpp).
+void findStackSupport(std::span<Cloth> cloths, SelfCollision& state, bool pressed);
+
+// Whether the stack holds particle v against a push along -n (n: unit, from the cloth towards what
+// pushes): it lies on layers of cloth on a collider (layer 2 or more; what lies on a collider itself
+// is the colliders' to hold, isHeldByColliders), pressed towards them.
+bool restsOnStack(const Cloth& cloth, std::uint32_t v, Vec3 n);
 
 // One Gauss-Seidel pass over the substep's active contacts, with Coulomb friction between the
 // cloths (position-based, Mueller et al. 2014; a pair's coefficients are the geometric means of its

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "colliders/collider_contact.h"
+#include "self_collision.h"
 
 namespace drape {
 namespace {
@@ -193,8 +194,10 @@ float projectSphereClothContact(Cloth& cloth, const SpherePool& spheres, const S
   // the push would take behind the ground or another collider's plane rests on it, which pushes back
   // (Guendelman et al. 2003 freeze what supports a stack in the same way): without that a heavy
   // sphere drives the light particles under it into the ground every sweep.
+  // So is a corner that lies on layers of cloth on a collider and is pushed towards them (restsOnStack).
   float cornerInverseMass[3];
-  for (int k = 0; k < 3; ++k) cornerInverseMass[k] = p.inverseMass[corners[k]];
+  for (int k = 0; k < 3; ++k)
+    cornerInverseMass[k] = restsOnStack(cloth, corners[k], n) ? 0.0f : p.inverseMass[corners[k]];
   float lambda = 0.0f;
   for (int pass = 0; pass < 4; ++pass) {  // each pass grounds a corner more, or is the last
     float generalisedInverseMass = sphereInverseMass;
@@ -359,7 +362,9 @@ float pushSphereAndFreeClothApart(std::span<Cloth> cloths, SpherePool& spheres, 
     const ParticleArrays& p = particlesOf(patch[c]);
     const std::uint32_t v = indexOf(patch[c]);
     const Vec3 to = Vec3{p.x[v], p.y[v], p.z[v]} - move * patchShare - n * (0.01f * reach);
-    if (isHeldByColliders(clothOf(patch[c]).colliderContacts, v, to)) patchShare = 0.0f;
+    if (isHeldByColliders(clothOf(patch[c]).colliderContacts, v, to) || restsOnStack(clothOf(patch[c]), v, n)) {
+      patchShare = 0.0f;
+    }
   }
   // Then Coulomb friction between them: of the sphere's slide over the substep relative to the patch,
   // at most the cloth's coefficient times the normal push is taken off, shared as the push was. The
@@ -508,6 +513,16 @@ void translateParticles(ParticleArrays& p, Vec3 move) {
   for (std::size_t k = 0; k < p.size(); ++k) p.z[k] += move.z;
 }
 
+// Whether some particle of the cloth lies on a collider (planeUnder).
+bool liesOnColliders(const Cloth& cloth) {
+  const ParticleArrays& p = cloth.particles;
+  const float gap = kLyingGapInThicknesses * cloth.thickness;
+  for (std::uint32_t k = 0; k < p.size(); ++k) {
+    if (planeUnder(cloth.colliderContacts, k, positionOf(p, k), gap) != nullptr) return true;
+  }
+  return false;
+}
+
 // Carries one free cloth along with the sphere that presses `patch` (its sorted keys, all of this
 // cloth) in direction `pressing`.
 void carryOneCloth(Cloth& cloth, SpherePool& spheres, std::uint32_t sphere, const std::uint64_t* patch,
@@ -519,7 +534,11 @@ void carryOneCloth(Cloth& cloth, SpherePool& spheres, std::uint32_t sphere, cons
   forEachPatchBoundaryLink(cloth, patch, count, links, [&](std::uint32_t a, std::uint32_t b, float rest) {
     lagging = lagging || length(positionOf(p, b) - positionOf(p, a)) > rest * (1.0f + kCarrySlack);
   });
-  if (!lagging) return;
+  // A cloth that lies on a collider is not one body: what lies on the collider is held there, and
+  // the rest hangs from it or lies in folds on it. Moved as one towards the patch, the whole of it
+  // took the pull of the links round the patch as velocity: a 10 kg ball at 40 m/s hitting the side
+  // of the 64 x 64 test pile threw all of it up at 10 m/s, 6 m high. Its sweeps take up the lag.
+  if (!lagging || liesOnColliders(cloth)) return;
   float patchMass = 0.0f, clothMass = 0.0f;
   for (std::size_t k = 0; k < count; ++k) patchMass += 1.0f / p.inverseMass[static_cast<std::uint32_t>(patch[k])];
   for (std::size_t k = 0; k < p.size(); ++k) clothMass += 1.0f / p.inverseMass[k];

@@ -123,8 +123,10 @@ float pushSphereAndFreeClothApart(std::span<Cloth> cloths, SpherePool& spheres, 
 // projected as between two particles of the bodies' masses, over a few passes. Momentum is kept (the
 // bodies' moves are inverse to their masses); what remains of the lag inside each body is the
 // sweeps' to take up. Only a lag of more than 1 % of a link, only rigid links (a compliant family keeps
-// its XPBD law) and only unilaterally: where the links pull the patch off the sphere, the patch goes
-// alone. The sphere's scratch holds a float and three corner keys per contact.
+// its XPBD law), only unilaterally (where the links pull the patch off the sphere, the patch goes
+// alone) and only a cloth that lies on no collider (within kLyingGapInThicknesses of its planes):
+// what lies on one is held by it, and moving all of it as one threw a pile of cloth in the air. The
+// sphere's scratch holds a float and three corner keys per contact.
 void carryFreeClothAlong(std::span<Cloth> cloths, SpherePool& spheres, std::uint32_t sphere,
                          const SphereClothContact* all, std::span<const std::uint32_t> contacts, PushScratch scratch);
 

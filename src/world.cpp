@@ -92,6 +92,7 @@ struct World::State {
   void integrateOneCloth(std::uint32_t cloth, float dt, double seconds, float from, float to);
   void moveAttachedParticles(std::uint32_t cloth, float from, float to);
   void gatherColliderContacts(float from, float to);
+  void findStackSupport();
   void findSelfContacts(float horizon, bool stopAtOverflow, float dt, float skin = 0.0f);
   int findStepSelfContacts();
   bool mayLookAhead() const;
@@ -308,6 +309,16 @@ void World::State::gatherColliderContacts(float from, float to) {
   }
   gatherSphereColliderContacts(spheres, broadPhase.live(), colliders, placedColliders, sphereColliderContacts,
                                nearColliders);
+}
+
+// Where a sphere presses self-colliding cloth in this substep, what holds the stacks it presses
+// (self_collision.h findStackSupport); elsewhere nothing is looked at.
+void World::State::findStackSupport() {
+  bool pressed = false;
+  for (std::uint32_t i = 0; i < contacts.clothContactCount && !pressed; ++i) {
+    pressed = cloths[contacts.clothContacts[i].cloth].selfCollision;
+  }
+  drape::findStackSupport(cloths, selfCollision, pressed && selfCollision.activeCount > 0);
 }
 
 void World::State::addColliderState(const ColliderDef& collider) {
@@ -913,6 +924,7 @@ StepResult World::step() {
     if (s.selfCollision.contactCount > 0) updateSelfContactSides(s.cloths, s.selfCollision);
     gatherContacts(s.cloths, s.spheres, s.broadPhase, s.contacts);
     s.gatherColliderContacts(from, to);
+    if (s.selfCollision.any()) s.findStackSupport();
     s.relax(dt, plan.iterations, result);
     bounceSpheres(s.spheres, s.contacts, s.sphereColliderContacts, s.colliders, s.def.gravity, dt);
     if (s.contacts.overflowed || s.selfCollision.overflowed) result.flags |= kStepContactCapacity;

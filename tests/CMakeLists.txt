@@ -32,6 +32,7 @@ set(library_test_sources
   aerodynamics_test.cpp
   sleeping_test.cpp
   self_collision_test.cpp
+  layered_cloth_impact_test.cpp
   tearing_test.cpp
 )
 if(DRAPE_COUNT_ALLOCATIONS)

@@ -214,18 +214,22 @@ void solveSphereColliderContacts(SpherePool& spheres, const ColliderContactList&
 }
 
 bool isHeldByColliders(const ColliderContactList& list, std::uint32_t body, Vec3 to) {
+  return planeUnder(list, body, to, 0.0f) != nullptr;
+}
+
+const ColliderContact* planeUnder(const ColliderContactList& list, std::uint32_t body, Vec3 x, float gap) {
   for (std::uint32_t h = 0; h < list.halfSpaceCount; ++h) {
     const ColliderContact& plane = list.halfSpaces[h];
-    if (plane.normal.x * to.x + plane.normal.y * to.y + plane.normal.z * to.z < plane.offset) return true;
+    if (plane.normal.x * x.x + plane.normal.y * x.y + plane.normal.z * x.z < plane.offset + gap) return &plane;
   }
   const ColliderContact* first = list.contacts.data();
   const ColliderContact* last = first + list.count;
   const ColliderContact* own =
       std::lower_bound(first, last, body, [](const ColliderContact& c, std::uint32_t b) { return c.body < b; });
   for (; own != last && own->body == body; ++own) {
-    if (dot(own->normal, to) < own->offset) return true;
+    if (dot(own->normal, x) < own->offset + gap) return own;
   }
-  return false;
+  return nullptr;
 }
 
 }  // namespace drape
