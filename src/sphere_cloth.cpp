@@ -515,6 +515,7 @@ void translateParticles(ParticleArrays& p, Vec3 move) {
 
 // Whether some particle of the cloth lies on a collider (planeUnder).
 bool liesOnColliders(const Cloth& cloth) {
+  if (cloth.colliderContacts.count == 0 && cloth.colliderContacts.halfSpaceCount == 0) return false;
   const ParticleArrays& p = cloth.particles;
   const float gap = kLyingGapInThicknesses * cloth.thickness;
   for (std::uint32_t k = 0; k < p.size(); ++k) {
