@@ -850,10 +850,21 @@ constexpr int kMostStackSweeps = 16;
 // collider's normal.
 void seedStackOnColliders(Cloth& cloth) {
   const ParticleArrays& p = cloth.particles;
+  const ColliderContactList& list = cloth.colliderContacts;
   const float gap = kLyingGapInThicknesses * cloth.thickness;
-  for (std::uint32_t k = 0; k < p.size(); ++k) {
-    const ColliderContact* plane = planeUnder(cloth.colliderContacts, k, positionOf(p, k), gap);
-    cloth.stackSupport[k] = plane != nullptr ? StackSupport{plane->normal, 1} : StackSupport{};
+  StackSupport* support = cloth.stackSupport.data();
+  std::fill(support, support + p.size(), StackSupport{});
+  // As planeUnder takes them: the half-spaces first, in order, then each particle's own planes.
+  for (std::uint32_t h = 0; h < list.halfSpaceCount; ++h) {
+    const ColliderContact& plane = list.halfSpaces[h];
+    for (std::uint32_t k = 0; k < p.size(); ++k) {
+      if (support[k].layer == 0 && dot(plane.normal, positionOf(p, k)) < plane.offset + gap) support[k] = {plane.normal, 1};
+    }
+  }
+  for (std::uint32_t i = 0; i < list.count; ++i) {
+    const ColliderContact& plane = list.contacts[i];
+    StackSupport& own = support[plane.body];
+    if (own.layer == 0 && dot(plane.normal, positionOf(p, plane.body)) < plane.offset + gap) own = {plane.normal, 1};
   }
 }
 
