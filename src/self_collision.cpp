@@ -858,7 +858,8 @@ void seedStackOnColliders(Cloth& cloth) {
   for (std::uint32_t h = 0; h < list.halfSpaceCount; ++h) {
     const ColliderContact& plane = list.halfSpaces[h];
     for (std::uint32_t k = 0; k < p.size(); ++k) {
-      if (support[k].layer == 0 && dot(plane.normal, positionOf(p, k)) < plane.offset + gap) support[k] = {plane.normal, 1};
+      if (support[k].layer == 0 && dot(plane.normal, positionOf(p, k)) < plane.offset + gap)
+        support[k] = {plane.normal, 1};
     }
   }
   for (std::uint32_t i = 0; i < list.count; ++i) {
