@@ -785,6 +785,7 @@ float pairFriction(float a, float b) { return std::sqrt(a * b); }
 float solveSelfContacts(std::span<Cloth> cloths, SelfCollision& state) {
   float deepest = 0.0f;
   std::uint32_t framed = UINT32_MAX;  // the slot whose frame is at hand (none after a move)
+  std::uint32_t balled = UINT32_MAX;  // the slot whose ball is at hand (made only when asked for)
   TriangleFrame frame;
   TriangleBall ball;
   for (std::uint32_t a = 0; a < state.activeCount; ++a) {
@@ -797,8 +798,8 @@ float solveSelfContacts(std::span<Cloth> cloths, SelfCollision& state) {
     const std::uint32_t ia = corners[0], ib = corners[1], ic = corners[2], ix = contact.particle;
     if (contact.slot != framed) {
       frame = frameOf(positionOf(q, ia), positionOf(q, ib), positionOf(q, ic));
-      ball = ballOf(frame.a, frame.b, frame.c);
       framed = contact.slot;
+      balled = UINT32_MAX;
     }
     if (!frame.valid) continue;
     const Vec3 x = positionOf(p, ix);
@@ -811,7 +812,14 @@ float solveSelfContacts(std::span<Cloth> cloths, SelfCollision& state) {
     // pushed in the substep, whose friction may still hold. (Through the plane it is pushed back
     // over the face however deep it went, so the ball cannot rule it out.)
     const float height = heightOver(frame, x) * side;
-    if (pushed == 0.0f && (height >= thickness || (height >= 0.0f && !mayBeWithin(ball, x, thickness)))) continue;
+    if (pushed == 0.0f && height >= thickness) continue;
+    if (pushed == 0.0f && height >= 0.0f) {
+      if (balled != framed) {
+        ball = ballOf(frame.a, frame.b, frame.c);
+        balled = framed;
+      }
+      if (!mayBeWithin(ball, x, thickness)) continue;
+    }
     const Footing f = footingOf(frame, x);
     const SelfPush push = pushOf(frame.a, frame.b, frame.c, x, side, thickness, f);
     // Clear by more than a touch, a particle that was pushed has left the triangle.
