@@ -166,8 +166,8 @@ void updateSelfContactSides(std::span<const Cloth> cloths, SelfCollision& state)
 // pushes treat such a particle as the colliders treat one lying on them (restsOnStack): it does not
 // give way, and the sphere takes the whole push. Without it the sweeps pushed the top layer down
 // onto the next, which gave way as readily, and only the lowest was held: a ball dropped on four
-// sheets lying one on another sank into them and, at 40 m/s, reached the ground through them, with
-// up to 84 triangle pairs left crossed (tests/layered_cloth_impact_test.cpp).
+// sheets lying one on another sank into them, leaving up to 576 triangle pairs crossed, and a 10 kg
+// one at 40 m/s reached the ground through four 32 x 32 ones (tests/layered_cloth_impact_test.cpp).
 void findStackSupport(std::span<Cloth> cloths, SelfCollision& state, bool pressed);
 
 // Whether the stack holds particle v against a push along -n (n: unit, from the cloth towards what

@@ -88,8 +88,8 @@ class BallOnAStackOfCloth : public ::testing::TestWithParam<std::tuple<float, fl
 // rests at 4 thicknesses + thickness + radius = 0.13 m. It may sink by the gap within which a layer
 // counts as lying on the next (a quarter thickness): further, it has driven a layer into the one
 // below. Without the stack's support the sweeps pushed the top layer down onto the next, which
-// gives way as readily, and the ball sank to 0.08 to 0.12 m, reaching the ground through the
-// layers at 40 m/s, with up to 84 triangle pairs left crossed.
+// gives way as readily, and the ball sank to 0.116 to 0.126 m, with up to 576 triangle pairs left
+// crossed (with 32 x 32 sheets, a 10 kg ball at 40 m/s reached the ground through them).
 TEST_P(BallOnAStackOfCloth, StopsOnTheTopLayerWithNoLayerDrivenThroughAnother) {
   const auto [kg, speed, setting] = GetParam();
   World world = stackWorld(kSettings[setting]);
