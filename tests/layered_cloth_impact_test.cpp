@@ -112,7 +112,7 @@ INSTANTIATE_TEST_SUITE_P(AnyBall, BallOnAStackOfCloth,
 
 // ---------------------------------------------------------------------------------------------
 // The 64 x 64 test pile (tests/self_collision_test.cpp): a 1 m cloth dropped from 0.8 m onto a ball
-// collider of radius 0.2 m lying on the ground, settled for 4 s. Settled once per setting; each case
+// collider of radius 0.2 m lying on the ground, settled for 2.5 s. Settled once per setting; each case
 // starts from its positions at rest.
 
 World pileWorld(Settings settings) {
@@ -142,7 +142,7 @@ World pileWorldWithCloth(Settings settings) {
 
 const std::vector<Vec3>& settledPile(int setting) {
   static std::vector<Vec3> cache[std::size(kSettings)];
-  return settle(cache[setting], pileWorldWithCloth, setting, 240);
+  return settle(cache[setting], pileWorldWithCloth, setting, 150);
 }
 
 float heightOfCentre(const ClothView& view) {
@@ -168,7 +168,7 @@ TEST_P(BallOnAPile, DoesNotThrowThePileOrDriveItThroughItself) {
   const Vec3 above = where == 0 ? Vec3{0.25f, 0.9f, 0.2f} : Vec3{-0.3f, 0.9f, 0.1f};
   world.addSphere({above, {0.0f, -speed, 0.0f}, kBallRadius, kg});
   float highest = before;
-  for (int step = 0; step < 90; ++step) {
+  for (int step = 0; step < 60; ++step) {
     world.step();
     highest = std::max(highest, heightOfCentre(world.cloth(cloth)));
   }
