@@ -10,6 +10,7 @@
 #include <tuple>
 #include <vector>
 
+#include "cloth_pile.h"
 #include "test_support.h"
 #include "triangle_intersection.h"
 
@@ -111,32 +112,13 @@ INSTANTIATE_TEST_SUITE_P(AnyBall, BallOnAStackOfCloth,
                                             ::testing::Values(0, 1)));
 
 // ---------------------------------------------------------------------------------------------
-// The 64 x 64 test pile (tests/self_collision_test.cpp): a 1 m cloth dropped from 0.8 m onto a ball
+// The 64 x 64 test pile (tests/cloth_pile.h): a 1 m cloth dropped from 0.8 m onto a ball
 // collider of radius 0.2 m lying on the ground, settled for 2.5 s. Settled once per setting; each case
 // starts from its positions at rest.
 
-World pileWorld(Settings settings) {
-  WorldDef def = test::makeWorldDef(settings.iterations, settings.substeps, 1e-3f);
-  def.ground = GroundDef{};
-  World world(def);
-  ColliderDef mound;
-  mound.shape = SphereShape{0.2f};
-  mound.transform.position = {0.0f, 0.2f, 0.0f};
-  world.addCollider(mound);
-  return world;
-}
-
-ClothDef pileCloth() {
-  ClothDef def = test::makeSheet(64, 1.0f, 0.8f, PinPattern::None);
-  def.mass = 0.5f;
-  def.bend.compliance = 1e-3f;
-  def.selfCollision = true;
-  return def;
-}
-
 World pileWorldWithCloth(Settings settings) {
-  World world = pileWorld(settings);
-  world.addCloth(pileCloth());
+  World world = test::pileWorld(settings.substeps, settings.iterations);
+  world.addCloth(test::flatCloth(64, 0.8f, true));
   return world;
 }
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "cloth_pile.h"
 #include "test_support.h"
 #include "triangle_intersection.h"
 
@@ -19,27 +20,8 @@ namespace {
 
 using testing::intersectingTrianglePairs;
 
-// A square cloth lying flat at `height`, free, `resolution` particles a side over 1 m.
-ClothDef flatCloth(int resolution, float height, bool selfCollision) {
-  ClothDef def = test::makeSheet(resolution, 1.0f, height, PinPattern::None);
-  def.mass = 0.5f;
-  def.bend.compliance = 1e-3f;  // soft bending, so that it folds into a pile
-  def.selfCollision = selfCollision;
-  return def;
-}
-
-// A world whose cloth falls from 0.8 m onto a ball of radius 0.2 m lying on the ground.
-World pileWorld(int substeps, int iterations, int threads = 1) {
-  WorldDef def = test::makeWorldDef(iterations, substeps, 1e-3f);
-  def.ground = GroundDef{};
-  def.threads = threads;
-  World world(def);
-  ColliderDef ball;
-  ball.shape = SphereShape{0.2f};
-  ball.transform.position = {0.0f, 0.2f, 0.0f};
-  world.addCollider(ball);
-  return world;
-}
+using test::flatCloth;
+using test::pileWorld;
 
 struct PileCase {
   int resolution;
@@ -313,9 +295,10 @@ TEST(SelfCollision, ASettledPileIsSearchedOnceEveryFewStepsUntilSomethingMovesIt
   // Its candidates held every pair that came near: it moved to the byte as the pile searched every
   // step (at 1 x 10 it would not quite: a search over several steps asks for a second substep where
   // one over a step does not).
-  const ClothView a = world.cloth(cloth), b = everyStep.cloth(cloth);
-  EXPECT_TRUE(std::equal(a.x.begin(), a.x.end(), b.x.begin()) && std::equal(a.y.begin(), a.y.end(), b.y.begin()) &&
-              std::equal(a.z.begin(), a.z.end(), b.z.begin()));
+  std::vector<float> spanned, searched;
+  test::appendPositions(world.cloth(cloth), spanned);
+  test::appendPositions(everyStep.cloth(cloth), searched);
+  EXPECT_EQ(spanned, searched);
   EXPECT_EQ(intersectingTrianglePairs(world), 0);
   SphereDef ball;
   ball.position = {0.3f, 0.6f, 0.3f};

@@ -37,8 +37,8 @@ struct ColliderContactList {
 // for the bodies it carries).
 bool isHeldByColliders(const ColliderContactList& list, std::uint32_t body, Vec3 to);
 
-// A body lies on a collider within this many of its thickness (its radius for a sphere) in front of
-// the plane it keeps: at rest it lies on it, or a little in front where the sweeps left it.
+// A cloth particle lies on a collider within this many of its cloth's thickness in front of the
+// plane it keeps: at rest it lies on it, or a little in front where the sweeps left it.
 constexpr float kLyingGapInThicknesses = 0.25f;
 
 // The plane a body of this list at x lies on: the first half-space, or else the first of its own
