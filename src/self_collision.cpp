@@ -158,6 +158,8 @@ bool predictTravel(std::span<const Cloth> cloths, SelfCollision& state, float ho
     const Cloth& cloth = cloths[c];
     const ParticleArrays& p = cloth.particles;
     const std::uint32_t first = state.clothFirst[c];
+    for (std::uint32_t k = 0; k < p.size(); ++k) state.predictedFrom[first + k] = positionOf(p, k);
+    std::fill(state.predictedAt.data() + first, state.predictedAt.data() + first + p.size(), 0.0f);
     if (cloth.asleep) {  // a sleeping cloth does not move (nor count in the mean)
       std::fill(state.move.data() + first, state.move.data() + first + p.size(), Vec3{});
       std::fill(state.displacement.data() + first, state.displacement.data() + first + p.size(), Vec3{});
@@ -329,20 +331,26 @@ void findTriangleContacts(std::span<const Cloth> cloths, SelfCollision& state, s
 
 // The contacts of the triangles of one patch that is not quiet: one query of the hash with the box
 // of the patch's sweep finds the particles near it, and each triangle looks among those.
-void findPatchContacts(std::span<const Cloth> cloths, SelfCollision& state, std::uint32_t patch) {
+void addNearby(std::span<const Cloth> cloths, SelfCollision& state, std::uint32_t key) {
+  const std::uint32_t cloth = state.keyCloth[key];
+  state.nearby.add(
+      {key, cloth, state.reach[key], state.rest[key], state.position[key], state.move[key], cloths[cloth].thickness});
+}
+
+// The contacts of the triangles of patch `patch` with the nearby particles found.
+void findNearbyContacts(std::span<const Cloth> cloths, SelfCollision& state, std::uint32_t patch) {
   const QuietPatches& patches = state.patches;
-  state.nearby.clear();
-  const std::uint32_t metCount = state.hash.overlapping(patches.sweep[patch], state.met.data());
-  for (std::uint32_t i = 0; i < metCount; ++i) {
-    const std::uint32_t key = state.met[i];
-    const std::uint32_t cloth = state.keyCloth[key];
-    state.nearby.add(
-        {key, cloth, state.reach[key], state.rest[key], state.position[key], state.move[key], cloths[cloth].thickness});
-  }
   state.nearby.padLanes();
   for (std::uint32_t slot = patches.patchStart[patch]; slot < patches.patchStart[patch + 1]; ++slot) {
     findTriangleContacts(cloths, state, patches.patchCloth[patch], slot);
   }
+}
+
+void findPatchContacts(std::span<const Cloth> cloths, SelfCollision& state, std::uint32_t patch) {
+  state.nearby.clear();
+  const std::uint32_t metCount = state.hash.overlapping(state.patches.sweep[patch], state.met.data());
+  for (std::uint32_t i = 0; i < metCount; ++i) addNearby(cloths, state, state.met[i]);
+  findNearbyContacts(cloths, state, patch);
 }
 
 // A pair seen in the last step keeps the side it had then (the substeps decide again only where
@@ -380,6 +388,10 @@ void sizeKeys(SelfCollision& state, std::uint32_t count) {
   state.reach = AlignedArray<Aabb>(count);
   state.move = AlignedArray<Vec3>(count);
   state.displacement = AlignedArray<Vec3>(count);
+  state.predictedFrom = AlignedArray<Vec3>(count);
+  state.predictedAt = AlignedArray<float>(count);
+  state.strayed = AlignedArray<std::uint8_t>(count);
+  state.repredicted = AlignedArray<std::uint32_t>(count, Unfilled{});
   state.slack = AlignedArray<float>(count);
   state.position = AlignedArray<Vec3>(count);
   state.headingX = AlignedArray<float>(count);
@@ -417,6 +429,7 @@ void reserveSelfCollision(SelfCollision& state, std::span<Cloth> cloths) {
   state.push.assign(cloths.size(), Vec3{});
   forgetSelfSearch(state);  // its keys and cloths may have changed
   reserveQuietPatches(state.patches, cloths, state.clothFirst);
+  state.dirty = AlignedArray<std::uint8_t>(state.patches.patchCount);
   if (count != state.keyCount || state.keyCloth.size() != count) sizeKeys(state, count);
   // A particle on no triangle is in no patch: every hash holds it.
   std::fill(state.unpatched.data(), state.unpatched.data() + count, std::uint8_t{1});
@@ -440,6 +453,37 @@ void reserveSelfCollision(SelfCollision& state, std::span<Cloth> cloths) {
 }
 
 namespace {
+
+// The thickness of the thickest self-colliding cloth.
+float thickestOf(std::span<const Cloth> cloths, const SelfCollision& state) {
+  float thickest = 0.0f;
+  for (std::uint32_t c = 0; c < cloths.size(); ++c) {
+    if (isColliding(state, c)) thickest = std::max(thickest, cloths[c].thickness);
+  }
+  return thickest;
+}
+
+// What a search looks with, from each particle's travel over the horizon (SelfCollision::move) in
+// the frame of their mean: the particles' sweeps, the quiet patches and every patch's bounds, and
+// the hash of the particles a query of a patch that is not quiet may meet.
+void sweepAndHash(std::span<const Cloth> cloths, SelfCollision& state, Vec3 frame) {
+  const float thickest = thickestOf(cloths, state);
+  sweepParticles(cloths, state, frame);
+  const ParticleBounds bounds{
+      state.position.data(), state.move.data(), state.slack.data(), state.headingX.data(), state.headingY.data(),
+      state.headingZ.data(), thickest};
+  findQuietPatches(state.patches, cloths, state.clothFirst, bounds);
+  // Cells somewhat smaller than a query (a patch's sweep and a resting particle's reach on either
+  // side); particles that reach up to twice as far as a resting one are points in it.
+  const float resting = (1.0f + kSlackOfThickness + state.skin) * thickest;
+  const float cell = 0.7f * (state.patches.meanSweepSide + 2.0f * resting);
+  markHashed(state);
+  state.hashedAll = std::all_of(state.hashed.data(), state.hashed.data() + state.keyCount,
+                                [](std::uint8_t hashed) { return hashed != 0; });
+  reachHashed(state, thickest);
+  state.hash.build(state.position.data(), state.reach.data(), state.keyCount, std::max(cell, 1e-6f), 2.0f * resting,
+                   state.hashed.data());
+}
 
 // A sleeping cloth that an awake one may reach wakes now, to be simulated in this step.
 void wakeReached(std::span<Cloth> cloths, const SelfCollision& state, void (*wake)(void* context, std::uint32_t cloth),
@@ -469,23 +513,8 @@ void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, float horiz
   if (!state.any()) return;
   Vec3 frame;
   if (!predictTravel(cloths, state, horizon, forces, frame)) return;
-  float thickest = 0.0f;
-  for (std::uint32_t c = 0; c < cloths.size(); ++c) {
-    if (isColliding(state, c)) thickest = std::max(thickest, cloths[c].thickness);
-  }
-  sweepParticles(cloths, state, frame);
-  const ParticleBounds bounds{
-      state.position.data(), state.move.data(), state.slack.data(), state.headingX.data(), state.headingY.data(),
-      state.headingZ.data(), thickest};
-  findQuietPatches(state.patches, cloths, state.clothFirst, bounds);
-  // Cells somewhat smaller than a query (a patch's sweep and a resting particle's reach on either
-  // side); particles that reach up to twice as far as a resting one are points in it.
-  const float resting = (1.0f + kSlackOfThickness + state.skin) * thickest;
-  const float cell = 0.7f * (state.patches.meanSweepSide + 2.0f * resting);
-  markHashed(state);
-  reachHashed(state, thickest);
-  state.hash.build(state.position.data(), state.reach.data(), state.keyCount, std::max(cell, 1e-6f), 2.0f * resting,
-                   state.hashed.data());
+  sweepAndHash(cloths, state, frame);
+  state.repredictedCount = 0;
   state.searchedPatches = 0;
   for (std::uint32_t p = 0; p < state.patches.patchCount && !(stopAtOverflow && state.overflowed); ++p) {
     if (state.patches.quiet[p]) continue;
@@ -506,19 +535,22 @@ Vec3 predictedTravel(const SelfCollision& state, std::uint32_t cloth, std::uint3
   return travel;
 }
 
-// How far a particle is, `elapsed` substeps after the last search, from where it predicted.
+// How far a particle is, `elapsed` substeps after the last search, from where its prediction has it.
 Vec3 predictionError(const SelfCollision& state, const ParticleArrays& p, std::uint32_t cloth, std::uint32_t k,
                      float elapsed) {
   const std::uint32_t key = state.clothFirst[cloth] + k;
-  return positionOf(p, k) -
-         (state.position[key] + predictedTravel(state, cloth, key, p.inverseMass[k] > 0.0f, elapsed));
+  return positionOf(p, k) - (state.predictedFrom[key] + predictedTravel(state, cloth, key, p.inverseMass[k] > 0.0f,
+                                                                        elapsed - state.predictedAt[key]));
 }
 
 }  // namespace
 
-bool selfSearchHolds(std::span<const Cloth> cloths, const SelfCollision& state, float elapsed, float skin) {
-  if (!state.any() || !(elapsed <= state.horizon)) return false;
-  // (The errors are computed twice, for their mean and against it: cheaper than keeping them.)
+namespace {
+
+// The mean of every self-colliding particle's prediction error, `elapsed` substeps after the search
+// (cloths moving together other than predicted come no nearer each other: each error counts
+// relative to it). False where there is none.
+bool meanPredictionError(std::span<const Cloth> cloths, const SelfCollision& state, float elapsed, Vec3& mean) {
   VectorMean errors;
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
     if (!isColliding(state, c)) continue;
@@ -526,17 +558,243 @@ bool selfSearchHolds(std::span<const Cloth> cloths, const SelfCollision& state, 
     for (std::uint32_t k = 0; k < p.size(); ++k) errors.add(predictionError(state, p, c, k, elapsed));
   }
   if (errors.count == 0) return false;
-  const Vec3 mean = errors.mean();
+  mean = errors.mean();
+  return true;
+}
+
+// Whether particle k of cloth c strayed by more than `skin` of its cloth's thicknesses from its
+// prediction (written so that a NaN error strays).
+bool hasStrayed(std::span<const Cloth> cloths, const SelfCollision& state, std::uint32_t c, std::uint32_t k,
+                float elapsed, float skin, Vec3 mean) {
+  const float tolerance = skin * cloths[c].thickness;
+  return !(lengthSquared(predictionError(state, cloths[c].particles, c, k, elapsed) - mean) <= tolerance * tolerance);
+}
+
+}  // namespace
+
+bool selfSearchHolds(std::span<const Cloth> cloths, const SelfCollision& state, float elapsed, float skin) {
+  if (!state.any() || !(elapsed <= state.horizon)) return false;
+  // (The errors are computed twice, for their mean and against it: cheaper than keeping them.)
+  Vec3 mean;
+  if (!meanPredictionError(cloths, state, elapsed, mean)) return false;
+  for (std::uint32_t c = 0; c < cloths.size(); ++c) {
+    if (!isColliding(state, c)) continue;
+    for (std::uint32_t k = 0; k < cloths[c].particles.size(); ++k) {
+      if (hasStrayed(cloths, state, c, k, elapsed, skin, mean)) return false;
+    }
+  }
+  return true;
+}
+
+namespace {
+
+// A repair searches again around the particles that strayed only where they are at most this share
+// of all: beyond it, most patches would be searched again, and a fresh search costs no more.
+constexpr float kMostStrayedShare = 0.125f;
+// A repair looks round each path by this many times the span's skin: a particle that kept to its
+// prediction is up to a skin from it now, and may stray by a skin more before it counts as strayed.
+constexpr float kRepairSkins = 2.0f;
+// And only where the particles it looks at (strayed, or predicted afresh before) times the patches
+// are at most this many times the particles: each is tested against every patch's box, and a fresh
+// search costs some tens of such tests a particle (a fine cloth has thousands of patches).
+constexpr std::uint32_t kRepairTestsPerParticle = 32;
+
+// Marks the particles that strayed from their prediction by more than the search's skin; returns
+// how many.
+std::uint32_t markStrayed(std::span<const Cloth> cloths, SelfCollision& state, float elapsed, Vec3 mean) {
+  std::uint32_t count = 0;
+  for (std::uint32_t c = 0; c < cloths.size(); ++c) {
+    if (!isColliding(state, c)) continue;
+    const std::uint32_t first = state.clothFirst[c];
+    for (std::uint32_t k = 0; k < cloths[c].particles.size(); ++k) {
+      const bool strayed = hasStrayed(cloths, state, c, k, elapsed, state.skin, mean);
+      state.strayed[first + k] = strayed ? 1 : 0;
+      count += strayed ? 1 : 0;
+    }
+  }
+  return count;
+}
+
+// What a particle's prediction has it move by in the substep that ended `elapsed` substeps after the
+// search, less what it moved by (x - x_prev).
+Vec3 displacementError(const SelfCollision& state, const ParticleArrays& p, std::uint32_t cloth, std::uint32_t k,
+                       float elapsed) {
+  const std::uint32_t key = state.clothFirst[cloth] + k;
+  Vec3 predicted = state.displacement[key];
+  if (p.inverseMass[k] > 0.0f) predicted += state.push[cloth] * (elapsed - state.predictedAt[key]);
+  return predicted - displacementOf(p, k);
+}
+
+// Each particle's travel from where it is to where it goes by the span's end (SelfCollision::move):
+// along its prediction where it kept to it, or along one made afresh from here where it strayed
+// (that particle's predictedFrom, predictedAt and displacement). The fresh one starts from the
+// particle's own displacement and the mean of the predictions' errors in it, which the others keep
+// (a pile lying still is predicted to fall with gravity: the others fall on with what they were to
+// have gathered by now, and so must it, or it would seem to rise through them). Returns the mean
+// travel, the frame.
+Vec3 travelToSpanEnd(std::span<const Cloth> cloths, SelfCollision& state, float elapsed) {
+  VectorMean errors;
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
     if (!isColliding(state, c)) continue;
     const ParticleArrays& p = cloths[c].particles;
-    const float tolerance = skin * cloths[c].thickness;
-    const float tolerance2 = tolerance * tolerance;
+    for (std::uint32_t k = 0; k < p.size(); ++k) errors.add(displacementError(state, p, c, k, elapsed));
+  }
+  const Vec3 commonError = errors.mean();
+  VectorMean mean;
+  for (std::uint32_t c = 0; c < cloths.size(); ++c) {
+    if (!isColliding(state, c)) continue;
+    const ParticleArrays& p = cloths[c].particles;
+    const std::uint32_t first = state.clothFirst[c];
     for (std::uint32_t k = 0; k < p.size(); ++k) {
-      // (written so that a NaN error does not hold)
-      if (!(lengthSquared(predictionError(state, p, c, k, elapsed) - mean) <= tolerance2)) return false;
+      const std::uint32_t key = first + k;
+      const Vec3 x = positionOf(p, k);
+      if (state.strayed[key]) {
+        if (state.predictedAt[key] == 0.0f) state.repredicted[state.repredictedCount++] = key;
+        state.predictedFrom[key] = x;
+        state.predictedAt[key] = elapsed;
+        state.displacement[key] = displacementOf(p, k) + commonError;
+      }
+      const bool free = p.inverseMass[k] > 0.0f;
+      const float at = state.predictedAt[key];
+      state.move[key] =
+          predictedTravel(state, c, key, free, state.horizon - at) - predictedTravel(state, c, key, free, elapsed - at);
+      mean.add(state.move[key]);
     }
   }
+  return mean.mean();
+}
+
+// The patches whose candidates a repair finds again: those a strayed particle is a corner of, and
+// those whose sweep a strayed particle's reach overlaps (as a query of the hash would meet it).
+void markDirtyPatches(SelfCollision& state) {
+  const QuietPatches& patches = state.patches;
+  for (std::uint32_t p = 0; p < patches.patchCount; ++p) {
+    const std::uint32_t first = state.clothFirst[patches.patchCloth[p]];
+    state.dirty[p] = 0;
+    for (std::uint32_t i = patches.particleStart[p]; i < patches.particleStart[p + 1] && !state.dirty[p]; ++i) {
+      state.dirty[p] = state.strayed[first + patches.patchParticles[i]];
+    }
+  }
+  for (std::uint32_t key = 0; key < state.keyCount; ++key) {
+    if (!state.strayed[key]) continue;
+    for (std::uint32_t p = 0; p < patches.patchCount; ++p) {
+      if (!state.dirty[p] && state.reach[key].overlaps(patches.sweep[p])) state.dirty[p] = 1;
+    }
+  }
+}
+
+// The reach boxes of the particles that strayed, from their fresh predictions to the span's end.
+void reachStrayed(std::span<const Cloth> cloths, SelfCollision& state) {
+  const float thickest = thickestOf(cloths, state);
+  for (std::uint32_t key = 0; key < state.keyCount; ++key) {
+    if (!state.strayed[key]) continue;
+    const Vec3 x = state.position[key];
+    state.reach[key] = boxOf(x, x + state.move[key], state.slack[key] + thickest);
+  }
+}
+
+// The contacts of a dirty patch, from where its particles are now to the span's end. The search's
+// hash still finds every particle that kept to its prediction (its reach box there covers where it
+// may go: within the skin of its path); those predicted afresh in the span are looked at besides,
+// by the reach boxes of their fresh predictions.
+void findRepairedPatchContacts(std::span<const Cloth> cloths, SelfCollision& state, std::uint32_t patch) {
+  const QuietPatches& patches = state.patches;
+  const std::uint32_t first = state.clothFirst[patches.patchCloth[patch]];
+  Aabb sweep = kEmptyBox;
+  for (std::uint32_t i = patches.particleStart[patch]; i < patches.particleStart[patch + 1]; ++i) {
+    sweep = unionOf(sweep, sweepOf(state, first + patches.patchParticles[i]));
+  }
+  state.nearby.clear();
+  const std::uint32_t metCount = state.hash.overlapping(sweep, state.met.data());
+  for (std::uint32_t i = 0; i < metCount; ++i) {
+    if (state.predictedAt[state.met[i]] == 0.0f) addNearby(cloths, state, state.met[i]);
+  }
+  for (std::uint32_t r = 0; r < state.repredictedCount; ++r) {
+    if (state.reach[state.repredicted[r]].overlaps(sweep)) addNearby(cloths, state, state.repredicted[r]);
+  }
+  findNearbyContacts(cloths, state, patch);
+}
+
+// The candidates after a repair, in the list's order: the last ones of each clean patch, and those
+// of each dirty patch found again (taking the sides their pairs had; a patch quiet at the search
+// may not be now).
+void spliceCandidates(std::span<const Cloth> cloths, SelfCollision& state) {
+  const QuietPatches& patches = state.patches;
+  std::uint32_t old = 0;
+  for (std::uint32_t p = 0; p < patches.patchCount && !state.overflowed; ++p) {
+    const std::uint32_t end = patches.patchStart[p + 1];
+    if (state.dirty[p]) {
+      while (old < state.previousCount && state.previous[old].slot < end) ++old;
+      findRepairedPatchContacts(cloths, state, p);
+      continue;
+    }
+    for (; old < state.previousCount && state.previous[old].slot < end; ++old) {
+      if (state.contactCount == state.contacts.size()) {
+        state.overflowed = true;
+        break;
+      }
+      state.contacts[state.contactCount++] = state.previous[old];
+    }
+  }
+  rememberSides(state);
+}
+
+}  // namespace
+
+bool selfSearchMayBeRepaired(std::span<const Cloth> cloths, const SelfCollision& state, float elapsed, float skin) {
+  if (!state.any() || !(elapsed <= state.horizon)) return false;
+  Vec3 mean;
+  if (!meanPredictionError(cloths, state, elapsed, mean)) return false;
+  const auto most = static_cast<std::uint32_t>(kMostStrayedShare * static_cast<float>(state.keyCount));
+  std::uint32_t strayed = 0;
+  for (std::uint32_t c = 0; c < cloths.size(); ++c) {
+    if (!isColliding(state, c)) continue;
+    for (std::uint32_t k = 0; k < cloths[c].particles.size(); ++k) {
+      if (hasStrayed(cloths, state, c, k, elapsed, skin, mean) && ++strayed > most) return false;
+    }
+  }
+  return true;
+}
+
+bool repairSelfSearch(std::span<const Cloth> cloths, SelfCollision& state, float elapsed) {
+  if (!state.any() || !(elapsed < state.horizon)) return false;
+  // Where the search's hash left particles out (their patches were quiet and met none that was not),
+  // or a cloth is asleep (one that an awake one may reach must wake: a fresh search finds which),
+  // the candidates serve only where nothing strayed.
+  bool repairable = state.hashedAll;
+  for (std::uint32_t c = 0; c < cloths.size(); ++c)
+    repairable = repairable && !(isColliding(state, c) && cloths[c].asleep);
+  if (!repairable) return selfSearchHolds(cloths, state, elapsed, state.skin);
+  Vec3 mean;
+  if (!meanPredictionError(cloths, state, elapsed, mean)) return false;
+  const std::uint32_t strayed = markStrayed(cloths, state, elapsed, mean);
+  if (strayed == 0) return true;
+  // (Those predicted afresh before and strayed again count twice: the bound is loose by them.)
+  const std::uint32_t looked = strayed + state.repredictedCount;
+  if (looked > static_cast<std::uint32_t>(kMostStrayedShare * static_cast<float>(state.keyCount)) ||
+      static_cast<std::uint64_t>(looked) * state.patches.patchCount >
+          std::uint64_t{kRepairTestsPerParticle} * state.keyCount)
+    return false;
+  const float spanSkin = state.skin, spanTravel = state.travelInThicknesses;
+  keepLastSelfContacts(state);
+  state.overflowed = false;
+  state.skin = kRepairSkins * spanSkin;
+  state.travelInThicknesses = 0.0f;
+  sweepParticles(cloths, state, travelToSpanEnd(cloths, state, elapsed));
+  reachStrayed(cloths, state);
+  markDirtyPatches(state);
+  spliceCandidates(cloths, state);
+  state.skin = spanSkin;
+  if (state.overflowed) {  // as it was: the fresh search that follows starts from these
+    std::swap(state.contacts, state.previous);
+    state.contactCount = state.previousCount;
+    state.travelInThicknesses = spanTravel;
+    state.overflowed = false;
+    return false;
+  }
+  // The repaired pairs' travel is over the rest of the span: as fast over the whole of it.
+  state.travelInThicknesses =
+      std::max(spanTravel, state.travelInThicknesses * state.horizon / (state.horizon - elapsed));
   return true;
 }
 

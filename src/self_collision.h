@@ -103,6 +103,19 @@ struct SelfCollision {
   float horizon = 0.0f, skin = 0.0f;
   AlignedArray<Vec3> displacement;
   std::vector<Vec3> push;
+  // Per key, where the particle was when its prediction was made, and how many substeps after the
+  // search: the search's start for most, later for one whose prediction a repair made afresh
+  // (repairSelfSearch).
+  AlignedArray<Vec3> predictedFrom;
+  AlignedArray<float> predictedAt;
+  // Scratch of repairSelfSearch: per key, whether it strayed from its prediction; per patch, whether
+  // its candidates are searched again.
+  AlignedArray<std::uint8_t> strayed, dirty;
+  // The keys predicted afresh by repairs since the search, in the order they strayed: the search's
+  // hash holds each where it was predicted then, so a repair looks at them besides.
+  AlignedArray<std::uint32_t> repredicted;
+  std::uint32_t repredictedCount = 0;
+  bool hashedAll = false;  // whether the search's hash holds every particle (one of repairSelfSearch's needs)
   // A search of cloths that move little and as predicted looks ahead over several steps, and its
   // candidates serve each of them while its prediction holds (World's findStepSelfContacts): the
   // steps it spans (0 when its prediction no longer counts: the step was searched in shares, or the
@@ -145,6 +158,22 @@ void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, float horiz
 // so a particle that has strayed by no more than the skin keeps the slack for the step to come, as a
 // fresh search would.
 bool selfSearchHolds(std::span<const Cloth> cloths, const SelfCollision& state, float elapsed, float skin);
+
+// Within a search's span, `elapsed` substeps after it: where every particle lies within the search's
+// skin of its prediction (selfSearchHolds), nothing; where a few strayed (a fold settling while the
+// rest of a pile lies still), the patches they may reach over the rest of the span, and those they
+// are corners of, are searched again from where everything is now, and each of those particles is
+// predicted afresh from where it is. The candidates of the other patches still serve: their
+// triangles and every particle that may reach them are where the search predicted, within its skin.
+// Returns whether the candidates serve the coming step; false where too many strayed or the
+// candidates would not fit (the list is left as it was, for the fresh search then needed). Where
+// the search's hash left some particles out, or a cloth is asleep, nothing is repaired: as
+// selfSearchHolds.
+// Whether few enough particles lie, `elapsed` substeps after the last search, more than `skin`
+// thicknesses from where it predicted, for repairSelfSearch to search again round them.
+bool selfSearchMayBeRepaired(std::span<const Cloth> cloths, const SelfCollision& state, float elapsed, float skin);
+
+bool repairSelfSearch(std::span<const Cloth> cloths, SelfCollision& state, float elapsed);
 
 // Forgets the last search's prediction: the world changed by more than its motion (a call that
 // moves particles or changes the forces or the substeps).

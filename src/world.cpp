@@ -147,9 +147,12 @@ constexpr int kMostSelfSearches = 4;
 constexpr float kShareTravelInThicknesses = 3.0f;
 // A search may look ahead over up to this many steps (a power of two), and does where the cloths
 // move little and as predicted: its span doubles each time the last one's prediction held to its
-// end (selfSearchHolds), and is one step again where it failed. Its candidates serve each step of it
-// while the prediction holds. A settled pile, whose search is most of what self-collision costs it,
-// is searched once every few steps.
+// end, repaired round what strayed (selfSearchMayBeRepaired), and halves where it did not. Its
+// candidates serve each step of it while the prediction holds or can be repaired
+// (repairSelfSearch); the next after one cut short looks as far as it served. A settled pile,
+// whose search is most of what self-collision costs it, is searched once every few steps. (With
+// repairs, spans of 8 and 16 cost the pile's drop 441 and 446 ms against 433: over a longer
+// horizon the search looks wider and more strays.)
 constexpr int kMostSpanSteps = 4;
 // Only where the last step's candidates travelled no farther than this many of their thickness in
 // a step: over a longer horizon the search looks farther round them, and finds more. (With a whole
@@ -397,15 +400,17 @@ int World::State::findStepSelfContacts() {
   const auto base = static_cast<float>(def.solver.substeps);
   const float elapsed = base * static_cast<float>(self.spanStepsBegun);
   if (self.spanSteps > 1 && self.spanStepsBegun < self.spanSteps) {  // within a span: does it still hold?
-    if (selfSearchHolds(cloths, self, elapsed, self.skin)) {
+    if (repairSelfSearch(cloths, self, elapsed)) {
       ++self.spanStepsBegun;
-      return 0;  // its candidates serve this step too
+      return 0;  // its candidates serve this step too, repaired round what strayed
     }
-    self.nextSpanSteps = 1;
+    // Too much strayed for a repair: the next looks as far ahead as this one served (a power of two).
+    self.nextSpanSteps = static_cast<int>(std::bit_floor(static_cast<unsigned>(self.spanStepsBegun)));
   } else if (self.spanSteps > 0 && mayLookAhead()) {
-    // A search ended: would one looking this far ahead, with a span's skin, have held to its end?
-    const bool held = selfSearchHolds(cloths, self, elapsed, kSpanSkinInThicknesses);
-    self.nextSpanSteps = held ? std::min(kMostSpanSteps, 2 * self.spanSteps) : 1;
+    // A search ended: would one looking this far ahead, with a span's skin, have served to its end,
+    // repaired round what strayed? If not, the next looks half as far.
+    const bool held = selfSearchMayBeRepaired(cloths, self, elapsed, kSpanSkinInThicknesses);
+    self.nextSpanSteps = held ? std::min(kMostSpanSteps, 2 * self.spanSteps) : std::max(1, self.spanSteps / 2);
   } else {
     self.nextSpanSteps = 1;
   }

@@ -44,7 +44,8 @@ drape_add_test(drape_library_tests SOURCES ${library_test_sources})
 drape_add_test(drape_internal_tests SOURCES wavefront_test.cpp tether_lens_test.cpp closest_point_test.cpp
   sphere_grid_test.cpp split_governor_test.cpp interleaved_sweep_test.cpp dihedral_bend_test.cpp
   collider_geometry_test.cpp tearing_split_test.cpp nearby_filter_test.cpp particle_hash_test.cpp
-  quiet_patches_test.cpp tether_layers_test.cpp segment_distance_test.cpp triangle_normals_test.cpp)
+  quiet_patches_test.cpp tether_layers_test.cpp segment_distance_test.cpp triangle_normals_test.cpp
+  self_search_repair_test.cpp)
 target_include_directories(drape_internal_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 # --- scene loader and CLI tests (scene/, apps/) ---

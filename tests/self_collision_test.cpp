@@ -273,11 +273,11 @@ TEST(SelfCollision, AStepWhosePairsTravelFarIsSearchedInShares) {
 
 // A pile lying nearly still moves as its last search predicted, within the skin that search looked
 // round each particle's path with: its candidates then serve the next steps, and the pile is searched
-// once every few steps (the 64 x 64 pile at the scenes' settings: 357 of its first 600 steps are
-// served so, 3 of 4 after 4 s), and it moves to the byte as the same pile searched every step. A
-// ball dropped onto it pushes its cloth off the prediction, and the step after the ball lands
-// searches afresh; a call that moves a particle forgets the prediction. Through all of it, no
-// triangle pair of the pile crosses.
+// once every few steps; where a fold settling strays from the prediction, the candidates are found
+// again round it alone (repairSelfSearch). Through it all the pile moves to the byte as the same pile
+// searched every step, also when a ball dropped onto it pushes its cloth off the prediction: the
+// candidates held every pair that came near. A call that moves a particle forgets the prediction.
+// No triangle pair of the pile crosses.
 TEST(SelfCollision, ASettledPileIsSearchedOnceEveryFewStepsUntilSomethingMovesIt) {
   World world = pileWorld(4, 4);
   const ClothId cloth = world.addCloth(flatCloth(64, 0.8f, true));
@@ -285,20 +285,25 @@ TEST(SelfCollision, ASettledPileIsSearchedOnceEveryFewStepsUntilSomethingMovesIt
   // each step forgets the last search's prediction.
   World everyStep = pileWorld(4, 4);
   everyStep.addCloth(flatCloth(64, 0.8f, true));
-  int served = 0;
-  for (int step = 1; step <= 300; ++step) {
-    if (world.step().selfSearches == 0) ++served;
+  const auto stepBoth = [&](int& served) {
+    const StepResult result = world.step();
+    if (result.selfSearches == 0) ++served;
     everyStep.setSolverSettings(everyStep.def().solver);
-    ASSERT_GE(everyStep.step().selfSearches, 1);
-  }
-  EXPECT_GE(served, 100) << "of 300 steps";
-  // Its candidates held every pair that came near: it moved to the byte as the pile searched every
-  // step (at 1 x 10 it would not quite: a search over several steps asks for a second substep where
-  // one over a step does not).
-  std::vector<float> spanned, searched;
-  test::appendPositions(world.cloth(cloth), spanned);
-  test::appendPositions(everyStep.cloth(cloth), searched);
-  EXPECT_EQ(spanned, searched);
+    EXPECT_GE(everyStep.step().selfSearches, 1);
+    return result;
+  };
+  const auto samePositions = [&] {
+    std::vector<float> spanned, searched;
+    test::appendPositions(world.cloth(cloth), spanned);
+    test::appendPositions(everyStep.cloth(cloth), searched);
+    return spanned == searched;
+  };
+  int served = 0;
+  for (int step = 1; step <= 300; ++step) stepBoth(served);
+  EXPECT_GE(served, 140) << "of 300 steps";
+  // (At 1 x 10 it would not quite: a search over several steps asks for a second substep where one
+  // over a step does not.)
+  EXPECT_TRUE(samePositions());
   EXPECT_EQ(intersectingTrianglePairs(world), 0);
   SphereDef ball;
   ball.position = {0.3f, 0.6f, 0.3f};
@@ -306,19 +311,18 @@ TEST(SelfCollision, ASettledPileIsSearchedOnceEveryFewStepsUntilSomethingMovesIt
   ball.radius = 0.08f;
   ball.mass = 2.0f;
   world.addSphere(ball);
-  bool searchedAfterLanding = false, landed = false;
+  everyStep.addSphere(ball);
+  bool landed = false;
+  int servedWithBall = 0;
   for (int step = 1; step <= 120; ++step) {
-    const StepResult result = world.step();
-    if (landed && !searchedAfterLanding) {
-      searchedAfterLanding = result.selfSearches > 0;
-      EXPECT_TRUE(searchedAfterLanding) << "the step after the ball landed, " << step;
-    }
-    landed = landed || result.contacts > 0;
+    landed = stepBoth(servedWithBall).contacts > 0 || landed;
     if (step % 15 == 0) {
       EXPECT_EQ(intersectingTrianglePairs(world), 0) << "step " << step;
     }
   }
   EXPECT_TRUE(landed) << "the ball never touched the pile: nothing was tested";
+  EXPECT_GE(servedWithBall, 85) << "of 120 steps";
+  EXPECT_TRUE(samePositions());
   // A particle nudged by a millimetre before each step (within the skin, but by a call): every one
   // of those steps searches.
   for (int step = 1; step <= 12; ++step) {

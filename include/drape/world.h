@@ -59,7 +59,7 @@ struct StepResult {
   /// still and move as predicted, for the next 2 or 4 steps too), or 2 or 4, each over its share of
   /// the substeps, in a step whose candidate pairs travelled far relative to each other in the last
   /// step or do not fit their room; 0 without self-collision, or where an earlier search that looked
-  /// ahead still serves.
+  /// ahead still serves (searched again only round the particles that strayed from its prediction).
   int selfSearches = 0;
   float maxViolation = 0.0f;  ///< largest relative stretch |l - r| / l met in the last sweep
   int contacts = 0;           ///< sphere-sphere plus sphere-cloth candidate contacts, last substep
