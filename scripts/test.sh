@@ -7,7 +7,8 @@
 #     cases of the same tests cover). This is also the clang 14 build: both of Debian's compilers.
 #  3. clang 14 with the thread sanitizer: the tests that step a cloth split between threads, or
 #     drive the thread pool (wavefront, threaded worlds, the determinism hash on 1 to 3 threads,
-#     interleaved sweeps and dihedral hinges split between threads).
+#     interleaved sweeps and dihedral hinges split between threads, self-collision's searches shared
+#     out between threads).
 #  4. each libFuzzer target (scene loader, load-then-step, command line, mesh files) for 45 s under address and
 #     undefined-behaviour sanitizers.
 # Any failure, sanitizer report or fuzzer finding fails the run.
@@ -26,7 +27,7 @@ cmake --preset sanitize >/dev/null
 cmake --build --preset sanitize
 ctest --preset sanitize -j2 -E "$heavy"
 
-threaded='^Wavefront\.|^World\.|DeterminismHash|^SplitGovernor\.|^InterleavedSweep\.|^DihedralBend\.'
+threaded='^Wavefront\.|^World\.|DeterminismHash|^SplitGovernor\.|^InterleavedSweep\.|^DihedralBend\.|^SelfCollision\.GivesTheSameBytesOnAnyThreadCount$'
 cmake --preset tsan >/dev/null
 cmake --build --preset tsan --target drape_internal_tests drape_library_tests drape_scene_tests
 ctest --preset tsan -j2 -R "$threaded"

@@ -253,8 +253,8 @@ void sortByParticle(SelfContact* begin, SelfContact* end) {
 
 // The contacts of one triangle (at `slot` among the patches' triangles) with the particles that may
 // reach it in the step, among the nearby ones of its patch.
-void findTriangleContacts(std::span<const Cloth> cloths, SelfCollision& state, std::uint32_t triangleCloth,
-                          std::uint32_t slot) {
+void findTriangleContacts(std::span<const Cloth> cloths, const SelfCollision& state, SelfSearchShare& share,
+                          std::uint32_t triangleCloth, std::uint32_t slot) {
   const std::uint32_t triangle = state.patches.patchTriangles[slot];
   const Cloth& owner = cloths[triangleCloth];
   const std::uint32_t* corners = &owner.topology->triangles[3 * triangle];
@@ -272,7 +272,7 @@ void findTriangleContacts(std::span<const Cloth> cloths, SelfCollision& state, s
       std::max({lengthSquared(m0 - cornerMove), lengthSquared(m1 - cornerMove), lengthSquared(m2 - cornerMove)}));
   const Vec3 cornerRest[3] = {state.rest[first + corners[0]], state.rest[first + corners[1]],
                               state.rest[first + corners[2]]};
-  const std::uint32_t begin = state.contactCount;
+  const std::uint32_t begin = share.count;
   const float gap = kRestGapInThicknesses * owner.thickness;
   const NearbyQuery query{box,
                           triangleCloth,
@@ -284,9 +284,9 @@ void findTriangleContacts(std::span<const Cloth> cloths, SelfCollision& state, s
                           owner.thickness,
                           kSlackOfTravel,
                           kSlackOfThickness + state.skin};
-  const std::uint32_t passCount = filterNearby(state.nearby, query, state.overlapping.data());
+  const std::uint32_t passCount = filterNearby(share.nearby, query, share.overlapping.data());
   for (std::uint32_t o = 0; o < passCount; ++o) {
-    const std::uint32_t key = state.nearby.key[state.overlapping[o]];
+    const std::uint32_t key = share.nearby.key[share.overlapping[o]];
     const std::uint32_t particleCloth = state.keyCloth[key];
     const std::uint32_t particle = key - state.clothFirst[particleCloth];
     const Cloth& cloth = cloths[particleCloth];
@@ -316,41 +316,67 @@ void findTriangleContacts(std::span<const Cloth> cloths, SelfCollision& state, s
       const float loose = within + kSlackOfPath * travel;
       if (!isSegmentWithin(a, b, c, x, x + rel, loose * loose, startDistance2)) continue;
     }
-    if (state.contactCount == state.contacts.size()) {
-      state.overflowed = true;
+    if (share.count == share.capacity) {
+      share.overflowed = true;
       continue;
     }
     // Every candidate asks for substeps short enough for its motion, not only those whose straight
     // path comes within reach: a thin cloth piled at 2 x 5 crossed itself in 26 pairs with those alone.
-    if (thickness > 0.0f) state.travelInThicknesses = std::max(state.travelInThicknesses, travel / thickness);
-    state.contacts[state.contactCount++] = {
+    if (thickness > 0.0f) share.travelInThicknesses = std::max(share.travelInThicknesses, travel / thickness);
+    share.contacts[share.count++] = {
         slot, triangleCloth, triangle, particleCloth, particle, dot(x - a, normal) >= 0.0f ? 1.0f : -1.0f, normal};
   }
-  sortByParticle(state.contacts.data() + begin, state.contacts.data() + state.contactCount);
+  sortByParticle(share.contacts + begin, share.contacts + share.count);
 }
 
 // The contacts of the triangles of one patch that is not quiet: one query of the hash with the box
 // of the patch's sweep finds the particles near it, and each triangle looks among those.
-void addNearby(std::span<const Cloth> cloths, SelfCollision& state, std::uint32_t key) {
+void addNearby(std::span<const Cloth> cloths, const SelfCollision& state, SelfSearchShare& share, std::uint32_t key) {
   const std::uint32_t cloth = state.keyCloth[key];
-  state.nearby.add(
+  share.nearby.add(
       {key, cloth, state.reach[key], state.rest[key], state.position[key], state.move[key], cloths[cloth].thickness});
 }
 
 // The contacts of the triangles of patch `patch` with the nearby particles found.
-void findNearbyContacts(std::span<const Cloth> cloths, SelfCollision& state, std::uint32_t patch) {
+void findNearbyContacts(std::span<const Cloth> cloths, const SelfCollision& state, SelfSearchShare& share,
+                        std::uint32_t patch) {
   const QuietPatches& patches = state.patches;
-  state.nearby.padLanes();
+  share.nearby.padLanes();
   for (std::uint32_t slot = patches.patchStart[patch]; slot < patches.patchStart[patch + 1]; ++slot) {
-    findTriangleContacts(cloths, state, patches.patchCloth[patch], slot);
+    findTriangleContacts(cloths, state, share, patches.patchCloth[patch], slot);
   }
 }
 
-void findPatchContacts(std::span<const Cloth> cloths, SelfCollision& state, std::uint32_t patch) {
-  state.nearby.clear();
-  const std::uint32_t metCount = state.hash.overlapping(state.patches.sweep[patch], state.met.data());
-  for (std::uint32_t i = 0; i < metCount; ++i) addNearby(cloths, state, state.met[i]);
-  findNearbyContacts(cloths, state, patch);
+void findPatchContacts(std::span<const Cloth> cloths, const SelfCollision& state, SelfSearchShare& share,
+                       std::uint32_t patch) {
+  share.nearby.clear();
+  const std::uint32_t metCount = state.hash.overlapping(state.patches.sweep[patch], share.met.data());
+  for (std::uint32_t i = 0; i < metCount; ++i) addNearby(cloths, state, share, share.met[i]);
+  findNearbyContacts(cloths, state, share, patch);
+}
+
+// Starts a share writing to `contacts` from `count` on, with room for `capacity` in all.
+void beginShare(SelfSearchShare& share, SelfContact* contacts, std::uint32_t count, std::uint32_t capacity) {
+  share.contacts = contacts;
+  share.count = count;
+  share.capacity = capacity;
+  share.travelInThicknesses = 0.0f;
+  share.overflowed = false;
+}
+
+// The calling thread's share, writing to the search's list from where it is.
+SelfSearchShare& callingShare(SelfCollision& state) {
+  SelfSearchShare& share = state.shares[0];
+  beginShare(share, state.contacts.data(), state.contactCount, static_cast<std::uint32_t>(state.contacts.size()));
+  return share;
+}
+
+// Takes what the calling thread's share found into the search's list.
+void endCallingShare(SelfCollision& state) {
+  const SelfSearchShare& share = state.shares[0];
+  state.contactCount = share.count;
+  state.overflowed = state.overflowed || share.overflowed;
+  state.travelInThicknesses = std::max(state.travelInThicknesses, share.travelInThicknesses);
 }
 
 // A pair seen in the last step keeps the side it had then (the substeps decide again only where
@@ -398,9 +424,6 @@ void sizeKeys(SelfCollision& state, std::uint32_t count) {
   state.headingY = AlignedArray<float>(count);
   state.headingZ = AlignedArray<float>(count);
   state.rest = AlignedArray<Vec3>(count);
-  state.nearby.reserve(count);
-  state.overlapping = AlignedArray<std::uint32_t>(count, Unfilled{});
-  state.met = AlignedArray<std::uint32_t>(count, Unfilled{});
   state.hash.reserve(count);
   state.hashed = AlignedArray<std::uint8_t>(count);
   state.unpatched = AlignedArray<std::uint8_t>(count);
@@ -414,7 +437,24 @@ void sizeKeys(SelfCollision& state, std::uint32_t count) {
 
 }  // namespace
 
-void reserveSelfCollision(SelfCollision& state, std::span<Cloth> cloths) {
+void sizeSelfSearchShares(SelfCollision& state, int threads) {
+  const std::uint32_t count = state.keyCount;
+  state.shares.resize(static_cast<std::size_t>(std::max(threads, 1)));
+  for (std::size_t w = 0; w < state.shares.size(); ++w) {
+    SelfSearchShare& share = state.shares[w];
+    if (share.met.size() != count) {
+      share.nearby.reserve(count);
+      share.overlapping = AlignedArray<std::uint32_t>(count, Unfilled{});
+      share.met = AlignedArray<std::uint32_t>(count, Unfilled{});
+    }
+    // Another thread's list has room for half the search's: where its share finds more, the search
+    // is done again on the calling thread (kept are the first that fit, as there).
+    const std::size_t room = w == 0 ? 0 : state.contacts.size() / 2;
+    if (share.found.size() != room) share.found = AlignedArray<SelfContact>(room, Unfilled{});
+  }
+}
+
+void reserveSelfCollision(SelfCollision& state, std::span<Cloth> cloths, int threads) {
   state.clothFirst.assign(cloths.size(), UINT32_MAX);
   std::uint32_t count = 0;
   for (std::uint32_t c = 0; c < cloths.size(); ++c) {
@@ -431,6 +471,8 @@ void reserveSelfCollision(SelfCollision& state, std::span<Cloth> cloths) {
   reserveQuietPatches(state.patches, cloths, state.clothFirst);
   state.dirty = AlignedArray<std::uint8_t>(state.patches.patchCount);
   if (count != state.keyCount || state.keyCloth.size() != count) sizeKeys(state, count);
+  state.searched = AlignedArray<std::uint32_t>(state.patches.patchCount, Unfilled{});
+  sizeSelfSearchShares(state, threads);
   // A particle on no triangle is in no patch: every hash holds it.
   std::fill(state.unpatched.data(), state.unpatched.data() + count, std::uint8_t{1});
   const QuietPatches& patches = state.patches;
@@ -503,8 +545,75 @@ void keepLastSelfContacts(SelfCollision& state) {
   state.contactCount = state.activeCount = 0;
 }
 
+namespace {
+
+// A search is shared out between threads only where it looks at this many patches or more: a
+// share of a few patches costs less than waking a thread.
+constexpr std::uint32_t kLeastPatchesToShare = 32;
+
+// The patches a search looks at (those that are not quiet), in order; returns how many.
+std::uint32_t listSearchedPatches(SelfCollision& state) {
+  std::uint32_t count = 0;
+  for (std::uint32_t p = 0; p < state.patches.patchCount; ++p) {
+    if (!state.patches.quiet[p]) state.searched[count++] = p;
+  }
+  return count;
+}
+
+// The search of the listed patches on the calling thread, in order, stopping at the first candidate
+// that does not fit with stopAtOverflow.
+void searchOnCallingThread(std::span<const Cloth> cloths, SelfCollision& state, std::uint32_t count,
+                           bool stopAtOverflow) {
+  SelfSearchShare& share = callingShare(state);
+  state.searchedPatches = 0;
+  for (std::uint32_t i = 0; i < count && !(stopAtOverflow && share.overflowed); ++i) {
+    findPatchContacts(cloths, state, share, state.searched[i]);
+    ++state.searchedPatches;
+  }
+  endCallingShare(state);
+}
+
+// The same shared out between `workers` threads, each taking the next run of the listed patches;
+// false where some share's candidates did not fit (nothing is kept then).
+bool searchInShares(std::span<const Cloth> cloths, SelfCollision& state, std::uint32_t count, ThreadPool& pool,
+                    int workers) {
+  auto search = [&](int worker) {
+    if (worker >= workers) return;
+    SelfSearchShare& share = state.shares[static_cast<std::size_t>(worker)];
+    if (worker == 0) {
+      beginShare(share, state.contacts.data(), 0, static_cast<std::uint32_t>(state.contacts.size()));
+    } else {
+      beginShare(share, share.found.data(), 0, static_cast<std::uint32_t>(share.found.size()));
+    }
+    const Share range = shareOf(count, worker, workers, 1);
+    for (std::uint32_t i = range.begin; i < range.end && !share.overflowed; ++i) {
+      findPatchContacts(cloths, state, share, state.searched[i]);
+    }
+  };
+  pool.forEachWorker(search);
+  std::uint32_t total = 0;
+  for (int w = 0; w < workers; ++w) {
+    const SelfSearchShare& share = state.shares[static_cast<std::size_t>(w)];
+    if (share.overflowed) return false;
+    total += share.count;
+  }
+  if (total > state.contacts.size()) return false;
+  endCallingShare(state);
+  for (int w = 1; w < workers; ++w) {
+    const SelfSearchShare& share = state.shares[static_cast<std::size_t>(w)];
+    std::copy(share.contacts, share.contacts + share.count, state.contacts.data() + state.contactCount);
+    state.contactCount += share.count;
+    state.travelInThicknesses = std::max(state.travelInThicknesses, share.travelInThicknesses);
+  }
+  state.searchedPatches = count;
+  return true;
+}
+
+}  // namespace
+
 void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, float horizon, float skin, bool stopAtOverflow,
-                      const SelfSearchForces& forces, void (*wake)(void* context, std::uint32_t cloth), void* context) {
+                      const SelfSearchForces& forces, void (*wake)(void* context, std::uint32_t cloth), void* context,
+                      ThreadPool* pool) {
   state.horizon = horizon;
   state.skin = skin;
   state.contactCount = state.activeCount = 0;
@@ -515,11 +624,14 @@ void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, float horiz
   if (!predictTravel(cloths, state, horizon, forces, frame)) return;
   sweepAndHash(cloths, state, frame);
   state.repredictedCount = 0;
-  state.searchedPatches = 0;
-  for (std::uint32_t p = 0; p < state.patches.patchCount && !(stopAtOverflow && state.overflowed); ++p) {
-    if (state.patches.quiet[p]) continue;
-    findPatchContacts(cloths, state, p);
-    ++state.searchedPatches;
+  const std::uint32_t count = listSearchedPatches(state);
+  const int workers = pool == nullptr || count < kLeastPatchesToShare
+                          ? 1
+                          : std::min({pool->size(), static_cast<int>(state.shares.size()), static_cast<int>(count)});
+  if (workers == 1 || !searchInShares(cloths, state, count, *pool, workers)) {
+    state.contactCount = 0;
+    state.travelInThicknesses = 0.0f;
+    searchOnCallingThread(cloths, state, count, stopAtOverflow);
   }
   rememberSides(state);
   wakeReached(cloths, state, wake, context);
@@ -697,22 +809,23 @@ void reachStrayed(std::span<const Cloth> cloths, SelfCollision& state) {
 // hash still finds every particle that kept to its prediction (its reach box there covers where it
 // may go: within the skin of its path); those predicted afresh in the span are looked at besides,
 // by the reach boxes of their fresh predictions.
-void findRepairedPatchContacts(std::span<const Cloth> cloths, SelfCollision& state, std::uint32_t patch) {
+void findRepairedPatchContacts(std::span<const Cloth> cloths, const SelfCollision& state, SelfSearchShare& share,
+                               std::uint32_t patch) {
   const QuietPatches& patches = state.patches;
   const std::uint32_t first = state.clothFirst[patches.patchCloth[patch]];
   Aabb sweep = kEmptyBox;
   for (std::uint32_t i = patches.particleStart[patch]; i < patches.particleStart[patch + 1]; ++i) {
     sweep = unionOf(sweep, sweepOf(state, first + patches.patchParticles[i]));
   }
-  state.nearby.clear();
-  const std::uint32_t metCount = state.hash.overlapping(sweep, state.met.data());
+  share.nearby.clear();
+  const std::uint32_t metCount = state.hash.overlapping(sweep, share.met.data());
   for (std::uint32_t i = 0; i < metCount; ++i) {
-    if (state.predictedAt[state.met[i]] == 0.0f) addNearby(cloths, state, state.met[i]);
+    if (state.predictedAt[share.met[i]] == 0.0f) addNearby(cloths, state, share, share.met[i]);
   }
   for (std::uint32_t r = 0; r < state.repredictedCount; ++r) {
-    if (state.reach[state.repredicted[r]].overlaps(sweep)) addNearby(cloths, state, state.repredicted[r]);
+    if (state.reach[state.repredicted[r]].overlaps(sweep)) addNearby(cloths, state, share, state.repredicted[r]);
   }
-  findNearbyContacts(cloths, state, patch);
+  findNearbyContacts(cloths, state, share, patch);
 }
 
 // The candidates after a repair, in the list's order: the last ones of each clean patch, and those
@@ -720,22 +833,24 @@ void findRepairedPatchContacts(std::span<const Cloth> cloths, SelfCollision& sta
 // may not be now).
 void spliceCandidates(std::span<const Cloth> cloths, SelfCollision& state) {
   const QuietPatches& patches = state.patches;
+  SelfSearchShare& share = callingShare(state);
   std::uint32_t old = 0;
-  for (std::uint32_t p = 0; p < patches.patchCount && !state.overflowed; ++p) {
+  for (std::uint32_t p = 0; p < patches.patchCount && !share.overflowed; ++p) {
     const std::uint32_t end = patches.patchStart[p + 1];
     if (state.dirty[p]) {
       while (old < state.previousCount && state.previous[old].slot < end) ++old;
-      findRepairedPatchContacts(cloths, state, p);
+      findRepairedPatchContacts(cloths, state, share, p);
       continue;
     }
     for (; old < state.previousCount && state.previous[old].slot < end; ++old) {
-      if (state.contactCount == state.contacts.size()) {
-        state.overflowed = true;
+      if (share.count == share.capacity) {
+        share.overflowed = true;
         break;
       }
-      state.contacts[state.contactCount++] = state.previous[old];
+      share.contacts[share.count++] = state.previous[old];
     }
   }
+  endCallingShare(state);
   rememberSides(state);
 }
 

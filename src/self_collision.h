@@ -44,6 +44,7 @@
 #include "nearby_filter.h"
 #include "particle_hash.h"
 #include "quiet_patches.h"
+#include "thread_pool.h"
 
 namespace drape {
 
@@ -56,6 +57,20 @@ struct SelfContact {
   // The triangle's normal when the side was decided (unnormalised): a triangle that folds over
   // within the substep turns its normal round, and the side is kept relative to this one.
   Vec3 normal;
+};
+
+// One thread's part of a search (its share of the patches that are not quiet): its scratch, and
+// where it writes the candidates it finds (the calling thread into SelfCollision::contacts, another
+// into its own list, joined on after it in the patches' order).
+struct SelfSearchShare {
+  AlignedArray<std::uint32_t> met;          // the keys a patch's query of the hash met
+  NearbyParticles nearby;                   // the particles a patch's query found
+  AlignedArray<std::uint32_t> overlapping;  // which of them may meet a triangle (places in nearby)
+  AlignedArray<SelfContact> found;          // room for another thread's candidates
+  SelfContact* contacts = nullptr;          // where it writes them, count of capacity so far
+  std::uint32_t count = 0, capacity = 0;
+  float travelInThicknesses = 0.0f;  // as SelfCollision's, over its candidates
+  bool overflowed = false;           // some did not fit
 };
 
 // Candidates of the step and the scratch that finds them, sized by reserveSelfCollision.
@@ -71,10 +86,11 @@ struct SelfCollision {
   AlignedArray<float> slack;  // per key: how far it may stray from that path
   AlignedArray<float> headingX, headingY, headingZ;  // per key: where it is heading by the step's end
   AlignedArray<Vec3> rest;                           // per key: its rest position (restPositionOf)
-  AlignedArray<std::uint32_t> met;                   // the keys a patch's query of the hash met
-  NearbyParticles nearby;                            // the particles a patch's query found
-  AlignedArray<std::uint32_t> overlapping;           // which of them may meet a triangle (places in nearby)
   QuietPatches patches;                              // where no contact can be: their triangles are not looked at
+  // Per thread of the world, its part of a search ([0]: the calling thread's, which repairs use too),
+  // and the patches a search looks at (those not quiet), which the threads share out in order.
+  std::vector<SelfSearchShare> shares;
+  AlignedArray<std::uint32_t> searched;
   ParticleHash hash;
   AlignedArray<std::uint8_t> hashed;             // per key: whether the step's hash holds it (QuietPatches::reached)
   AlignedArray<std::uint8_t> unpatched;          // per key: 1 for a particle on no triangle (in no patch)
@@ -125,8 +141,12 @@ struct SelfCollision {
   bool any() const { return keyCount > 0; }
 };
 
-// Sizes the scratch for the cloths with selfCollision on (called when that set changes, not in a step).
-void reserveSelfCollision(SelfCollision& state, std::span<Cloth> cloths);
+// Sizes the scratch for the cloths with selfCollision on (called when that set changes, not in a step),
+// for searches split between `threads` threads.
+void reserveSelfCollision(SelfCollision& state, std::span<Cloth> cloths, int threads = 1);
+
+// Sizes the threads' parts of a search for `threads` threads (the world's thread count changed).
+void sizeSelfSearchShares(SelfCollision& state, int threads);
 
 // Keeps the candidates found last as the previous ones, whose sides the next search's pairs take
 // (called before each search but a retry of the same one).
@@ -148,8 +168,12 @@ struct SelfSearchForces {
 // several steps: selfSearchHolds). Wakes a sleeping cloth that an awake one may reach
 // (wake), so that it is simulated. With stopAtOverflow, it stops at the first candidate that does
 // not fit (SelfCollision::overflowed), for a caller that will search again over a shorter horizon.
+// With a pool of several threads, the patches that are not quiet are shared out between them; the
+// candidates are the same to the bit (each share's are joined on in the patches' order, and where
+// one does not fit, the search is done again on the calling thread alone).
 void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, float horizon, float skin, bool stopAtOverflow,
-                      const SelfSearchForces& forces, void (*wake)(void* context, std::uint32_t cloth), void* context);
+                      const SelfSearchForces& forces, void (*wake)(void* context, std::uint32_t cloth), void* context,
+                      ThreadPool* pool = nullptr);
 
 // Whether every self-colliding particle lies, `elapsed` substeps after the last search, within
 // `skin` thicknesses of where it predicted, relative to the mean of those errors (cloths moving

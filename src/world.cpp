@@ -243,7 +243,7 @@ ClothId World::State::addCloth(Cloth&& cloth) {
   const bool selfColliding = cloth.selfCollision;
   cloths.push_back(std::move(cloth));
   primeAirflow(cloths.back());
-  if (selfColliding || selfCollision.any()) reserveSelfCollision(selfCollision, cloths);
+  if (selfColliding || selfCollision.any()) reserveSelfCollision(selfCollision, cloths, pool.size());
   return {static_cast<std::uint32_t>(cloths.size() - 1), 0};
 }
 
@@ -375,7 +375,7 @@ void World::State::findSelfContacts(float horizon, bool stopAtOverflow, float dt
     wakeCloth(s.cloths[cloth], s.sleep);
   };
   const SelfSearchForces forces{def.gravity, def.wind, def.air.has_value(), dt};
-  drape::findSelfContacts(cloths, selfCollision, horizon, skin, stopAtOverflow, forces, wake, this);
+  drape::findSelfContacts(cloths, selfCollision, horizon, skin, stopAtOverflow, forces, wake, this, &pool);
 }
 
 // Whether the next self-collision search may look ahead over several steps, by what the last one
@@ -564,7 +564,7 @@ int World::State::tearCloths(float dt) {
     torn += static_cast<int>(count);
   }
   // A torn cloth has new particles and triangles: self-collision sizes for them and starts afresh.
-  if (torn > 0 && selfCollision.any()) reserveSelfCollision(selfCollision, cloths);
+  if (torn > 0 && selfCollision.any()) reserveSelfCollision(selfCollision, cloths, pool.size());
   return torn;
 }
 
@@ -1014,6 +1014,7 @@ void World::setThreads(int threads) {
   DRAPE_ASSERT(threads >= 0 && threads <= kMaxThreads, "threads must be from 0 (all) to kMaxThreads");
   state().def.threads = threads;
   state().pool.resize(threads == 0 ? std::min(hardwareThreads(), kMaxThreads) : threads);
+  if (state().selfCollision.any()) sizeSelfSearchShares(state().selfCollision, state().pool.size());
 }
 
 int World::threadCount() const { return state().pool.size(); }
@@ -1128,7 +1129,7 @@ void World::setSelfCollision(ClothId cloth, bool on) {
   DRAPE_ASSERT(cloth.index < s.cloths.size(), "no such cloth");
   if (s.cloths[cloth.index].selfCollision == on) return;
   s.cloths[cloth.index].selfCollision = on;
-  reserveSelfCollision(s.selfCollision, s.cloths);
+  reserveSelfCollision(s.selfCollision, s.cloths, s.pool.size());
   s.primeAirflow(s.cloths[cloth.index]);
 }
 

@@ -499,16 +499,24 @@ TEST(SelfCollision, PushesKeepMomentumAndSeparateToTheThickness) {
   EXPECT_GT(test::lowestParticle(world.cloth(upperId)), 0.0f);
 }
 
-// Self-collision runs on the calling thread in a fixed order: the same bytes on 1 and 2 threads.
+// A search shares the patches it looks at out between the world's threads, and joins what each
+// found in the patches' order; the rest of self-collision runs on the calling thread in a fixed
+// order: the same bytes on 1, 2 and 3 threads, through the fall, the impact (searched in shares of
+// the step) and the settling (spans, and repairs), and after the thread count changes mid-drop.
 TEST(SelfCollision, GivesTheSameBytesOnAnyThreadCount) {
-  std::vector<float> states[2];
-  for (int threads = 1; threads <= 2; ++threads) {
-    World world = pileWorld(2, 5, threads);
-    const ClothId cloth = world.addCloth(flatCloth(40, 0.8f, true));
-    for (int step = 0; step < 60; ++step) world.step();
+  std::vector<float> states[4];
+  for (int threads = 1; threads <= 4; ++threads) {
+    World world = pileWorld(4, 4, std::min(threads, 3));
+    const ClothId cloth = world.addCloth(flatCloth(48, 0.8f, true));
+    for (int step = 0; step < 120; ++step) {
+      if (threads == 4) world.setThreads(1 + step % 3);  // (the fourth run: 1, 2, 3, 1, ...)
+      world.step();
+    }
     test::appendPositions(world.cloth(cloth), states[threads - 1]);
   }
   EXPECT_EQ(states[0], states[1]);
+  EXPECT_EQ(states[0], states[2]);
+  EXPECT_EQ(states[0], states[3]);
 }
 
 // Switched on and off between steps: the setter and the getter agree, and a cloth switched off
