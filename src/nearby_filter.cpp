@@ -42,6 +42,7 @@ std::uint32_t filterFrom(const NearbyParticles& p, const NearbyQuery& q, std::ui
 struct PathLanes512 {
   __m512 moveX, moveY, moveZ, spread, thickness, slackOfTravel, slackOfThickness;
   __m512 boxLoX, boxLoY, boxLoZ, boxHiX, boxHiY, boxHiZ;
+  __m512 centreX, centreY, centreZ, radius;
   __attribute__((target("avx512f"))) explicit PathLanes512(const NearbyQuery& q)
       : moveX(_mm512_set1_ps(q.cornerMove.x)),
         moveY(_mm512_set1_ps(q.cornerMove.y)),
@@ -55,7 +56,11 @@ struct PathLanes512 {
         boxLoZ(_mm512_set1_ps(q.cornerBox.min.z)),
         boxHiX(_mm512_set1_ps(q.cornerBox.max.x)),
         boxHiY(_mm512_set1_ps(q.cornerBox.max.y)),
-        boxHiZ(_mm512_set1_ps(q.cornerBox.max.z)) {}
+        boxHiZ(_mm512_set1_ps(q.cornerBox.max.z)),
+        centreX(_mm512_set1_ps(q.centre.x)),
+        centreY(_mm512_set1_ps(q.centre.y)),
+        centreZ(_mm512_set1_ps(q.centre.z)),
+        radius(_mm512_set1_ps(q.radius)) {}
 };
 
 // mayReach for 16 particles from n on, in mayReach's order of operations (min and max with its
@@ -88,6 +93,10 @@ __attribute__((target("avx512f"))) __mmask16 mayReachAvx512(const NearbyParticle
   meets &= _mm512_cmp_ps_mask(q.boxLoY, _mm512_add_ps(hiY, within), _CMP_LE_OQ);
   meets &= _mm512_cmp_ps_mask(_mm512_sub_ps(loZ, within), q.boxHiZ, _CMP_LE_OQ);
   meets &= _mm512_cmp_ps_mask(q.boxLoZ, _mm512_add_ps(hiZ, within), _CMP_LE_OQ);
+  const __m512 cx = _mm512_sub_ps(x, q.centreX), cy = _mm512_sub_ps(y, q.centreY), cz = _mm512_sub_ps(z, q.centreZ);
+  const __m512 d2 = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(cx, cx), _mm512_mul_ps(cy, cy)), _mm512_mul_ps(cz, cz));
+  const __m512 ballReach = _mm512_add_ps(_mm512_add_ps(q.radius, within), length);
+  meets &= _mm512_cmp_ps_mask(d2, _mm512_mul_ps(ballReach, ballReach), _CMP_LE_OQ);
   return meets;
 }
 
@@ -95,6 +104,7 @@ __attribute__((target("avx512f"))) __mmask16 mayReachAvx512(const NearbyParticle
 struct PathLanes256 {
   __m256 moveX, moveY, moveZ, spread, thickness, slackOfTravel, slackOfThickness;
   __m256 boxLoX, boxLoY, boxLoZ, boxHiX, boxHiY, boxHiZ;
+  __m256 centreX, centreY, centreZ, radius;
   __attribute__((target("avx2"))) explicit PathLanes256(const NearbyQuery& q)
       : moveX(_mm256_set1_ps(q.cornerMove.x)),
         moveY(_mm256_set1_ps(q.cornerMove.y)),
@@ -108,7 +118,11 @@ struct PathLanes256 {
         boxLoZ(_mm256_set1_ps(q.cornerBox.min.z)),
         boxHiX(_mm256_set1_ps(q.cornerBox.max.x)),
         boxHiY(_mm256_set1_ps(q.cornerBox.max.y)),
-        boxHiZ(_mm256_set1_ps(q.cornerBox.max.z)) {}
+        boxHiZ(_mm256_set1_ps(q.cornerBox.max.z)),
+        centreX(_mm256_set1_ps(q.centre.x)),
+        centreY(_mm256_set1_ps(q.centre.y)),
+        centreZ(_mm256_set1_ps(q.centre.z)),
+        radius(_mm256_set1_ps(q.radius)) {}
 };
 
 __attribute__((target("avx2"))) __m256 mayReachAvx2(const NearbyParticles& p, std::uint32_t n, const PathLanes256& q) {
@@ -137,6 +151,10 @@ __attribute__((target("avx2"))) __m256 mayReachAvx2(const NearbyParticles& p, st
   meets = _mm256_and_ps(meets, _mm256_cmp_ps(q.boxLoY, _mm256_add_ps(hiY, within), _CMP_LE_OQ));
   meets = _mm256_and_ps(meets, _mm256_cmp_ps(_mm256_sub_ps(loZ, within), q.boxHiZ, _CMP_LE_OQ));
   meets = _mm256_and_ps(meets, _mm256_cmp_ps(q.boxLoZ, _mm256_add_ps(hiZ, within), _CMP_LE_OQ));
+  const __m256 cx = _mm256_sub_ps(x, q.centreX), cy = _mm256_sub_ps(y, q.centreY), cz = _mm256_sub_ps(z, q.centreZ);
+  const __m256 d2 = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(cx, cx), _mm256_mul_ps(cy, cy)), _mm256_mul_ps(cz, cz));
+  const __m256 ballReach = _mm256_add_ps(_mm256_add_ps(q.radius, within), length);
+  meets = _mm256_and_ps(meets, _mm256_cmp_ps(d2, _mm256_mul_ps(ballReach, ballReach), _CMP_LE_OQ));
   return meets;
 }
 

@@ -75,20 +75,26 @@ struct NearbyQuery {
   float spread = 0.0f;      // how far a corner's move strays from that mean
   float thickness = 0.0f;   // its cloth's
   float slackOfTravel = 0.0f, slackOfThickness = 0.0f;  // self_collision.cpp's
+  Vec3 centre;          // a ball holding its corners now: no point of it is farther from the centre
+  float radius = 0.0f;  // than the radius
 };
 
-// Whether a particle's path relative to the triangle (along move - cornerMove) comes within the
-// pair's thickness, the corners' spread and the slack of where the triangle is now (its corners'
-// box): the pair may meet in the step only then.
+// Whether a particle's path relative to the triangle (along move - cornerMove) comes within the pair's
+// thickness, the corners' spread and the slack (`within`) of where the triangle is now (its corners'
+// box), and whether its start lies within that and the path's length of the ball round the corners
+// (farther, it is farther from every point of the triangle, and the exact start distance after the
+// filter would turn it away): the pair may meet in the step only then.
 inline bool mayReach(const NearbyQuery& q, Vec3 x, Vec3 move, float particleThickness) {
   const Vec3 rel = move - q.cornerMove;
+  const float travel = length(rel);
   const float thickness = particleThickness > q.thickness ? particleThickness : q.thickness;
-  const float within = thickness + q.spread + q.slackOfTravel * length(rel) + q.slackOfThickness * thickness;
+  const float within = thickness + q.spread + q.slackOfTravel * travel + q.slackOfThickness * thickness;
   const Vec3 to = x + rel;
   const Aabb path{{to.x < x.x ? to.x : x.x, to.y < x.y ? to.y : x.y, to.z < x.z ? to.z : x.z},
                   {x.x < to.x ? to.x : x.x, x.y < to.y ? to.y : x.y, x.z < to.z ? to.z : x.z}};
   const Aabb grown{path.min - Vec3{within, within, within}, path.max + Vec3{within, within, within}};
-  return grown.overlaps(q.cornerBox);
+  const float ballReach = (q.radius + within) + travel;
+  return grown.overlaps(q.cornerBox) && lengthSquared(x - q.centre) <= ballReach * ballReach;
 }
 
 // Writes the places (in `nearby`) of the particles that pass, ascending, to out; returns how many.

@@ -274,6 +274,9 @@ void findTriangleContacts(std::span<const Cloth> cloths, const SelfCollision& st
                               state.rest[first + corners[2]]};
   const std::uint32_t begin = share.count;
   const float gap = kRestGapInThicknesses * owner.thickness;
+  // The ball round the corners, a little wider than its rounding (the filter's ball test must turn
+  // away none that the exact start distance below keeps).
+  const TriangleBall ball = ballOf(a, b, c);
   const NearbyQuery query{box,
                           triangleCloth,
                           {cornerRest[0], cornerRest[1], cornerRest[2]},
@@ -283,7 +286,9 @@ void findTriangleContacts(std::span<const Cloth> cloths, const SelfCollision& st
                           spread,
                           owner.thickness,
                           kSlackOfTravel,
-                          kSlackOfThickness + state.skin};
+                          kSlackOfThickness + state.skin,
+                          ball.centre,
+                          ball.radius * 1.0001f + 1e-6f};
   const std::uint32_t passCount = filterNearby(share.nearby, query, share.overlapping.data());
   for (std::uint32_t o = 0; o < passCount; ++o) {
     const std::uint32_t key = share.nearby.key[share.overlapping[o]];

@@ -1,7 +1,8 @@
 // Self-collision's first pair tests (src/nearby_filter.h): of the particles near a patch, they keep
 // exactly those whose reach boxes overlap the triangle's sweep, that do not lie within the rest gap
-// of a corner of their own cloth's triangle and whose path relative to the triangle comes near its
-// corners, in ascending order, and every SIMD level keeps the same.
+// of a corner of their own cloth's triangle, whose path relative to the triangle comes near its
+// corners and whose start lies near enough the ball round them, in ascending order, and every SIMD
+// level keeps the same.
 
 #include "nearby_filter.h"
 
@@ -33,6 +34,8 @@ NearbyParticles randomNearby(std::uint32_t count, unsigned seed, NearbyQuery& qu
   query.thickness = 0.03f;
   query.slackOfTravel = 0.1f;
   query.slackOfThickness = 0.25f;
+  query.centre = {0.033f, 0.033f, 0.0f};
+  query.radius = 0.05f;
   NearbyParticles nearby;
   nearby.reserve(count);
   for (std::uint32_t k = 0; k < count; ++k) {
@@ -41,7 +44,7 @@ NearbyParticles randomNearby(std::uint32_t count, unsigned seed, NearbyQuery& qu
     const Aabb box{low, low + extent};
     const Vec3 rest = query.rest[k % 3] + Vec3{unit(random), unit(random), unit(random)} * 0.05f;
     const Vec3 position = Vec3{unit(random), unit(random), unit(random)} * 0.3f;
-    const Vec3 move = Vec3{unit(random), unit(random), unit(random)} * 0.3f;
+    const Vec3 move = Vec3{unit(random), unit(random), unit(random)} * (k % 4 == 0 ? 0.3f : 0.05f);
     nearby.add({1000 + k, k % 2, box, rest, position, move, k % 3 == 0 ? 0.05f : 0.01f});
   }
   return nearby;
@@ -64,6 +67,16 @@ bool pathMeets(const NearbyParticles& p, std::uint32_t n, const NearbyQuery& q) 
   return path.overlaps(q.cornerBox);
 }
 
+// The particle starts within the ball's radius, the thickness, the spread, the slack and its path's
+// length of the ball's centre.
+bool startsNearTheBall(const NearbyParticles& p, std::uint32_t n, const NearbyQuery& q) {
+  const Vec3 rel = Vec3{p.moveX[n], p.moveY[n], p.moveZ[n]} - q.cornerMove;
+  const float thickness = std::max(p.thickness[n], q.thickness);
+  const float within = thickness + q.spread + q.slackOfTravel * length(rel) + q.slackOfThickness * thickness;
+  const float reach = q.radius + within + length(rel);
+  return lengthSquared(Vec3{p.x[n], p.y[n], p.z[n]} - q.centre) <= reach * reach;
+}
+
 bool nearAtRest(const NearbyParticles& p, std::uint32_t n, const NearbyQuery& q) {
   for (const Vec3& corner : q.rest) {
     if (lengthSquared(corner - Vec3{p.restX[n], p.restY[n], p.restZ[n]}) < q.restGap2) return true;
@@ -73,11 +86,11 @@ bool nearAtRest(const NearbyParticles& p, std::uint32_t n, const NearbyQuery& q)
 
 TEST(NearbyFilter, KeepsTheOverlappingParticlesNotNextToTheTriangleAtRestInOrder) {
   NearbyQuery query;
-  const NearbyParticles nearby = randomNearby(1000, 7, query);
+  const NearbyParticles nearby = randomNearby(3000, 7, query);
   std::vector<std::uint32_t> out(nearby.count);
   const std::uint32_t found = filterNearbyScalar(nearby, query, out.data());
   std::vector<std::uint32_t> expected;
-  int leftOutAtRest = 0, leftOutByPath = 0;
+  int leftOutAtRest = 0, leftOutByPath = 0, leftOutByBall = 0;
   for (std::uint32_t n = 0; n < nearby.count; ++n) {
     if (!overlaps(nearby, n, query.box)) continue;
     if (nearby.cloth[n] == query.cloth && nearAtRest(nearby, n, query)) {
@@ -88,12 +101,17 @@ TEST(NearbyFilter, KeepsTheOverlappingParticlesNotNextToTheTriangleAtRestInOrder
       ++leftOutByPath;
       continue;
     }
+    if (!startsNearTheBall(nearby, n, query)) {
+      ++leftOutByBall;
+      continue;
+    }
     expected.push_back(n);
   }
   out.resize(found);
   EXPECT_EQ(out, expected);
   EXPECT_GT(leftOutAtRest, 20) << "the rest gap must be tested, or the case is too easy";
   EXPECT_GT(leftOutByPath, 20) << "and the path";
+  EXPECT_GT(leftOutByBall, 20) << "and the ball";
   EXPECT_GT(expected.size(), 40u);
   EXPECT_LT(expected.size(), 900u);
 }
