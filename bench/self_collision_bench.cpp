@@ -8,7 +8,8 @@
 //   slack top crumples into folds finer than its 1 cm thickness and about 8,000 pairs touch.
 // - bending_curtain: the same with its skip-one bending links, which hang it in smooth folds: little
 //   touches itself (the case of "little touching").
-// The settings are the scenes' (4 substeps of 4 sweeps) and curtain::worldDef's for the curtain.
+// The settings are the scenes' (4 substeps of 4 sweeps) and curtain::worldDef's for the curtain; the
+// pile on 1 thread and on 2 (the machine's cores: WorldDef::threads = 0 takes them all).
 
 #include <benchmark/benchmark.h>
 
@@ -24,7 +25,7 @@ constexpr int kTimedSteps = 60;
 
 void pile(benchmark::State& state) {
   const bool on = state.range(1) != 0;
-  drape::WorldDef def = curtain::worldDef(1);
+  drape::WorldDef def = curtain::worldDef(static_cast<int>(state.range(2)));
   def.solver.substeps = 4;
   def.solver.iterations = 4;
   def.ground = drape::GroundDef{};
@@ -69,8 +70,8 @@ void bendingCurtain(benchmark::State& state) { hangCurtain(state, true); }
 
 BENCHMARK(pile)
     ->Name("self_collision/pile")
-    ->ArgNames({"n", "on"})
-    ->ArgsProduct({{64}, {0, 1}})
+    ->ArgNames({"n", "on", "threads"})
+    ->ArgsProduct({{64}, {0, 1}, {1, 2}})
     ->Iterations(kPileSteps)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
