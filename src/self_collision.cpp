@@ -262,8 +262,6 @@ void findTriangleContacts(std::span<const Cloth> cloths, const SelfCollision& st
   const Aabb box = triangleSweep(state, first, corners);
   const ParticleArrays& q = owner.particles;
   const Vec3 a = positionOf(q, corners[0]), b = positionOf(q, corners[1]), c = positionOf(q, corners[2]);
-  const Vec3 normal = cross(b - a, c - a);
-  const Vec3 unitNormal = normalize(normal);
   const Aabb cornerBox = unionOf(boxOf(a, b, 0.0f), boxOf(c, c, 0.0f));
   const Vec3 m0 = state.move[first + corners[0]], m1 = state.move[first + corners[1]],
              m2 = state.move[first + corners[2]];
@@ -290,6 +288,9 @@ void findTriangleContacts(std::span<const Cloth> cloths, const SelfCollision& st
                           ball.centre,
                           ball.radius * 1.0001f + 1e-6f};
   const std::uint32_t passCount = filterNearby(share.nearby, query, share.overlapping.data());
+  if (passCount == 0) return;  // (most triangles: the plane is made only for those that pass)
+  const Vec3 normal = cross(b - a, c - a);
+  const Vec3 unitNormal = normalize(normal);
   for (std::uint32_t o = 0; o < passCount; ++o) {
     const std::uint32_t key = share.nearby.key[share.overlapping[o]];
     const std::uint32_t particleCloth = state.keyCloth[key];
