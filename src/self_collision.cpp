@@ -1,6 +1,7 @@
 #include "self_collision.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <tuple>
 #include <utility>
@@ -631,13 +632,18 @@ void findSelfContacts(std::span<Cloth> cloths, SelfCollision& state, float horiz
   sweepAndHash(cloths, state, frame);
   state.repredictedCount = 0;
   const std::uint32_t count = listSearchedPatches(state);
-  const int workers = pool == nullptr || count < kLeastPatchesToShare
-                          ? 1
-                          : std::min({pool->size(), static_cast<int>(state.shares.size()), static_cast<int>(count)});
+  const int most = pool == nullptr || count < kLeastPatchesToShare
+                       ? 1
+                       : std::min({pool->size(), static_cast<int>(state.shares.size()), static_cast<int>(count)});
+  const int workers = most > 1 && state.searchGovernor.splitting() ? most : 1;
+  const auto start = std::chrono::steady_clock::now();
   if (workers == 1 || !searchInShares(cloths, state, count, *pool, workers)) {
     state.contactCount = 0;
     state.travelInThicknesses = 0.0f;
     searchOnCallingThread(cloths, state, count, stopAtOverflow);
+  }
+  if (most > 1) {
+    state.searchGovernor.record(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   rememberSides(state);
   wakeReached(cloths, state, wake, context);

@@ -44,6 +44,7 @@
 #include "nearby_filter.h"
 #include "particle_hash.h"
 #include "quiet_patches.h"
+#include "split_governor.h"
 #include "thread_pool.h"
 
 namespace drape {
@@ -91,6 +92,9 @@ struct SelfCollision {
   // and the patches a search looks at (those not quiet), which the threads share out in order.
   std::vector<SelfSearchShare> shares;
   AlignedArray<std::uint32_t> searched;
+  // Whether a search is shared out or done on the calling thread, from how long each takes
+  // (split_governor.h: threads pay only while the cores are free).
+  SplitGovernor searchGovernor;
   ParticleHash hash;
   AlignedArray<std::uint8_t> hashed;             // per key: whether the step's hash holds it (QuietPatches::reached)
   AlignedArray<std::uint8_t> unpatched;          // per key: 1 for a particle on no triangle (in no patch)
