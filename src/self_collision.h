@@ -31,9 +31,12 @@
 // thickness apart needs half a circle of that diameter, pi/2 thicknesses of cloth, so closer pairs
 // can never lie over each other, and keeping them would fight the cloth's bending.
 //
-// All of it runs on the calling thread in a fixed order (cloths, triangles, then the hash's
-// insertion order), so the bytes do not depend on the thread count; everything is sized when a
-// cloth turns self-collision on, so a step allocates nothing.
+// A search shares the patches it looks at out between the world's threads (as a split governor
+// finds faster): each thread searches a run of them in order into a list of its own, and the lists
+// are joined in the patches' order. Everything else runs on the calling thread in a fixed order
+// (cloths, triangles, then the hash's insertion order), so the bytes do not depend on the thread
+// count; everything is sized when a cloth turns self-collision on (or the thread count changes), so
+// a step allocates nothing.
 
 #include <cstdint>
 #include <span>
