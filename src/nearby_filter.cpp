@@ -1,5 +1,7 @@
 #include "nearby_filter.h"
 
+#include <array>
+
 #include "drape/simd.h"
 
 #if defined(__x86_64__) || defined(_M_X64)
@@ -244,7 +246,71 @@ __attribute__((target("avx2"))) std::uint32_t filterNearbyAvx2(const NearbyParti
 
 #endif
 
+// The fields of the particles, by side, for copying them all alike.
+template <typename List>
+auto floatSides(List& p) {
+  return std::array{&p.minX,  &p.minY, &p.minZ, &p.maxX, &p.maxY,  &p.maxZ,  &p.restX, &p.restY,
+                    &p.restZ, &p.x,    &p.y,    &p.z,    &p.moveX, &p.moveY, &p.moveZ, &p.thickness};
+}
+
+void keepOverlappingFrom(const NearbyParticles& from, const Aabb& box, NearbyParticles& into, std::uint32_t begin) {
+  for (std::uint32_t n = begin; n < from.count; ++n) {
+    const Aabb reach{{from.minX[n], from.minY[n], from.minZ[n]}, {from.maxX[n], from.maxY[n], from.maxZ[n]}};
+    if (!reach.overlaps(box)) continue;
+    const std::uint32_t m = into.count++;
+    into.key[m] = from.key[n];
+    into.cloth[m] = from.cloth[n];
+    const auto source = floatSides(from);
+    const auto target = floatSides(into);
+    for (std::size_t side = 0; side < source.size(); ++side) (*target[side])[m] = (*source[side])[n];
+  }
+}
+
+#ifdef DRAPE_X86_64
+
+__attribute__((target("avx512f"))) void keepOverlappingAvx512(const NearbyParticles& from, const Aabb& box,
+                                                              NearbyParticles& into) {
+  const __m512 loX = _mm512_set1_ps(box.min.x), loY = _mm512_set1_ps(box.min.y), loZ = _mm512_set1_ps(box.min.z);
+  const __m512 hiX = _mm512_set1_ps(box.max.x), hiY = _mm512_set1_ps(box.max.y), hiZ = _mm512_set1_ps(box.max.z);
+  const auto source = floatSides(from);
+  const auto target = floatSides(into);
+  std::uint32_t n = 0;
+  for (; n + 16 <= from.count; n += 16) {
+    __mmask16 pass = _mm512_cmp_ps_mask(_mm512_loadu_ps(from.minX.data() + n), hiX, _CMP_LE_OQ);
+    pass &= _mm512_cmp_ps_mask(_mm512_loadu_ps(from.maxX.data() + n), loX, _CMP_GE_OQ);
+    pass &= _mm512_cmp_ps_mask(_mm512_loadu_ps(from.minY.data() + n), hiY, _CMP_LE_OQ);
+    pass &= _mm512_cmp_ps_mask(_mm512_loadu_ps(from.maxY.data() + n), loY, _CMP_GE_OQ);
+    pass &= _mm512_cmp_ps_mask(_mm512_loadu_ps(from.minZ.data() + n), hiZ, _CMP_LE_OQ);
+    pass &= _mm512_cmp_ps_mask(_mm512_loadu_ps(from.maxZ.data() + n), loZ, _CMP_GE_OQ);
+    if (pass == 0) continue;
+    const std::uint32_t m = into.count;
+    _mm512_mask_compressstoreu_epi32(into.key.data() + m, pass, _mm512_loadu_si512(from.key.data() + n));
+    _mm512_mask_compressstoreu_epi32(into.cloth.data() + m, pass, _mm512_loadu_si512(from.cloth.data() + n));
+    for (std::size_t side = 0; side < source.size(); ++side) {
+      _mm512_mask_compressstoreu_ps(target[side]->data() + m, pass, _mm512_loadu_ps(source[side]->data() + n));
+    }
+    into.count += static_cast<std::uint32_t>(__builtin_popcount(pass));
+  }
+  _mm256_zeroupper();
+  keepOverlappingFrom(from, box, into, n);
+}
+
+#endif
+
 }  // namespace
+
+void keepOverlapping(const NearbyParticles& from, const Aabb& box, NearbyParticles& into) {
+  into.clear();
+#ifdef DRAPE_X86_64
+  if (simdLevel() == SimdLevel::Avx512) {
+    keepOverlappingAvx512(from, box, into);
+    into.padLanes();
+    return;
+  }
+#endif
+  keepOverlappingFrom(from, box, into, 0);
+  into.padLanes();
+}
 
 void NearbyParticles::padLanes() {
   constexpr float kFar = 1e30f;

@@ -100,6 +100,12 @@ inline bool mayReach(const NearbyQuery& q, Vec3 x, Vec3 move, float particleThic
 // Writes the places (in `nearby`) of the particles that pass, ascending, to out; returns how many.
 std::uint32_t filterNearby(const NearbyParticles& nearby, const NearbyQuery& query, std::uint32_t* out);
 
+// Makes `into` the particles of `from` whose reach boxes overlap `box`, in their order, padded (the
+// nearby particles of a few triangles together, from those of their patch: each triangle's filter
+// then runs over fewer lanes, and keeps the same particles in the same order where `box` holds its
+// sweep).
+void keepOverlapping(const NearbyParticles& from, const Aabb& box, NearbyParticles& into);
+
 // The same, one particle at a time (the reference the SIMD levels match; tests call it).
 std::uint32_t filterNearbyScalar(const NearbyParticles& nearby, const NearbyQuery& query, std::uint32_t* out);
 

@@ -38,6 +38,10 @@ constexpr float kRestGapInThicknesses = 2.0f;
 // cloth started in, a crossing through an edge) that the sweeps cannot undo, and pulling it back
 // through the cloth would only tear the folds apart.
 constexpr float kGiveUpDepthInThicknesses = 2.0f;
+// A patch's triangles are filtered this many at a time, in their order (those of a patch lie in
+// rows: a group's sweeps lie close together). The pile's drop: 412 ms with all of a patch's at once,
+// 405 with 16, 407 with 8, 426 with 4 (taking a group's particles apart costs more than it saves).
+constexpr std::uint32_t kTrianglesPerGroup = 16;
 
 float distanceToTriangle(Vec3 a, Vec3 b, Vec3 c, Vec3 x) { return length(closestOnTriangle(a, b, c, x).point - x); }
 
@@ -255,12 +259,11 @@ void sortByParticle(SelfContact* begin, SelfContact* end) {
 // The contacts of one triangle (at `slot` among the patches' triangles) with the particles that may
 // reach it in the step, among the nearby ones of its patch.
 void findTriangleContacts(std::span<const Cloth> cloths, const SelfCollision& state, SelfSearchShare& share,
-                          std::uint32_t triangleCloth, std::uint32_t slot) {
+                          std::uint32_t triangleCloth, std::uint32_t slot, const Aabb& box) {
   const std::uint32_t triangle = state.patches.patchTriangles[slot];
   const Cloth& owner = cloths[triangleCloth];
   const std::uint32_t* corners = &owner.topology->triangles[3 * triangle];
   const std::uint32_t first = state.clothFirst[triangleCloth];
-  const Aabb box = triangleSweep(state, first, corners);
   const ParticleArrays& q = owner.particles;
   const Vec3 a = positionOf(q, corners[0]), b = positionOf(q, corners[1]), c = positionOf(q, corners[2]);
   const Aabb cornerBox = unionOf(boxOf(a, b, 0.0f), boxOf(c, c, 0.0f));
@@ -288,12 +291,12 @@ void findTriangleContacts(std::span<const Cloth> cloths, const SelfCollision& st
                           kSlackOfThickness + state.skin,
                           ball.centre,
                           ball.radius * 1.0001f + 1e-6f};
-  const std::uint32_t passCount = filterNearby(share.nearby, query, share.overlapping.data());
+  const std::uint32_t passCount = filterNearby(share.group, query, share.overlapping.data());
   if (passCount == 0) return;  // (most triangles: the plane is made only for those that pass)
   const Vec3 normal = cross(b - a, c - a);
   const Vec3 unitNormal = normalize(normal);
   for (std::uint32_t o = 0; o < passCount; ++o) {
-    const std::uint32_t key = share.nearby.key[share.overlapping[o]];
+    const std::uint32_t key = share.group.key[share.overlapping[o]];
     const std::uint32_t particleCloth = state.keyCloth[key];
     const std::uint32_t particle = key - state.clothFirst[particleCloth];
     const Cloth& cloth = cloths[particleCloth];
@@ -344,13 +347,25 @@ void addNearby(std::span<const Cloth> cloths, const SelfCollision& state, SelfSe
       {key, cloth, state.reach[key], state.rest[key], state.position[key], state.move[key], cloths[cloth].thickness});
 }
 
-// The contacts of the triangles of patch `patch` with the nearby particles found.
+// The contacts of the triangles of patch `patch` with the nearby particles found, a few triangles
+// at a time: those of the nearby particles that may reach one of them are taken apart first
+// (keepOverlapping), so that each triangle's filter looks at fewer of them.
 void findNearbyContacts(std::span<const Cloth> cloths, const SelfCollision& state, SelfSearchShare& share,
                         std::uint32_t patch) {
   const QuietPatches& patches = state.patches;
-  share.nearby.padLanes();
-  for (std::uint32_t slot = patches.patchStart[patch]; slot < patches.patchStart[patch + 1]; ++slot) {
-    findTriangleContacts(cloths, state, share, patches.patchCloth[patch], slot);
+  const std::uint32_t cloth = patches.patchCloth[patch], first = state.clothFirst[cloth];
+  const std::uint32_t* triangles = cloths[cloth].topology->triangles.data();
+  const std::uint32_t end = patches.patchStart[patch + 1];
+  Aabb sweeps[kTrianglesPerGroup];
+  for (std::uint32_t group = patches.patchStart[patch]; group < end; group += kTrianglesPerGroup) {
+    const std::uint32_t count = std::min(kTrianglesPerGroup, end - group);
+    Aabb box = kEmptyBox;
+    for (std::uint32_t i = 0; i < count; ++i) {
+      sweeps[i] = triangleSweep(state, first, &triangles[3 * patches.patchTriangles[group + i]]);
+      box = unionOf(box, sweeps[i]);
+    }
+    keepOverlapping(share.nearby, box, share.group);
+    for (std::uint32_t i = 0; i < count; ++i) findTriangleContacts(cloths, state, share, cloth, group + i, sweeps[i]);
   }
 }
 
@@ -451,6 +466,7 @@ void sizeSelfSearchShares(SelfCollision& state, int threads) {
     SelfSearchShare& share = state.shares[w];
     if (share.met.size() != count) {
       share.nearby.reserve(count);
+      share.group.reserve(count);
       share.overlapping = AlignedArray<std::uint32_t>(count, Unfilled{});
       share.met = AlignedArray<std::uint32_t>(count, Unfilled{});
     }

@@ -139,5 +139,61 @@ TEST(NearbyFilter, EveryLevelKeepsTheSameParticles) {
   setSimdLevel(widest);
 }
 
+// The particles that may reach a few triangles together, taken apart from a patch's
+// (keepOverlapping): exactly those whose boxes overlap the group's box, in order, on every level;
+// and each triangle's filter over them keeps the same particles as over all of the patch's.
+TEST(NearbyFilter, AGroupsParticlesAreThoseOverlappingItsBoxAndFilterTheSame) {
+  const SimdLevel widest = detectedSimdLevel();
+  for (std::uint32_t count : {0u, 5u, 16u, 37u, 300u}) {
+    NearbyQuery query;
+    NearbyParticles nearby = randomNearby(count, 200 + count, query);
+    nearby.padLanes();
+    const Aabb group{query.box.min - Vec3{0.05f, 0.05f, 0.05f}, query.box.max + Vec3{0.1f, 0.0f, 0.05f}};
+    // Each particle by every field it has: its key and cloth, then its floats.
+    const auto fields = [](const NearbyParticles& p, std::uint32_t n) {
+      return std::vector<float>{static_cast<float>(p.key[n]),
+                                static_cast<float>(p.cloth[n]),
+                                p.minX[n],
+                                p.minY[n],
+                                p.minZ[n],
+                                p.maxX[n],
+                                p.maxY[n],
+                                p.maxZ[n],
+                                p.restX[n],
+                                p.restY[n],
+                                p.restZ[n],
+                                p.x[n],
+                                p.y[n],
+                                p.z[n],
+                                p.moveX[n],
+                                p.moveY[n],
+                                p.moveZ[n],
+                                p.thickness[n]};
+    };
+    std::vector<std::vector<float>> expected;
+    for (std::uint32_t n = 0; n < nearby.count; ++n) {
+      if (overlaps(nearby, n, group)) expected.push_back(fields(nearby, n));
+    }
+    std::vector<std::uint32_t> all(count + 16);
+    all.resize(filterNearbyScalar(nearby, query, all.data()));
+    for (std::uint32_t& place : all) place = nearby.key[place];
+    for (SimdLevel level : {SimdLevel::Scalar, SimdLevel::Avx2, SimdLevel::Avx512}) {
+      if (setSimdLevel(level) != level) continue;
+      NearbyParticles kept;
+      kept.reserve(count);
+      keepOverlapping(nearby, group, kept);
+      std::vector<std::vector<float>> got;
+      for (std::uint32_t n = 0; n < kept.count; ++n) got.push_back(fields(kept, n));
+      EXPECT_EQ(got, expected) << simdLevelName(level) << ", " << count << " particles";
+      EXPECT_EQ(kept.lanesEnd % 16, 0u);
+      std::vector<std::uint32_t> filtered(count + 16);
+      filtered.resize(filterNearby(kept, query, filtered.data()));
+      for (std::uint32_t& place : filtered) place = kept.key[place];
+      EXPECT_EQ(filtered, all) << simdLevelName(level) << ", " << count << " particles";
+    }
+  }
+  setSimdLevel(widest);
+}
+
 }  // namespace
 }  // namespace drape
