@@ -40,6 +40,27 @@ std::uint32_t filterFrom(const NearbyParticles& p, const NearbyQuery& q, std::ui
 
 #ifdef DRAPE_X86_64
 
+// A box in every lane, and which of 16 particles' reach boxes from n on overlap it.
+struct BoxLanes512 {
+  __m512 loX, loY, loZ, hiX, hiY, hiZ;
+  __attribute__((target("avx512f"))) explicit BoxLanes512(const Aabb& box)
+      : loX(_mm512_set1_ps(box.min.x)),
+        loY(_mm512_set1_ps(box.min.y)),
+        loZ(_mm512_set1_ps(box.min.z)),
+        hiX(_mm512_set1_ps(box.max.x)),
+        hiY(_mm512_set1_ps(box.max.y)),
+        hiZ(_mm512_set1_ps(box.max.z)) {}
+  __attribute__((target("avx512f"))) __mmask16 overlapping(const NearbyParticles& p, std::uint32_t n) const {
+    __mmask16 pass = _mm512_cmp_ps_mask(_mm512_loadu_ps(p.minX.data() + n), hiX, _CMP_LE_OQ);
+    pass &= _mm512_cmp_ps_mask(_mm512_loadu_ps(p.maxX.data() + n), loX, _CMP_GE_OQ);
+    pass &= _mm512_cmp_ps_mask(_mm512_loadu_ps(p.minY.data() + n), hiY, _CMP_LE_OQ);
+    pass &= _mm512_cmp_ps_mask(_mm512_loadu_ps(p.maxY.data() + n), loY, _CMP_GE_OQ);
+    pass &= _mm512_cmp_ps_mask(_mm512_loadu_ps(p.minZ.data() + n), hiZ, _CMP_LE_OQ);
+    pass &= _mm512_cmp_ps_mask(_mm512_loadu_ps(p.maxZ.data() + n), loZ, _CMP_GE_OQ);
+    return pass;
+  }
+};
+
 // mayReach's constants, in every lane.
 struct PathLanes512 {
   __m512 moveX, moveY, moveZ, spread, thickness, slackOfTravel, slackOfThickness;
@@ -162,20 +183,14 @@ __attribute__((target("avx2"))) __m256 mayReachAvx2(const NearbyParticles& p, st
 
 __attribute__((target("avx512f"))) std::uint32_t filterNearbyAvx512(const NearbyParticles& p, const NearbyQuery& q,
                                                                     std::uint32_t* out) {
-  const __m512 loX = _mm512_set1_ps(q.box.min.x), loY = _mm512_set1_ps(q.box.min.y), loZ = _mm512_set1_ps(q.box.min.z);
-  const __m512 hiX = _mm512_set1_ps(q.box.max.x), hiY = _mm512_set1_ps(q.box.max.y), hiZ = _mm512_set1_ps(q.box.max.z);
+  const BoxLanes512 box(q.box);
   const __m512 gap2 = _mm512_set1_ps(q.restGap2);
   const __m512i cloth = _mm512_set1_epi32(static_cast<int>(q.cloth));
   const __m512i lanes = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   const PathLanes512 path(q);
   std::uint32_t found = 0, n = 0;
   for (; n + 16 <= p.lanesEnd; n += 16) {
-    __mmask16 pass = _mm512_cmp_ps_mask(_mm512_loadu_ps(p.minX.data() + n), hiX, _CMP_LE_OQ);
-    pass &= _mm512_cmp_ps_mask(_mm512_loadu_ps(p.maxX.data() + n), loX, _CMP_GE_OQ);
-    pass &= _mm512_cmp_ps_mask(_mm512_loadu_ps(p.minY.data() + n), hiY, _CMP_LE_OQ);
-    pass &= _mm512_cmp_ps_mask(_mm512_loadu_ps(p.maxY.data() + n), loY, _CMP_GE_OQ);
-    pass &= _mm512_cmp_ps_mask(_mm512_loadu_ps(p.minZ.data() + n), hiZ, _CMP_LE_OQ);
-    pass &= _mm512_cmp_ps_mask(_mm512_loadu_ps(p.maxZ.data() + n), loZ, _CMP_GE_OQ);
+    __mmask16 pass = box.overlapping(p, n);
     if (pass == 0) continue;
     const __m512 rx = _mm512_loadu_ps(p.restX.data() + n), ry = _mm512_loadu_ps(p.restY.data() + n),
                  rz = _mm512_loadu_ps(p.restZ.data() + n);
@@ -254,14 +269,14 @@ auto floatSides(List& p) {
 }
 
 void keepOverlappingFrom(const NearbyParticles& from, const Aabb& box, NearbyParticles& into, std::uint32_t begin) {
+  const auto source = floatSides(from);
+  const auto target = floatSides(into);
   for (std::uint32_t n = begin; n < from.count; ++n) {
     const Aabb reach{{from.minX[n], from.minY[n], from.minZ[n]}, {from.maxX[n], from.maxY[n], from.maxZ[n]}};
     if (!reach.overlaps(box)) continue;
     const std::uint32_t m = into.count++;
     into.key[m] = from.key[n];
     into.cloth[m] = from.cloth[n];
-    const auto source = floatSides(from);
-    const auto target = floatSides(into);
     for (std::size_t side = 0; side < source.size(); ++side) (*target[side])[m] = (*source[side])[n];
   }
 }
@@ -270,18 +285,12 @@ void keepOverlappingFrom(const NearbyParticles& from, const Aabb& box, NearbyPar
 
 __attribute__((target("avx512f"))) void keepOverlappingAvx512(const NearbyParticles& from, const Aabb& box,
                                                               NearbyParticles& into) {
-  const __m512 loX = _mm512_set1_ps(box.min.x), loY = _mm512_set1_ps(box.min.y), loZ = _mm512_set1_ps(box.min.z);
-  const __m512 hiX = _mm512_set1_ps(box.max.x), hiY = _mm512_set1_ps(box.max.y), hiZ = _mm512_set1_ps(box.max.z);
+  const BoxLanes512 lanes(box);
   const auto source = floatSides(from);
   const auto target = floatSides(into);
   std::uint32_t n = 0;
   for (; n + 16 <= from.count; n += 16) {
-    __mmask16 pass = _mm512_cmp_ps_mask(_mm512_loadu_ps(from.minX.data() + n), hiX, _CMP_LE_OQ);
-    pass &= _mm512_cmp_ps_mask(_mm512_loadu_ps(from.maxX.data() + n), loX, _CMP_GE_OQ);
-    pass &= _mm512_cmp_ps_mask(_mm512_loadu_ps(from.minY.data() + n), hiY, _CMP_LE_OQ);
-    pass &= _mm512_cmp_ps_mask(_mm512_loadu_ps(from.maxY.data() + n), loY, _CMP_GE_OQ);
-    pass &= _mm512_cmp_ps_mask(_mm512_loadu_ps(from.minZ.data() + n), hiZ, _CMP_LE_OQ);
-    pass &= _mm512_cmp_ps_mask(_mm512_loadu_ps(from.maxZ.data() + n), loZ, _CMP_GE_OQ);
+    const __mmask16 pass = lanes.overlapping(from, n);
     if (pass == 0) continue;
     const std::uint32_t m = into.count;
     _mm512_mask_compressstoreu_epi32(into.key.data() + m, pass, _mm512_loadu_si512(from.key.data() + n));
