@@ -1,6 +1,8 @@
 #include "nearby_filter.h"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "drape/simd.h"
 
@@ -28,6 +30,56 @@ bool passes(const NearbyParticles& p, const NearbyQuery& q, std::uint32_t n) {
 
 // The widest SIMD block.
 constexpr std::uint32_t kLanes = 16;
+
+Aabb sweepOf(const NearbyQueries& q, std::uint32_t t) {
+  return {{q.sweepMinX[t], q.sweepMinY[t], q.sweepMinZ[t]}, {q.sweepMaxX[t], q.sweepMaxY[t], q.sweepMaxZ[t]}};
+}
+
+void setBox(float* minX, float* minY, float* minZ, float* maxX, float* maxY, float* maxZ, std::uint32_t t,
+            const Aabb& box) {
+  minX[t] = box.min.x;
+  minY[t] = box.min.y;
+  minZ[t] = box.min.z;
+  maxX[t] = box.max.x;
+  maxY[t] = box.max.y;
+  maxZ[t] = box.max.z;
+}
+
+// The widest of three squared distances, as std::max({a, b, c}) takes it (the first of equals).
+float widest(float a, float b, float c) { return std::max({a, b, c}); }
+
+// Triangle t's lane, from the keys of its corners.
+void prepareQuery(const CornerArrays& corners, const std::uint32_t* key, std::uint32_t t, NearbyQueries& into) {
+  const Vec3 a = corners.position[key[0]], b = corners.position[key[1]], c = corners.position[key[2]];
+  const Vec3 m0 = corners.move[key[0]], m1 = corners.move[key[1]], m2 = corners.move[key[2]];
+  const auto sweepOfCorner = [&](std::uint32_t k) {
+    const Vec3 x = corners.position[k];
+    return boxOf(x, x + corners.move[k], corners.slack[k]);
+  };
+  const Aabb sweep = unionOf(unionOf(sweepOfCorner(key[0]), sweepOfCorner(key[1])), sweepOfCorner(key[2]));
+  setBox(into.sweepMinX, into.sweepMinY, into.sweepMinZ, into.sweepMaxX, into.sweepMaxY, into.sweepMaxZ, t, sweep);
+  into.sweeps = unionOf(into.sweeps, sweep);
+  setBox(into.cornerMinX, into.cornerMinY, into.cornerMinZ, into.cornerMaxX, into.cornerMaxY, into.cornerMaxZ, t,
+         unionOf(boxOf(a, b, 0.0f), boxOf(c, c, 0.0f)));
+  for (int corner = 0; corner < 3; ++corner) {
+    const Vec3 rest = corners.rest[key[corner]];
+    into.restX[corner][t] = rest.x;
+    into.restY[corner][t] = rest.y;
+    into.restZ[corner][t] = rest.z;
+  }
+  const Vec3 move = (m0 + m1 + m2) * (1.0f / 3.0f);
+  into.moveX[t] = move.x;
+  into.moveY[t] = move.y;
+  into.moveZ[t] = move.z;
+  into.spread[t] = std::sqrt(widest(lengthSquared(m0 - move), lengthSquared(m1 - move), lengthSquared(m2 - move)));
+  const Vec3 centre = (a + b + c) * (1.0f / 3.0f);
+  into.centreX[t] = centre.x;
+  into.centreY[t] = centre.y;
+  into.centreZ[t] = centre.z;
+  const float radius =
+      std::sqrt(widest(lengthSquared(a - centre), lengthSquared(b - centre), lengthSquared(c - centre)));
+  into.radius[t] = radius * 1.0001f + 1e-6f;
+}
 
 std::uint32_t filterFrom(const NearbyParticles& p, const NearbyQuery& q, std::uint32_t begin, std::uint32_t* out,
                          std::uint32_t found) {
@@ -61,29 +113,29 @@ struct BoxLanes512 {
   }
 };
 
-// mayReach's constants, in every lane.
+// mayReach's constants of the group's triangle t, in every lane.
 struct PathLanes512 {
   __m512 moveX, moveY, moveZ, spread, thickness, slackOfTravel, slackOfThickness;
   __m512 boxLoX, boxLoY, boxLoZ, boxHiX, boxHiY, boxHiZ;
   __m512 centreX, centreY, centreZ, radius;
-  __attribute__((target("avx512f"))) explicit PathLanes512(const NearbyQuery& q)
-      : moveX(_mm512_set1_ps(q.cornerMove.x)),
-        moveY(_mm512_set1_ps(q.cornerMove.y)),
-        moveZ(_mm512_set1_ps(q.cornerMove.z)),
-        spread(_mm512_set1_ps(q.spread)),
+  __attribute__((target("avx512f"))) PathLanes512(const NearbyQueries& q, std::uint32_t t)
+      : moveX(_mm512_set1_ps(q.moveX[t])),
+        moveY(_mm512_set1_ps(q.moveY[t])),
+        moveZ(_mm512_set1_ps(q.moveZ[t])),
+        spread(_mm512_set1_ps(q.spread[t])),
         thickness(_mm512_set1_ps(q.thickness)),
         slackOfTravel(_mm512_set1_ps(q.slackOfTravel)),
         slackOfThickness(_mm512_set1_ps(q.slackOfThickness)),
-        boxLoX(_mm512_set1_ps(q.cornerBox.min.x)),
-        boxLoY(_mm512_set1_ps(q.cornerBox.min.y)),
-        boxLoZ(_mm512_set1_ps(q.cornerBox.min.z)),
-        boxHiX(_mm512_set1_ps(q.cornerBox.max.x)),
-        boxHiY(_mm512_set1_ps(q.cornerBox.max.y)),
-        boxHiZ(_mm512_set1_ps(q.cornerBox.max.z)),
-        centreX(_mm512_set1_ps(q.centre.x)),
-        centreY(_mm512_set1_ps(q.centre.y)),
-        centreZ(_mm512_set1_ps(q.centre.z)),
-        radius(_mm512_set1_ps(q.radius)) {}
+        boxLoX(_mm512_set1_ps(q.cornerMinX[t])),
+        boxLoY(_mm512_set1_ps(q.cornerMinY[t])),
+        boxLoZ(_mm512_set1_ps(q.cornerMinZ[t])),
+        boxHiX(_mm512_set1_ps(q.cornerMaxX[t])),
+        boxHiY(_mm512_set1_ps(q.cornerMaxY[t])),
+        boxHiZ(_mm512_set1_ps(q.cornerMaxZ[t])),
+        centreX(_mm512_set1_ps(q.centreX[t])),
+        centreY(_mm512_set1_ps(q.centreY[t])),
+        centreZ(_mm512_set1_ps(q.centreZ[t])),
+        radius(_mm512_set1_ps(q.radius[t])) {}
 };
 
 // mayReach for 16 particles from n on, in mayReach's order of operations (min and max with its
@@ -128,24 +180,24 @@ struct PathLanes256 {
   __m256 moveX, moveY, moveZ, spread, thickness, slackOfTravel, slackOfThickness;
   __m256 boxLoX, boxLoY, boxLoZ, boxHiX, boxHiY, boxHiZ;
   __m256 centreX, centreY, centreZ, radius;
-  __attribute__((target("avx2"))) explicit PathLanes256(const NearbyQuery& q)
-      : moveX(_mm256_set1_ps(q.cornerMove.x)),
-        moveY(_mm256_set1_ps(q.cornerMove.y)),
-        moveZ(_mm256_set1_ps(q.cornerMove.z)),
-        spread(_mm256_set1_ps(q.spread)),
+  __attribute__((target("avx2"))) PathLanes256(const NearbyQueries& q, std::uint32_t t)
+      : moveX(_mm256_set1_ps(q.moveX[t])),
+        moveY(_mm256_set1_ps(q.moveY[t])),
+        moveZ(_mm256_set1_ps(q.moveZ[t])),
+        spread(_mm256_set1_ps(q.spread[t])),
         thickness(_mm256_set1_ps(q.thickness)),
         slackOfTravel(_mm256_set1_ps(q.slackOfTravel)),
         slackOfThickness(_mm256_set1_ps(q.slackOfThickness)),
-        boxLoX(_mm256_set1_ps(q.cornerBox.min.x)),
-        boxLoY(_mm256_set1_ps(q.cornerBox.min.y)),
-        boxLoZ(_mm256_set1_ps(q.cornerBox.min.z)),
-        boxHiX(_mm256_set1_ps(q.cornerBox.max.x)),
-        boxHiY(_mm256_set1_ps(q.cornerBox.max.y)),
-        boxHiZ(_mm256_set1_ps(q.cornerBox.max.z)),
-        centreX(_mm256_set1_ps(q.centre.x)),
-        centreY(_mm256_set1_ps(q.centre.y)),
-        centreZ(_mm256_set1_ps(q.centre.z)),
-        radius(_mm256_set1_ps(q.radius)) {}
+        boxLoX(_mm256_set1_ps(q.cornerMinX[t])),
+        boxLoY(_mm256_set1_ps(q.cornerMinY[t])),
+        boxLoZ(_mm256_set1_ps(q.cornerMinZ[t])),
+        boxHiX(_mm256_set1_ps(q.cornerMaxX[t])),
+        boxHiY(_mm256_set1_ps(q.cornerMaxY[t])),
+        boxHiZ(_mm256_set1_ps(q.cornerMaxZ[t])),
+        centreX(_mm256_set1_ps(q.centreX[t])),
+        centreY(_mm256_set1_ps(q.centreY[t])),
+        centreZ(_mm256_set1_ps(q.centreZ[t])),
+        radius(_mm256_set1_ps(q.radius[t])) {}
 };
 
 __attribute__((target("avx2"))) __m256 mayReachAvx2(const NearbyParticles& p, std::uint32_t n, const PathLanes256& q) {
@@ -181,49 +233,50 @@ __attribute__((target("avx2"))) __m256 mayReachAvx2(const NearbyParticles& p, st
   return meets;
 }
 
-__attribute__((target("avx512f"))) std::uint32_t filterNearbyAvx512(const NearbyParticles& p, const NearbyQuery& q,
-                                                                    std::uint32_t* out) {
-  const BoxLanes512 box(q.box);
+__attribute__((target("avx512f"))) std::uint32_t filterNearbyAvx512(const NearbyParticles& p, const NearbyQueries& q,
+                                                                    std::uint32_t t, std::uint32_t* out) {
+  const BoxLanes512 box(sweepOf(q, t));
   const __m512 gap2 = _mm512_set1_ps(q.restGap2);
   const __m512i cloth = _mm512_set1_epi32(static_cast<int>(q.cloth));
   const __m512i lanes = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-  const PathLanes512 path(q);
+  const PathLanes512 path(q, t);
   std::uint32_t found = 0, n = 0;
   for (; n + 16 <= p.lanesEnd; n += 16) {
     __mmask16 pass = box.overlapping(p, n);
-    if (pass == 0) continue;
     const __m512 rx = _mm512_loadu_ps(p.restX.data() + n), ry = _mm512_loadu_ps(p.restY.data() + n),
                  rz = _mm512_loadu_ps(p.restZ.data() + n);
     __mmask16 near = 0;
-    for (const Vec3& corner : q.rest) {
-      const __m512 dx = _mm512_sub_ps(_mm512_set1_ps(corner.x), rx), dy = _mm512_sub_ps(_mm512_set1_ps(corner.y), ry),
-                   dz = _mm512_sub_ps(_mm512_set1_ps(corner.z), rz);
+    for (int corner = 0; corner < 3; ++corner) {
+      const __m512 dx = _mm512_sub_ps(_mm512_set1_ps(q.restX[corner][t]), rx),
+                   dy = _mm512_sub_ps(_mm512_set1_ps(q.restY[corner][t]), ry),
+                   dz = _mm512_sub_ps(_mm512_set1_ps(q.restZ[corner][t]), rz);
       const __m512 d2 =
           _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy)), _mm512_mul_ps(dz, dz));
       near |= _mm512_cmp_ps_mask(d2, gap2, _CMP_LT_OQ);
     }
     const __mmask16 same = _mm512_cmpeq_epi32_mask(_mm512_loadu_si512(p.cloth.data() + n), cloth);
     pass &= static_cast<__mmask16>(~(same & near));
-    if (pass == 0) continue;
     pass &= mayReachAvx512(p, n, path);
     const __m512i places = _mm512_add_epi32(lanes, _mm512_set1_epi32(static_cast<int>(n)));
-    _mm512_mask_compressstoreu_epi32(out + found, pass, places);
+    _mm512_storeu_si512(out + found, _mm512_maskz_compress_epi32(pass, places));
     found += static_cast<std::uint32_t>(__builtin_popcount(pass));
   }
   // Clean upper halves before the portable tail and the SSE code after: without it GCC may jump to
   // the tail with them dirty, and every SSE instruction after pays for the merge (the aerodynamics of a
   // curtain ran 3 times slower).
   _mm256_zeroupper();
-  return filterFrom(p, q, n, out, found);
+  return filterFrom(p, q.query(t), n, out, found);
 }
 
-__attribute__((target("avx2"))) std::uint32_t filterNearbyAvx2(const NearbyParticles& p, const NearbyQuery& q,
-                                                               std::uint32_t* out) {
-  const __m256 loX = _mm256_set1_ps(q.box.min.x), loY = _mm256_set1_ps(q.box.min.y), loZ = _mm256_set1_ps(q.box.min.z);
-  const __m256 hiX = _mm256_set1_ps(q.box.max.x), hiY = _mm256_set1_ps(q.box.max.y), hiZ = _mm256_set1_ps(q.box.max.z);
+__attribute__((target("avx2"))) std::uint32_t filterNearbyAvx2(const NearbyParticles& p, const NearbyQueries& q,
+                                                               std::uint32_t t, std::uint32_t* out) {
+  const __m256 loX = _mm256_set1_ps(q.sweepMinX[t]), loY = _mm256_set1_ps(q.sweepMinY[t]),
+               loZ = _mm256_set1_ps(q.sweepMinZ[t]);
+  const __m256 hiX = _mm256_set1_ps(q.sweepMaxX[t]), hiY = _mm256_set1_ps(q.sweepMaxY[t]),
+               hiZ = _mm256_set1_ps(q.sweepMaxZ[t]);
   const __m256 gap2 = _mm256_set1_ps(q.restGap2);
   const __m256i cloth = _mm256_set1_epi32(static_cast<int>(q.cloth));
-  const PathLanes256 path(q);
+  const PathLanes256 path(q, t);
   std::uint32_t found = 0, n = 0;
   for (; n + 8 <= p.lanesEnd; n += 8) {
     __m256 pass = _mm256_cmp_ps(_mm256_loadu_ps(p.minX.data() + n), hiX, _CMP_LE_OQ);
@@ -236,9 +289,10 @@ __attribute__((target("avx2"))) std::uint32_t filterNearbyAvx2(const NearbyParti
     const __m256 rx = _mm256_loadu_ps(p.restX.data() + n), ry = _mm256_loadu_ps(p.restY.data() + n),
                  rz = _mm256_loadu_ps(p.restZ.data() + n);
     __m256 near = _mm256_setzero_ps();
-    for (const Vec3& corner : q.rest) {
-      const __m256 dx = _mm256_sub_ps(_mm256_set1_ps(corner.x), rx), dy = _mm256_sub_ps(_mm256_set1_ps(corner.y), ry),
-                   dz = _mm256_sub_ps(_mm256_set1_ps(corner.z), rz);
+    for (int corner = 0; corner < 3; ++corner) {
+      const __m256 dx = _mm256_sub_ps(_mm256_set1_ps(q.restX[corner][t]), rx),
+                   dy = _mm256_sub_ps(_mm256_set1_ps(q.restY[corner][t]), ry),
+                   dz = _mm256_sub_ps(_mm256_set1_ps(q.restZ[corner][t]), rz);
       const __m256 d2 =
           _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy)), _mm256_mul_ps(dz, dz));
       near = _mm256_or_ps(near, _mm256_cmp_ps(d2, gap2, _CMP_LT_OQ));
@@ -256,7 +310,118 @@ __attribute__((target("avx2"))) std::uint32_t filterNearbyAvx2(const NearbyParti
   // the tail with them dirty, and every SSE instruction after pays for the merge (the aerodynamics of a
   // curtain ran 3 times slower).
   _mm256_zeroupper();
-  return filterFrom(p, q, n, out, found);
+  return filterFrom(p, q.query(t), n, out, found);
+}
+
+// prepareQuery for 16 triangles at once, lane t for triangle t: the same operations in the same
+// order (std::min(a, b) is _mm512_min_ps(b, a), std::max(a, b) _mm512_max_ps(b, a), std::max({a, b, c})
+// max(c, max(b, a))), so the same bits. Lanes from count on hold the first triangle's again.
+struct CornerLanes512 {
+  __m512 x, y, z;
+};
+
+__attribute__((target("avx512f"))) CornerLanes512 gatherVec3(const Vec3* base, __m512i keys) {
+  const __m512i at = _mm512_mullo_epi32(keys, _mm512_set1_epi32(3));
+  const auto* floats = reinterpret_cast<const float*>(base);
+  return {_mm512_i32gather_ps(at, floats, 4),
+          _mm512_i32gather_ps(_mm512_add_epi32(at, _mm512_set1_epi32(1)), floats, 4),
+          _mm512_i32gather_ps(_mm512_add_epi32(at, _mm512_set1_epi32(2)), floats, 4)};
+}
+
+__attribute__((target("avx512f"))) __m512 squaredLength512(__m512 x, __m512 y, __m512 z) {
+  return _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(x, x), _mm512_mul_ps(y, y)), _mm512_mul_ps(z, z));
+}
+
+// std::max({a, b, c}), and std::min(std::min(a, b), c).
+__attribute__((target("avx512f"))) __m512 widest512(__m512 a, __m512 b, __m512 c) {
+  return _mm512_max_ps(c, _mm512_max_ps(b, a));
+}
+
+__attribute__((target("avx512f"))) __m512 lowest512(__m512 a, __m512 b, __m512 c) {
+  return _mm512_min_ps(c, _mm512_min_ps(b, a));
+}
+
+// The corners' box: unionOf(boxOf(a, b, 0), boxOf(c, c, 0)).
+__attribute__((target("avx512f"))) __m512 cornerLow512(__m512 a, __m512 b, __m512 c) {
+  const __m512 zero = _mm512_setzero_ps();
+  return _mm512_min_ps(_mm512_sub_ps(_mm512_min_ps(c, c), zero), _mm512_sub_ps(_mm512_min_ps(b, a), zero));
+}
+
+__attribute__((target("avx512f"))) __m512 cornerHigh512(__m512 a, __m512 b, __m512 c) {
+  const __m512 zero = _mm512_setzero_ps();
+  return _mm512_max_ps(_mm512_add_ps(_mm512_max_ps(c, c), zero), _mm512_add_ps(_mm512_max_ps(b, a), zero));
+}
+
+// (a + b + c) / 3, as Vec3's (a + b + c) * (1.0f / 3.0f).
+__attribute__((target("avx512f"))) __m512 mean512(__m512 a, __m512 b, __m512 c) {
+  return _mm512_mul_ps(_mm512_add_ps(_mm512_add_ps(a, b), c), _mm512_set1_ps(1.0f / 3.0f));
+}
+
+// The largest of the three corners' squared distances from (cx, cy, cz).
+__attribute__((target("avx512f"))) __m512 farthest512(const CornerLanes512* v, __m512 cx, __m512 cy, __m512 cz) {
+  __m512 d[3];
+  for (int corner = 0; corner < 3; ++corner) {
+    d[corner] = squaredLength512(_mm512_sub_ps(v[corner].x, cx), _mm512_sub_ps(v[corner].y, cy),
+                                 _mm512_sub_ps(v[corner].z, cz));
+  }
+  return widest512(d[0], d[1], d[2]);
+}
+
+__attribute__((target("avx512f"))) void prepareQueriesAvx512(const CornerArrays& corners, const std::uint32_t* keys,
+                                                             std::uint32_t count, NearbyQueries& into) {
+  into.count = count;
+  alignas(64) std::uint32_t laneKeys[3][kLanes];
+  for (std::uint32_t t = 0; t < kLanes; ++t) {
+    for (int corner = 0; corner < 3; ++corner) laneKeys[corner][t] = keys[3 * (t < count ? t : 0) + corner];
+  }
+  CornerLanes512 x[3], m[3], sweepLo[3], sweepHi[3];
+  for (int corner = 0; corner < 3; ++corner) {
+    const __m512i key = _mm512_load_si512(laneKeys[corner]);
+    x[corner] = gatherVec3(corners.position, key);
+    m[corner] = gatherVec3(corners.move, key);
+    const CornerLanes512 rest = gatherVec3(corners.rest, key);
+    _mm512_store_ps(into.restX[corner], rest.x);
+    _mm512_store_ps(into.restY[corner], rest.y);
+    _mm512_store_ps(into.restZ[corner], rest.z);
+    const __m512 slack = _mm512_i32gather_ps(key, corners.slack, 4);
+    const __m512 toX = _mm512_add_ps(x[corner].x, m[corner].x), toY = _mm512_add_ps(x[corner].y, m[corner].y),
+                 toZ = _mm512_add_ps(x[corner].z, m[corner].z);
+    sweepLo[corner] = {_mm512_sub_ps(_mm512_min_ps(toX, x[corner].x), slack),
+                       _mm512_sub_ps(_mm512_min_ps(toY, x[corner].y), slack),
+                       _mm512_sub_ps(_mm512_min_ps(toZ, x[corner].z), slack)};
+    sweepHi[corner] = {_mm512_add_ps(_mm512_max_ps(toX, x[corner].x), slack),
+                       _mm512_add_ps(_mm512_max_ps(toY, x[corner].y), slack),
+                       _mm512_add_ps(_mm512_max_ps(toZ, x[corner].z), slack)};
+  }
+  _mm512_store_ps(into.sweepMinX, lowest512(sweepLo[0].x, sweepLo[1].x, sweepLo[2].x));
+  _mm512_store_ps(into.sweepMinY, lowest512(sweepLo[0].y, sweepLo[1].y, sweepLo[2].y));
+  _mm512_store_ps(into.sweepMinZ, lowest512(sweepLo[0].z, sweepLo[1].z, sweepLo[2].z));
+  _mm512_store_ps(into.sweepMaxX, widest512(sweepHi[0].x, sweepHi[1].x, sweepHi[2].x));
+  _mm512_store_ps(into.sweepMaxY, widest512(sweepHi[0].y, sweepHi[1].y, sweepHi[2].y));
+  _mm512_store_ps(into.sweepMaxZ, widest512(sweepHi[0].z, sweepHi[1].z, sweepHi[2].z));
+  _mm512_store_ps(into.cornerMinX, cornerLow512(x[0].x, x[1].x, x[2].x));
+  _mm512_store_ps(into.cornerMinY, cornerLow512(x[0].y, x[1].y, x[2].y));
+  _mm512_store_ps(into.cornerMinZ, cornerLow512(x[0].z, x[1].z, x[2].z));
+  _mm512_store_ps(into.cornerMaxX, cornerHigh512(x[0].x, x[1].x, x[2].x));
+  _mm512_store_ps(into.cornerMaxY, cornerHigh512(x[0].y, x[1].y, x[2].y));
+  _mm512_store_ps(into.cornerMaxZ, cornerHigh512(x[0].z, x[1].z, x[2].z));
+  const __m512 moveX = mean512(m[0].x, m[1].x, m[2].x), moveY = mean512(m[0].y, m[1].y, m[2].y),
+               moveZ = mean512(m[0].z, m[1].z, m[2].z);
+  _mm512_store_ps(into.moveX, moveX);
+  _mm512_store_ps(into.moveY, moveY);
+  _mm512_store_ps(into.moveZ, moveZ);
+  _mm512_store_ps(into.spread, _mm512_sqrt_ps(farthest512(m, moveX, moveY, moveZ)));
+  const __m512 centreX = mean512(x[0].x, x[1].x, x[2].x), centreY = mean512(x[0].y, x[1].y, x[2].y),
+               centreZ = mean512(x[0].z, x[1].z, x[2].z);
+  _mm512_store_ps(into.centreX, centreX);
+  _mm512_store_ps(into.centreY, centreY);
+  _mm512_store_ps(into.centreZ, centreZ);
+  const __m512 radius = _mm512_sqrt_ps(farthest512(x, centreX, centreY, centreZ));
+  _mm512_store_ps(into.radius, _mm512_add_ps(_mm512_mul_ps(radius, _mm512_set1_ps(1.0001f)), _mm512_set1_ps(1e-6f)));
+  _mm256_zeroupper();
+  // The union of the sweeps in the triangles' order, as prepareQueriesScalar takes it.
+  into.sweeps = kEmptyBox;
+  for (std::uint32_t t = 0; t < count; ++t) into.sweeps = unionOf(into.sweeps, sweepOf(into, t));
 }
 
 #endif
@@ -293,10 +458,13 @@ __attribute__((target("avx512f"))) void keepOverlappingAvx512(const NearbyPartic
     const __mmask16 pass = lanes.overlapping(from, n);
     if (pass == 0) continue;
     const std::uint32_t m = into.count;
-    _mm512_mask_compressstoreu_epi32(into.key.data() + m, pass, _mm512_loadu_si512(from.key.data() + n));
-    _mm512_mask_compressstoreu_epi32(into.cloth.data() + m, pass, _mm512_loadu_si512(from.cloth.data() + n));
+    _mm512_storeu_si512(into.key.data() + m,
+                        _mm512_maskz_compress_epi32(pass, _mm512_loadu_si512(from.key.data() + n)));
+    _mm512_storeu_si512(into.cloth.data() + m,
+                        _mm512_maskz_compress_epi32(pass, _mm512_loadu_si512(from.cloth.data() + n)));
     for (std::size_t side = 0; side < source.size(); ++side) {
-      _mm512_mask_compressstoreu_ps(target[side]->data() + m, pass, _mm512_loadu_ps(source[side]->data() + n));
+      _mm512_storeu_ps(target[side]->data() + m,
+                       _mm512_maskz_compress_ps(pass, _mm512_loadu_ps(source[side]->data() + n)));
     }
     into.count += static_cast<std::uint32_t>(__builtin_popcount(pass));
   }
@@ -348,18 +516,84 @@ std::uint32_t filterNearbyScalar(const NearbyParticles& nearby, const NearbyQuer
   return filterFrom(nearby, query, 0, out, 0);
 }
 
-std::uint32_t filterNearby(const NearbyParticles& nearby, const NearbyQuery& query, std::uint32_t* out) {
+std::uint32_t filterNearby(const NearbyParticles& nearby, const NearbyQueries& queries, std::uint32_t t,
+                           std::uint32_t* out) {
 #ifdef DRAPE_X86_64
   switch (simdLevel()) {
     case SimdLevel::Avx512:
-      return filterNearbyAvx512(nearby, query, out);
+      return filterNearbyAvx512(nearby, queries, t, out);
     case SimdLevel::Avx2:
-      return filterNearbyAvx2(nearby, query, out);
+      return filterNearbyAvx2(nearby, queries, t, out);
     case SimdLevel::Scalar:
       break;
   }
 #endif
-  return filterNearbyScalar(nearby, query, out);
+  return filterFrom(nearby, queries.query(t), 0, out, 0);
+}
+
+std::uint32_t filterNearby(const NearbyParticles& nearby, const NearbyQuery& query, std::uint32_t* out) {
+  NearbyQueries one;
+  one.set(0, query);
+  return filterNearby(nearby, one, 0, out);
+}
+
+NearbyQuery NearbyQueries::query(std::uint32_t t) const {
+  NearbyQuery q;
+  q.box = sweepOf(*this, t);
+  q.cloth = cloth;
+  for (int corner = 0; corner < 3; ++corner) q.rest[corner] = {restX[corner][t], restY[corner][t], restZ[corner][t]};
+  q.restGap2 = restGap2;
+  q.cornerBox = {{cornerMinX[t], cornerMinY[t], cornerMinZ[t]}, {cornerMaxX[t], cornerMaxY[t], cornerMaxZ[t]}};
+  q.cornerMove = {moveX[t], moveY[t], moveZ[t]};
+  q.spread = spread[t];
+  q.thickness = thickness;
+  q.slackOfTravel = slackOfTravel;
+  q.slackOfThickness = slackOfThickness;
+  q.centre = {centreX[t], centreY[t], centreZ[t]};
+  q.radius = radius[t];
+  return q;
+}
+
+void NearbyQueries::set(std::uint32_t t, const NearbyQuery& q) {
+  count = std::max(count, t + 1);
+  cloth = q.cloth;
+  restGap2 = q.restGap2;
+  thickness = q.thickness;
+  slackOfTravel = q.slackOfTravel;
+  slackOfThickness = q.slackOfThickness;
+  setBox(sweepMinX, sweepMinY, sweepMinZ, sweepMaxX, sweepMaxY, sweepMaxZ, t, q.box);
+  setBox(cornerMinX, cornerMinY, cornerMinZ, cornerMaxX, cornerMaxY, cornerMaxZ, t, q.cornerBox);
+  for (int corner = 0; corner < 3; ++corner) {
+    restX[corner][t] = q.rest[corner].x;
+    restY[corner][t] = q.rest[corner].y;
+    restZ[corner][t] = q.rest[corner].z;
+  }
+  moveX[t] = q.cornerMove.x;
+  moveY[t] = q.cornerMove.y;
+  moveZ[t] = q.cornerMove.z;
+  spread[t] = q.spread;
+  centreX[t] = q.centre.x;
+  centreY[t] = q.centre.y;
+  centreZ[t] = q.centre.z;
+  radius[t] = q.radius;
+  sweeps = t == 0 ? q.box : unionOf(sweeps, q.box);
+}
+
+void prepareQueriesScalar(const CornerArrays& corners, const std::uint32_t* keys, std::uint32_t count,
+                          NearbyQueries& into) {
+  into.count = count;
+  into.sweeps = kEmptyBox;
+  for (std::uint32_t t = 0; t < count; ++t) prepareQuery(corners, &keys[3 * t], t, into);
+}
+
+void prepareQueries(const CornerArrays& corners, const std::uint32_t* keys, std::uint32_t count, NearbyQueries& into) {
+#ifdef DRAPE_X86_64
+  if (simdLevel() == SimdLevel::Avx512) {
+    prepareQueriesAvx512(corners, keys, count, into);
+    return;
+  }
+#endif
+  prepareQueriesScalar(corners, keys, count, into);
 }
 
 }  // namespace drape

@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "aligned_array.h"
+#include "boxes.h"
 #include "drape/math.h"
 
 namespace drape {
@@ -79,6 +80,51 @@ struct NearbyQuery {
   float radius = 0.0f;  // than the radius
 };
 
+// Where the corners of a group's triangles are, per key (self-collision's per-key arrays).
+struct CornerArrays {
+  const Vec3* position = nullptr;  // at the search's start
+  const Vec3* move = nullptr;      // predicted over its horizon, in its frame
+  const float* slack = nullptr;    // how far it may stray from that path
+  const Vec3* rest = nullptr;      // at rest
+};
+
+// The triangle side of the tests for a group of up to kMost triangles of one cloth, by side: lane t
+// holds NearbyQuery's fields for the group's triangle t (`sweep` its `box`), so that a group's
+// are made in SIMD lanes (prepareQueries) and each triangle's filter reads them in place.
+struct NearbyQueries {
+  static constexpr std::uint32_t kMost = 16;
+  std::uint32_t count = 0;  // triangles in the group
+  // The group's, shared by its triangles (the caller's to set).
+  std::uint32_t cloth = 0;
+  float restGap2 = 0.0f, thickness = 0.0f, slackOfTravel = 0.0f, slackOfThickness = 0.0f;
+  Aabb sweeps;  // the union of the triangles' sweeps (prepareQueries)
+  // Per triangle.
+  alignas(64) float sweepMinX[kMost], sweepMinY[kMost], sweepMinZ[kMost];
+  alignas(64) float sweepMaxX[kMost], sweepMaxY[kMost], sweepMaxZ[kMost];
+  alignas(64) float restX[3][kMost], restY[3][kMost], restZ[3][kMost];
+  alignas(64) float cornerMinX[kMost], cornerMinY[kMost], cornerMinZ[kMost];
+  alignas(64) float cornerMaxX[kMost], cornerMaxY[kMost], cornerMaxZ[kMost];
+  alignas(64) float moveX[kMost], moveY[kMost], moveZ[kMost], spread[kMost];
+  alignas(64) float centreX[kMost], centreY[kMost], centreZ[kMost], radius[kMost];
+
+  // Triangle t's query.
+  NearbyQuery query(std::uint32_t t) const;
+  // Makes triangle t's lane `q`, and the group's fields q's (tests build groups so).
+  void set(std::uint32_t t, const NearbyQuery& q);
+};
+
+// Fills the lanes of the triangles whose corners are keys[3 t], keys[3 t + 1] and keys[3 t + 2],
+// t < count (count at most kMost), and `sweeps`: each triangle's sweep (the union of its corners'
+// paths' boxes, grown by their slack), its corners' box now, their rest positions, the mean of their
+// moves and how far one strays from it, and the ball round them now (its radius a little wider than
+// its rounding: the filter's ball test must turn away none that the exact start distance keeps).
+// Every SIMD level gives the same bits.
+void prepareQueries(const CornerArrays& corners, const std::uint32_t* keys, std::uint32_t count, NearbyQueries& into);
+
+// The same, one triangle at a time (the reference the SIMD levels match; tests call it).
+void prepareQueriesScalar(const CornerArrays& corners, const std::uint32_t* keys, std::uint32_t count,
+                          NearbyQueries& into);
+
 // Whether a particle's path relative to the triangle (along move - cornerMove) comes within the pair's
 // thickness, the corners' spread and the slack (`within`) of where the triangle is now (its corners'
 // box), and whether its start lies within that and the path's length of the ball round the corners
@@ -97,7 +143,12 @@ inline bool mayReach(const NearbyQuery& q, Vec3 x, Vec3 move, float particleThic
   return grown.overlaps(q.cornerBox) && lengthSquared(x - q.centre) <= ballReach * ballReach;
 }
 
-// Writes the places (in `nearby`) of the particles that pass, ascending, to out; returns how many.
+// Writes the places (in `nearby`) of the particles that pass triangle t's tests, ascending, to out
+// (which has room for nearby.lanesEnd); returns how many.
+std::uint32_t filterNearby(const NearbyParticles& nearby, const NearbyQueries& queries, std::uint32_t t,
+                           std::uint32_t* out);
+
+// The same for one query.
 std::uint32_t filterNearby(const NearbyParticles& nearby, const NearbyQuery& query, std::uint32_t* out);
 
 // Makes `into` the particles of `from` whose reach boxes overlap `box`, in their order, padded (the

@@ -42,6 +42,7 @@ constexpr float kGiveUpDepthInThicknesses = 2.0f;
 // rows: a group's sweeps lie close together). The pile's drop: 412 ms with all of a patch's at once,
 // 405 with 16, 407 with 8, 426 with 4 (taking a group's particles apart costs more than it saves).
 constexpr std::uint32_t kTrianglesPerGroup = 16;
+static_assert(kTrianglesPerGroup <= NearbyQueries::kMost);
 
 float distanceToTriangle(Vec3 a, Vec3 b, Vec3 c, Vec3 x) { return length(closestOnTriangle(a, b, c, x).point - x); }
 
@@ -229,11 +230,6 @@ void reachHashed(SelfCollision& state, float thickest) {
   }
 }
 
-Aabb triangleSweep(const SelfCollision& state, std::uint32_t first, const std::uint32_t* corners) {
-  return unionOf(unionOf(sweepOf(state, first + corners[0]), sweepOf(state, first + corners[1])),
-                 sweepOf(state, first + corners[2]));
-}
-
 // Whether a particle (at rest at x) and a triangle of its own cloth (at rest at corners) lie within
 // the rest gap of each other.
 bool isNearAtRest(const Cloth& cloth, Vec3 x, const Vec3* corners) {
@@ -256,43 +252,22 @@ void sortByParticle(SelfContact* begin, SelfContact* end) {
   }
 }
 
-// The contacts of one triangle (at `slot` among the patches' triangles) with the particles that may
-// reach it in the step, among the nearby ones of its patch.
+// The contacts of triangle t of a group (at `slot` among the patches' triangles) with the nearby
+// particles the filter passed (share.overlapping, passCount of them, places in share.group).
 void findTriangleContacts(std::span<const Cloth> cloths, const SelfCollision& state, SelfSearchShare& share,
-                          std::uint32_t triangleCloth, std::uint32_t slot, const Aabb& box) {
+                          std::uint32_t triangleCloth, std::uint32_t slot, const NearbyQueries& queries,
+                          std::uint32_t t, std::uint32_t passCount) {
   const std::uint32_t triangle = state.patches.patchTriangles[slot];
   const Cloth& owner = cloths[triangleCloth];
   const std::uint32_t* corners = &owner.topology->triangles[3 * triangle];
   const std::uint32_t first = state.clothFirst[triangleCloth];
-  const ParticleArrays& q = owner.particles;
-  const Vec3 a = positionOf(q, corners[0]), b = positionOf(q, corners[1]), c = positionOf(q, corners[2]);
-  const Aabb cornerBox = unionOf(boxOf(a, b, 0.0f), boxOf(c, c, 0.0f));
-  const Vec3 m0 = state.move[first + corners[0]], m1 = state.move[first + corners[1]],
-             m2 = state.move[first + corners[2]];
-  const Vec3 cornerMove = (m0 + m1 + m2) * (1.0f / 3.0f);
-  const float spread = std::sqrt(
-      std::max({lengthSquared(m0 - cornerMove), lengthSquared(m1 - cornerMove), lengthSquared(m2 - cornerMove)}));
+  const Vec3 a = state.position[first + corners[0]], b = state.position[first + corners[1]],
+             c = state.position[first + corners[2]];
+  const Vec3 cornerMove{queries.moveX[t], queries.moveY[t], queries.moveZ[t]};
+  const float spread = queries.spread[t];
   const Vec3 cornerRest[3] = {state.rest[first + corners[0]], state.rest[first + corners[1]],
                               state.rest[first + corners[2]]};
   const std::uint32_t begin = share.count;
-  const float gap = kRestGapInThicknesses * owner.thickness;
-  // The ball round the corners, a little wider than its rounding (the filter's ball test must turn
-  // away none that the exact start distance below keeps).
-  const TriangleBall ball = ballOf(a, b, c);
-  const NearbyQuery query{box,
-                          triangleCloth,
-                          {cornerRest[0], cornerRest[1], cornerRest[2]},
-                          gap * gap,
-                          cornerBox,
-                          cornerMove,
-                          spread,
-                          owner.thickness,
-                          kSlackOfTravel,
-                          kSlackOfThickness + state.skin,
-                          ball.centre,
-                          ball.radius * 1.0001f + 1e-6f};
-  const std::uint32_t passCount = filterNearby(share.group, query, share.overlapping.data());
-  if (passCount == 0) return;  // (most triangles: the plane is made only for those that pass)
   const Vec3 normal = cross(b - a, c - a);
   const Vec3 unitNormal = normalize(normal);
   for (std::uint32_t o = 0; o < passCount; ++o) {
@@ -349,23 +324,37 @@ void addNearby(std::span<const Cloth> cloths, const SelfCollision& state, SelfSe
 
 // The contacts of the triangles of patch `patch` with the nearby particles found, a few triangles
 // at a time: those of the nearby particles that may reach one of them are taken apart first
-// (keepOverlapping), so that each triangle's filter looks at fewer of them.
+// (keepOverlapping), so that each triangle's filter looks at fewer of them; the triangles' side of
+// the filter is made for the few together (prepareQueries), in SIMD lanes.
 void findNearbyContacts(std::span<const Cloth> cloths, const SelfCollision& state, SelfSearchShare& share,
                         std::uint32_t patch) {
   const QuietPatches& patches = state.patches;
   const std::uint32_t cloth = patches.patchCloth[patch], first = state.clothFirst[cloth];
-  const std::uint32_t* triangles = cloths[cloth].topology->triangles.data();
+  const Cloth& owner = cloths[cloth];
+  const std::uint32_t* triangles = owner.topology->triangles.data();
   const std::uint32_t end = patches.patchStart[patch + 1];
-  Aabb sweeps[kTrianglesPerGroup];
+  const CornerArrays corners{state.position.data(), state.move.data(), state.slack.data(), state.rest.data()};
+  NearbyQueries& queries = share.queries;
+  const float gap = kRestGapInThicknesses * owner.thickness;
+  queries.cloth = cloth;
+  queries.restGap2 = gap * gap;
+  queries.thickness = owner.thickness;
+  queries.slackOfTravel = kSlackOfTravel;
+  queries.slackOfThickness = kSlackOfThickness + state.skin;
+  std::uint32_t keys[3 * kTrianglesPerGroup];
   for (std::uint32_t group = patches.patchStart[patch]; group < end; group += kTrianglesPerGroup) {
     const std::uint32_t count = std::min(kTrianglesPerGroup, end - group);
-    Aabb box = kEmptyBox;
     for (std::uint32_t i = 0; i < count; ++i) {
-      sweeps[i] = triangleSweep(state, first, &triangles[3 * patches.patchTriangles[group + i]]);
-      box = unionOf(box, sweeps[i]);
+      const std::uint32_t* corner = &triangles[3 * patches.patchTriangles[group + i]];
+      for (int k = 0; k < 3; ++k) keys[3 * i + k] = first + corner[k];
     }
-    keepOverlapping(share.nearby, box, share.group);
-    for (std::uint32_t i = 0; i < count; ++i) findTriangleContacts(cloths, state, share, cloth, group + i, sweeps[i]);
+    prepareQueries(corners, keys, count, queries);
+    keepOverlapping(share.nearby, queries.sweeps, share.group);
+    for (std::uint32_t i = 0; i < count; ++i) {
+      const std::uint32_t passCount = filterNearby(share.group, queries, i, share.overlapping.data());
+      // (most triangles: the rest is done only for those that pass)
+      if (passCount > 0) findTriangleContacts(cloths, state, share, cloth, group + i, queries, i, passCount);
+    }
   }
 }
 
@@ -467,7 +456,7 @@ void sizeSelfSearchShares(SelfCollision& state, int threads) {
     if (share.met.size() != count) {
       share.nearby.reserve(count);
       share.group.reserve(count);
-      share.overlapping = AlignedArray<std::uint32_t>(count, Unfilled{});
+      share.overlapping = AlignedArray<std::uint32_t>(count + 16, Unfilled{});
       share.met = AlignedArray<std::uint32_t>(count, Unfilled{});
     }
     // Another thread's list has room for half the search's: where its share finds more, the search

@@ -70,6 +70,7 @@ struct SelfSearchShare {
   AlignedArray<std::uint32_t> met;          // the keys a patch's query of the hash met
   NearbyParticles nearby;                   // the particles a patch's query found
   NearbyParticles group;                    // those of them that may reach a few of its triangles
+  NearbyQueries queries;                    // those triangles' side of the filter
   AlignedArray<std::uint32_t> overlapping;  // which of them may meet a triangle (places in nearby)
   AlignedArray<SelfContact> found;          // room for another thread's candidates
   SelfContact* contacts = nullptr;          // where it writes them, count of capacity so far

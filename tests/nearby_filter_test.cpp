@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -190,6 +191,86 @@ TEST(NearbyFilter, AGroupsParticlesAreThoseOverlappingItsBoxAndFilterTheSame) {
       filtered.resize(filterNearby(kept, query, filtered.data()));
       for (std::uint32_t& place : filtered) place = kept.key[place];
       EXPECT_EQ(filtered, all) << simdLevelName(level) << ", " << count << " particles";
+    }
+  }
+  setSimdLevel(widest);
+}
+
+// The triangles' side of the filter, made for a group at once (prepareQueries): on every level the
+// same bits as one triangle at a time (some coordinates are +0 and -0, whose min and max depend on
+// the order of the operands), and what each field says of the triangle's corners.
+TEST(NearbyFilter, AGroupsQueriesAreTheSameBitsOnEveryLevelAndHoldTheirCorners) {
+  const SimdLevel widest = detectedSimdLevel();
+  std::mt19937 random(7);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  constexpr std::uint32_t kKeys = 40;
+  std::vector<Vec3> position(kKeys), move(kKeys), rest(kKeys);
+  std::vector<float> slack(kKeys);
+  const auto coordinate = [&](std::uint32_t k, float scale) {
+    return k % 7 == 0 ? 0.0f : k % 7 == 1 ? -0.0f : unit(random) * scale;
+  };
+  for (std::uint32_t k = 0; k < kKeys; ++k) {
+    position[k] = {coordinate(k, 1.0f), unit(random), coordinate(k + 3, 1.0f)};
+    move[k] = {coordinate(k + 1, 0.1f), coordinate(k + 2, 0.1f), unit(random) * 0.1f};
+    rest[k] = {unit(random), unit(random), unit(random)};
+    slack[k] = k % 5 == 0 ? 0.0f : 0.01f + 0.01f * unit(random);  // (no thickness: no slack)
+  }
+  const CornerArrays corners{position.data(), move.data(), slack.data(), rest.data()};
+  const auto bits = [](float f) {
+    std::uint32_t b;
+    std::memcpy(&b, &f, sizeof b);
+    return b;
+  };
+  for (std::uint32_t count = 1; count <= NearbyQueries::kMost; ++count) {
+    std::vector<std::uint32_t> keys(3 * count);
+    for (std::uint32_t& key : keys) key = static_cast<std::uint32_t>(random() % kKeys);
+    NearbyQueries reference;
+    prepareQueriesScalar(corners, keys.data(), count, reference);
+    for (std::uint32_t t = 0; t < count; ++t) {
+      const NearbyQuery q = reference.query(t);
+      const Vec3 x[3] = {position[keys[3 * t]], position[keys[3 * t + 1]], position[keys[3 * t + 2]]};
+      const Vec3 m[3] = {move[keys[3 * t]], move[keys[3 * t + 1]], move[keys[3 * t + 2]]};
+      for (int c = 0; c < 3; ++c) {
+        const float s = slack[keys[3 * t + c]];
+        EXPECT_TRUE(q.box.contains(x[c] - Vec3{s, s, s} * 0.999f) &&
+                    q.box.contains(x[c] + m[c] + Vec3{s, s, s} * 0.999f));
+        EXPECT_TRUE(reference.sweeps.contains(x[c]) && reference.sweeps.contains(x[c] + m[c]));
+        EXPECT_TRUE(q.cornerBox.contains(x[c]));
+        EXPECT_EQ(q.rest[c].x, rest[keys[3 * t + c]].x);
+        EXPECT_LE(length(x[c] - q.centre), q.radius);
+        EXPECT_LE(length(m[c] - q.cornerMove), q.spread * 1.0001f + 1e-7f);
+      }
+      EXPECT_NEAR(q.centre.y, (x[0].y + x[1].y + x[2].y) / 3.0f, 1e-6f);
+      EXPECT_NEAR(q.cornerBox.max.y, std::max({x[0].y, x[1].y, x[2].y}), 0.0f);
+    }
+    for (SimdLevel level : {SimdLevel::Scalar, SimdLevel::Avx2, SimdLevel::Avx512}) {
+      if (setSimdLevel(level) != level) continue;
+      NearbyQueries got;
+      prepareQueries(corners, keys.data(), count, got);
+      ASSERT_EQ(got.count, count);
+      for (std::uint32_t t = 0; t < count; ++t) {
+        const NearbyQuery a = reference.query(t), b = got.query(t);
+        const float fa[] = {a.box.min.x,       a.box.min.y,       a.box.min.z,       a.box.max.x,
+                            a.box.max.y,       a.box.max.z,       a.cornerBox.min.x, a.cornerBox.min.y,
+                            a.cornerBox.min.z, a.cornerBox.max.x, a.cornerBox.max.y, a.cornerBox.max.z,
+                            a.rest[0].x,       a.rest[1].y,       a.rest[2].z,       a.cornerMove.x,
+                            a.cornerMove.y,    a.cornerMove.z,    a.spread,          a.centre.x,
+                            a.centre.y,        a.centre.z,        a.radius};
+        const float fb[] = {b.box.min.x,       b.box.min.y,       b.box.min.z,       b.box.max.x,
+                            b.box.max.y,       b.box.max.z,       b.cornerBox.min.x, b.cornerBox.min.y,
+                            b.cornerBox.min.z, b.cornerBox.max.x, b.cornerBox.max.y, b.cornerBox.max.z,
+                            b.rest[0].x,       b.rest[1].y,       b.rest[2].z,       b.cornerMove.x,
+                            b.cornerMove.y,    b.cornerMove.z,    b.spread,          b.centre.x,
+                            b.centre.y,        b.centre.z,        b.radius};
+        for (std::size_t f = 0; f < std::size(fa); ++f) {
+          EXPECT_EQ(bits(fa[f]), bits(fb[f]))
+              << simdLevelName(level) << ", " << count << " triangles, triangle " << t << ", field " << f;
+        }
+      }
+      const float sa[] = {reference.sweeps.min.x, reference.sweeps.min.z, reference.sweeps.max.x,
+                          reference.sweeps.max.z};
+      const float sb[] = {got.sweeps.min.x, got.sweeps.min.z, got.sweeps.max.x, got.sweeps.max.z};
+      for (std::size_t f = 0; f < std::size(sa); ++f) EXPECT_EQ(bits(sa[f]), bits(sb[f]));
     }
   }
   setSimdLevel(widest);
