@@ -45,6 +45,12 @@ void setBox(float* minX, float* minY, float* minZ, float* maxX, float* maxY, flo
   maxZ[t] = box.max.z;
 }
 
+// How much the bound below the distance to a triangle (at a, its ball's radius so) may be off by
+// rounding: its coordinates' rounding a few times over, and more.
+float toleranceOf(Vec3 a, float radius) {
+  return 1e-5f * ((((1.0f + std::fabs(a.x)) + std::fabs(a.y)) + std::fabs(a.z)) + radius);
+}
+
 // The widest of three squared distances, as std::max({a, b, c}) takes it (the first of equals).
 float widest(float a, float b, float c) { return std::max({a, b, c}); }
 
@@ -79,6 +85,41 @@ void prepareQuery(const CornerArrays& corners, const std::uint32_t* key, std::ui
   const float radius =
       std::sqrt(widest(lengthSquared(a - centre), lengthSquared(b - centre), lengthSquared(c - centre)));
   into.radius[t] = radius * 1.0001f + 1e-6f;
+  const Vec3 x[3] = {a, b, c};
+  const Vec3 normal = normalize(cross(b - a, c - a));
+  for (int corner = 0; corner < 3; ++corner) {
+    into.cornerX[corner][t] = x[corner].x;
+    into.cornerY[corner][t] = x[corner].y;
+    into.cornerZ[corner][t] = x[corner].z;
+    const Vec3 edge = normalize(cross(x[(corner + 1) % 3] - x[corner], normal));
+    into.edgeX[corner][t] = edge.x;
+    into.edgeY[corner][t] = edge.y;
+    into.edgeZ[corner][t] = edge.z;
+  }
+  into.normalX[t] = normal.x;
+  into.normalY[t] = normal.y;
+  into.normalZ[t] = normal.z;
+  into.tolerance[t] = toleranceOf(a, radius);
+}
+
+// Whether pair (nearby particle n, group triangle t) lies within reach (keepWithinReach).
+bool isWithinReach(const NearbyParticles& p, const NearbyQueries& q, std::uint32_t n, std::uint32_t t) {
+  const Vec3 x{p.x[n], p.y[n], p.z[n]};
+  const Vec3 rel = Vec3{p.moveX[n], p.moveY[n], p.moveZ[n]} - Vec3{q.moveX[t], q.moveY[t], q.moveZ[t]};
+  const float travel = length(rel);
+  const float thickness = p.thickness[n] > q.thickness ? p.thickness[n] : q.thickness;
+  const float within = thickness + q.spread[t] + q.slackOfTravel * travel + q.slackOfThickness * thickness;
+  const Vec3 normal{q.normalX[t], q.normalY[t], q.normalZ[t]};
+  const float height = dot(x - Vec3{q.cornerX[0][t], q.cornerY[0][t], q.cornerZ[0][t]}, normal);
+  if (std::fabs(height) > within + std::fabs(dot(rel, normal))) return false;
+  float outside = 0.0f;  // how far the foot lies beyond the farthest edge's line
+  for (int e = 0; e < 3; ++e) {
+    const float d = dot(x - Vec3{q.cornerX[e][t], q.cornerY[e][t], q.cornerZ[e][t]},
+                        Vec3{q.edgeX[e][t], q.edgeY[e][t], q.edgeZ[e][t]});
+    outside = d > outside ? d : outside;
+  }
+  const float bound = (within + travel) * 1.0001f + q.tolerance[t];
+  return !(height * height + outside * outside > bound * bound);
 }
 
 std::uint32_t filterFrom(const NearbyParticles& p, const NearbyQuery& q, std::uint32_t begin, std::uint32_t* out,
@@ -332,6 +373,25 @@ __attribute__((target("avx512f"))) __m512 squaredLength512(__m512 x, __m512 y, _
   return _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(x, x), _mm512_mul_ps(y, y)), _mm512_mul_ps(z, z));
 }
 
+__attribute__((target("avx512f"))) CornerLanes512 difference512(const CornerLanes512& a, const CornerLanes512& b) {
+  return {_mm512_sub_ps(a.x, b.x), _mm512_sub_ps(a.y, b.y), _mm512_sub_ps(a.z, b.z)};
+}
+
+// cross(a, b), as Vec3's.
+__attribute__((target("avx512f"))) CornerLanes512 cross512(const CornerLanes512& a, const CornerLanes512& b) {
+  return {_mm512_sub_ps(_mm512_mul_ps(a.y, b.z), _mm512_mul_ps(a.z, b.y)),
+          _mm512_sub_ps(_mm512_mul_ps(a.z, b.x), _mm512_mul_ps(a.x, b.z)),
+          _mm512_sub_ps(_mm512_mul_ps(a.x, b.y), _mm512_mul_ps(a.y, b.x))};
+}
+
+// normalize(a): a / length(a), the zero vector where the length is not above 0.
+__attribute__((target("avx512f"))) CornerLanes512 unit512(const CornerLanes512& a) {
+  const __m512 length = _mm512_sqrt_ps(squaredLength512(a.x, a.y, a.z));
+  const __mmask16 some = _mm512_cmp_ps_mask(length, _mm512_setzero_ps(), _CMP_GT_OQ);
+  return {_mm512_maskz_div_ps(some, a.x, length), _mm512_maskz_div_ps(some, a.y, length),
+          _mm512_maskz_div_ps(some, a.z, length)};
+}
+
 // std::max({a, b, c}), and std::min(std::min(a, b), c).
 __attribute__((target("avx512f"))) __m512 widest512(__m512 a, __m512 b, __m512 c) {
   return _mm512_max_ps(c, _mm512_max_ps(b, a));
@@ -418,10 +478,90 @@ __attribute__((target("avx512f"))) void prepareQueriesAvx512(const CornerArrays&
   _mm512_store_ps(into.centreZ, centreZ);
   const __m512 radius = _mm512_sqrt_ps(farthest512(x, centreX, centreY, centreZ));
   _mm512_store_ps(into.radius, _mm512_add_ps(_mm512_mul_ps(radius, _mm512_set1_ps(1.0001f)), _mm512_set1_ps(1e-6f)));
+  const CornerLanes512 normal = unit512(cross512(difference512(x[1], x[0]), difference512(x[2], x[0])));
+  _mm512_store_ps(into.normalX, normal.x);
+  _mm512_store_ps(into.normalY, normal.y);
+  _mm512_store_ps(into.normalZ, normal.z);
+  for (int corner = 0; corner < 3; ++corner) {
+    _mm512_store_ps(into.cornerX[corner], x[corner].x);
+    _mm512_store_ps(into.cornerY[corner], x[corner].y);
+    _mm512_store_ps(into.cornerZ[corner], x[corner].z);
+    const CornerLanes512 edge = unit512(cross512(difference512(x[(corner + 1) % 3], x[corner]), normal));
+    _mm512_store_ps(into.edgeX[corner], edge.x);
+    _mm512_store_ps(into.edgeY[corner], edge.y);
+    _mm512_store_ps(into.edgeZ[corner], edge.z);
+  }
+  const __m512 sum = _mm512_add_ps(
+      _mm512_add_ps(_mm512_add_ps(_mm512_add_ps(_mm512_set1_ps(1.0f), _mm512_abs_ps(x[0].x)), _mm512_abs_ps(x[0].y)),
+                    _mm512_abs_ps(x[0].z)),
+      radius);
+  _mm512_store_ps(into.tolerance, _mm512_mul_ps(_mm512_set1_ps(1e-5f), sum));
   _mm256_zeroupper();
   // The union of the sweeps in the triangles' order, as prepareQueriesScalar takes it.
   into.sweeps = kEmptyBox;
   for (std::uint32_t t = 0; t < count; ++t) into.sweeps = unionOf(into.sweeps, sweepOf(into, t));
+}
+
+// Each pair's triangle's value of one of the group's sides.
+__attribute__((target("avx512f"))) __m512 laneOf(const float* side, __m512i t) {
+  return _mm512_permutexvar_ps(t, _mm512_load_ps(side));
+}
+
+// Each pair's particle's value of one of the nearby list's sides (0 past the valid lanes).
+__attribute__((target("avx512f"))) __m512 gatherOf(const AlignedArray<float>& side, __mmask16 valid, __m512i n) {
+  return _mm512_mask_i32gather_ps(_mm512_setzero_ps(), valid, n, side.data(), 4);
+}
+
+// dot(a, b), as Vec3's.
+__attribute__((target("avx512f"))) __m512 dot512(__m512 ax, __m512 ay, __m512 az, __m512 bx, __m512 by, __m512 bz) {
+  return _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(ax, bx), _mm512_mul_ps(ay, by)), _mm512_mul_ps(az, bz));
+}
+
+// isWithinReach for 16 pairs from i on (lanes past the count kept out), in its order of operations;
+// the pairs kept are written back in place, in order.
+__attribute__((target("avx512f"))) void keepWithinReachAvx512(const NearbyParticles& p, const NearbyQueries& q,
+                                                              NearbyPairs& pairs) {
+  std::uint32_t kept = 0;
+  for (std::uint32_t i = 0; i < pairs.count; i += kLanes) {
+    const std::uint32_t left = pairs.count - i;
+    const __mmask16 valid = left >= kLanes ? __mmask16{0xffff} : static_cast<__mmask16>((1u << left) - 1u);
+    const __m512i n = _mm512_maskz_loadu_epi32(valid, pairs.place.data() + i);
+    const __m512i t = _mm512_maskz_loadu_epi32(valid, pairs.triangle.data() + i);
+    const __m512 zero = _mm512_setzero_ps();
+    const __m512 x = gatherOf(p.x, valid, n), y = gatherOf(p.y, valid, n), z = gatherOf(p.z, valid, n);
+    const __m512 rx = _mm512_sub_ps(gatherOf(p.moveX, valid, n), laneOf(q.moveX, t)),
+                 ry = _mm512_sub_ps(gatherOf(p.moveY, valid, n), laneOf(q.moveY, t)),
+                 rz = _mm512_sub_ps(gatherOf(p.moveZ, valid, n), laneOf(q.moveZ, t));
+    const __m512 travel = _mm512_sqrt_ps(squaredLength512(rx, ry, rz));
+    const __m512 mine = gatherOf(p.thickness, valid, n), theirs = _mm512_set1_ps(q.thickness);
+    const __m512 thickness = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(mine, theirs, _CMP_GT_OQ), theirs, mine);
+    const __m512 within = _mm512_add_ps(_mm512_add_ps(_mm512_add_ps(thickness, laneOf(q.spread, t)),
+                                                      _mm512_mul_ps(_mm512_set1_ps(q.slackOfTravel), travel)),
+                                        _mm512_mul_ps(_mm512_set1_ps(q.slackOfThickness), thickness));
+    const __m512 nx = laneOf(q.normalX, t), ny = laneOf(q.normalY, t), nz = laneOf(q.normalZ, t);
+    const __m512 height = dot512(_mm512_sub_ps(x, laneOf(q.cornerX[0], t)), _mm512_sub_ps(y, laneOf(q.cornerY[0], t)),
+                                 _mm512_sub_ps(z, laneOf(q.cornerZ[0], t)), nx, ny, nz);
+    __mmask16 keep =
+        valid & _mm512_cmp_ps_mask(_mm512_abs_ps(height),
+                                   _mm512_add_ps(within, _mm512_abs_ps(dot512(rx, ry, rz, nx, ny, nz))), _CMP_NGT_UQ);
+    __m512 outside = zero;
+    for (int e = 0; e < 3; ++e) {
+      const __m512 d = dot512(_mm512_sub_ps(x, laneOf(q.cornerX[e], t)), _mm512_sub_ps(y, laneOf(q.cornerY[e], t)),
+                              _mm512_sub_ps(z, laneOf(q.cornerZ[e], t)), laneOf(q.edgeX[e], t), laneOf(q.edgeY[e], t),
+                              laneOf(q.edgeZ[e], t));
+      outside = _mm512_max_ps(d, outside);
+    }
+    const __m512 bound =
+        _mm512_add_ps(_mm512_mul_ps(_mm512_add_ps(within, travel), _mm512_set1_ps(1.0001f)), laneOf(q.tolerance, t));
+    keep &= _mm512_cmp_ps_mask(_mm512_add_ps(_mm512_mul_ps(height, height), _mm512_mul_ps(outside, outside)),
+                               _mm512_mul_ps(bound, bound), _CMP_NGT_UQ);
+    // (In place: the kept of this block go at or before it, and it is read.)
+    _mm512_storeu_si512(pairs.place.data() + kept, _mm512_maskz_compress_epi32(keep, n));
+    _mm512_storeu_si512(pairs.triangle.data() + kept, _mm512_maskz_compress_epi32(keep, t));
+    kept += static_cast<std::uint32_t>(__builtin_popcount(keep));
+  }
+  pairs.count = kept;
+  _mm256_zeroupper();
 }
 
 #endif
@@ -499,6 +639,32 @@ void NearbyParticles::padLanes() {
     restX[n] = restY[n] = restZ[n] = x[n] = y[n] = z[n] = moveX[n] = moveY[n] = moveZ[n] = thickness[n] = 0.0f;
   }
   lanesEnd = end;
+}
+
+void NearbyPairs::reserve(std::uint32_t capacity) {
+  place = AlignedArray<std::uint32_t>(capacity + kPadding, Unfilled{});
+  triangle = AlignedArray<std::uint32_t>(capacity + kPadding, Unfilled{});
+  count = 0;
+}
+
+void keepWithinReachScalar(const NearbyParticles& nearby, const NearbyQueries& queries, NearbyPairs& pairs) {
+  std::uint32_t kept = 0;
+  for (std::uint32_t i = 0; i < pairs.count; ++i) {
+    if (!isWithinReach(nearby, queries, pairs.place[i], pairs.triangle[i])) continue;
+    pairs.place[kept] = pairs.place[i];
+    pairs.triangle[kept++] = pairs.triangle[i];
+  }
+  pairs.count = kept;
+}
+
+void keepWithinReach(const NearbyParticles& nearby, const NearbyQueries& queries, NearbyPairs& pairs) {
+#ifdef DRAPE_X86_64
+  if (simdLevel() == SimdLevel::Avx512) {
+    keepWithinReachAvx512(nearby, queries, pairs);
+    return;
+  }
+#endif
+  keepWithinReachScalar(nearby, queries, pairs);
 }
 
 void NearbyParticles::reserve(std::uint32_t capacity) {

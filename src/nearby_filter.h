@@ -106,6 +106,13 @@ struct NearbyQueries {
   alignas(64) float cornerMaxX[kMost], cornerMaxY[kMost], cornerMaxZ[kMost];
   alignas(64) float moveX[kMost], moveY[kMost], moveZ[kMost], spread[kMost];
   alignas(64) float centreX[kMost], centreY[kMost], centreZ[kMost], radius[kMost];
+  // For keepWithinReach: the corners now, the unit normal of (b - a) x (c - a) (zero for a triangle
+  // collapsed to a segment or a point), per edge (ab, bc, ca) its unit normal in the plane, away
+  // from the triangle, and how much rounding the bound below the distance allows for.
+  alignas(64) float cornerX[3][kMost], cornerY[3][kMost], cornerZ[3][kMost];
+  alignas(64) float normalX[kMost], normalY[kMost], normalZ[kMost];
+  alignas(64) float edgeX[3][kMost], edgeY[3][kMost], edgeZ[3][kMost];
+  alignas(64) float tolerance[kMost];
 
   // Triangle t's query.
   NearbyQuery query(std::uint32_t t) const;
@@ -124,6 +131,30 @@ void prepareQueries(const CornerArrays& corners, const std::uint32_t* keys, std:
 // The same, one triangle at a time (the reference the SIMD levels match; tests call it).
 void prepareQueriesScalar(const CornerArrays& corners, const std::uint32_t* keys, std::uint32_t count,
                           NearbyQueries& into);
+
+// The pairs a group's filters passed, in order: the place of the particle in the nearby list and
+// the triangle's in the group, for each.
+struct NearbyPairs {
+  AlignedArray<std::uint32_t> place, triangle;
+  std::uint32_t count = 0;
+
+  // Room for `capacity` pairs, and the padding of a SIMD block.
+  void reserve(std::uint32_t capacity);
+  // Whether `more` pairs still fit.
+  bool hasRoomFor(std::uint32_t more) const { return count + more <= place.size() - kPadding; }
+  static constexpr std::uint32_t kPadding = 16;
+};
+
+// Of the pairs, keeps in order those whose particle's start lies within the pair's reach and its path
+// of the triangle's plane (the plane test of self-collision's exact tests: the same operations, so
+// the same pairs) and within the reach and the path of the triangle by the planes through its edges
+// (a bound below the distance to the triangle, loosened by the rounding it may have: none that the
+// exact start distance keeps is turned away). The reach: the pair's thickness, the corners' spread
+// and the slack, as mayReach's `within`. Every level keeps the same.
+void keepWithinReach(const NearbyParticles& nearby, const NearbyQueries& queries, NearbyPairs& pairs);
+
+// The same, one pair at a time (the reference; tests call it).
+void keepWithinReachScalar(const NearbyParticles& nearby, const NearbyQueries& queries, NearbyPairs& pairs);
 
 // Whether a particle's path relative to the triangle (along move - cornerMove) comes within the pair's
 // thickness, the corners' spread and the slack (`within`) of where the triangle is now (its corners'

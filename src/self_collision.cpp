@@ -253,10 +253,10 @@ void sortByParticle(SelfContact* begin, SelfContact* end) {
 }
 
 // The contacts of triangle t of a group (at `slot` among the patches' triangles) with the nearby
-// particles the filter passed (share.overlapping, passCount of them, places in share.group).
+// particles its tests passed (passCount places in share.group).
 void findTriangleContacts(std::span<const Cloth> cloths, const SelfCollision& state, SelfSearchShare& share,
                           std::uint32_t triangleCloth, std::uint32_t slot, const NearbyQueries& queries,
-                          std::uint32_t t, std::uint32_t passCount) {
+                          std::uint32_t t, const std::uint32_t* places, std::uint32_t passCount) {
   const std::uint32_t triangle = state.patches.patchTriangles[slot];
   const Cloth& owner = cloths[triangleCloth];
   const std::uint32_t* corners = &owner.topology->triangles[3 * triangle];
@@ -269,9 +269,8 @@ void findTriangleContacts(std::span<const Cloth> cloths, const SelfCollision& st
                               state.rest[first + corners[2]]};
   const std::uint32_t begin = share.count;
   const Vec3 normal = cross(b - a, c - a);
-  const Vec3 unitNormal = normalize(normal);
   for (std::uint32_t o = 0; o < passCount; ++o) {
-    const std::uint32_t key = share.group.key[share.overlapping[o]];
+    const std::uint32_t key = share.group.key[places[o]];
     const std::uint32_t particleCloth = state.keyCloth[key];
     const std::uint32_t particle = key - state.clothFirst[particleCloth];
     const Cloth& cloth = cloths[particleCloth];
@@ -289,11 +288,11 @@ void findTriangleContacts(std::span<const Cloth> cloths, const SelfCollision& st
     const float thickness = pairThickness(cloth, owner);
     const float within =
         thickness + spread + kSlackOfTravel * length(rel) + (kSlackOfThickness + state.skin) * thickness;
-    // (filterNearby tested the path's box against the corners' box: mayReach.) The plane and the
-    // ball round the particle's start tell most pairs apart cheaply; the path itself, swept past the
-    // triangle, the rest of those that move by more than the slack.
+    // (filterNearby tested the path's box against the corners' box and the ball round them,
+    // keepWithinReach the plane, and a bound below the start distance by the edges' planes.) The
+    // distance of the particle's start tells most of the rest apart; the path itself, swept past
+    // the triangle, the rest of those that move by more than the slack.
     const float travel = length(rel);
-    if (std::fabs(dot(x - a, unitNormal)) > within + std::fabs(dot(rel, unitNormal))) continue;
     const float startDistance2 = lengthSquared(closestOnTriangle(a, b, c, x).point - x);
     if (std::sqrt(startDistance2) > within + travel) continue;
     if (sameCloth && isNearAtRest(cloth, state.rest[key], cornerRest)) continue;
@@ -320,6 +319,23 @@ void addNearby(std::span<const Cloth> cloths, const SelfCollision& state, SelfSe
   const std::uint32_t cloth = state.keyCloth[key];
   share.nearby.add(
       {key, cloth, state.reach[key], state.rest[key], state.position[key], state.move[key], cloths[cloth].thickness});
+}
+
+// The contacts of the pairs of a group (its first triangle at `slot`) that its filters passed: those
+// within reach are kept (keepWithinReach, a group's pairs in SIMD lanes together), and each
+// triangle's tests the rest.
+void findPairContacts(std::span<const Cloth> cloths, const SelfCollision& state, SelfSearchShare& share,
+                      std::uint32_t cloth, std::uint32_t slot) {
+  NearbyPairs& pairs = share.pairs;
+  keepWithinReach(share.group, share.queries, pairs);
+  for (std::uint32_t begin = 0, end = 0; begin < pairs.count; begin = end) {
+    const std::uint32_t t = pairs.triangle[begin];
+    for (end = begin + 1; end < pairs.count && pairs.triangle[end] == t; ++end) {
+    }
+    findTriangleContacts(cloths, state, share, cloth, slot + t, share.queries, t, pairs.place.data() + begin,
+                         end - begin);
+  }
+  pairs.count = 0;
 }
 
 // The contacts of the triangles of patch `patch` with the nearby particles found, a few triangles
@@ -350,11 +366,15 @@ void findNearbyContacts(std::span<const Cloth> cloths, const SelfCollision& stat
     }
     prepareQueries(corners, keys, count, queries);
     keepOverlapping(share.nearby, queries.sweeps, share.group);
+    NearbyPairs& pairs = share.pairs;
+    pairs.count = 0;
     for (std::uint32_t i = 0; i < count; ++i) {
-      const std::uint32_t passCount = filterNearby(share.group, queries, i, share.overlapping.data());
-      // (most triangles: the rest is done only for those that pass)
-      if (passCount > 0) findTriangleContacts(cloths, state, share, cloth, group + i, queries, i, passCount);
+      if (!pairs.hasRoomFor(share.group.lanesEnd)) findPairContacts(cloths, state, share, cloth, group);
+      const std::uint32_t passed = filterNearby(share.group, queries, i, pairs.place.data() + pairs.count);
+      std::fill_n(pairs.triangle.data() + pairs.count, passed, i);
+      pairs.count += passed;
     }
+    findPairContacts(cloths, state, share, cloth, group);
   }
 }
 
@@ -456,7 +476,7 @@ void sizeSelfSearchShares(SelfCollision& state, int threads) {
     if (share.met.size() != count) {
       share.nearby.reserve(count);
       share.group.reserve(count);
-      share.overlapping = AlignedArray<std::uint32_t>(count + 16, Unfilled{});
+      share.pairs.reserve(count + 16);  // (a triangle's filter passes at most the padded group)
       share.met = AlignedArray<std::uint32_t>(count, Unfilled{});
     }
     // Another thread's list has room for half the search's: where its share finds more, the search

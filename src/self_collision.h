@@ -67,13 +67,13 @@ struct SelfContact {
 // where it writes the candidates it finds (the calling thread into SelfCollision::contacts, another
 // into its own list, joined on after it in the patches' order).
 struct SelfSearchShare {
-  AlignedArray<std::uint32_t> met;          // the keys a patch's query of the hash met
-  NearbyParticles nearby;                   // the particles a patch's query found
-  NearbyParticles group;                    // those of them that may reach a few of its triangles
-  NearbyQueries queries;                    // those triangles' side of the filter
-  AlignedArray<std::uint32_t> overlapping;  // which of them may meet a triangle (places in nearby)
-  AlignedArray<SelfContact> found;          // room for another thread's candidates
-  SelfContact* contacts = nullptr;          // where it writes them, count of capacity so far
+  AlignedArray<std::uint32_t> met;  // the keys a patch's query of the hash met
+  NearbyParticles nearby;           // the particles a patch's query found
+  NearbyParticles group;            // those of them that may reach a few of its triangles
+  NearbyQueries queries;            // those triangles' side of the filter
+  NearbyPairs pairs;                // which of those may meet which of the triangles
+  AlignedArray<SelfContact> found;  // room for another thread's candidates
+  SelfContact* contacts = nullptr;  // where it writes them, count of capacity so far
   std::uint32_t count = 0, capacity = 0;
   float travelInThicknesses = 0.0f;  // as SelfCollision's, over its candidates
   bool overflowed = false;           // some did not fit

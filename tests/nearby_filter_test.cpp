@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "drape/simd.h"
+#include "sphere_cloth.h"
 
 namespace drape {
 namespace {
@@ -271,6 +272,91 @@ TEST(NearbyFilter, AGroupsQueriesAreTheSameBitsOnEveryLevelAndHoldTheirCorners) 
                           reference.sweeps.max.z};
       const float sb[] = {got.sweeps.min.x, got.sweeps.min.z, got.sweeps.max.x, got.sweeps.max.z};
       for (std::size_t f = 0; f < std::size(sa); ++f) EXPECT_EQ(bits(sa[f]), bits(sb[f]));
+    }
+  }
+  setSimdLevel(widest);
+}
+
+// The pairs within reach of their triangle (keepWithinReach): every level keeps the same, in order;
+// none is turned away that the exact tests after it keep (the plane test, the same operations, and
+// the exact start distance to the triangle, which the bound by the edges' planes stays below); and
+// the bound turns away pairs that the plane alone keeps, as it is there to.
+TEST(NearbyFilter, PairsWithinReachAreThoseTheExactTestsMayKeepOnEveryLevel) {
+  const SimdLevel widest = detectedSimdLevel();
+  std::mt19937 random(11);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  constexpr std::uint32_t kKeys = 48;
+  std::vector<Vec3> position(kKeys), move(kKeys), rest(kKeys);
+  std::vector<float> slack(kKeys, 0.01f);
+  for (std::uint32_t k = 0; k < kKeys; ++k) {
+    position[k] = Vec3{unit(random), unit(random), unit(random)} * 0.3f;
+    move[k] = Vec3{unit(random), unit(random), unit(random)} * 0.02f;
+  }
+  const CornerArrays corners{position.data(), move.data(), slack.data(), rest.data()};
+  std::vector<std::uint32_t> keys(3 * NearbyQueries::kMost);
+  for (std::uint32_t t = 0; t < NearbyQueries::kMost; ++t) {
+    // Small triangles (a corner and two near it), one collapsed to a segment.
+    keys[3 * t] = t;
+    keys[3 * t + 1] = 16 + t;
+    keys[3 * t + 2] = t == 5 ? 16 + t : 32 + t;
+    position[16 + t] = position[t] + Vec3{unit(random), unit(random), unit(random)} * 0.08f;
+    position[32 + t] = position[t] + Vec3{unit(random), unit(random), unit(random)} * 0.08f;
+  }
+  NearbyQueries queries;
+  queries.thickness = 0.02f;
+  queries.slackOfTravel = 0.1f;
+  queries.slackOfThickness = 0.625f;
+  prepareQueriesScalar(corners, keys.data(), NearbyQueries::kMost, queries);
+  NearbyQuery unused;
+  const NearbyParticles nearby = randomNearby(300, 12, unused);
+  NearbyPairs all;
+  all.reserve(300 * NearbyQueries::kMost);
+  for (std::uint32_t n = 0; n < nearby.count; ++n) {
+    for (std::uint32_t t = 0; t < NearbyQueries::kMost; ++t) {
+      all.place[all.count] = n;
+      all.triangle[all.count++] = t;
+    }
+  }
+  NearbyPairs reference = all;
+  keepWithinReachScalar(nearby, queries, reference);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> kept;
+  for (std::uint32_t i = 0; i < reference.count; ++i) kept.emplace_back(reference.place[i], reference.triangle[i]);
+  int keptByExact = 0, leftOutByEdges = 0;
+  for (std::uint32_t i = 0; i < all.count; ++i) {
+    const std::uint32_t n = all.place[i], t = all.triangle[i];
+    const Vec3 x{nearby.x[n], nearby.y[n], nearby.z[n]};
+    const Vec3 a = position[keys[3 * t]], b = position[keys[3 * t + 1]], c = position[keys[3 * t + 2]];
+    const Vec3 rel = Vec3{nearby.moveX[n], nearby.moveY[n], nearby.moveZ[n]} -
+                     Vec3{queries.moveX[t], queries.moveY[t], queries.moveZ[t]};
+    const float thickness = std::max(nearby.thickness[n], queries.thickness);
+    const float within = thickness + queries.spread[t] + 0.1f * length(rel) + 0.625f * thickness;
+    const Vec3 unitNormal = normalize(cross(b - a, c - a));
+    const bool byPlane = !(std::fabs(dot(x - a, unitNormal)) > within + std::fabs(dot(rel, unitNormal)));
+    const bool byDistance = !(length(closestOnTriangle(a, b, c, x).point - x) > within + length(rel));
+    const bool isKept = std::find(kept.begin(), kept.end(), std::make_pair(n, t)) != kept.end();
+    if (byPlane && byDistance) {
+      ++keptByExact;
+      EXPECT_TRUE(isKept) << "particle " << n << ", triangle " << t;
+    }
+    if (byPlane && !isKept) ++leftOutByEdges;
+    if (!byPlane) {
+      EXPECT_FALSE(isKept) << "particle " << n << ", triangle " << t;
+    }
+  }
+  EXPECT_GT(keptByExact, 50);
+  EXPECT_GT(leftOutByEdges, 200);
+  for (SimdLevel level : {SimdLevel::Scalar, SimdLevel::Avx2, SimdLevel::Avx512}) {
+    if (setSimdLevel(level) != level) continue;
+    for (std::uint32_t count : {0u, 1u, 15u, 16u, 17u, 100u, all.count}) {
+      NearbyPairs got = all, expected = all;
+      got.count = expected.count = count;
+      keepWithinReachScalar(nearby, queries, expected);
+      keepWithinReach(nearby, queries, got);
+      ASSERT_EQ(got.count, expected.count) << simdLevelName(level) << ", " << count << " pairs";
+      for (std::uint32_t i = 0; i < got.count; ++i) {
+        EXPECT_EQ(got.place[i], expected.place[i]);
+        EXPECT_EQ(got.triangle[i], expected.triangle[i]);
+      }
     }
   }
   setSimdLevel(widest);
