@@ -594,7 +594,7 @@ __attribute__((target("avx512f"))) void keepOverlappingAvx512(const NearbyPartic
   const auto source = floatSides(from);
   const auto target = floatSides(into);
   std::uint32_t n = 0;
-  for (; n + 16 <= from.count; n += 16) {
+  for (; n + 16 <= from.lanesEnd; n += 16) {  // (padded lanes overlap no box)
     const __mmask16 pass = lanes.overlapping(from, n);
     if (pass == 0) continue;
     const std::uint32_t m = into.count;

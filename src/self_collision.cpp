@@ -351,6 +351,7 @@ void findNearbyContacts(std::span<const Cloth> cloths, const SelfCollision& stat
   const std::uint32_t end = patches.patchStart[patch + 1];
   const CornerArrays corners{state.position.data(), state.move.data(), state.slack.data(), state.rest.data()};
   NearbyQueries& queries = share.queries;
+  share.nearby.padLanes();  // (so that keepOverlapping's SIMD blocks need no scalar tail)
   const float gap = kRestGapInThicknesses * owner.thickness;
   queries.cloth = cloth;
   queries.restGap2 = gap * gap;
