@@ -14,8 +14,8 @@
 namespace drape {
 namespace {
 
-// Whether nearby particle n passes: its box overlaps, it is of another cloth or no corner of the
-// triangle lies within the rest gap of it, and its path may reach the triangle.
+// Whether nearby particle n passes: its box overlaps, and it is of another cloth or no corner of the
+// triangle lies within the rest gap of it.
 bool passes(const NearbyParticles& p, const NearbyQuery& q, std::uint32_t n) {
   const Aabb reach{{p.minX[n], p.minY[n], p.minZ[n]}, {p.maxX[n], p.maxY[n], p.maxZ[n]}};
   if (!reach.overlaps(q.box)) return false;
@@ -25,7 +25,7 @@ bool passes(const NearbyParticles& p, const NearbyQuery& q, std::uint32_t n) {
       if ((dx * dx + dy * dy) + dz * dz < q.restGap2) return false;
     }
   }
-  return mayReach(q, {p.x[n], p.y[n], p.z[n]}, {p.moveX[n], p.moveY[n], p.moveZ[n]}, p.thickness[n]);
+  return true;
 }
 
 // The widest SIMD block.
@@ -109,6 +109,19 @@ bool isWithinReach(const NearbyParticles& p, const NearbyQueries& q, std::uint32
   const float travel = length(rel);
   const float thickness = p.thickness[n] > q.thickness ? p.thickness[n] : q.thickness;
   const float within = thickness + q.spread[t] + q.slackOfTravel * travel + q.slackOfThickness * thickness;
+  // The path's box, grown by the reach, meets the corners' box (min and max in this order, so that
+  // ties and signed zeros go as the SIMD levels take them)...
+  const Vec3 to = x + rel;
+  const Aabb path{{to.x < x.x ? to.x : x.x, to.y < x.y ? to.y : x.y, to.z < x.z ? to.z : x.z},
+                  {x.x < to.x ? to.x : x.x, x.y < to.y ? to.y : x.y, x.z < to.z ? to.z : x.z}};
+  const Aabb grown{path.min - Vec3{within, within, within}, path.max + Vec3{within, within, within}};
+  const Aabb corners{{q.cornerMinX[t], q.cornerMinY[t], q.cornerMinZ[t]},
+                     {q.cornerMaxX[t], q.cornerMaxY[t], q.cornerMaxZ[t]}};
+  if (!grown.overlaps(corners)) return false;
+  // ... and the start lies within the reach and the path of the ball round the corners...
+  const float ballReach = (q.radius[t] + within) + travel;
+  if (!(lengthSquared(x - Vec3{q.centreX[t], q.centreY[t], q.centreZ[t]}) <= ballReach * ballReach)) return false;
+  // ... and of the plane, and by the edges' planes.
   const Vec3 normal{q.normalX[t], q.normalY[t], q.normalZ[t]};
   const float height = dot(x - Vec3{q.cornerX[0][t], q.cornerY[0][t], q.cornerZ[0][t]}, normal);
   if (std::fabs(height) > within + std::fabs(dot(rel, normal))) return false;
@@ -154,133 +167,12 @@ struct BoxLanes512 {
   }
 };
 
-// mayReach's constants of the group's triangle t, in every lane.
-struct PathLanes512 {
-  __m512 moveX, moveY, moveZ, spread, thickness, slackOfTravel, slackOfThickness;
-  __m512 boxLoX, boxLoY, boxLoZ, boxHiX, boxHiY, boxHiZ;
-  __m512 centreX, centreY, centreZ, radius;
-  __attribute__((target("avx512f"))) PathLanes512(const NearbyQueries& q, std::uint32_t t)
-      : moveX(_mm512_set1_ps(q.moveX[t])),
-        moveY(_mm512_set1_ps(q.moveY[t])),
-        moveZ(_mm512_set1_ps(q.moveZ[t])),
-        spread(_mm512_set1_ps(q.spread[t])),
-        thickness(_mm512_set1_ps(q.thickness)),
-        slackOfTravel(_mm512_set1_ps(q.slackOfTravel)),
-        slackOfThickness(_mm512_set1_ps(q.slackOfThickness)),
-        boxLoX(_mm512_set1_ps(q.cornerMinX[t])),
-        boxLoY(_mm512_set1_ps(q.cornerMinY[t])),
-        boxLoZ(_mm512_set1_ps(q.cornerMinZ[t])),
-        boxHiX(_mm512_set1_ps(q.cornerMaxX[t])),
-        boxHiY(_mm512_set1_ps(q.cornerMaxY[t])),
-        boxHiZ(_mm512_set1_ps(q.cornerMaxZ[t])),
-        centreX(_mm512_set1_ps(q.centreX[t])),
-        centreY(_mm512_set1_ps(q.centreY[t])),
-        centreZ(_mm512_set1_ps(q.centreZ[t])),
-        radius(_mm512_set1_ps(q.radius[t])) {}
-};
-
-// mayReach for 16 particles from n on, in mayReach's order of operations (min and max with its
-// operands' order, so that ties and signed zeros go the same way).
-__attribute__((target("avx512f"))) __mmask16 mayReachAvx512(const NearbyParticles& p, std::uint32_t n,
-                                                            const PathLanes512& q) {
-  const __m512 x = _mm512_loadu_ps(p.x.data() + n), y = _mm512_loadu_ps(p.y.data() + n),
-               z = _mm512_loadu_ps(p.z.data() + n);
-  const __m512 rx = _mm512_sub_ps(_mm512_loadu_ps(p.moveX.data() + n), q.moveX),
-               ry = _mm512_sub_ps(_mm512_loadu_ps(p.moveY.data() + n), q.moveY),
-               rz = _mm512_sub_ps(_mm512_loadu_ps(p.moveZ.data() + n), q.moveZ);
-  const __m512 length =
-      _mm512_sqrt_ps(_mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(rx, rx), _mm512_mul_ps(ry, ry)), _mm512_mul_ps(rz, rz)));
-  const __m512 mine = _mm512_loadu_ps(p.thickness.data() + n);
-  const __m512 thickness = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(mine, q.thickness, _CMP_GT_OQ), q.thickness, mine);
-  const __m512 within =
-      _mm512_add_ps(_mm512_add_ps(_mm512_add_ps(thickness, q.spread), _mm512_mul_ps(q.slackOfTravel, length)),
-                    _mm512_mul_ps(q.slackOfThickness, thickness));
-  const __m512 tx = _mm512_add_ps(x, rx), ty = _mm512_add_ps(y, ry), tz = _mm512_add_ps(z, rz);
-  // (to < x ? to : x) and (x < to ? to : x), as mayReach.
-  const __m512 loX = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(tx, x, _CMP_LT_OQ), x, tx),
-               loY = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(ty, y, _CMP_LT_OQ), y, ty),
-               loZ = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(tz, z, _CMP_LT_OQ), z, tz);
-  const __m512 hiX = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(x, tx, _CMP_LT_OQ), x, tx),
-               hiY = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(y, ty, _CMP_LT_OQ), y, ty),
-               hiZ = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(z, tz, _CMP_LT_OQ), z, tz);
-  __mmask16 meets = _mm512_cmp_ps_mask(_mm512_sub_ps(loX, within), q.boxHiX, _CMP_LE_OQ);
-  meets &= _mm512_cmp_ps_mask(q.boxLoX, _mm512_add_ps(hiX, within), _CMP_LE_OQ);
-  meets &= _mm512_cmp_ps_mask(_mm512_sub_ps(loY, within), q.boxHiY, _CMP_LE_OQ);
-  meets &= _mm512_cmp_ps_mask(q.boxLoY, _mm512_add_ps(hiY, within), _CMP_LE_OQ);
-  meets &= _mm512_cmp_ps_mask(_mm512_sub_ps(loZ, within), q.boxHiZ, _CMP_LE_OQ);
-  meets &= _mm512_cmp_ps_mask(q.boxLoZ, _mm512_add_ps(hiZ, within), _CMP_LE_OQ);
-  const __m512 cx = _mm512_sub_ps(x, q.centreX), cy = _mm512_sub_ps(y, q.centreY), cz = _mm512_sub_ps(z, q.centreZ);
-  const __m512 d2 = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(cx, cx), _mm512_mul_ps(cy, cy)), _mm512_mul_ps(cz, cz));
-  const __m512 ballReach = _mm512_add_ps(_mm512_add_ps(q.radius, within), length);
-  meets &= _mm512_cmp_ps_mask(d2, _mm512_mul_ps(ballReach, ballReach), _CMP_LE_OQ);
-  return meets;
-}
-
-// The same in 8 lanes.
-struct PathLanes256 {
-  __m256 moveX, moveY, moveZ, spread, thickness, slackOfTravel, slackOfThickness;
-  __m256 boxLoX, boxLoY, boxLoZ, boxHiX, boxHiY, boxHiZ;
-  __m256 centreX, centreY, centreZ, radius;
-  __attribute__((target("avx2"))) PathLanes256(const NearbyQueries& q, std::uint32_t t)
-      : moveX(_mm256_set1_ps(q.moveX[t])),
-        moveY(_mm256_set1_ps(q.moveY[t])),
-        moveZ(_mm256_set1_ps(q.moveZ[t])),
-        spread(_mm256_set1_ps(q.spread[t])),
-        thickness(_mm256_set1_ps(q.thickness)),
-        slackOfTravel(_mm256_set1_ps(q.slackOfTravel)),
-        slackOfThickness(_mm256_set1_ps(q.slackOfThickness)),
-        boxLoX(_mm256_set1_ps(q.cornerMinX[t])),
-        boxLoY(_mm256_set1_ps(q.cornerMinY[t])),
-        boxLoZ(_mm256_set1_ps(q.cornerMinZ[t])),
-        boxHiX(_mm256_set1_ps(q.cornerMaxX[t])),
-        boxHiY(_mm256_set1_ps(q.cornerMaxY[t])),
-        boxHiZ(_mm256_set1_ps(q.cornerMaxZ[t])),
-        centreX(_mm256_set1_ps(q.centreX[t])),
-        centreY(_mm256_set1_ps(q.centreY[t])),
-        centreZ(_mm256_set1_ps(q.centreZ[t])),
-        radius(_mm256_set1_ps(q.radius[t])) {}
-};
-
-__attribute__((target("avx2"))) __m256 mayReachAvx2(const NearbyParticles& p, std::uint32_t n, const PathLanes256& q) {
-  const __m256 x = _mm256_loadu_ps(p.x.data() + n), y = _mm256_loadu_ps(p.y.data() + n),
-               z = _mm256_loadu_ps(p.z.data() + n);
-  const __m256 rx = _mm256_sub_ps(_mm256_loadu_ps(p.moveX.data() + n), q.moveX),
-               ry = _mm256_sub_ps(_mm256_loadu_ps(p.moveY.data() + n), q.moveY),
-               rz = _mm256_sub_ps(_mm256_loadu_ps(p.moveZ.data() + n), q.moveZ);
-  const __m256 length =
-      _mm256_sqrt_ps(_mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(rx, rx), _mm256_mul_ps(ry, ry)), _mm256_mul_ps(rz, rz)));
-  const __m256 mine = _mm256_loadu_ps(p.thickness.data() + n);
-  const __m256 thickness = _mm256_blendv_ps(q.thickness, mine, _mm256_cmp_ps(mine, q.thickness, _CMP_GT_OQ));
-  const __m256 within =
-      _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(thickness, q.spread), _mm256_mul_ps(q.slackOfTravel, length)),
-                    _mm256_mul_ps(q.slackOfThickness, thickness));
-  const __m256 tx = _mm256_add_ps(x, rx), ty = _mm256_add_ps(y, ry), tz = _mm256_add_ps(z, rz);
-  const __m256 loX = _mm256_blendv_ps(x, tx, _mm256_cmp_ps(tx, x, _CMP_LT_OQ)),
-               loY = _mm256_blendv_ps(y, ty, _mm256_cmp_ps(ty, y, _CMP_LT_OQ)),
-               loZ = _mm256_blendv_ps(z, tz, _mm256_cmp_ps(tz, z, _CMP_LT_OQ));
-  const __m256 hiX = _mm256_blendv_ps(x, tx, _mm256_cmp_ps(x, tx, _CMP_LT_OQ)),
-               hiY = _mm256_blendv_ps(y, ty, _mm256_cmp_ps(y, ty, _CMP_LT_OQ)),
-               hiZ = _mm256_blendv_ps(z, tz, _mm256_cmp_ps(z, tz, _CMP_LT_OQ));
-  __m256 meets = _mm256_cmp_ps(_mm256_sub_ps(loX, within), q.boxHiX, _CMP_LE_OQ);
-  meets = _mm256_and_ps(meets, _mm256_cmp_ps(q.boxLoX, _mm256_add_ps(hiX, within), _CMP_LE_OQ));
-  meets = _mm256_and_ps(meets, _mm256_cmp_ps(_mm256_sub_ps(loY, within), q.boxHiY, _CMP_LE_OQ));
-  meets = _mm256_and_ps(meets, _mm256_cmp_ps(q.boxLoY, _mm256_add_ps(hiY, within), _CMP_LE_OQ));
-  meets = _mm256_and_ps(meets, _mm256_cmp_ps(_mm256_sub_ps(loZ, within), q.boxHiZ, _CMP_LE_OQ));
-  meets = _mm256_and_ps(meets, _mm256_cmp_ps(q.boxLoZ, _mm256_add_ps(hiZ, within), _CMP_LE_OQ));
-  const __m256 cx = _mm256_sub_ps(x, q.centreX), cy = _mm256_sub_ps(y, q.centreY), cz = _mm256_sub_ps(z, q.centreZ);
-  const __m256 d2 = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(cx, cx), _mm256_mul_ps(cy, cy)), _mm256_mul_ps(cz, cz));
-  const __m256 ballReach = _mm256_add_ps(_mm256_add_ps(q.radius, within), length);
-  meets = _mm256_and_ps(meets, _mm256_cmp_ps(d2, _mm256_mul_ps(ballReach, ballReach), _CMP_LE_OQ));
-  return meets;
-}
-
 __attribute__((target("avx512f"))) std::uint32_t filterNearbyAvx512(const NearbyParticles& p, const NearbyQueries& q,
                                                                     std::uint32_t t, std::uint32_t* out) {
   const BoxLanes512 box(sweepOf(q, t));
   const __m512 gap2 = _mm512_set1_ps(q.restGap2);
   const __m512i cloth = _mm512_set1_epi32(static_cast<int>(q.cloth));
   const __m512i lanes = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-  const PathLanes512 path(q, t);
   std::uint32_t found = 0, n = 0;
   for (; n + 16 <= p.lanesEnd; n += 16) {
     __mmask16 pass = box.overlapping(p, n);
@@ -297,7 +189,6 @@ __attribute__((target("avx512f"))) std::uint32_t filterNearbyAvx512(const Nearby
     }
     const __mmask16 same = _mm512_cmpeq_epi32_mask(_mm512_loadu_si512(p.cloth.data() + n), cloth);
     pass &= static_cast<__mmask16>(~(same & near));
-    pass &= mayReachAvx512(p, n, path);
     const __m512i places = _mm512_add_epi32(lanes, _mm512_set1_epi32(static_cast<int>(n)));
     _mm512_storeu_si512(out + found, _mm512_maskz_compress_epi32(pass, places));
     found += static_cast<std::uint32_t>(__builtin_popcount(pass));
@@ -317,7 +208,6 @@ __attribute__((target("avx2"))) std::uint32_t filterNearbyAvx2(const NearbyParti
                hiZ = _mm256_set1_ps(q.sweepMaxZ[t]);
   const __m256 gap2 = _mm256_set1_ps(q.restGap2);
   const __m256i cloth = _mm256_set1_epi32(static_cast<int>(q.cloth));
-  const PathLanes256 path(q, t);
   std::uint32_t found = 0, n = 0;
   for (; n + 8 <= p.lanesEnd; n += 8) {
     __m256 pass = _mm256_cmp_ps(_mm256_loadu_ps(p.minX.data() + n), hiX, _CMP_LE_OQ);
@@ -341,8 +231,6 @@ __attribute__((target("avx2"))) std::uint32_t filterNearbyAvx2(const NearbyParti
     const __m256 same = _mm256_castsi256_ps(
         _mm256_cmpeq_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p.cloth.data() + n)), cloth));
     pass = _mm256_andnot_ps(_mm256_and_ps(same, near), pass);
-    if (_mm256_movemask_ps(pass) == 0) continue;
-    pass = _mm256_and_ps(pass, mayReachAvx2(p, n, path));
     for (auto bits = static_cast<unsigned>(_mm256_movemask_ps(pass)); bits != 0; bits &= bits - 1) {
       out[found++] = n + static_cast<std::uint32_t>(__builtin_ctz(bits));
     }
@@ -538,12 +426,30 @@ __attribute__((target("avx512f"))) void keepWithinReachAvx512(const NearbyPartic
     const __m512 within = _mm512_add_ps(_mm512_add_ps(_mm512_add_ps(thickness, laneOf(q.spread, t)),
                                                       _mm512_mul_ps(_mm512_set1_ps(q.slackOfTravel), travel)),
                                         _mm512_mul_ps(_mm512_set1_ps(q.slackOfThickness), thickness));
+    const __m512 tx = _mm512_add_ps(x, rx), ty = _mm512_add_ps(y, ry), tz = _mm512_add_ps(z, rz);
+    // (to < x ? to : x) and (x < to ? to : x), as isWithinReach.
+    const __m512 loX = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(tx, x, _CMP_LT_OQ), x, tx),
+                 loY = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(ty, y, _CMP_LT_OQ), y, ty),
+                 loZ = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(tz, z, _CMP_LT_OQ), z, tz);
+    const __m512 hiX = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(x, tx, _CMP_LT_OQ), x, tx),
+                 hiY = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(y, ty, _CMP_LT_OQ), y, ty),
+                 hiZ = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(z, tz, _CMP_LT_OQ), z, tz);
+    __mmask16 keep = valid;
+    keep &= _mm512_cmp_ps_mask(_mm512_sub_ps(loX, within), laneOf(q.cornerMaxX, t), _CMP_LE_OQ);
+    keep &= _mm512_cmp_ps_mask(laneOf(q.cornerMinX, t), _mm512_add_ps(hiX, within), _CMP_LE_OQ);
+    keep &= _mm512_cmp_ps_mask(_mm512_sub_ps(loY, within), laneOf(q.cornerMaxY, t), _CMP_LE_OQ);
+    keep &= _mm512_cmp_ps_mask(laneOf(q.cornerMinY, t), _mm512_add_ps(hiY, within), _CMP_LE_OQ);
+    keep &= _mm512_cmp_ps_mask(_mm512_sub_ps(loZ, within), laneOf(q.cornerMaxZ, t), _CMP_LE_OQ);
+    keep &= _mm512_cmp_ps_mask(laneOf(q.cornerMinZ, t), _mm512_add_ps(hiZ, within), _CMP_LE_OQ);
+    const __m512 cx = _mm512_sub_ps(x, laneOf(q.centreX, t)), cy = _mm512_sub_ps(y, laneOf(q.centreY, t)),
+                 cz = _mm512_sub_ps(z, laneOf(q.centreZ, t));
+    const __m512 ballReach = _mm512_add_ps(_mm512_add_ps(laneOf(q.radius, t), within), travel);
+    keep &= _mm512_cmp_ps_mask(squaredLength512(cx, cy, cz), _mm512_mul_ps(ballReach, ballReach), _CMP_LE_OQ);
     const __m512 nx = laneOf(q.normalX, t), ny = laneOf(q.normalY, t), nz = laneOf(q.normalZ, t);
     const __m512 height = dot512(_mm512_sub_ps(x, laneOf(q.cornerX[0], t)), _mm512_sub_ps(y, laneOf(q.cornerY[0], t)),
                                  _mm512_sub_ps(z, laneOf(q.cornerZ[0], t)), nx, ny, nz);
-    __mmask16 keep =
-        valid & _mm512_cmp_ps_mask(_mm512_abs_ps(height),
-                                   _mm512_add_ps(within, _mm512_abs_ps(dot512(rx, ry, rz, nx, ny, nz))), _CMP_NGT_UQ);
+    keep &= _mm512_cmp_ps_mask(_mm512_abs_ps(height),
+                               _mm512_add_ps(within, _mm512_abs_ps(dot512(rx, ry, rz, nx, ny, nz))), _CMP_NGT_UQ);
     __m512 outside = zero;
     for (int e = 0; e < 3; ++e) {
       const __m512 d = dot512(_mm512_sub_ps(x, laneOf(q.cornerX[e], t)), _mm512_sub_ps(y, laneOf(q.cornerY[e], t)),

@@ -145,34 +145,19 @@ struct NearbyPairs {
   static constexpr std::uint32_t kPadding = 16;
 };
 
-// Of the pairs, keeps in order those whose particle's start lies within the pair's reach and its path
-// of the triangle's plane (the plane test of self-collision's exact tests: the same operations, so
-// the same pairs) and within the reach and the path of the triangle by the planes through its edges
-// (a bound below the distance to the triangle, loosened by the rounding it may have: none that the
-// exact start distance keeps is turned away). The reach: the pair's thickness, the corners' spread
-// and the slack, as mayReach's `within`. Every level keeps the same.
+// Of the pairs, keeps in order those that may meet in the search's horizon: the particle's path
+// relative to the triangle (along move - cornerMove), its box grown by the pair's reach, meets the
+// box of the triangle's corners now; its start lies within the reach and the path's length of the
+// ball round them (farther, it is farther from every point of the triangle, and the exact start
+// distance would turn it away), of the triangle's plane (the plane test of self-collision's exact
+// tests) and of the triangle by the planes through its edges (a bound below the distance to the
+// triangle, loosened by the rounding it may have: none that the exact start distance keeps is
+// turned away). The reach (`within`): the pair's thickness, the corners' spread and the slack, a
+// share of the path's length and of the thickness. Every level keeps the same.
 void keepWithinReach(const NearbyParticles& nearby, const NearbyQueries& queries, NearbyPairs& pairs);
 
 // The same, one pair at a time (the reference; tests call it).
 void keepWithinReachScalar(const NearbyParticles& nearby, const NearbyQueries& queries, NearbyPairs& pairs);
-
-// Whether a particle's path relative to the triangle (along move - cornerMove) comes within the pair's
-// thickness, the corners' spread and the slack (`within`) of where the triangle is now (its corners'
-// box), and whether its start lies within that and the path's length of the ball round the corners
-// (farther, it is farther from every point of the triangle, and the exact start distance after the
-// filter would turn it away): the pair may meet in the step only then.
-inline bool mayReach(const NearbyQuery& q, Vec3 x, Vec3 move, float particleThickness) {
-  const Vec3 rel = move - q.cornerMove;
-  const float travel = length(rel);
-  const float thickness = particleThickness > q.thickness ? particleThickness : q.thickness;
-  const float within = thickness + q.spread + q.slackOfTravel * travel + q.slackOfThickness * thickness;
-  const Vec3 to = x + rel;
-  const Aabb path{{to.x < x.x ? to.x : x.x, to.y < x.y ? to.y : x.y, to.z < x.z ? to.z : x.z},
-                  {x.x < to.x ? to.x : x.x, x.y < to.y ? to.y : x.y, x.z < to.z ? to.z : x.z}};
-  const Aabb grown{path.min - Vec3{within, within, within}, path.max + Vec3{within, within, within}};
-  const float ballReach = (q.radius + within) + travel;
-  return grown.overlaps(q.cornerBox) && lengthSquared(x - q.centre) <= ballReach * ballReach;
-}
 
 // Writes the places (in `nearby`) of the particles that pass triangle t's tests, ascending, to out
 // (which has room for nearby.lanesEnd); returns how many.

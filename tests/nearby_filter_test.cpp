@@ -1,8 +1,8 @@
-// Self-collision's first pair tests (src/nearby_filter.h): of the particles near a patch, they keep
-// exactly those whose reach boxes overlap the triangle's sweep, that do not lie within the rest gap
-// of a corner of their own cloth's triangle, whose path relative to the triangle comes near its
-// corners and whose start lies near enough the ball round them, in ascending order, and every SIMD
-// level keeps the same.
+// Self-collision's first pair tests (src/nearby_filter.h): of the particles near a patch, the filter
+// keeps exactly those whose reach boxes overlap the triangle's sweep and that do not lie within the
+// rest gap of a corner of their own cloth's triangle, in ascending order; of those pairs, the ones
+// kept within reach are a superset of what the exact tests after them keep; a group's triangles are
+// prepared and its particles taken apart exactly; and every SIMD level keeps the same.
 
 #include "nearby_filter.h"
 
@@ -36,8 +36,6 @@ NearbyParticles randomNearby(std::uint32_t count, unsigned seed, NearbyQuery& qu
   query.thickness = 0.03f;
   query.slackOfTravel = 0.1f;
   query.slackOfThickness = 0.25f;
-  query.centre = {0.033f, 0.033f, 0.0f};
-  query.radius = 0.05f;
   NearbyParticles nearby;
   nearby.reserve(count);
   for (std::uint32_t k = 0; k < count; ++k) {
@@ -69,16 +67,6 @@ bool pathMeets(const NearbyParticles& p, std::uint32_t n, const NearbyQuery& q) 
   return path.overlaps(q.cornerBox);
 }
 
-// The particle starts within the ball's radius, the thickness, the spread, the slack and its path's
-// length of the ball's centre.
-bool startsNearTheBall(const NearbyParticles& p, std::uint32_t n, const NearbyQuery& q) {
-  const Vec3 rel = Vec3{p.moveX[n], p.moveY[n], p.moveZ[n]} - q.cornerMove;
-  const float thickness = std::max(p.thickness[n], q.thickness);
-  const float within = thickness + q.spread + q.slackOfTravel * length(rel) + q.slackOfThickness * thickness;
-  const float reach = q.radius + within + length(rel);
-  return lengthSquared(Vec3{p.x[n], p.y[n], p.z[n]} - q.centre) <= reach * reach;
-}
-
 bool nearAtRest(const NearbyParticles& p, std::uint32_t n, const NearbyQuery& q) {
   for (const Vec3& corner : q.rest) {
     if (lengthSquared(corner - Vec3{p.restX[n], p.restY[n], p.restZ[n]}) < q.restGap2) return true;
@@ -92,19 +80,14 @@ TEST(NearbyFilter, KeepsTheOverlappingParticlesNotNextToTheTriangleAtRestInOrder
   std::vector<std::uint32_t> out(nearby.count);
   const std::uint32_t found = filterNearbyScalar(nearby, query, out.data());
   std::vector<std::uint32_t> expected;
-  int leftOutAtRest = 0, leftOutByPath = 0, leftOutByBall = 0;
+  int leftOutAtRest = 0, leftOutByBox = 0;
   for (std::uint32_t n = 0; n < nearby.count; ++n) {
-    if (!overlaps(nearby, n, query.box)) continue;
+    if (!overlaps(nearby, n, query.box)) {
+      ++leftOutByBox;
+      continue;
+    }
     if (nearby.cloth[n] == query.cloth && nearAtRest(nearby, n, query)) {
       ++leftOutAtRest;
-      continue;
-    }
-    if (!pathMeets(nearby, n, query)) {
-      ++leftOutByPath;
-      continue;
-    }
-    if (!startsNearTheBall(nearby, n, query)) {
-      ++leftOutByBall;
       continue;
     }
     expected.push_back(n);
@@ -112,10 +95,8 @@ TEST(NearbyFilter, KeepsTheOverlappingParticlesNotNextToTheTriangleAtRestInOrder
   out.resize(found);
   EXPECT_EQ(out, expected);
   EXPECT_GT(leftOutAtRest, 20) << "the rest gap must be tested, or the case is too easy";
-  EXPECT_GT(leftOutByPath, 20) << "and the path";
-  EXPECT_GT(leftOutByBall, 20) << "and the ball";
+  EXPECT_GT(leftOutByBox, 20) << "and the box";
   EXPECT_GT(expected.size(), 40u);
-  EXPECT_LT(expected.size(), 900u);
 }
 
 // Every count from 0 to 40 (whole SIMD blocks and their tails) and every level: the same places.
@@ -237,11 +218,10 @@ TEST(NearbyFilter, AGroupsQueriesAreTheSameBitsOnEveryLevelAndHoldTheirCorners) 
                     q.box.contains(x[c] + m[c] + Vec3{s, s, s} * 0.999f));
         EXPECT_TRUE(reference.sweeps.contains(x[c]) && reference.sweeps.contains(x[c] + m[c]));
         EXPECT_TRUE(q.cornerBox.contains(x[c]));
-        EXPECT_EQ(q.rest[c].x, rest[keys[3 * t + c]].x);
         EXPECT_LE(length(x[c] - q.centre), q.radius);
+        EXPECT_EQ(q.rest[c].x, rest[keys[3 * t + c]].x);
         EXPECT_LE(length(m[c] - q.cornerMove), q.spread * 1.0001f + 1e-7f);
       }
-      EXPECT_NEAR(q.centre.y, (x[0].y + x[1].y + x[2].y) / 3.0f, 1e-6f);
       EXPECT_NEAR(q.cornerBox.max.y, std::max({x[0].y, x[1].y, x[2].y}), 0.0f);
     }
     for (SimdLevel level : {SimdLevel::Scalar, SimdLevel::Avx2, SimdLevel::Avx512}) {
@@ -278,9 +258,10 @@ TEST(NearbyFilter, AGroupsQueriesAreTheSameBitsOnEveryLevelAndHoldTheirCorners) 
 }
 
 // The pairs within reach of their triangle (keepWithinReach): every level keeps the same, in order;
-// none is turned away that the exact tests after it keep (the plane test, the same operations, and
-// the exact start distance to the triangle, which the bound by the edges' planes stays below); and
-// the bound turns away pairs that the plane alone keeps, as it is there to.
+// none whose path's box misses the corners' box or whose start lies too far from the plane; none is
+// turned away that the exact tests after it keep (the plane test, the same operations, and the exact
+// start distance to the triangle, which the bounds by the ball round the corners and by the edges'
+// planes stay below); and each test turns some away, the bounds some that the others keep.
 TEST(NearbyFilter, PairsWithinReachAreThoseTheExactTestsMayKeepOnEveryLevel) {
   const SimdLevel widest = detectedSimdLevel();
   std::mt19937 random(11);
@@ -295,12 +276,15 @@ TEST(NearbyFilter, PairsWithinReachAreThoseTheExactTestsMayKeepOnEveryLevel) {
   const CornerArrays corners{position.data(), move.data(), slack.data(), rest.data()};
   std::vector<std::uint32_t> keys(3 * NearbyQueries::kMost);
   for (std::uint32_t t = 0; t < NearbyQueries::kMost; ++t) {
-    // Small triangles (a corner and two near it), one collapsed to a segment.
+    // Triangles of a corner and two round it, one collapsed to a segment.
     keys[3 * t] = t;
     keys[3 * t + 1] = 16 + t;
     keys[3 * t + 2] = t == 5 ? 16 + t : 32 + t;
-    position[16 + t] = position[t] + Vec3{unit(random), unit(random), unit(random)} * 0.08f;
-    position[32 + t] = position[t] + Vec3{unit(random), unit(random), unit(random)} * 0.08f;
+    // Every other one a right triangle, whose box's fourth corner lies far from it.
+    position[16 + t] =
+        position[t] + (t % 2 == 0 ? Vec3{0.5f, 0.0f, 0.0f} : Vec3{unit(random), unit(random), unit(random)} * 0.3f);
+    position[32 + t] =
+        position[t] + (t % 2 == 0 ? Vec3{0.5f, 0.5f, 0.0f} : Vec3{unit(random), unit(random), unit(random)} * 0.3f);
   }
   NearbyQueries queries;
   queries.thickness = 0.02f;
@@ -321,9 +305,10 @@ TEST(NearbyFilter, PairsWithinReachAreThoseTheExactTestsMayKeepOnEveryLevel) {
   keepWithinReachScalar(nearby, queries, reference);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> kept;
   for (std::uint32_t i = 0; i < reference.count; ++i) kept.emplace_back(reference.place[i], reference.triangle[i]);
-  int keptByExact = 0, leftOutByEdges = 0;
+  int keptByExact = 0, leftOutByPath = 0, leftOutByPlane = 0, leftOutByEdges = 0;
   for (std::uint32_t i = 0; i < all.count; ++i) {
     const std::uint32_t n = all.place[i], t = all.triangle[i];
+    const NearbyQuery query = queries.query(t);
     const Vec3 x{nearby.x[n], nearby.y[n], nearby.z[n]};
     const Vec3 a = position[keys[3 * t]], b = position[keys[3 * t + 1]], c = position[keys[3 * t + 2]];
     const Vec3 rel = Vec3{nearby.moveX[n], nearby.moveY[n], nearby.moveZ[n]} -
@@ -334,17 +319,23 @@ TEST(NearbyFilter, PairsWithinReachAreThoseTheExactTestsMayKeepOnEveryLevel) {
     const bool byPlane = !(std::fabs(dot(x - a, unitNormal)) > within + std::fabs(dot(rel, unitNormal)));
     const bool byDistance = !(length(closestOnTriangle(a, b, c, x).point - x) > within + length(rel));
     const bool isKept = std::find(kept.begin(), kept.end(), std::make_pair(n, t)) != kept.end();
-    if (byPlane && byDistance) {
+    if (!pathMeets(nearby, n, query)) {
+      ++leftOutByPath;
+      EXPECT_FALSE(isKept) << "particle " << n << ", triangle " << t;
+    } else if (!byPlane) {
+      ++leftOutByPlane;
+      EXPECT_FALSE(isKept) << "particle " << n << ", triangle " << t;
+    } else if (byDistance) {
       ++keptByExact;
       EXPECT_TRUE(isKept) << "particle " << n << ", triangle " << t;
-    }
-    if (byPlane && !isKept) ++leftOutByEdges;
-    if (!byPlane) {
-      EXPECT_FALSE(isKept) << "particle " << n << ", triangle " << t;
+    } else if (!isKept) {
+      ++leftOutByEdges;
     }
   }
   EXPECT_GT(keptByExact, 50);
-  EXPECT_GT(leftOutByEdges, 200);
+  EXPECT_GT(leftOutByPath, 200) << "the path must be tested, or the case is too easy";
+  EXPECT_GT(leftOutByPlane, 20) << "and the plane";
+  EXPECT_GT(leftOutByEdges, 20) << "and the edges";
   for (SimdLevel level : {SimdLevel::Scalar, SimdLevel::Avx2, SimdLevel::Avx512}) {
     if (setSimdLevel(level) != level) continue;
     for (std::uint32_t count : {0u, 1u, 15u, 16u, 17u, 100u, all.count}) {
