@@ -470,6 +470,96 @@ __attribute__((target("avx512f"))) void keepWithinReachAvx512(const NearbyPartic
   _mm256_zeroupper();
 }
 
+// The same in 8 lanes (a group's sides gathered by the pairs' triangles); the last few pairs one at a
+// time.
+__attribute__((target("avx2"))) __m256 laneOf256(const float* side, __m256i t) {
+  const __m256 low = _mm256_permutevar8x32_ps(_mm256_load_ps(side), t);
+  const __m256 high = _mm256_permutevar8x32_ps(_mm256_load_ps(side + 8), t);
+  return _mm256_blendv_ps(low, high, _mm256_castsi256_ps(_mm256_cmpgt_epi32(t, _mm256_set1_epi32(7))));
+}
+
+__attribute__((target("avx2"))) __m256 gatherOf256(const AlignedArray<float>& side, __m256i n) {
+  return _mm256_i32gather_ps(side.data(), n, 4);
+}
+
+__attribute__((target("avx2"))) __m256 dot256(__m256 ax, __m256 ay, __m256 az, __m256 bx, __m256 by, __m256 bz) {
+  return _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(ax, bx), _mm256_mul_ps(ay, by)), _mm256_mul_ps(az, bz));
+}
+
+__attribute__((target("avx2"))) __m256 abs256(__m256 a) {
+  return _mm256_and_ps(a, _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff)));
+}
+
+__attribute__((target("avx2"))) void keepWithinReachAvx2(const NearbyParticles& p, const NearbyQueries& q,
+                                                         NearbyPairs& pairs) {
+  std::uint32_t kept = 0, i = 0;
+  for (; i + 8 <= pairs.count; i += 8) {
+    const __m256i n = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(pairs.place.data() + i));
+    const __m256i t = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(pairs.triangle.data() + i));
+    const __m256 x = gatherOf256(p.x, n), y = gatherOf256(p.y, n), z = gatherOf256(p.z, n);
+    const __m256 rx = _mm256_sub_ps(gatherOf256(p.moveX, n), laneOf256(q.moveX, t)),
+                 ry = _mm256_sub_ps(gatherOf256(p.moveY, n), laneOf256(q.moveY, t)),
+                 rz = _mm256_sub_ps(gatherOf256(p.moveZ, n), laneOf256(q.moveZ, t));
+    const __m256 travel = _mm256_sqrt_ps(dot256(rx, ry, rz, rx, ry, rz));
+    const __m256 mine = gatherOf256(p.thickness, n), theirs = _mm256_set1_ps(q.thickness);
+    const __m256 thickness = _mm256_blendv_ps(theirs, mine, _mm256_cmp_ps(mine, theirs, _CMP_GT_OQ));
+    const __m256 within = _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(thickness, laneOf256(q.spread, t)),
+                                                      _mm256_mul_ps(_mm256_set1_ps(q.slackOfTravel), travel)),
+                                        _mm256_mul_ps(_mm256_set1_ps(q.slackOfThickness), thickness));
+    const __m256 tx = _mm256_add_ps(x, rx), ty = _mm256_add_ps(y, ry), tz = _mm256_add_ps(z, rz);
+    const __m256 loX = _mm256_blendv_ps(x, tx, _mm256_cmp_ps(tx, x, _CMP_LT_OQ)),
+                 loY = _mm256_blendv_ps(y, ty, _mm256_cmp_ps(ty, y, _CMP_LT_OQ)),
+                 loZ = _mm256_blendv_ps(z, tz, _mm256_cmp_ps(tz, z, _CMP_LT_OQ));
+    const __m256 hiX = _mm256_blendv_ps(x, tx, _mm256_cmp_ps(x, tx, _CMP_LT_OQ)),
+                 hiY = _mm256_blendv_ps(y, ty, _mm256_cmp_ps(y, ty, _CMP_LT_OQ)),
+                 hiZ = _mm256_blendv_ps(z, tz, _mm256_cmp_ps(z, tz, _CMP_LT_OQ));
+    __m256 keep = _mm256_cmp_ps(_mm256_sub_ps(loX, within), laneOf256(q.cornerMaxX, t), _CMP_LE_OQ);
+    keep = _mm256_and_ps(keep, _mm256_cmp_ps(laneOf256(q.cornerMinX, t), _mm256_add_ps(hiX, within), _CMP_LE_OQ));
+    keep = _mm256_and_ps(keep, _mm256_cmp_ps(_mm256_sub_ps(loY, within), laneOf256(q.cornerMaxY, t), _CMP_LE_OQ));
+    keep = _mm256_and_ps(keep, _mm256_cmp_ps(laneOf256(q.cornerMinY, t), _mm256_add_ps(hiY, within), _CMP_LE_OQ));
+    keep = _mm256_and_ps(keep, _mm256_cmp_ps(_mm256_sub_ps(loZ, within), laneOf256(q.cornerMaxZ, t), _CMP_LE_OQ));
+    keep = _mm256_and_ps(keep, _mm256_cmp_ps(laneOf256(q.cornerMinZ, t), _mm256_add_ps(hiZ, within), _CMP_LE_OQ));
+    const __m256 cx = _mm256_sub_ps(x, laneOf256(q.centreX, t)), cy = _mm256_sub_ps(y, laneOf256(q.centreY, t)),
+                 cz = _mm256_sub_ps(z, laneOf256(q.centreZ, t));
+    const __m256 ballReach = _mm256_add_ps(_mm256_add_ps(laneOf256(q.radius, t), within), travel);
+    keep = _mm256_and_ps(
+        keep, _mm256_cmp_ps(dot256(cx, cy, cz, cx, cy, cz), _mm256_mul_ps(ballReach, ballReach), _CMP_LE_OQ));
+    const __m256 nx = laneOf256(q.normalX, t), ny = laneOf256(q.normalY, t), nz = laneOf256(q.normalZ, t);
+    const __m256 height =
+        dot256(_mm256_sub_ps(x, laneOf256(q.cornerX[0], t)), _mm256_sub_ps(y, laneOf256(q.cornerY[0], t)),
+               _mm256_sub_ps(z, laneOf256(q.cornerZ[0], t)), nx, ny, nz);
+    keep = _mm256_and_ps(
+        keep,
+        _mm256_cmp_ps(abs256(height), _mm256_add_ps(within, abs256(dot256(rx, ry, rz, nx, ny, nz))), _CMP_NGT_UQ));
+    __m256 outside = _mm256_setzero_ps();
+    for (int e = 0; e < 3; ++e) {
+      const __m256 d =
+          dot256(_mm256_sub_ps(x, laneOf256(q.cornerX[e], t)), _mm256_sub_ps(y, laneOf256(q.cornerY[e], t)),
+                 _mm256_sub_ps(z, laneOf256(q.cornerZ[e], t)), laneOf256(q.edgeX[e], t), laneOf256(q.edgeY[e], t),
+                 laneOf256(q.edgeZ[e], t));
+      outside = _mm256_max_ps(d, outside);
+    }
+    const __m256 bound =
+        _mm256_add_ps(_mm256_mul_ps(_mm256_add_ps(within, travel), _mm256_set1_ps(1.0001f)), laneOf256(q.tolerance, t));
+    keep =
+        _mm256_and_ps(keep, _mm256_cmp_ps(_mm256_add_ps(_mm256_mul_ps(height, height), _mm256_mul_ps(outside, outside)),
+                                          _mm256_mul_ps(bound, bound), _CMP_NGT_UQ));
+    // (In place: a kept pair goes at or before its own place, after those of this block before it.)
+    for (auto bits = static_cast<unsigned>(_mm256_movemask_ps(keep)); bits != 0; bits &= bits - 1) {
+      const std::uint32_t from = i + static_cast<std::uint32_t>(__builtin_ctz(bits));
+      pairs.place[kept] = pairs.place[from];
+      pairs.triangle[kept++] = pairs.triangle[from];
+    }
+  }
+  _mm256_zeroupper();
+  for (; i < pairs.count; ++i) {
+    if (!isWithinReach(p, q, pairs.place[i], pairs.triangle[i])) continue;
+    pairs.place[kept] = pairs.place[i];
+    pairs.triangle[kept++] = pairs.triangle[i];
+  }
+  pairs.count = kept;
+}
+
 #endif
 
 // The fields of the particles, by side, for copying them all alike.
@@ -565,9 +655,15 @@ void keepWithinReachScalar(const NearbyParticles& nearby, const NearbyQueries& q
 
 void keepWithinReach(const NearbyParticles& nearby, const NearbyQueries& queries, NearbyPairs& pairs) {
 #ifdef DRAPE_X86_64
-  if (simdLevel() == SimdLevel::Avx512) {
-    keepWithinReachAvx512(nearby, queries, pairs);
-    return;
+  switch (simdLevel()) {
+    case SimdLevel::Avx512:
+      keepWithinReachAvx512(nearby, queries, pairs);
+      return;
+    case SimdLevel::Avx2:
+      keepWithinReachAvx2(nearby, queries, pairs);
+      return;
+    case SimdLevel::Scalar:
+      break;
   }
 #endif
   keepWithinReachScalar(nearby, queries, pairs);
