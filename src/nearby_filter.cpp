@@ -54,8 +54,10 @@ float toleranceOf(Vec3 a, float radius) {
 // The widest of three squared distances, as std::max({a, b, c}) takes it (the first of equals).
 float widest(float a, float b, float c) { return std::max({a, b, c}); }
 
-// Triangle t's lane, from the keys of its corners.
-void prepareQuery(const CornerArrays& corners, const std::uint32_t* key, std::uint32_t t, NearbyQueries& into) {
+// Triangle t's lane.
+void prepareQuery(const CornerArrays& corners, const GroupCorners& group, std::uint32_t t, NearbyQueries& into) {
+  const std::uint32_t key[3] = {group.first + group.corner[0][t], group.first + group.corner[1][t],
+                                group.first + group.corner[2][t]};
   const Vec3 a = corners.position[key[0]], b = corners.position[key[1]], c = corners.position[key[2]];
   const Vec3 m0 = corners.move[key[0]], m1 = corners.move[key[1]], m2 = corners.move[key[2]];
   const auto sweepOfCorner = [&](std::uint32_t k) {
@@ -315,16 +317,15 @@ __attribute__((target("avx512f"))) __m512 farthest512(const CornerLanes512* v, _
   return widest512(d[0], d[1], d[2]);
 }
 
-__attribute__((target("avx512f"))) void prepareQueriesAvx512(const CornerArrays& corners, const std::uint32_t* keys,
+__attribute__((target("avx512f"))) void prepareQueriesAvx512(const CornerArrays& corners, const GroupCorners& group,
                                                              std::uint32_t count, NearbyQueries& into) {
   into.count = count;
-  alignas(64) std::uint32_t laneKeys[3][kLanes];
-  for (std::uint32_t t = 0; t < kLanes; ++t) {
-    for (int corner = 0; corner < 3; ++corner) laneKeys[corner][t] = keys[3 * (t < count ? t : 0) + corner];
-  }
+  // (Lanes from count on take the group's first key: another cloth's triangles may follow.)
+  const __mmask16 valid = count >= kLanes ? __mmask16{0xffff} : static_cast<__mmask16>((1u << count) - 1u);
+  const __m512i first = _mm512_set1_epi32(static_cast<int>(group.first));
   CornerLanes512 x[3], m[3], sweepLo[3], sweepHi[3];
   for (int corner = 0; corner < 3; ++corner) {
-    const __m512i key = _mm512_load_si512(laneKeys[corner]);
+    const __m512i key = _mm512_add_epi32(first, _mm512_maskz_loadu_epi32(valid, group.corner[corner]));
     x[corner] = gatherVec3(corners.position, key);
     m[corner] = gatherVec3(corners.move, key);
     const CornerLanes512 rest = gatherVec3(corners.rest, key);
@@ -626,13 +627,12 @@ void keepOverlapping(const NearbyParticles& from, const Aabb& box, NearbyParticl
 }
 
 void NearbyParticles::padLanes() {
+  // An empty box overlaps none: the padded lanes' other sides are never kept, whatever they hold.
   constexpr float kFar = 1e30f;
   const std::uint32_t end = (count + kLanes - 1) / kLanes * kLanes;
   for (std::uint32_t n = count; n < end; ++n) {
-    key[n] = cloth[n] = 0;
     minX[n] = minY[n] = minZ[n] = kFar;
     maxX[n] = maxY[n] = maxZ[n] = -kFar;
-    restX[n] = restY[n] = restZ[n] = x[n] = y[n] = z[n] = moveX[n] = moveY[n] = moveZ[n] = thickness[n] = 0.0f;
   }
   lanesEnd = end;
 }
@@ -671,11 +671,11 @@ void keepWithinReach(const NearbyParticles& nearby, const NearbyQueries& queries
 
 void NearbyParticles::reserve(std::uint32_t capacity) {
   capacity += kLanes;
-  key = AlignedArray<std::uint32_t>(capacity, Unfilled{});
-  cloth = AlignedArray<std::uint32_t>(capacity, Unfilled{});
+  key = AlignedArray<std::uint32_t>(capacity);  // (zeros: the padding's lanes read only what was written)
+  cloth = AlignedArray<std::uint32_t>(capacity);
   for (AlignedArray<float>* side : {&minX, &minY, &minZ, &maxX, &maxY, &maxZ, &restX, &restY, &restZ, &x, &y, &z,
                                     &moveX, &moveY, &moveZ, &thickness}) {
-    *side = AlignedArray<float>(capacity, Unfilled{});
+    *side = AlignedArray<float>(capacity);
   }
   clear();
 }
@@ -747,21 +747,21 @@ void NearbyQueries::set(std::uint32_t t, const NearbyQuery& q) {
   sweeps = t == 0 ? q.box : unionOf(sweeps, q.box);
 }
 
-void prepareQueriesScalar(const CornerArrays& corners, const std::uint32_t* keys, std::uint32_t count,
+void prepareQueriesScalar(const CornerArrays& corners, const GroupCorners& group, std::uint32_t count,
                           NearbyQueries& into) {
   into.count = count;
   into.sweeps = kEmptyBox;
-  for (std::uint32_t t = 0; t < count; ++t) prepareQuery(corners, &keys[3 * t], t, into);
+  for (std::uint32_t t = 0; t < count; ++t) prepareQuery(corners, group, t, into);
 }
 
-void prepareQueries(const CornerArrays& corners, const std::uint32_t* keys, std::uint32_t count, NearbyQueries& into) {
+void prepareQueries(const CornerArrays& corners, const GroupCorners& group, std::uint32_t count, NearbyQueries& into) {
 #ifdef DRAPE_X86_64
   if (simdLevel() == SimdLevel::Avx512) {
-    prepareQueriesAvx512(corners, keys, count, into);
+    prepareQueriesAvx512(corners, group, count, into);
     return;
   }
 #endif
-  prepareQueriesScalar(corners, keys, count, into);
+  prepareQueriesScalar(corners, group, count, into);
 }
 
 }  // namespace drape

@@ -38,8 +38,8 @@ struct NearbyParticles {
   void reserve(std::uint32_t capacity);
   // Starts a new list.
   void clear() { count = lanesEnd = 0; }
-  // Fills the last SIMD block with particles that pass no test (an empty reach box), so that the
-  // kernels need no scalar tail.
+  // Fills the last SIMD block with particles that pass no test (an empty reach box; their other
+  // sides keep what they held), so that the kernels need no scalar tail.
   void padLanes();
   void add(const NearbyParticle& p) {
     const std::uint32_t n = count++;
@@ -88,6 +88,13 @@ struct CornerArrays {
   const Vec3* rest = nullptr;      // at rest
 };
 
+// The corners of a group's triangles: triangle t's corner c is the key first + corner[c][t] (each
+// array readable for a whole SIMD block from where it points).
+struct GroupCorners {
+  const std::uint32_t* corner[3] = {nullptr, nullptr, nullptr};
+  std::uint32_t first = 0;
+};
+
 // The triangle side of the tests for a group of up to kMost triangles of one cloth, by side: lane t
 // holds NearbyQuery's fields for the group's triangle t (`sweep` its `box`), so that a group's
 // are made in SIMD lanes (prepareQueries) and each triangle's filter reads them in place.
@@ -120,16 +127,15 @@ struct NearbyQueries {
   void set(std::uint32_t t, const NearbyQuery& q);
 };
 
-// Fills the lanes of the triangles whose corners are keys[3 t], keys[3 t + 1] and keys[3 t + 2],
-// t < count (count at most kMost), and `sweeps`: each triangle's sweep (the union of its corners'
-// paths' boxes, grown by their slack), its corners' box now, their rest positions, the mean of their
-// moves and how far one strays from it, and the ball round them now (its radius a little wider than
-// its rounding: the filter's ball test must turn away none that the exact start distance keeps).
-// Every SIMD level gives the same bits.
-void prepareQueries(const CornerArrays& corners, const std::uint32_t* keys, std::uint32_t count, NearbyQueries& into);
+// Fills the lanes of the group's triangles t < count (count at most kMost), and `sweeps`: each triangle's sweep (the
+// union of its corners' paths' boxes, grown by their slack), its corners' box now, their rest positions, the mean of
+// their moves and how far one strays from it, and the ball round them now (its radius a little wider than its rounding:
+// the filter's ball test must turn away none that the exact start distance keeps). Every SIMD level gives the same
+// bits.
+void prepareQueries(const CornerArrays& corners, const GroupCorners& group, std::uint32_t count, NearbyQueries& into);
 
 // The same, one triangle at a time (the reference the SIMD levels match; tests call it).
-void prepareQueriesScalar(const CornerArrays& corners, const std::uint32_t* keys, std::uint32_t count,
+void prepareQueriesScalar(const CornerArrays& corners, const GroupCorners& group, std::uint32_t count,
                           NearbyQueries& into);
 
 // The pairs a group's filters passed, in order: the place of the particle in the nearby list and

@@ -383,9 +383,10 @@ void reserveQuietPatches(QuietPatches& patches, std::span<const Cloth> cloths,
   std::copy(particleStart.begin(), particleStart.end(), patches.particleStart.data());
   patches.patchParticles = AlignedArray<std::uint32_t>(particles.size());
   std::copy(particles.begin(), particles.end(), patches.patchParticles.data());
-  patches.cornerA = AlignedArray<std::uint32_t>(triangleCount);
-  patches.cornerB = AlignedArray<std::uint32_t>(triangleCount);
-  patches.cornerC = AlignedArray<std::uint32_t>(triangleCount);
+  // (Padded by a SIMD block of zeros: self-collision's search reads a group's corners a block at a time.)
+  patches.cornerA = AlignedArray<std::uint32_t>(triangleCount + 16);
+  patches.cornerB = AlignedArray<std::uint32_t>(triangleCount + 16);
+  patches.cornerC = AlignedArray<std::uint32_t>(triangleCount + 16);
   for (std::uint32_t p = 0; p < patchCount; ++p) {
     const ClothTopology& topology = *cloths[patches.patchCloth[p]].topology;
     for (std::uint32_t slot = patches.patchStart[p]; slot < patches.patchStart[p + 1]; ++slot) {

@@ -54,7 +54,7 @@ struct QuietPatches {
   std::vector<std::uint32_t> neighbourStart, neighbours;
   // Per slot (a triangle's place in patchTriangles): its corners, numbered per cloth, and, refreshed
   // every step, its unit normals at the step's start and where it is heading (zero for a collapsed
-  // triangle), by side (triangle_normals.h).
+  // triangle), by side (triangle_normals.h). The corners' arrays are followed by 16 zeros.
   AlignedArray<std::uint32_t> cornerA, cornerB, cornerC;
   AlignedArray<float> nowX, nowY, nowZ, headingX, headingY, headingZ;
   // Per patch, refreshed every step.

@@ -347,7 +347,6 @@ void findNearbyContacts(std::span<const Cloth> cloths, const SelfCollision& stat
   const QuietPatches& patches = state.patches;
   const std::uint32_t cloth = patches.patchCloth[patch], first = state.clothFirst[cloth];
   const Cloth& owner = cloths[cloth];
-  const std::uint32_t* triangles = owner.topology->triangles.data();
   const std::uint32_t end = patches.patchStart[patch + 1];
   const CornerArrays corners{state.position.data(), state.move.data(), state.slack.data(), state.rest.data()};
   NearbyQueries& queries = share.queries;
@@ -358,14 +357,10 @@ void findNearbyContacts(std::span<const Cloth> cloths, const SelfCollision& stat
   queries.thickness = owner.thickness;
   queries.slackOfTravel = kSlackOfTravel;
   queries.slackOfThickness = kSlackOfThickness + state.skin;
-  std::uint32_t keys[3 * kTrianglesPerGroup];
   for (std::uint32_t group = patches.patchStart[patch]; group < end; group += kTrianglesPerGroup) {
     const std::uint32_t count = std::min(kTrianglesPerGroup, end - group);
-    for (std::uint32_t i = 0; i < count; ++i) {
-      const std::uint32_t* corner = &triangles[3 * patches.patchTriangles[group + i]];
-      for (int k = 0; k < 3; ++k) keys[3 * i + k] = first + corner[k];
-    }
-    prepareQueries(corners, keys, count, queries);
+    prepareQueries(corners, {{&patches.cornerA[group], &patches.cornerB[group], &patches.cornerC[group]}, first}, count,
+                   queries);
     keepOverlapping(share.nearby, queries.sweeps, share.group);
     NearbyPairs& pairs = share.pairs;
     pairs.count = 0;

@@ -178,6 +178,24 @@ TEST(NearbyFilter, AGroupsParticlesAreThoseOverlappingItsBoxAndFilterTheSame) {
   setSimdLevel(widest);
 }
 
+// A group's corners by corner (GroupCorners) from keys three a triangle, followed by a block of
+// corners no cloth has: they must not be read as keys.
+struct SplitCorners {
+  std::vector<std::uint32_t> corner[3];
+  std::uint32_t first = 0;
+  GroupCorners group() const { return {{corner[0].data(), corner[1].data(), corner[2].data()}, first}; }
+};
+
+SplitCorners splitCorners(const std::vector<std::uint32_t>& keys, std::uint32_t first) {
+  SplitCorners split;
+  split.first = first;
+  for (int c = 0; c < 3; ++c) {
+    for (std::size_t t = 0; 3 * t < keys.size(); ++t) split.corner[c].push_back(keys[3 * t + c] - first);
+    split.corner[c].resize(split.corner[c].size() + 16, 1u << 30);
+  }
+  return split;
+}
+
 // The triangles' side of the filter, made for a group at once (prepareQueries): on every level the
 // same bits as one triangle at a time (some coordinates are +0 and -0, whose min and max depend on
 // the order of the operands), and what each field says of the triangle's corners.
@@ -205,9 +223,10 @@ TEST(NearbyFilter, AGroupsQueriesAreTheSameBitsOnEveryLevelAndHoldTheirCorners) 
   };
   for (std::uint32_t count = 1; count <= NearbyQueries::kMost; ++count) {
     std::vector<std::uint32_t> keys(3 * count);
-    for (std::uint32_t& key : keys) key = static_cast<std::uint32_t>(random() % kKeys);
+    for (std::uint32_t& key : keys) key = 3 + static_cast<std::uint32_t>(random() % (kKeys - 3));
+    const SplitCorners split = splitCorners(keys, 3);
     NearbyQueries reference;
-    prepareQueriesScalar(corners, keys.data(), count, reference);
+    prepareQueriesScalar(corners, split.group(), count, reference);
     for (std::uint32_t t = 0; t < count; ++t) {
       const NearbyQuery q = reference.query(t);
       const Vec3 x[3] = {position[keys[3 * t]], position[keys[3 * t + 1]], position[keys[3 * t + 2]]};
@@ -227,7 +246,7 @@ TEST(NearbyFilter, AGroupsQueriesAreTheSameBitsOnEveryLevelAndHoldTheirCorners) 
     for (SimdLevel level : {SimdLevel::Scalar, SimdLevel::Avx2, SimdLevel::Avx512}) {
       if (setSimdLevel(level) != level) continue;
       NearbyQueries got;
-      prepareQueries(corners, keys.data(), count, got);
+      prepareQueries(corners, split.group(), count, got);
       ASSERT_EQ(got.count, count);
       for (std::uint32_t t = 0; t < count; ++t) {
         const NearbyQuery a = reference.query(t), b = got.query(t);
@@ -290,7 +309,7 @@ TEST(NearbyFilter, PairsWithinReachAreThoseTheExactTestsMayKeepOnEveryLevel) {
   queries.thickness = 0.02f;
   queries.slackOfTravel = 0.1f;
   queries.slackOfThickness = 0.625f;
-  prepareQueriesScalar(corners, keys.data(), NearbyQueries::kMost, queries);
+  prepareQueriesScalar(corners, splitCorners(keys, 0).group(), NearbyQueries::kMost, queries);
   NearbyQuery unused;
   const NearbyParticles nearby = randomNearby(300, 12, unused);
   NearbyPairs all;
