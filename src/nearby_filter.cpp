@@ -199,7 +199,7 @@ __attribute__((target("avx512f"))) std::uint32_t filterNearbyAvx512(const Nearby
   // the tail with them dirty, and every SSE instruction after pays for the merge (the aerodynamics of a
   // curtain ran 3 times slower).
   _mm256_zeroupper();
-  return filterFrom(p, q.query(t), n, out, found);
+  return n < p.count ? filterFrom(p, q.query(t), n, out, found) : found;  // (padded lists have no tail)
 }
 
 __attribute__((target("avx2"))) std::uint32_t filterNearbyAvx2(const NearbyParticles& p, const NearbyQueries& q,
@@ -241,7 +241,7 @@ __attribute__((target("avx2"))) std::uint32_t filterNearbyAvx2(const NearbyParti
   // the tail with them dirty, and every SSE instruction after pays for the merge (the aerodynamics of a
   // curtain ran 3 times slower).
   _mm256_zeroupper();
-  return filterFrom(p, q.query(t), n, out, found);
+  return n < p.count ? filterFrom(p, q.query(t), n, out, found) : found;  // (padded lists have no tail)
 }
 
 // prepareQuery for 16 triangles at once, lane t for triangle t: the same operations in the same
