@@ -9,6 +9,7 @@ add_library(drape
   sleeping.cpp
   segment_distance.cpp
   self_collision.cpp
+  self_search.cpp
   particle_hash.cpp
   nearby_filter.cpp
   quiet_patches.cpp

@@ -37,6 +37,9 @@
 // (cloths, triangles, then the hash's insertion order), so the bytes do not depend on the thread
 // count; everything is sized when a cloth turns self-collision on (or the thread count changes), so
 // a step allocates nothing.
+//
+// The search, its spans and repairs are in self_search.cpp (the pair tests it runs in SIMD lanes in
+// nearby_filter.h); the sides, the projection and the stack's support in self_collision.cpp.
 
 #include <cstdint>
 #include <span>
@@ -78,6 +81,11 @@ struct SelfSearchShare {
   float travelInThicknesses = 0.0f;  // as SelfCollision's, over its candidates
   bool overflowed = false;           // some did not fit
 };
+
+// The distance kept between a particle of one cloth and a triangle of another: the thicker's.
+inline float pairThickness(const Cloth& a, const Cloth& b) {
+  return a.thickness < b.thickness ? b.thickness : a.thickness;
+}
 
 // Candidates of the step and the scratch that finds them, sized by reserveSelfCollision.
 struct SelfCollision {
@@ -148,6 +156,8 @@ struct SelfCollision {
   int spanSteps = 0, spanStepsBegun = 0, nextSpanSteps = 1;
   std::uint32_t searchedPatches = 0;  // the patches the last search looked at (those not quiet)
   bool any() const { return keyCount > 0; }
+  // Whether cloth c collides with itself and the others that do.
+  bool collides(std::uint32_t c) const { return clothFirst[c] != UINT32_MAX; }
 };
 
 // Sizes the scratch for the cloths with selfCollision on (called when that set changes, not in a step),
