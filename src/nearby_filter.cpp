@@ -45,8 +45,9 @@ void setBox(float* minX, float* minY, float* minZ, float* maxX, float* maxY, flo
   maxZ[t] = box.max.z;
 }
 
-// How much the bound below the distance to a triangle (at a, its ball's radius so) may be off by
-// rounding: its coordinates' rounding a few times over, and more.
+// How much the bound below the distance to a triangle (a corner at a, the ball round its corners of
+// that radius) may be off by rounding: its coordinates' rounding (a relative 6e-8 of the largest)
+// over the few operations of the bound and of the exact distance, ten times over and more.
 float toleranceOf(Vec3 a, float radius) {
   return 1e-5f * ((((1.0f + std::fabs(a.x)) + std::fabs(a.y)) + std::fabs(a.z)) + radius);
 }
@@ -471,8 +472,8 @@ __attribute__((target("avx512f"))) void keepWithinReachAvx512(const NearbyPartic
   _mm256_zeroupper();
 }
 
-// The same in 8 lanes (a group's sides gathered by the pairs' triangles); the last few pairs one at a
-// time.
+// The same in 8 lanes (a group's sides taken by the pairs' triangles with two permutes, the
+// particles' gathered); the last few pairs one at a time.
 __attribute__((target("avx2"))) __m256 laneOf256(const float* side, __m256i t) {
   const __m256 low = _mm256_permutevar8x32_ps(_mm256_load_ps(side), t);
   const __m256 high = _mm256_permutevar8x32_ps(_mm256_load_ps(side + 8), t);

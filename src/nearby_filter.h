@@ -1,10 +1,12 @@
 #pragma once
-// The first tests of self-collision's pairs (self_collision.h): of the particles near a patch, those
-// whose reach boxes overlap one triangle's sweep, that do not lie next to it at rest, and whose path
-// relative to the triangle comes near where it is (self_collision.cpp says why). It runs for
-// every nearby particle of every triangle of a patch that is not quiet, so it is laid out by side and
-// done in SIMD lanes where the machine has them; every level keeps the same particles in the same
-// order (only comparisons and exact-order arithmetic).
+// The first tests of self-collision's pairs (self_collision.h), in two passes. The filter: of the
+// particles near a patch, those whose reach boxes overlap one triangle's sweep and that do not lie
+// next to it at rest. Then, on the pairs a group of triangles' filters passed, together: those whose
+// path relative to the triangle comes near where it is, and whose start lies near its ball, its
+// plane and its edges (self_search.cpp says why). They run for every nearby particle of every
+// triangle of a patch that is not quiet, so they are laid out by side and done in SIMD lanes where
+// the machine has them, the triangles' side of them made for a group at once; every level keeps the
+// same particles in the same order (only comparisons and exact-order arithmetic).
 
 #include <cstdint>
 
@@ -127,11 +129,12 @@ struct NearbyQueries {
   void set(std::uint32_t t, const NearbyQuery& q);
 };
 
-// Fills the lanes of the group's triangles t < count (count at most kMost), and `sweeps`: each triangle's sweep (the
-// union of its corners' paths' boxes, grown by their slack), its corners' box now, their rest positions, the mean of
-// their moves and how far one strays from it, and the ball round them now (its radius a little wider than its rounding:
-// the filter's ball test must turn away none that the exact start distance keeps). Every SIMD level gives the same
-// bits.
+// Fills the lanes of the group's triangles t < count (count at most kMost), and `sweeps`: each
+// triangle's sweep (the union of its corners' paths' boxes, grown by their slack), its corners' box
+// now, their rest positions, the mean of their moves and how far one strays from it, the ball round
+// them now (its radius a little wider than its rounding: the ball test must turn away none that the
+// exact start distance keeps), and its corners, plane and edges for keepWithinReach. Every SIMD
+// level gives the same bits.
 void prepareQueries(const CornerArrays& corners, const GroupCorners& group, std::uint32_t count, NearbyQueries& into);
 
 // The same, one triangle at a time (the reference the SIMD levels match; tests call it).
