@@ -755,10 +755,25 @@ void prepareQueriesScalar(const CornerArrays& corners, const GroupCorners& group
   for (std::uint32_t t = 0; t < count; ++t) prepareQuery(corners, group, t, into);
 }
 
+#ifdef DRAPE_X86_64
+// The scalar code built for AVX2 (VEX-encoded, between the AVX2 kernels; the compiler keeps it
+// scalar, so the same operations and bits): the pile's drop at the AVX2 level 605 -> 580 ms.
+__attribute__((target("avx2"))) void prepareQueriesAvx2(const CornerArrays& corners, const GroupCorners& group,
+                                                        std::uint32_t count, NearbyQueries& into) {
+  into.count = count;
+  into.sweeps = kEmptyBox;
+  for (std::uint32_t t = 0; t < count; ++t) prepareQuery(corners, group, t, into);
+}
+#endif
+
 void prepareQueries(const CornerArrays& corners, const GroupCorners& group, std::uint32_t count, NearbyQueries& into) {
 #ifdef DRAPE_X86_64
   if (simdLevel() == SimdLevel::Avx512) {
     prepareQueriesAvx512(corners, group, count, into);
+    return;
+  }
+  if (simdLevel() == SimdLevel::Avx2) {
+    prepareQueriesAvx2(corners, group, count, into);
     return;
   }
 #endif
