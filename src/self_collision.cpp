@@ -3,20 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "also_for_avx2.h"
 #include "sphere_cloth.h"
 
 // Self-collision's contacts (self_collision.h): at each substep's start, which candidates may push in
 // it and on which side; their projection in each sweep, with Coulomb friction; and the support a
 // stack of cloth gives a sphere pressing it. The candidates are found by self_search.cpp.
-
-// The substeps' contact stages are scalar code; on x86-64 each is also built for AVX2 and the loader
-// picks that where the machine has it: VEX-encoded, the same operations give the same bits (no
-// contraction into fused multiply-adds, no reordering), and the pile's drop took 358 -> 350 ms.
-#if (defined(__x86_64__) || defined(_M_X64)) && (defined(__GNUC__) || defined(__clang__))
-#define DRAPE_ALSO_FOR_AVX2 __attribute__((target_clones("avx2", "default")))
-#else
-#define DRAPE_ALSO_FOR_AVX2
-#endif
 
 namespace drape {
 namespace {
