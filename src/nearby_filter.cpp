@@ -45,6 +45,13 @@ void setBox(float* minX, float* minY, float* minZ, float* maxX, float* maxY, flo
   maxZ[t] = box.max.z;
 }
 
+// Vector v as lane t of three sides.
+void setLane(float* x, float* y, float* z, std::uint32_t t, Vec3 v) {
+  x[t] = v.x;
+  y[t] = v.y;
+  z[t] = v.z;
+}
+
 // How much the bound below the distance to a triangle (a corner at a, the ball round its corners of
 // that radius) may be off by rounding: its coordinates' rounding (a relative 6e-8 of the largest)
 // over the few operations of the bound and of the exact distance, ten times over and more.
@@ -71,37 +78,24 @@ void prepareQuery(const CornerArrays& corners, const GroupCorners& group, std::u
   setBox(into.cornerMinX, into.cornerMinY, into.cornerMinZ, into.cornerMaxX, into.cornerMaxY, into.cornerMaxZ, t,
          unionOf(boxOf(a, b, 0.0f), boxOf(c, c, 0.0f)));
   for (int corner = 0; corner < 3; ++corner) {
-    const Vec3 rest = corners.rest[key[corner]];
-    into.restX[corner][t] = rest.x;
-    into.restY[corner][t] = rest.y;
-    into.restZ[corner][t] = rest.z;
+    setLane(into.restX[corner], into.restY[corner], into.restZ[corner], t, corners.rest[key[corner]]);
   }
   const Vec3 move = (m0 + m1 + m2) * (1.0f / 3.0f);
-  into.moveX[t] = move.x;
-  into.moveY[t] = move.y;
-  into.moveZ[t] = move.z;
+  setLane(into.moveX, into.moveY, into.moveZ, t, move);
   into.spread[t] = std::sqrt(widest(lengthSquared(m0 - move), lengthSquared(m1 - move), lengthSquared(m2 - move)));
   const Vec3 centre = (a + b + c) * (1.0f / 3.0f);
-  into.centreX[t] = centre.x;
-  into.centreY[t] = centre.y;
-  into.centreZ[t] = centre.z;
+  setLane(into.centreX, into.centreY, into.centreZ, t, centre);
   const float radius =
       std::sqrt(widest(lengthSquared(a - centre), lengthSquared(b - centre), lengthSquared(c - centre)));
   into.radius[t] = radius * 1.0001f + 1e-6f;
   const Vec3 x[3] = {a, b, c};
   const Vec3 normal = normalize(cross(b - a, c - a));
   for (int corner = 0; corner < 3; ++corner) {
-    into.cornerX[corner][t] = x[corner].x;
-    into.cornerY[corner][t] = x[corner].y;
-    into.cornerZ[corner][t] = x[corner].z;
-    const Vec3 edge = normalize(cross(x[(corner + 1) % 3] - x[corner], normal));
-    into.edgeX[corner][t] = edge.x;
-    into.edgeY[corner][t] = edge.y;
-    into.edgeZ[corner][t] = edge.z;
+    setLane(into.cornerX[corner], into.cornerY[corner], into.cornerZ[corner], t, x[corner]);
+    setLane(into.edgeX[corner], into.edgeY[corner], into.edgeZ[corner], t,
+            normalize(cross(x[(corner + 1) % 3] - x[corner], normal)));
   }
-  into.normalX[t] = normal.x;
-  into.normalY[t] = normal.y;
-  into.normalZ[t] = normal.z;
+  setLane(into.normalX, into.normalY, into.normalZ, t, normal);
   into.tolerance[t] = toleranceOf(a, radius);
 }
 
@@ -136,6 +130,18 @@ bool isWithinReach(const NearbyParticles& p, const NearbyQueries& q, std::uint32
   }
   const float bound = (within + travel) * 1.0001f + q.tolerance[t];
   return !(height * height + outside * outside > bound * bound);
+}
+
+// The pairs from `begin` on within reach, one at a time, written back in place after the `kept`
+// before them; returns how many are kept in all.
+std::uint32_t keepWithinReachFrom(const NearbyParticles& p, const NearbyQueries& q, NearbyPairs& pairs,
+                                  std::uint32_t begin, std::uint32_t kept) {
+  for (std::uint32_t i = begin; i < pairs.count; ++i) {
+    if (!isWithinReach(p, q, pairs.place[i], pairs.triangle[i])) continue;
+    pairs.place[kept] = pairs.place[i];
+    pairs.triangle[kept++] = pairs.triangle[i];
+  }
+  return kept;
 }
 
 std::uint32_t filterFrom(const NearbyParticles& p, const NearbyQuery& q, std::uint32_t begin, std::uint32_t* out,
@@ -318,6 +324,19 @@ __attribute__((target("avx512f"))) __m512 farthest512(const CornerLanes512* v, _
   return widest512(d[0], d[1], d[2]);
 }
 
+// f of each axis of three vectors' lanes (f(a.x, b.x, c.x), ...).
+template <__m512 (*f)(__m512, __m512, __m512)>
+__attribute__((target("avx512f"))) CornerLanes512 eachAxis512(const CornerLanes512* v) {
+  return {f(v[0].x, v[1].x, v[2].x), f(v[0].y, v[1].y, v[2].y), f(v[0].z, v[1].z, v[2].z)};
+}
+
+// Vectors v as the lanes of three sides.
+__attribute__((target("avx512f"))) void store512(float* x, float* y, float* z, const CornerLanes512& v) {
+  _mm512_store_ps(x, v.x);
+  _mm512_store_ps(y, v.y);
+  _mm512_store_ps(z, v.z);
+}
+
 __attribute__((target("avx512f"))) void prepareQueriesAvx512(const CornerArrays& corners, const GroupCorners& group,
                                                              std::uint32_t count, NearbyQueries& into) {
   into.count = count;
@@ -329,10 +348,7 @@ __attribute__((target("avx512f"))) void prepareQueriesAvx512(const CornerArrays&
     const __m512i key = _mm512_add_epi32(first, _mm512_maskz_loadu_epi32(valid, group.corner[corner]));
     x[corner] = gatherVec3(corners.position, key);
     m[corner] = gatherVec3(corners.move, key);
-    const CornerLanes512 rest = gatherVec3(corners.rest, key);
-    _mm512_store_ps(into.restX[corner], rest.x);
-    _mm512_store_ps(into.restY[corner], rest.y);
-    _mm512_store_ps(into.restZ[corner], rest.z);
+    store512(into.restX[corner], into.restY[corner], into.restZ[corner], gatherVec3(corners.rest, key));
     const __m512 slack = _mm512_i32gather_ps(key, corners.slack, 4);
     const __m512 toX = _mm512_add_ps(x[corner].x, m[corner].x), toY = _mm512_add_ps(x[corner].y, m[corner].y),
                  toZ = _mm512_add_ps(x[corner].z, m[corner].z);
@@ -343,43 +359,23 @@ __attribute__((target("avx512f"))) void prepareQueriesAvx512(const CornerArrays&
                        _mm512_add_ps(_mm512_max_ps(toY, x[corner].y), slack),
                        _mm512_add_ps(_mm512_max_ps(toZ, x[corner].z), slack)};
   }
-  _mm512_store_ps(into.sweepMinX, lowest512(sweepLo[0].x, sweepLo[1].x, sweepLo[2].x));
-  _mm512_store_ps(into.sweepMinY, lowest512(sweepLo[0].y, sweepLo[1].y, sweepLo[2].y));
-  _mm512_store_ps(into.sweepMinZ, lowest512(sweepLo[0].z, sweepLo[1].z, sweepLo[2].z));
-  _mm512_store_ps(into.sweepMaxX, widest512(sweepHi[0].x, sweepHi[1].x, sweepHi[2].x));
-  _mm512_store_ps(into.sweepMaxY, widest512(sweepHi[0].y, sweepHi[1].y, sweepHi[2].y));
-  _mm512_store_ps(into.sweepMaxZ, widest512(sweepHi[0].z, sweepHi[1].z, sweepHi[2].z));
-  _mm512_store_ps(into.cornerMinX, cornerLow512(x[0].x, x[1].x, x[2].x));
-  _mm512_store_ps(into.cornerMinY, cornerLow512(x[0].y, x[1].y, x[2].y));
-  _mm512_store_ps(into.cornerMinZ, cornerLow512(x[0].z, x[1].z, x[2].z));
-  _mm512_store_ps(into.cornerMaxX, cornerHigh512(x[0].x, x[1].x, x[2].x));
-  _mm512_store_ps(into.cornerMaxY, cornerHigh512(x[0].y, x[1].y, x[2].y));
-  _mm512_store_ps(into.cornerMaxZ, cornerHigh512(x[0].z, x[1].z, x[2].z));
-  const __m512 moveX = mean512(m[0].x, m[1].x, m[2].x), moveY = mean512(m[0].y, m[1].y, m[2].y),
-               moveZ = mean512(m[0].z, m[1].z, m[2].z);
-  _mm512_store_ps(into.moveX, moveX);
-  _mm512_store_ps(into.moveY, moveY);
-  _mm512_store_ps(into.moveZ, moveZ);
-  _mm512_store_ps(into.spread, _mm512_sqrt_ps(farthest512(m, moveX, moveY, moveZ)));
-  const __m512 centreX = mean512(x[0].x, x[1].x, x[2].x), centreY = mean512(x[0].y, x[1].y, x[2].y),
-               centreZ = mean512(x[0].z, x[1].z, x[2].z);
-  _mm512_store_ps(into.centreX, centreX);
-  _mm512_store_ps(into.centreY, centreY);
-  _mm512_store_ps(into.centreZ, centreZ);
-  const __m512 radius = _mm512_sqrt_ps(farthest512(x, centreX, centreY, centreZ));
+  store512(into.sweepMinX, into.sweepMinY, into.sweepMinZ, eachAxis512<lowest512>(sweepLo));
+  store512(into.sweepMaxX, into.sweepMaxY, into.sweepMaxZ, eachAxis512<widest512>(sweepHi));
+  store512(into.cornerMinX, into.cornerMinY, into.cornerMinZ, eachAxis512<cornerLow512>(x));
+  store512(into.cornerMaxX, into.cornerMaxY, into.cornerMaxZ, eachAxis512<cornerHigh512>(x));
+  const CornerLanes512 move = eachAxis512<mean512>(m);
+  store512(into.moveX, into.moveY, into.moveZ, move);
+  _mm512_store_ps(into.spread, _mm512_sqrt_ps(farthest512(m, move.x, move.y, move.z)));
+  const CornerLanes512 centre = eachAxis512<mean512>(x);
+  store512(into.centreX, into.centreY, into.centreZ, centre);
+  const __m512 radius = _mm512_sqrt_ps(farthest512(x, centre.x, centre.y, centre.z));
   _mm512_store_ps(into.radius, _mm512_add_ps(_mm512_mul_ps(radius, _mm512_set1_ps(1.0001f)), _mm512_set1_ps(1e-6f)));
   const CornerLanes512 normal = unit512(cross512(difference512(x[1], x[0]), difference512(x[2], x[0])));
-  _mm512_store_ps(into.normalX, normal.x);
-  _mm512_store_ps(into.normalY, normal.y);
-  _mm512_store_ps(into.normalZ, normal.z);
+  store512(into.normalX, into.normalY, into.normalZ, normal);
   for (int corner = 0; corner < 3; ++corner) {
-    _mm512_store_ps(into.cornerX[corner], x[corner].x);
-    _mm512_store_ps(into.cornerY[corner], x[corner].y);
-    _mm512_store_ps(into.cornerZ[corner], x[corner].z);
-    const CornerLanes512 edge = unit512(cross512(difference512(x[(corner + 1) % 3], x[corner]), normal));
-    _mm512_store_ps(into.edgeX[corner], edge.x);
-    _mm512_store_ps(into.edgeY[corner], edge.y);
-    _mm512_store_ps(into.edgeZ[corner], edge.z);
+    store512(into.cornerX[corner], into.cornerY[corner], into.cornerZ[corner], x[corner]);
+    store512(into.edgeX[corner], into.edgeY[corner], into.edgeZ[corner],
+             unit512(cross512(difference512(x[(corner + 1) % 3], x[corner]), normal)));
   }
   const __m512 sum = _mm512_add_ps(
       _mm512_add_ps(_mm512_add_ps(_mm512_add_ps(_mm512_set1_ps(1.0f), _mm512_abs_ps(x[0].x)), _mm512_abs_ps(x[0].y)),
@@ -554,12 +550,7 @@ __attribute__((target("avx2"))) void keepWithinReachAvx2(const NearbyParticles& 
     }
   }
   _mm256_zeroupper();
-  for (; i < pairs.count; ++i) {
-    if (!isWithinReach(p, q, pairs.place[i], pairs.triangle[i])) continue;
-    pairs.place[kept] = pairs.place[i];
-    pairs.triangle[kept++] = pairs.triangle[i];
-  }
-  pairs.count = kept;
+  pairs.count = keepWithinReachFrom(p, q, pairs, i, kept);
 }
 
 #endif
@@ -645,13 +636,7 @@ void NearbyPairs::reserve(std::uint32_t capacity) {
 }
 
 void keepWithinReachScalar(const NearbyParticles& nearby, const NearbyQueries& queries, NearbyPairs& pairs) {
-  std::uint32_t kept = 0;
-  for (std::uint32_t i = 0; i < pairs.count; ++i) {
-    if (!isWithinReach(nearby, queries, pairs.place[i], pairs.triangle[i])) continue;
-    pairs.place[kept] = pairs.place[i];
-    pairs.triangle[kept++] = pairs.triangle[i];
-  }
-  pairs.count = kept;
+  pairs.count = keepWithinReachFrom(nearby, queries, pairs, 0, 0);
 }
 
 void keepWithinReach(const NearbyParticles& nearby, const NearbyQueries& queries, NearbyPairs& pairs) {
